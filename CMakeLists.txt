@@ -1,0 +1,164 @@
+cmake_minimum_required(VERSION 3.16)
+project(mptp CXX C)
+
+# ---------------------------------------------------------------------------
+# Build settings
+# ---------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(MPTP_WARNINGS -Wall -Wextra -Werror)
+
+# ---------------------------------------------------------------------------
+# Dependencies. Third-party include directories are added as SYSTEM so their
+# warnings never break our -Werror build.
+# ---------------------------------------------------------------------------
+set(MPTP_ROS_COMPONENTS
+  roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_generation message_runtime)
+find_package(catkin REQUIRED COMPONENTS ${MPTP_ROS_COMPONENTS})
+find_package(Eigen3 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(Bullet REQUIRED)  # module mode: CONFIG mode yields relative paths on Debian
+find_package(apriltag REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# ---------------------------------------------------------------------------
+# Messages, services and actions (only where no standard message fits)
+# ---------------------------------------------------------------------------
+file(GLOB MPTP_MSG_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/msg CONFIGURE_DEPENDS msg/*.msg)
+file(GLOB MPTP_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv CONFIGURE_DEPENDS srv/*.srv)
+file(GLOB MPTP_ACTION_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/action CONFIGURE_DEPENDS action/*.action)
+set(MPTP_HAVE_MESSAGES OFF)
+if(MPTP_MSG_FILES)
+  add_message_files(FILES ${MPTP_MSG_FILES})
+  set(MPTP_HAVE_MESSAGES ON)
+endif()
+if(MPTP_SRV_FILES)
+  add_service_files(FILES ${MPTP_SRV_FILES})
+  set(MPTP_HAVE_MESSAGES ON)
+endif()
+if(MPTP_ACTION_FILES)
+  add_action_files(FILES ${MPTP_ACTION_FILES})
+  set(MPTP_HAVE_MESSAGES ON)
+endif()
+if(MPTP_HAVE_MESSAGES)
+  generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
+endif()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES mptp_core mptp_ros
+  CATKIN_DEPENDS ${MPTP_ROS_COMPONENTS}
+)
+
+# ---------------------------------------------------------------------------
+# mptp_core: the ROS-free algorithm library. It sees include/, Eigen, OMPL,
+# Bullet, OpenCV, apriltag and yaml-cpp, and never catkin.
+# ---------------------------------------------------------------------------
+set(MPTP_CORE_MODULES common pddl task world belief motion execution sim)
+set(MPTP_CORE_SOURCES)
+foreach(module ${MPTP_CORE_MODULES})
+  file(GLOB module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp)
+  list(APPEND MPTP_CORE_SOURCES ${module_sources})
+endforeach()
+add_library(mptp_core ${MPTP_CORE_SOURCES})
+target_compile_options(mptp_core PRIVATE ${MPTP_WARNINGS})
+target_include_directories(mptp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mptp_core SYSTEM PUBLIC
+  ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(mptp_core PUBLIC
+  ${OMPL_LIBRARIES} ${BULLET_LIBRARIES} ${OpenCV_LIBS} apriltag::apriltag yaml-cpp
+  Threads::Threads)
+target_compile_definitions(mptp_core PUBLIC MPTP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The boundary check (DESIGN.md §2): fail configuration if mptp_core was given
+# any catkin include directory or library, or if a core source includes ROS.
+include(cmake/check_core_boundary.cmake)
+mptp_check_core_boundary(mptp_core "${MPTP_CORE_MODULES}")
+
+# ---------------------------------------------------------------------------
+# mptp_ros: adapters between the core and ROS (conversions, markers, params,
+# node classes).
+# ---------------------------------------------------------------------------
+file(GLOB MPTP_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
+add_library(mptp_ros ${MPTP_ROS_SOURCES})
+target_compile_options(mptp_ros PRIVATE ${MPTP_WARNINGS})
+target_include_directories(mptp_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(mptp_ros PUBLIC mptp_core ${catkin_LIBRARIES})
+if(MPTP_HAVE_MESSAGES)
+  add_dependencies(mptp_ros ${PROJECT_NAME}_generate_messages_cpp)
+  target_include_directories(mptp_ros PUBLIC ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+endif()
+
+# ---------------------------------------------------------------------------
+# Executables: src/nodes/<name>.cpp (ROS nodes) and src/tools/<name>.cpp
+# (ROS-free command-line programs), one executable per file.
+# ---------------------------------------------------------------------------
+file(GLOB MPTP_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/*.cpp)
+foreach(src ${MPTP_TOOL_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
+  target_link_libraries(${name} mptp_core)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+file(GLOB MPTP_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodes/*.cpp)
+foreach(src ${MPTP_NODE_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
+  target_link_libraries(${name} mptp_ros)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+# Benchmarks: bench/<name>.cpp, built but never run by CI except smoke cases.
+file(GLOB MPTP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+foreach(src ${MPTP_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
+  target_link_libraries(${name} mptp_core)
+endforeach()
+
+install(TARGETS mptp_core mptp_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/mptp/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config pddl maps urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------------------
+# Tests: test/unit/<name>_test.cpp are ROS-free gtests on the core;
+# test/ros/<name>.test are rostests, with test/ros/<name>_test.cpp as the
+# gtest test node when it exists.
+# ---------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  file(GLOB MPTP_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/*_test.cpp)
+  foreach(src ${MPTP_UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
+    target_link_libraries(${name} mptp_core)
+  endforeach()
+
+  file(GLOB MPTP_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
+  foreach(launch ${MPTP_ROS_TESTS})
+    get_filename_component(name ${launch} NAME_WE)
+    set(node_src ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/${name}_test.cpp)
+    if(EXISTS ${node_src})
+      add_rostest_gtest(${name}_test ${launch} ${node_src})
+      target_compile_options(${name}_test PRIVATE ${MPTP_WARNINGS})
+      target_link_libraries(${name}_test mptp_ros)
+    else()
+      add_rostest(${launch})
+    endif()
+  endforeach()
+endif()
