@@ -19,7 +19,7 @@ set(MPTP_WARNINGS -Wall -Wextra -Werror)
 # ---------------------------------------------------------------------------
 set(MPTP_ROS_COMPONENTS
   roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_generation message_runtime)
+  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_generation)
 find_package(catkin REQUIRED COMPONENTS ${MPTP_ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
@@ -55,7 +55,8 @@ endif()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mptp_core mptp_ros
-  CATKIN_DEPENDS ${MPTP_ROS_COMPONENTS}
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+                 tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_runtime
 )
 
 # ---------------------------------------------------------------------------
@@ -71,8 +72,9 @@ endforeach()
 add_library(mptp_core ${MPTP_CORE_SOURCES})
 target_compile_options(mptp_core PRIVATE ${MPTP_WARNINGS})
 target_include_directories(mptp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(mptp_core SYSTEM PUBLIC
+set(MPTP_CORE_THIRD_PARTY_INCLUDES
   ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_include_directories(mptp_core SYSTEM PUBLIC ${MPTP_CORE_THIRD_PARTY_INCLUDES})
 target_link_libraries(mptp_core PUBLIC
   ${OMPL_LIBRARIES} ${BULLET_LIBRARIES} ${OpenCV_LIBS} apriltag::apriltag yaml-cpp
   Threads::Threads)
@@ -81,7 +83,8 @@ target_compile_definitions(mptp_core PUBLIC MPTP_SOURCE_DIR="${CMAKE_CURRENT_SOU
 # The boundary check (DESIGN.md §2): fail configuration if mptp_core was given
 # any catkin include directory or library, or if a core source includes ROS.
 include(cmake/check_core_boundary.cmake)
-mptp_check_core_boundary(mptp_core "${MPTP_CORE_MODULES}")
+mptp_check_core_boundary(mptp_core "${MPTP_CORE_MODULES}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/include;${MPTP_CORE_THIRD_PARTY_INCLUDES}")
 
 # ---------------------------------------------------------------------------
 # mptp_ros: adapters between the core and ROS (conversions, markers, params,
@@ -146,7 +149,7 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
-    target_link_libraries(${name} mptp_core)
+    target_link_libraries(${name} mptp_core gtest_main)
   endforeach()
 
   file(GLOB MPTP_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)

@@ -1,0 +1,94 @@
+/**
+ * @file occupancy_map.h
+ * @brief An occupancy grid in the ROS map_server format (YAML with image,
+ *        resolution, origin, negate, occupied_thresh, free_thresh, plus a PGM),
+ *        with world/map conversions, clearance and ray queries.
+ */
+#ifndef MPTP_WORLD_OCCUPANCY_MAP_H
+#define MPTP_WORLD_OCCUPANCY_MAP_H
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mptp/common/status.h"
+#include "mptp/world/geometry.h"
+
+namespace mptp {
+namespace world {
+
+/// @brief Grid cell index: column (x) and row (y), row 0 at the map origin
+///        (the bottom of the image, as nav_msgs/OccupancyGrid orders its data).
+struct Cell {
+  int col = 0;
+  int row = 0;
+  bool operator==(const Cell& o) const { return col == o.col && row == o.row; }
+};
+
+class OccupancyMap {
+ public:
+  static constexpr int8_t kFree = 0;
+  static constexpr int8_t kOccupied = 100;
+  static constexpr int8_t kUnknown = -1;
+
+  OccupancyMap() = default;
+  /// @brief A map of `width` × `height` cells, all `fill`.
+  OccupancyMap(int width, int height, double resolution, const Vec2& origin, int8_t fill = kFree);
+
+  /// @brief Loads a map_server YAML and the image it names (trinary mode).
+  static Result<OccupancyMap> load(const std::string& yaml_path);
+  /// @brief Writes `<yaml_path>` and the PGM `image_name` beside it.
+  Status save(const std::string& yaml_path, const std::string& image_name) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double resolution() const { return resolution_; }
+  const Vec2& origin() const { return origin_; }
+  double originYaw() const { return origin_yaw_; }
+  /// Row-major, row 0 at the origin (nav_msgs/OccupancyGrid order).
+  const std::vector<int8_t>& data() const { return data_; }
+  double occupiedThresh() const { return occupied_thresh_; }
+  double freeThresh() const { return free_thresh_; }
+  bool negate() const { return negate_; }
+
+  bool inBounds(const Cell& c) const {
+    return c.col >= 0 && c.row >= 0 && c.col < width_ && c.row < height_;
+  }
+  /// @brief The cell containing world point p (may be out of bounds).
+  Cell worldToMap(const Vec2& p) const;
+  /// @brief The world coordinates of a cell's centre.
+  Vec2 mapToWorld(const Cell& c) const;
+
+  int8_t at(const Cell& c) const { return data_[static_cast<size_t>(c.row) * width_ + c.col]; }
+  void set(const Cell& c, int8_t v);
+  /// @brief Occupied or unknown (or outside the map) — anything not known free.
+  bool isBlocked(const Cell& c) const { return !inBounds(c) || at(c) != kFree; }
+
+  /// @brief Distance [m] from p to the nearest blocked cell or the map edge
+  ///        (computed by a distance transform on first use).
+  double clearance(const Vec2& p) const;
+  /// @brief True if the straight line a→b crosses no blocked cell.
+  bool rayFree(const Vec2& a, const Vec2& b) const;
+
+  bool operator==(const OccupancyMap& o) const;
+  bool operator!=(const OccupancyMap& o) const { return !(*this == o); }
+  /// @brief Number of cells whose values differ (maps of equal size), else -1.
+  long countDifferences(const OccupancyMap& o) const;
+
+ private:
+  int width_ = 0, height_ = 0;
+  double resolution_ = 0.05;
+  Vec2 origin_{0, 0};
+  double origin_yaw_ = 0;
+  bool negate_ = false;
+  double occupied_thresh_ = 0.65;
+  double free_thresh_ = 0.196;
+  std::vector<int8_t> data_;
+  mutable std::vector<float> clearance_;  ///< [m], lazily computed
+  void computeClearance() const;
+};
+
+}  // namespace world
+}  // namespace mptp
+
+#endif  // MPTP_WORLD_OCCUPANCY_MAP_H
