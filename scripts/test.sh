@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine (packages + build), then builds and runs the
+# whole test suite: ROS-free gtests and rostests. Exits non-zero on any failure.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
+"$MPTP_REPO/scripts/setup.sh"
+cmake --build "$MPTP_REPO/build" -j2 --target tests
+mptp_source_devel
+cd "$MPTP_REPO/build"
+status=0
+ctest --output-on-failure || status=$?
+# A second, independent check of every result file (SETUP-NOTES pitfall 9).
+catkin_test_results test_results || status=$?
+exit $status
