@@ -65,12 +65,22 @@ landmarks:   # tag_size is the edge of the tag's black square [m]; z its centre'
   - {id: printer, kind: printer, x: 11, y: 10.42, z: 0.4, yaw: -1.570796, tag_id: 0, tag_size: 0.2}
   - {id: vending_machine, kind: vending_machine, x: 18, y: 10.42, z: 0.4, yaw: -1.570796, tag_id: 1, tag_size: 0.2}
   - {id: book_shelf, kind: book_shelf, x: 25, y: 10.42, z: 0.4, yaw: -1.570796, tag_id: 2, tag_size: 0.2}
-  - {id: trash_can, kind: trash_can, x: 21, y: 6.2, z: 0.4, yaw: 1.570796, tag_id: 3, tag_size: 0.2, footprint: [0.5, 0.6]}
+  - {id: trash_can, kind: trash_can, x: 23.2, y: 6.2, z: 0.4, yaw: 1.570796, tag_id: 3, tag_size: 0.2, footprint: [0.5, 0.6]}
   - {id: lounge, kind: lounge, x: 3, y: 7.3, z: 0.4, yaw: 1.570796, tag_id: 4, tag_size: 0.2, footprint: [1.6, 0.8]}
   - {id: water_cooler, kind: water_cooler, x: 31.4, y: 8.5, z: 0.4, yaw: 3.141593, tag_id: 5, tag_size: 0.2, footprint: [0.5, 0.5]}
   - {id: notice_board, kind: notice_board, x: 7.92, y: 12.5, z: 0.4, yaw: 3.141593, tag_id: 6, tag_size: 0.2}
   - {id: coffee_machine, kind: coffee_machine, x: 28.08, y: 12.5, z: 0.4, yaw: 0, tag_id: 7, tag_size: 0.2}
-doors: []     # cubicle doorways are open 2 m gaps; the office has no doors
+doors:   # the cubicles' and the lift's 2 m doorways have no door leaf
+  - {name: c1_door, from: c1, center: [7, 19.5], yaw: -1.570796, width: 2, opening: open}
+  - {name: c2_door, from: c2, center: [13, 19.5], yaw: -1.570796, width: 2, opening: open}
+  - {name: c3_door, from: c3, center: [19, 19.5], yaw: -1.570796, width: 2, opening: open}
+  - {name: c4_door, from: c4, center: [25, 19.5], yaw: -1.570796, width: 2, opening: open}
+  - {name: c5_door, from: c5, center: [31, 19.5], yaw: -1.570796, width: 2, opening: open}
+  - {name: c6_door, from: c6, center: [9, 5.5], yaw: 1.570796, width: 2, opening: open}
+  - {name: c7_door, from: c7, center: [15, 5.5], yaw: 1.570796, width: 2, opening: open}
+  - {name: c8_door, from: c8, center: [21, 5.5], yaw: 1.570796, width: 2, opening: open}
+  - {name: c9_door, from: c9, center: [27, 5.5], yaw: 1.570796, width: 2, opening: open}
+  - {name: l_door, from: l, center: [33.3, 12.5], yaw: 3.141593, width: 2, opening: open}
 dynamic_obstacles:   # other robots looping in the corridors (used by the simulator)
   - {name: bot1, radius: 0.18, speed: 0.25, path: [[9, 8], [27, 8]]}
   - {name: bot2, radius: 0.18, speed: 0.20, path: [[30, 17], [6, 17]]}

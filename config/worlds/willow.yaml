@@ -122,6 +122,30 @@ landmarks:
   - {id: office_3, kind: book_shelf, x: 57.92, y: 38, z: 0.4, yaw: 3.141593, tag_id: 54, tag_size: 0.2}
   - {id: office_4, kind: book_shelf, x: 29.08, y: 5, z: 0.4, yaw: 0, tag_id: 55, tag_size: 0.2}
   - {id: office_5, kind: book_shelf, x: 29.08, y: 40, z: 0.4, yaw: 0, tag_id: 56, tag_size: 0.2}
-doors: []
+doors:   # open 1.5 m doorways
+  - {name: w1, center: [5, 20], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w2, center: [5, 24], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w3, center: [7.75, 10], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w4, center: [7.75, 34.5], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w5, center: [15, 20], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w6, center: [15, 24], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w7, center: [17.75, 10], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w8, center: [17.75, 34.5], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w9, center: [24.5, 20], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w10, center: [24.5, 24], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w11, center: [26.75, 10], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w12, center: [26.75, 34.5], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w13, center: [33.5, 20], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w14, center: [33.5, 24], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w15, center: [35.75, 10], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w16, center: [35.75, 34.5], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w17, center: [43, 20], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w18, center: [43, 24], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w19, center: [45.75, 10], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w20, center: [45.75, 34.5], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w21, center: [53, 20], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w22, center: [53, 24], yaw: -1.570796, width: 1.5, opening: open}
+  - {name: w23, center: [55.75, 10], yaw: 1.570796, width: 1.5, opening: open}
+  - {name: w24, center: [55.75, 34.5], yaw: -1.570796, width: 1.5, opening: open}
 dynamic_obstacles:
   - {name: bot1, radius: 0.18, speed: 0.3, path: [[6, 22], [52, 22]]}

@@ -88,6 +88,7 @@ visualization_msgs::MarkerArray worldMarkers(const world::World& world, const st
   }
   id = 0;
   for (const auto& d : world.doors()) {
+    if (d.opening == world::Door::Opening::kOpen) continue;
     Marker m = base(frame_id, "doors", id++, Marker::LINE_LIST);
     m.scale.x = 0.1;
     m.color = d.opening == world::Door::Opening::kAutomatic ? colour(1.0f, 0.55f, 0.0f)

@@ -107,6 +107,7 @@ WorldCanvas renderWorld(const World& world, const RenderOptions& opts) {
       label(img, r.name, canvas.toPixel(r.center()), 0.5 * s / 24.0 + 0.15, cv::Scalar(90, 30, 30));
   if (options.draw_doors) {
     for (const auto& d : world.doors()) {
+      if (d.opening == Door::Opening::kOpen) continue;  // a doorway: the gap in the wall shows it
       const Segment leaf = d.leaf();
       const cv::Scalar c = d.opening == Door::Opening::kAutomatic ? cv::Scalar(0, 140, 255)
                                                                   : cv::Scalar(200, 90, 0);
@@ -176,8 +177,10 @@ std::string describeWorld(const World& world) {
        << l.yaw * 180.0 / M_PI << " deg, region '" << world.regionAt(Vec2(l.x, l.y) + 0.3 * Vec2(std::cos(l.yaw), std::sin(l.yaw))) << "'\n";
   os << "  doors (" << world.doors().size() << "):\n";
   for (const auto& d : world.doors())
-    os << "    " << std::left << std::setw(8) << d.name << d.from << " <-> " << d.to << ", width "
-       << d.width << " m, " << (d.opening == Door::Opening::kAutomatic ? "automatic" : "human-opened")
+    os << "    " << std::left << std::setw(10) << d.name << (d.from.empty() ? "(free space)" : d.from) << " <-> "
+       << (d.to.empty() ? "(free space)" : d.to) << ", width "
+       << d.width << " m, "
+       << (d.opening == Door::Opening::kAutomatic ? "automatic" : d.opening == Door::Opening::kHuman ? "human-opened" : "open doorway")
        << ", at (" << d.center.x() << ", " << d.center.y() << ")\n";
   if (!world.dynamicObstacles().empty()) {
     os << "  dynamic obstacles (" << world.dynamicObstacles().size() << "):\n";

@@ -175,7 +175,7 @@ std::string World::regionAt(const Vec2& p) const {
 
 namespace {
 bool doorOpen(const Door& d, const DoorState& s) {
-  if (s.open.count(d.name)) return true;
+  if (d.opening == Door::Opening::kOpen || s.open.count(d.name)) return true;
   return d.opening == Door::Opening::kHuman && s.human_doors_open;
 }
 }  // namespace
@@ -408,8 +408,9 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
         const YAML::Node& dn = doors[i];
         Door d;
         d.name = rd.name(dn, key, "name");
-        d.from = rd.name(dn, key, "from");
-        d.to = rd.name(dn, key, "to");
+        // `from` and `to` name regions; omitted, the side is free space.
+        if (dn.IsMap() && dn["from"]) d.from = rd.name(dn, key, "from");
+        if (dn.IsMap() && dn["to"]) d.to = rd.name(dn, key, "to");
         d.center = rd.point(rd.child(dn, key, "center"), key + ".center");
         d.yaw = wrapAngle(rd.number(dn, key, "yaw"));
         d.width = rd.number(dn, key, "width");
@@ -417,9 +418,10 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
         const std::string opening = rd.string(dn, key, "opening");
         if (opening == "human") d.opening = Door::Opening::kHuman;
         else if (opening == "automatic") d.opening = Door::Opening::kAutomatic;
-        else rd.fail(dn["opening"], key + ".opening", "expected 'human' or 'automatic', found '" + opening + "'");
-        if (!w.findRegion(d.from)) rd.fail(dn["from"], key + ".from", "unknown region '" + d.from + "'");
-        if (!w.findRegion(d.to)) rd.fail(dn["to"], key + ".to", "unknown region '" + d.to + "'");
+        else if (opening == "open") d.opening = Door::Opening::kOpen;
+        else rd.fail(dn["opening"], key + ".opening", "expected 'human', 'automatic' or 'open', found '" + opening + "'");
+        if (!d.from.empty() && !w.findRegion(d.from)) rd.fail(dn["from"], key + ".from", "unknown region '" + d.from + "'");
+        if (!d.to.empty() && !w.findRegion(d.to)) rd.fail(dn["to"], key + ".to", "unknown region '" + d.to + "'");
         if (!insideMap(d.center, w.map_spec_)) rd.fail(dn, key, "door '" + d.name + "' lies outside the map");
         if (w.findDoor(d.name)) rd.fail(dn["name"], key + ".name", "duplicate door name '" + d.name + "'");
         w.doors_.push_back(d);

@@ -40,11 +40,14 @@ struct Landmark {
   double tag_size = 0;  ///< edge of the tag's black square [m], as apriltag means it
 };
 
-/// @brief A door in a wall between two areas.
+/// @brief A door, or an open doorway, in a wall between two areas.
 struct Door {
-  enum class Opening { kHuman, kAutomatic };
+  /// kHuman: a person opens it when the robot waits in front of it;
+  /// kAutomatic: it opens when the robot is in front of it (closed otherwise);
+  /// kOpen: a doorway with no door leaf (always passable).
+  enum class Opening { kHuman, kAutomatic, kOpen };
   std::string name;                 ///< lower case, e.g. "d1"
-  std::string from, to;             ///< the regions it joins
+  std::string from, to;             ///< the regions it joins ("" for free space outside regions)
   Vec2 center;                      ///< centre of the doorway [m]
   double yaw = 0;                   ///< direction of passage from `from` to `to` [rad]
   double width = 1.0;               ///< clear width [m]
