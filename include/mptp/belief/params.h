@@ -1,0 +1,144 @@
+/**
+ * @file params.h
+ * @brief Plain parameter structs of the belief module (motion noise, observation
+ *        noise, camera, sensing limits) and their loader from YAML.
+ *
+ * The values used by the project live in config/belief.yaml, which documents
+ * every key with its unit and the reason for its value. Sensing limits are
+ * *derived* from the camera the simulator renders (deriveSensingLimits), so the
+ * planner never expects a detection the camera cannot make; a YAML
+ * `sensing_override` section may replace individual derived values explicitly.
+ */
+#ifndef MPTP_BELIEF_PARAMS_H
+#define MPTP_BELIEF_PARAMS_H
+
+#include <optional>
+#include <string>
+
+#include "mptp/common/status.h"
+
+namespace mptp {
+namespace belief {
+
+/**
+ * @brief Odometry error parameters alpha1..alpha4 of the paper's W_k
+ *        (Thrun et al. 2005, Table 5.6 indexing; see MotionModel::controlNoise).
+ *
+ * alpha1: rotation variance per squared rotation      [rad^2/rad^2]
+ * alpha2: rotation variance per squared translation   [rad^2/m^2]
+ * alpha3: translation variance per squared translation [m^2/m^2]
+ * alpha4: translation variance per squared rotation   [m^2/rad^2]
+ */
+struct MotionNoise {
+  double alpha1 = 0.0;
+  double alpha2 = 0.0;
+  double alpha3 = 0.0;
+  double alpha4 = 0.0;
+};
+
+/**
+ * @brief Range-bearing noise Q = diag(sigma_r(r)^2, sigma_phi^2) with
+ *        sigma_r(r) = sigma_r0 + k_r * r. Setting k_r = 0 gives the plain
+ *        constant-noise model of the paper.
+ */
+struct ObservationNoise {
+  double sigma_r0 = 0.05;   ///< range standard deviation at zero range [m]
+  double k_r = 0.0;         ///< growth of the range standard deviation [m/m]
+  double sigma_phi = 0.02;  ///< bearing standard deviation [rad]
+
+  /// @brief Range standard deviation at range r [m].
+  double sigmaRange(double r) const { return sigma_r0 + k_r * r; }
+
+  /// @brief Constant (range-independent) noise.
+  static ObservationNoise constant(double sigma_r, double sigma_phi) {
+    return ObservationNoise{sigma_r, 0.0, sigma_phi};
+  }
+};
+
+/// @brief The simulated camera and the AprilTags it must detect.
+struct CameraParams {
+  int image_width = 640;           ///< [px]
+  int image_height = 480;          ///< [px]
+  double fx = 525.0;               ///< horizontal focal length [px]
+  double tag_size = 0.16;          ///< edge of the tag's black square [m]
+  double min_tag_pixels = 24.0;    ///< smallest reliably detected tag edge [px]
+  double min_foreshortening = 0.5; ///< smallest cos(viewing angle) accepted [-]
+};
+
+/**
+ * @brief Where a tag can be detected from, relative to the robot and the tag.
+ *
+ * A tag at range r, bearing phi (robot frame) and viewing angle psi (between
+ * the tag's facing direction and the direction from the tag to the robot) is
+ * detectable iff (see canDetect):
+ *   range_min <= r <= range_max * cos(psi)   (foreshortened edge >= min pixels),
+ *   |phi| + atan(tag_size / 2 / r) <= fov / 2 (the whole tag is in the image),
+ *   |psi| <= max_viewing_angle.
+ */
+struct SensingLimits {
+  double range_min = 0.0;          ///< [m]
+  double range_max = 0.0;          ///< face-on detection range [m]
+  double fov = 0.0;                ///< full horizontal field of view [rad]
+  double max_viewing_angle = 0.0;  ///< [rad], in [0, pi/2)
+  double tag_size = 0.0;           ///< [m], for the field-of-view margin
+
+  /// @brief Whether a tag at (range, bearing, viewing_angle) is detectable.
+  bool canDetect(double range, double bearing, double viewing_angle) const;
+};
+
+/**
+ * @brief Sensing limits implied by the camera:
+ *   range_max = fx * tag_size / min_tag_pixels   (tag edge >= min_tag_pixels face-on),
+ *   range_min = fx * tag_size / min(width, height) (tag still fits in the image),
+ *   fov = 2 * atan(width / 2 / fx),
+ *   max_viewing_angle = acos(min_foreshortening) (60 deg for 0.5: the apparent
+ *   width is halved).
+ * The camera must be valid (see validateCamera).
+ */
+SensingLimits deriveSensingLimits(const CameraParams& camera);
+
+/// @brief Checks that camera parameters are usable (positive sizes, ratio in (0, 1]).
+Status validateCamera(const CameraParams& camera);
+
+/// @brief Explicit replacements for derived sensing limits; unset = derived.
+struct SensingOverride {
+  std::optional<double> range_min;
+  std::optional<double> range_max;
+  std::optional<double> fov;
+  std::optional<double> max_viewing_angle;
+
+  bool any() const { return range_min || range_max || fov || max_viewing_angle; }
+};
+
+/// @brief `derived` with every value set in `override_values` replaced.
+SensingLimits applyOverride(SensingLimits derived, const SensingOverride& override_values);
+
+/// @brief All parameters of the belief module.
+struct BeliefParams {
+  MotionNoise motion;
+  ObservationNoise observation;
+  CameraParams camera;
+  SensingOverride sensing_override;
+  /// Effective limits: deriveSensingLimits(camera) with sensing_override applied.
+  SensingLimits sensing;
+};
+
+/**
+ * @brief Loads BeliefParams from a YAML file (format: config/belief.yaml).
+ *
+ * Every key of `motion`, `observation` and `camera` is required; the optional
+ * `sensing_override` map may hold range_min, range_max, fov, max_viewing_angle.
+ * Unknown keys are errors (they are usually typos). Errors are kInputError
+ * (kNotFound for a missing file) and name the file, the key and, where known,
+ * line:column.
+ */
+Result<BeliefParams> loadBeliefParams(const std::string& path);
+
+/// @brief As loadBeliefParams, from YAML text; `source_name` is used in messages.
+Result<BeliefParams> parseBeliefParams(const std::string& yaml_text,
+                                       const std::string& source_name);
+
+}  // namespace belief
+}  // namespace mptp
+
+#endif  // MPTP_BELIEF_PARAMS_H
