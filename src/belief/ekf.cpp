@@ -60,8 +60,7 @@ bool isSymmetricPositiveDefinite(const Eigen::Matrix3d& cov, double tol) {
   if (!cov.allFinite()) return false;
   const double scale = std::max(cov.cwiseAbs().maxCoeff(), 1e-300);
   if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > tol * scale) return false;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(symmetrise(cov),
-                                                           Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(symmetrise(cov), Eigen::EigenvaluesOnly);
   return eig.info() == Eigen::Success && eig.eigenvalues().minCoeff() > 0.0;
 }
 
@@ -78,9 +77,9 @@ Result<double> nees(const Eigen::Vector3d& truth, const Belief& belief) {
 ChiSquareBounds chiSquare95(int dof) {
   // 2.5% and 97.5% quantiles of chi^2(k), k = 1..10.
   static constexpr double kTable[10][2] = {
-      {0.000982, 5.023886}, {0.050636, 7.377759}, {0.215795, 9.348404}, {0.484419, 11.143287},
-      {0.831212, 12.832502}, {1.237344, 14.449375}, {1.689869, 16.012764},
-      {2.179731, 17.534546}, {2.700389, 19.022768}, {3.246973, 20.483177}};
+      {0.000982, 5.023886},  {0.050636, 7.377759},  {0.215795, 9.348404},  {0.484419, 11.143287},
+      {0.831212, 12.832502}, {1.237344, 14.449375}, {1.689869, 16.012764}, {2.179731, 17.534546},
+      {2.700389, 19.022768}, {3.246973, 20.483177}};
   if (dof < 1) return ChiSquareBounds{0.0, 0.0};
   if (dof <= 10) return ChiSquareBounds{kTable[dof - 1][0], kTable[dof - 1][1]};
   // Wilson-Hilferty: chi^2_p(k) ~ k (1 - 2/(9k) + z_p sqrt(2/(9k)))^3.

@@ -30,8 +30,7 @@ bool SensingLimits::canDetect(double range, double bearing, double viewing_angle
 Status validateCamera(const CameraParams& c) {
   if (c.image_width <= 0 || c.image_height <= 0) {
     return Status::inputError("camera image size must be positive, got " +
-                              std::to_string(c.image_width) + "x" +
-                              std::to_string(c.image_height));
+                              std::to_string(c.image_width) + "x" + std::to_string(c.image_height));
   }
   if (!(c.fx > 0.0) || !std::isfinite(c.fx)) return Status::inputError("camera fx must be > 0");
   if (!(c.tag_size > 0.0) || !std::isfinite(c.tag_size)) {
@@ -39,7 +38,8 @@ Status validateCamera(const CameraParams& c) {
   }
   if (!(c.min_tag_pixels > 0.0) ||
       c.min_tag_pixels > static_cast<double>(std::min(c.image_width, c.image_height))) {
-    return Status::inputError("camera min_tag_pixels must be in (0, min(image_width, image_height)]");
+    return Status::inputError(
+        "camera min_tag_pixels must be in (0, min(image_width, image_height)]");
   }
   if (!(c.min_foreshortening > 0.0 && c.min_foreshortening <= 1.0)) {
     return Status::inputError("camera min_foreshortening must be in (0, 1]");
@@ -102,13 +102,13 @@ class Reader {
     if (!ok() || !map.IsDefined() || !map.IsMap()) return;
     for (const auto& entry : map) {
       const std::string key = entry.first.Scalar();
-      const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                     [&](const char* a) { return key == a; });
+      const bool known =
+          std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
       if (!known) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(entry.first.Mark(), "unknown key '" + join(prefix, key) + "' (expected one of: " +
-                                     list + ")");
+        fail(entry.first.Mark(),
+             "unknown key '" + join(prefix, key) + "' (expected one of: " + list + ")");
         return;
       }
     }
@@ -165,7 +165,8 @@ class Reader {
       }
     }
     if (!parsed || value <= 0) {
-      fail(node.Mark(), "key '" + name + "': expected a positive integer, got '" + text(node) + "'");
+      fail(node.Mark(),
+           "key '" + name + "': expected a positive integer, got '" + text(node) + "'");
       return std::nullopt;
     }
     return value;
@@ -218,9 +219,9 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
   }
 
   const YAML::Node cam = r.section(root, "camera", true);
-  r.checkKeys(cam, "camera",
-              {"image_width", "image_height", "fx", "tag_size", "min_tag_pixels",
-               "min_foreshortening"});
+  r.checkKeys(
+      cam, "camera",
+      {"image_width", "image_height", "fx", "tag_size", "min_tag_pixels", "min_foreshortening"});
   if (auto v = r.integer(cam, "camera", "image_width")) p.camera.image_width = *v;
   if (auto v = r.integer(cam, "camera", "image_height")) p.camera.image_height = *v;
   if (auto v = r.number(cam, "camera", "fx", true, positive, pos)) p.camera.fx = *v;
@@ -228,8 +229,9 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
   if (auto v = r.number(cam, "camera", "min_tag_pixels", true, positive, pos)) {
     p.camera.min_tag_pixels = *v;
   }
-  if (auto v = r.number(cam, "camera", "min_foreshortening", true,
-                        [](double x) { return x > 0.0 && x <= 1.0; }, "a number in (0, 1]")) {
+  if (auto v = r.number(
+          cam, "camera", "min_foreshortening", true, [](double x) { return x > 0.0 && x <= 1.0; },
+          "a number in (0, 1]")) {
     p.camera.min_foreshortening = *v;
   }
   if (r.ok()) {
@@ -242,12 +244,11 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
   r.checkKeys(ovr, o, {"range_min", "range_max", "fov", "max_viewing_angle"});
   p.sensing_override.range_min = r.number(ovr, o, "range_min", false, nonNegative, nn);
   p.sensing_override.range_max = r.number(ovr, o, "range_max", false, positive, pos);
-  p.sensing_override.fov = r.number(ovr, o, "fov", false,
-                                    [](double x) { return x > 0.0 && x < kPi; },
-                                    "an angle in (0, pi) rad");
-  p.sensing_override.max_viewing_angle =
-      r.number(ovr, o, "max_viewing_angle", false,
-               [](double x) { return x >= 0.0 && x < 0.5 * kPi; }, "an angle in [0, pi/2) rad");
+  p.sensing_override.fov = r.number(
+      ovr, o, "fov", false, [](double x) { return x > 0.0 && x < kPi; }, "an angle in (0, pi) rad");
+  p.sensing_override.max_viewing_angle = r.number(
+      ovr, o, "max_viewing_angle", false, [](double x) { return x >= 0.0 && x < 0.5 * kPi; },
+      "an angle in [0, pi/2) rad");
 
   if (!r.ok()) return r.status();
   p.sensing = applyOverride(deriveSensingLimits(p.camera), p.sensing_override);

@@ -72,8 +72,7 @@ class MotionModel {
    *        applied. The sampled spread therefore matches W (and, to first
    *        order, V W V^T) — the model the EKF assumes.
    */
-  Eigen::Vector3d sample(const Eigen::Vector3d& x, const Eigen::Vector3d& u,
-                         Random& rng) const;
+  Eigen::Vector3d sample(const Eigen::Vector3d& x, const Eigen::Vector3d& u, Random& rng) const;
 
   /**
    * @brief The straight-line control taking pose a to pose b:

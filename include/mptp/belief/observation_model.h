@@ -68,8 +68,7 @@ class ObservationModel {
  *        facing direction (its outward normal, yaw `tag_yaw` in the map) and the
  *        direction from the tag to the robot. 0 = seen face-on.
  */
-double viewingAngle(const Eigen::Vector2d& robot_xy, const Eigen::Vector2d& tag_xy,
-                    double tag_yaw);
+double viewingAngle(const Eigen::Vector2d& robot_xy, const Eigen::Vector2d& tag_xy, double tag_yaw);
 
 /// @brief Whether a robot at `pose` can detect the tag at `tag_xy` facing
 ///        `tag_yaw` (range, field of view and viewing angle; occlusion is the

@@ -57,12 +57,12 @@ struct ObservationNoise {
 
 /// @brief The simulated camera and the AprilTags it must detect.
 struct CameraParams {
-  int image_width = 640;           ///< [px]
-  int image_height = 480;          ///< [px]
-  double fx = 525.0;               ///< horizontal focal length [px]
-  double tag_size = 0.16;          ///< edge of the tag's black square [m]
-  double min_tag_pixels = 24.0;    ///< smallest reliably detected tag edge [px]
-  double min_foreshortening = 0.5; ///< smallest cos(viewing angle) accepted [-]
+  int image_width = 640;            ///< [px]
+  int image_height = 480;           ///< [px]
+  double fx = 525.0;                ///< horizontal focal length [px]
+  double tag_size = 0.16;           ///< edge of the tag's black square [m]
+  double min_tag_pixels = 24.0;     ///< smallest reliably detected tag edge [px]
+  double min_foreshortening = 0.5;  ///< smallest cos(viewing angle) accepted [-]
 };
 
 /**

@@ -1,0 +1,94 @@
+# belief.yaml — parameters of the belief module (mptp::belief::BeliefParams).
+#
+# Robot: TurtleBot 2 (Kobuki base, wheel odometry) with a Kinect / Asus Xtion
+# class RGB camera detecting AprilTag tag36h11 landmarks.
+# Units follow REP-103: metres, radians. Every key is required unless marked
+# optional; unknown keys are rejected. Loaded by belief::loadBeliefParams().
+
+# ---------------------------------------------------------------------------
+# Odometry motion model (paper, Sec. "Motion and Sensor Model", W_k).
+# Control u = (drot1, dtrans, drot2) per roadmap edge; W is in control space:
+#   W = diag(alpha1 drot1^2 + alpha2 dtrans^2,
+#            alpha3 dtrans^2 + alpha4 (drot1^2 + drot2^2),
+#            alpha2 dtrans^2 + alpha1 drot2^2)
+# alpha indexing as printed in the paper (= Thrun et al. 2005, Table 5.6).
+# The values are variances per *control* (one straight-line edge), so the
+# standard deviations quoted below scale linearly with the edge's size.
+# Not the turtlebot_navigation AMCL defaults (0.2 each): those are inflated on
+# purpose to keep a particle filter from collapsing, and would make every plan
+# look hopeless to a belief-space planner.
+# ---------------------------------------------------------------------------
+motion:
+  # [rad^2/rad^2] rotation noise from rotation: sigma = 5% of the commanded turn.
+  # Kobuki fuses a factory-calibrated yaw gyro, so turns are good; 5% covers
+  # wheel slip when turning on the spot on carpet and controller overshoot.
+  alpha1: 0.0025
+  # [rad^2/m^2] rotation noise from translation: sigma = 0.032 rad (1.8 deg)
+  # of heading per metre driven — unequal effective wheel radii and slip while
+  # driving straight; the dominant cause of lateral drift.
+  alpha2: 0.001
+  # [m^2/m^2] translation noise from translation: sigma = 5% of the distance.
+  # Kobuki encoders (~11.7 ticks/mm) give ~1-2% on hard floors; 5% allows for
+  # carpet, thresholds and the simulator's contact slip.
+  alpha3: 0.0025
+  # [m^2/rad^2] translation noise from rotation: sigma = 0.022 m per radian
+  # turned — the base centre wanders while turning on the spot (0.23 m track).
+  alpha4: 0.0005
+
+# ---------------------------------------------------------------------------
+# Range-bearing observation model (paper eq. sensor_model):
+#   Q = diag(sigma_r(r)^2, sigma_phi^2),  sigma_r(r) = sigma_r0 + k_r * r.
+# Set k_r: 0.0 for the paper's constant-noise model.
+# ---------------------------------------------------------------------------
+observation:
+  # [m] range noise floor: tag pose (PnP) error at close range plus camera
+  # extrinsic calibration error of ~1-2 cm. Must be > 0 (keeps Q positive definite).
+  sigma_r0: 0.02
+  # [m/m] range noise growth. Range comes from the tag's apparent size, so
+  # sigma_r ~ r^2 sigma_px / (fx * tag_size): with 0.5 px corner noise that is
+  # 0.006 m at 1 m and 0.073 m at 3.5 m (range_max); 0.02 + 0.02 r bounds it
+  # from above over the whole sensing range (0.04 m at 1 m, 0.09 m at 3.5 m).
+  k_r: 0.02
+  # [rad] bearing noise, 1 deg: pixel noise alone is 0.5 px / 525 px = 0.001
+  # rad; camera mounting error and image/odometry timestamp skew while turning
+  # (0.3 rad/s x 20 ms = 0.006 rad) dominate.
+  sigma_phi: 0.0175
+
+# ---------------------------------------------------------------------------
+# Camera and tags. The sensing limits are DERIVED from these (the simulator
+# renders with the same intrinsics), so the planner never expects a detection
+# the camera cannot make:
+#   range_max         = fx * tag_size / min_tag_pixels          = 3.50 m
+#   range_min         = fx * tag_size / min(width, height)      = 0.175 m
+#   fov               = 2 atan(image_width / 2 / fx)            = 1.0939 rad (62.7 deg)
+#   max_viewing_angle = acos(min_foreshortening)                = 1.0472 rad (60 deg)
+# and a tag at range r, bearing phi, viewing angle psi is detectable iff
+#   range_min <= r <= range_max cos(psi), |psi| <= max_viewing_angle,
+#   |phi| + atan(tag_size / 2 / r) <= fov / 2.
+# ---------------------------------------------------------------------------
+camera:
+  # [px] VGA RGB stream of the Kinect / Xtion.
+  image_width: 640
+  # [px]
+  image_height: 480
+  # [px] horizontal focal length; 525 px is the standard Kinect/Xtion RGB
+  # calibration (ROS openni/freenect default camera_info).
+  fx: 525.0
+  # [m] edge of the tag's black square (tag36h11 printed on A4/letter paper).
+  tag_size: 0.16
+  # [px] smallest black-square edge detected reliably by the apriltag library
+  # with quad_decimate = 1: 24 px is 3 px per cell of the 8-cell black square;
+  # detection rates fall off below ~2 px per cell. Raise it (e.g. to 48) if
+  # the detector runs with quad_decimate = 2.
+  min_tag_pixels: 24.0
+  # [-] smallest accepted cos(viewing angle): 0.5 = 60 deg, where the apparent
+  # width of the tag is halved and pose/decoding errors grow quickly.
+  min_foreshortening: 0.5
+
+# ---------------------------------------------------------------------------
+# Optional explicit overrides of the derived sensing limits. Leave empty unless
+# the simulator or detector is known to differ from the camera model above.
+# Allowed keys: range_min [m] (>= 0), range_max [m] (> range_min),
+# fov [rad] (0, pi), max_viewing_angle [rad] [0, pi/2).
+# ---------------------------------------------------------------------------
+sensing_override: {}

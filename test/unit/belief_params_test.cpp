@@ -1,0 +1,182 @@
+// Tests of the belief parameters: sensing limits derived from the camera, and
+// loading config/belief.yaml (every shipped YAML must load) with clear errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "mptp/belief/angles.h"
+#include "mptp/belief/params.h"
+
+namespace mptp {
+namespace belief {
+namespace {
+
+const char* kValid = R"(
+motion: {alpha1: 0.1, alpha2: 0.01, alpha3: 0.05, alpha4: 0.02}
+observation: {sigma_r0: 0.02, k_r: 0.01, sigma_phi: 0.0175}
+camera:
+  image_width: 640
+  image_height: 480
+  fx: 525.0
+  tag_size: 0.16
+  min_tag_pixels: 24
+  min_foreshortening: 0.5
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+// Hand computation for the shipped camera (640x480, fx = 525 px, 0.16 m tags,
+// 24 px minimum edge, cos(psi) >= 0.5):
+//   range_max = 525 * 0.16 / 24        = 3.5 m
+//   range_min = 525 * 0.16 / 480       = 0.175 m
+//   fov       = 2 atan(320 / 525)      = 1.0947858 rad (62.73 deg)
+//   max_view  = acos(0.5)              = 1.0471976 rad (60 deg)
+TEST(BeliefParams, DeriveSensingLimitsByHand) {
+  CameraParams c;
+  c.image_width = 640;
+  c.image_height = 480;
+  c.fx = 525.0;
+  c.tag_size = 0.16;
+  c.min_tag_pixels = 24.0;
+  c.min_foreshortening = 0.5;
+  ASSERT_TRUE(validateCamera(c).isOk());
+  const SensingLimits s = deriveSensingLimits(c);
+  EXPECT_NEAR(s.range_max, 3.5, 1e-12);
+  EXPECT_NEAR(s.range_min, 0.175, 1e-12);
+  EXPECT_NEAR(s.fov, 1.0947857758629111, 1e-12);
+  EXPECT_NEAR(s.max_viewing_angle, kPi / 3, 1e-12);
+  EXPECT_EQ(s.tag_size, 0.16);
+
+  // Another camera: 800x600, fx = 600, 0.2 m tags, 20 px:
+  //   range_max = 600*0.2/20 = 6, range_min = 120/600 = 0.2, fov = 2 atan(400/600).
+  c.image_width = 800;
+  c.image_height = 600;
+  c.fx = 600.0;
+  c.tag_size = 0.2;
+  c.min_tag_pixels = 20.0;
+  c.min_foreshortening = 1.0;  // face-on only
+  const SensingLimits t = deriveSensingLimits(c);
+  EXPECT_NEAR(t.range_max, 6.0, 1e-12);
+  EXPECT_NEAR(t.range_min, 0.2, 1e-12);
+  EXPECT_NEAR(t.fov, 1.176005207095135, 1e-12);
+  EXPECT_NEAR(t.max_viewing_angle, 0.0, 1e-12);
+}
+
+TEST(BeliefParams, DerivedLimitsAreConsistentWithTheCamera) {
+  // At range_max face-on the tag spans exactly min_tag_pixels; at range_min it
+  // spans the short image side; at the edge of the fov the centre projects to
+  // the image border.
+  CameraParams c;
+  const SensingLimits s = deriveSensingLimits(c);
+  EXPECT_NEAR(c.fx * c.tag_size / s.range_max, c.min_tag_pixels, 1e-9);
+  EXPECT_NEAR(c.fx * c.tag_size / s.range_min, c.image_height, 1e-9);
+  EXPECT_NEAR(c.fx * std::tan(0.5 * s.fov), 0.5 * c.image_width, 1e-9);
+  EXPECT_NEAR(std::cos(s.max_viewing_angle), c.min_foreshortening, 1e-12);
+}
+
+TEST(BeliefParams, ValidateCameraRejectsNonsense) {
+  CameraParams c;
+  c.fx = 0.0;
+  EXPECT_FALSE(validateCamera(c).isOk());
+  c = CameraParams{};
+  c.min_tag_pixels = 1000.0;  // larger than the image
+  EXPECT_FALSE(validateCamera(c).isOk());
+  c = CameraParams{};
+  c.min_foreshortening = 1.5;
+  EXPECT_FALSE(validateCamera(c).isOk());
+}
+
+TEST(BeliefParams, ShippedConfigLoads) {
+  const Result<BeliefParams> p = loadBeliefParams("config/belief.yaml");
+  ASSERT_TRUE(p.isOk()) << p.status().toString();
+  EXPECT_GT(p->motion.alpha1, 0.0);
+  EXPECT_GT(p->observation.sigma_r0, 0.0);
+  EXPECT_GT(p->observation.sigma_phi, 0.0);
+  EXPECT_FALSE(p->sensing_override.any());
+  // Without overrides the effective limits are exactly the derived ones.
+  const SensingLimits d = deriveSensingLimits(p->camera);
+  EXPECT_EQ(p->sensing.range_max, d.range_max);
+  EXPECT_EQ(p->sensing.range_min, d.range_min);
+  EXPECT_EQ(p->sensing.fov, d.fov);
+  EXPECT_EQ(p->sensing.max_viewing_angle, d.max_viewing_angle);
+  EXPECT_NEAR(p->sensing.range_max, 3.5, 1e-12);
+}
+
+TEST(BeliefParams, ParsesValuesAndOverrides) {
+  const Result<BeliefParams> p = parseBeliefParams(kValid, "inline.yaml");
+  ASSERT_TRUE(p.isOk()) << p.status().toString();
+  EXPECT_EQ(p->motion.alpha1, 0.1);
+  EXPECT_EQ(p->motion.alpha2, 0.01);
+  EXPECT_EQ(p->motion.alpha3, 0.05);
+  EXPECT_EQ(p->motion.alpha4, 0.02);
+  EXPECT_EQ(p->observation.k_r, 0.01);
+  EXPECT_EQ(p->camera.image_width, 640);
+  EXPECT_NEAR(p->sensing.range_max, 3.5, 1e-12);
+
+  const std::string with_override =
+      std::string(kValid) + "sensing_override: {range_max: 2.0, fov: 1.0}\n";
+  const Result<BeliefParams> q = parseBeliefParams(with_override, "inline.yaml");
+  ASSERT_TRUE(q.isOk()) << q.status().toString();
+  EXPECT_TRUE(q->sensing_override.any());
+  EXPECT_EQ(q->sensing.range_max, 2.0);
+  EXPECT_EQ(q->sensing.fov, 1.0);
+  EXPECT_NEAR(q->sensing.range_min, 0.175, 1e-12);            // still derived
+  EXPECT_NEAR(q->sensing.max_viewing_angle, kPi / 3, 1e-12);  // still derived
+}
+
+void expectError(const std::string& yaml, const std::string& fragment) {
+  const Result<BeliefParams> p = parseBeliefParams(yaml, "cfg/test_belief.yaml");
+  ASSERT_FALSE(p.isOk()) << "expected an error mentioning " << fragment;
+  EXPECT_EQ(p.status().code(), StatusCode::kInputError);
+  const std::string& m = p.status().message();
+  EXPECT_NE(m.find("cfg/test_belief.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find(fragment), std::string::npos) << m;
+}
+
+TEST(BeliefParams, ErrorsNameFileAndKey) {
+  expectError(replace(kValid, "alpha3: 0.05, ", ""), "motion.alpha3");
+  expectError(replace(kValid, "alpha2: 0.01", "alpha2: abc"), "motion.alpha2");
+  expectError(replace(kValid, "alpha2: 0.01", "alpha2: -1"), "motion.alpha2");
+  expectError(replace(kValid, "sigma_phi: 0.0175", "sigma_phi: 0"), "observation.sigma_phi");
+  expectError(replace(kValid, "image_width: 640", "image_width: 64.5"), "camera.image_width");
+  expectError(replace(kValid, "fx: 525.0", "fx: [1, 2]"), "camera.fx");
+  expectError(replace(kValid, "min_foreshortening: 0.5", "min_foreshortening: 2"),
+              "camera.min_foreshortening");
+  expectError(replace(kValid, "k_r: 0.01", "k_r: 0.01, kr: 3"), "observation.kr");
+  expectError(std::string(kValid) + "extra: 1\n", "extra");
+  expectError(std::string(kValid) + "sensing_override: {fov: 4.0}\n", "sensing_override.fov");
+  expectError(std::string(kValid) + "sensing_override: {range_max: 0.1}\n", "range_max");
+  expectError("motion: [1, 2\n", "YAML syntax error");
+  expectError("observation: {sigma_r0: 0.02, k_r: 0.01, sigma_phi: 0.0175}\n", "motion");
+  expectError("- 1\n- 2\n", "expected a map");
+}
+
+TEST(BeliefParams, ErrorCarriesLineAndColumn) {
+  const Result<BeliefParams> p =
+      parseBeliefParams(replace(kValid, "fx: 525.0", "fx: oops"), "x.yaml");
+  ASSERT_FALSE(p.isOk());
+  // kValid starts with a newline, so camera.fx is on line 7, value at column 7.
+  EXPECT_NE(p.status().message().find("x.yaml:7:7:"), std::string::npos) << p.status().message();
+}
+
+TEST(BeliefParams, MissingFileIsNotFound) {
+  const Result<BeliefParams> p = loadBeliefParams("config/does_not_exist.yaml");
+  ASSERT_FALSE(p.isOk());
+  EXPECT_EQ(p.status().code(), StatusCode::kNotFound);
+  EXPECT_NE(p.status().message().find("config/does_not_exist.yaml"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace belief
+}  // namespace mptp
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
