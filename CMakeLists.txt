@@ -25,7 +25,7 @@ find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(Bullet REQUIRED)  # module mode: CONFIG mode yields relative paths on Debian
 find_package(apriltag REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -76,7 +76,7 @@ set(MPTP_CORE_THIRD_PARTY_INCLUDES
   ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_include_directories(mptp_core SYSTEM PUBLIC ${MPTP_CORE_THIRD_PARTY_INCLUDES})
 target_link_libraries(mptp_core PUBLIC
-  ${OMPL_LIBRARIES} ${BULLET_LIBRARIES} ${OpenCV_LIBS} apriltag::apriltag yaml-cpp
+  ${OMPL_LIBRARIES} ${BULLET_LIBRARIES} ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils yaml-cpp
   Threads::Threads)
 target_compile_definitions(mptp_core PUBLIC MPTP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
