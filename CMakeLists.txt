@@ -19,7 +19,7 @@ set(MPTP_WARNINGS -Wall -Wextra -Werror)
 # ---------------------------------------------------------------------------
 set(MPTP_ROS_COMPONENTS
   roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_generation message_runtime)
+  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_generation)
 find_package(catkin REQUIRED COMPONENTS ${MPTP_ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
@@ -52,10 +52,15 @@ if(MPTP_HAVE_MESSAGES)
   generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 endif()
 
+# message_generation is build-only and message_runtime run-only (package.xml);
+# catkin_package() rejects either in the wrong place.
+set(MPTP_CATKIN_RUN_DEPENDS ${MPTP_ROS_COMPONENTS})
+list(REMOVE_ITEM MPTP_CATKIN_RUN_DEPENDS message_generation)
+list(APPEND MPTP_CATKIN_RUN_DEPENDS message_runtime)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mptp_core mptp_ros
-  CATKIN_DEPENDS ${MPTP_ROS_COMPONENTS}
+  CATKIN_DEPENDS ${MPTP_CATKIN_RUN_DEPENDS}
 )
 
 # ---------------------------------------------------------------------------

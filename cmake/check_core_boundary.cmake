@@ -5,8 +5,12 @@ function(mptp_check_core_boundary target modules)
   get_target_property(incs ${target} INCLUDE_DIRECTORIES)
   get_target_property(sys_incs ${target} INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   get_target_property(libs ${target} LINK_LIBRARIES)
-  # Directories every compiler searches anyway do not count.
-  set(implicit /usr/include /usr/local/include)
+  # Directories every compiler searches anyway do not count, nor do those of the
+  # core's own non-ROS dependencies that catkin packages also export (tf2
+  # exports Eigen's include directory, for example).
+  set(implicit /usr/include /usr/local/include
+    ${EIGEN3_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS}
+    ${OpenCV_INCLUDE_DIRS})
   foreach(dir ${catkin_INCLUDE_DIRS})
     list(FIND implicit "${dir}" is_implicit)
     if(is_implicit EQUAL -1)
