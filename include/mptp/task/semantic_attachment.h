@@ -1,0 +1,149 @@
+/**
+ * @file semantic_attachment.h
+ * @brief The semantic-attachment API (DESIGN.md §3; the paper's "external
+ *        module", after Bernardini et al. 2017's external advisors).
+ *
+ * A module registers under a name and declares the indirect functions it
+ * computes (V^ind, e.g. `external`, `bound`) and the trigger functions it
+ * reads (e.g. `triggered`, `expanded`). Both default to 0 in every ground
+ * instance. Call semantics, as in the paper's domains: when a ground action
+ * starts, its at-start effects set its own trigger atoms (e.g.
+ * (triggered s c1) to 1); the module is then called once for that action,
+ * with those trigger atoms and the GeometricContext of the state the action
+ * starts from. It returns the indirect values, which that action's effects
+ * use (e.g. (at end (increase (act-cost) (external)))), a feasibility
+ * verdict, the motion plan and the successor context.
+ */
+#ifndef MPTP_TASK_SEMANTIC_ATTACHMENT_H
+#define MPTP_TASK_SEMANTIC_ATTACHMENT_H
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mptp/common/status.h"
+
+namespace mptp {
+namespace task {
+
+/// @brief The geometric part of a search state: where the robot is on the
+///        roadmap, its belief, and the roadmap edits made so far (opened
+///        doors, added edges). A value type, hashed for duplicate detection,
+///        so sibling branches never see each other's edits.
+struct GeometricContext {
+  std::string location;      ///< current region (or door) name; "" = unknown
+  int roadmap_node = -1;     ///< roadmap node id, -1 = none
+  std::array<double, 3> mean{{0.0, 0.0, 0.0}};        ///< x [m], y [m], theta [rad]
+  std::array<double, 9> covariance{{0, 0, 0, 0, 0, 0, 0, 0, 0}};  ///< row-major 3x3
+  std::set<std::string> roadmap_edits;  ///< sorted: opened door names / added edge ids
+  /// Attachment-specific data; both fields take part in hash() and ==.
+  std::string extension_key;
+  std::vector<double> extension;
+
+  std::size_t hash() const;
+  bool operator==(const GeometricContext& o) const;
+  bool operator!=(const GeometricContext& o) const { return !(*this == o); }
+};
+
+/// @brief std::hash-compatible functor.
+struct GeometricContextHash {
+  std::size_t operator()(const GeometricContext& c) const { return c.hash(); }
+};
+
+/// @brief A ground trigger atom with the value the action's at-start effects gave it.
+struct TriggerAtom {
+  std::string function;           ///< e.g. "triggered"
+  std::vector<std::string> args;  ///< e.g. {"s", "c1"}
+  double value = 0.0;             ///< e.g. 1
+};
+
+/// @brief What the module is asked: one ground action that starts.
+struct AttachmentQuery {
+  std::string action;              ///< schema name, e.g. "goto_region"
+  std::vector<std::string> args;   ///< e.g. {"r", "s", "c1"}
+  std::vector<TriggerAtom> triggers;
+};
+
+/// @brief One point of a motion plan with its belief covariance.
+struct Waypoint {
+  double x = 0, y = 0, theta = 0;
+  std::array<double, 9> covariance{{0, 0, 0, 0, 0, 0, 0, 0, 0}};
+};
+
+/// @brief What the module answers.
+struct AttachmentAnswer {
+  std::map<std::string, double> values;  ///< indirect function name -> value
+  bool feasible = true;
+  std::string reason;                    ///< why infeasible (empty when feasible)
+  std::vector<Waypoint> motion_plan;     ///< may be empty (e.g. `table`)
+  GeometricContext successor;
+};
+
+/// @brief The abstract module.
+class SemanticAttachment {
+ public:
+  virtual ~SemanticAttachment() = default;
+  /// @brief The registry name, e.g. "table".
+  virtual std::string name() const = 0;
+  /// @brief Indirect functions computed, e.g. {"external", "bound"}.
+  virtual std::set<std::string> indirectFunctions() const = 0;
+  /// @brief Trigger functions read, e.g. {"triggered", "expanded"}.
+  virtual std::set<std::string> triggerFunctions() const = 0;
+  /// @brief Configures from YAML; `source` names the file in errors.
+  virtual Status configure(const YAML::Node& config, const std::string& source) = 0;
+  /// @brief Loads a YAML file and calls configure().
+  Status configureFromFile(const std::string& path);
+  /// @brief Evaluates one starting action from context `in`.
+  virtual Result<AttachmentAnswer> evaluate(const AttachmentQuery& query,
+                                            const GeometricContext& in) = 0;
+  /// @brief Context-free lower bounds on the indirect values (for heuristics);
+  ///        must never overestimate what evaluate() can return.
+  virtual std::map<std::string, double> lowerBound(const AttachmentQuery& query) const = 0;
+};
+
+using AttachmentFactory = std::function<std::unique_ptr<SemanticAttachment>()>;
+
+/// @brief In-process registry of attachments by name (built-ins: "table").
+class AttachmentRegistry {
+ public:
+  static AttachmentRegistry& instance();
+  /// @brief Registers a factory; an error if the name is taken.
+  Status add(const std::string& name, AttachmentFactory factory);
+  /// @brief A new instance; notFound lists the registered names.
+  Result<std::unique_ptr<SemanticAttachment>> create(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  AttachmentRegistry();
+  mutable std::mutex mutex_;
+  std::map<std::string, AttachmentFactory> factories_;
+};
+
+namespace detail {
+/// Registers the built-in attachments (defined next to each of them), so
+/// that they exist even when the core is linked statically.
+void registerBuiltinAttachments(AttachmentRegistry& registry);
+}  // namespace detail
+
+}  // namespace task
+}  // namespace mptp
+
+/// @brief Registers `Class` (default-constructible) under `name_literal` at
+///        static-initialisation time. Use in a .cpp file of the core.
+#define MPTP_REGISTER_ATTACHMENT(Class, name_literal)                               \
+  namespace {                                                                     \
+  const bool mptp_attachment_registered_##Class =                                 \
+      ::mptp::task::AttachmentRegistry::instance()                                \
+          .add(name_literal, [] { return std::unique_ptr<::mptp::task::SemanticAttachment>(new Class()); }) \
+          .isOk();                                                                \
+  }
+
+#endif  // MPTP_TASK_SEMANTIC_ATTACHMENT_H

@@ -1,0 +1,88 @@
+#include "mptp/task/semantic_attachment.h"
+
+#include <cstring>
+
+namespace mptp {
+namespace task {
+
+namespace {
+
+void mix(std::size_t* h, std::size_t v) {
+  *h ^= v + 0x9e3779b97f4a7c15ULL + (*h << 6) + (*h >> 2);
+}
+
+std::size_t hashDouble(double d) {
+  if (d == 0.0) return 0;  // +0 and -0 compare equal
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &d, sizeof(bits));
+  return std::hash<std::uint64_t>()(bits);
+}
+
+}  // namespace
+
+std::size_t GeometricContext::hash() const {
+  std::size_t h = std::hash<std::string>()(location);
+  mix(&h, std::hash<int>()(roadmap_node));
+  for (double v : mean) mix(&h, hashDouble(v));
+  for (double v : covariance) mix(&h, hashDouble(v));
+  for (const auto& e : roadmap_edits) mix(&h, std::hash<std::string>()(e));
+  mix(&h, std::hash<std::string>()(extension_key));
+  for (double v : extension) mix(&h, hashDouble(v));
+  return h;
+}
+
+bool GeometricContext::operator==(const GeometricContext& o) const {
+  return location == o.location && roadmap_node == o.roadmap_node && mean == o.mean &&
+         covariance == o.covariance && roadmap_edits == o.roadmap_edits &&
+         extension_key == o.extension_key && extension == o.extension;
+}
+
+Status SemanticAttachment::configureFromFile(const std::string& path) {
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return Status::notFound("cannot open attachment configuration '" + path + "'");
+  } catch (const YAML::Exception& e) {
+    return Status::inputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                              std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  return configure(node, path);
+}
+
+AttachmentRegistry::AttachmentRegistry() { detail::registerBuiltinAttachments(*this); }
+
+AttachmentRegistry& AttachmentRegistry::instance() {
+  static AttachmentRegistry registry;
+  return registry;
+}
+
+Status AttachmentRegistry::add(const std::string& name, AttachmentFactory factory) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!factory) return Status::inputError("attachment '" + name + "': empty factory");
+  if (!factories_.emplace(name, std::move(factory)).second) {
+    return Status::inputError("attachment '" + name + "' is already registered");
+  }
+  return Status::ok();
+}
+
+Result<std::unique_ptr<SemanticAttachment>> AttachmentRegistry::create(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = factories_.find(name);
+  if (it == factories_.end()) {
+    std::string known;
+    for (const auto& kv : factories_) known += (known.empty() ? "" : ", ") + kv.first;
+    return Status::notFound("unknown attachment '" + name + "' (registered: " + known + ")");
+  }
+  return it->second();
+}
+
+std::vector<std::string> AttachmentRegistry::names() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> out;
+  for (const auto& kv : factories_) out.push_back(kv.first);
+  return out;
+}
+
+}  // namespace task
+}  // namespace mptp
