@@ -1,0 +1,46 @@
+/**
+ * @file plan.h
+ * @brief Temporal plans in the common text format:
+ *        "0.000: (goto_region r s c1) [100.000]", ';' starts a comment;
+ *        a classical action has no [duration].
+ */
+#ifndef MPTP_PDDL_PLAN_H
+#define MPTP_PDDL_PLAN_H
+
+#include <string>
+#include <vector>
+
+#include "mptp/common/status.h"
+#include "mptp/pddl/lexer.h"
+
+namespace mptp {
+namespace pddl {
+
+struct PlanStep {
+  double time = 0.0;
+  std::string action;              ///< lower case
+  std::vector<std::string> args;   ///< lower case
+  bool has_duration = false;
+  double duration = 0.0;
+  SourceLocation loc;              ///< where the step starts in the plan file
+  /// @brief "(goto_region r s c1)".
+  std::string actionString() const;
+  /// @brief "0.000: (goto_region r s c1) [100.000]".
+  std::string toString() const;
+};
+
+struct Plan {
+  std::vector<PlanStep> steps;
+};
+
+/// @brief Parses plan text; errors read "file:line:col: expected ..., found ...".
+Result<Plan> parsePlan(const std::string& text, const std::string& file);
+/// @brief Reads and parses a plan file.
+Result<Plan> loadPlan(const std::string& path);
+/// @brief The plan in the common format, one step per line.
+std::string printPlan(const Plan& plan);
+
+}  // namespace pddl
+}  // namespace mptp
+
+#endif  // MPTP_PDDL_PLAN_H
