@@ -1,0 +1,74 @@
+/**
+ * @file relaxed_heuristic.h
+ * @brief Delete-relaxation heuristics for the temporal search, on a relaxed
+ *        task in which each durative action is one relaxed action (its start
+ *        and end merged, as POPF's temporal RPG does for its earliest layers),
+ *        negative and numeric conditions are dropped, and each action costs a
+ *        lower bound on the metric increase it causes — constant increases plus
+ *        the semantic attachment's lowerBound() for the indirect values, as
+ *        POPF-TIF lets the external module's values take part in the RPG.
+ *
+ *  - h^max (Bonet & Geffner 2001) and LM-cut (Helmert & Domshlak 2009) are
+ *    admissible: A* with them returns cost-optimal plans;
+ *  - h^FF (Hoffmann & Nebel 2001) on h^add best supporters guides the anytime
+ *    mode's first plan and gives its helpful actions.
+ */
+#ifndef MPTP_TASK_RELAXED_HEURISTIC_H
+#define MPTP_TASK_RELAXED_HEURISTIC_H
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace mptp {
+namespace task {
+
+/// @brief A running action's pending end: what it still needs and adds, and
+///        the metric increase it will cause (known once it has started).
+struct RelaxedRunningEnd {
+  int ground_action = -1;
+  std::vector<int> pre;
+  std::vector<int> add;
+  double cost = 0.0;
+};
+
+class RelaxedHeuristic {
+ public:
+  static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+  RelaxedHeuristic() = default;
+  /// @param num_facts  number of ground facts
+  /// @param pre, add   per ground action: relaxed preconditions and adds
+  /// @param cost       per ground action: non-negative cost lower bound
+  /// @param goal       goal facts
+  RelaxedHeuristic(int num_facts, std::vector<std::vector<int>> pre, std::vector<std::vector<int>> add,
+                   std::vector<double> cost, std::vector<int> goal);
+
+  /// @brief LM-cut value of a state (facts as a bitset over fact ids),
+  ///        counting the ends of running actions; kInfinity for a dead end.
+  double lmcut(const std::vector<std::uint64_t>& facts, const std::vector<RelaxedRunningEnd>& running) const;
+  /// @brief h^max of a state.
+  double hmax(const std::vector<std::uint64_t>& facts, const std::vector<RelaxedRunningEnd>& running) const;
+  /// @brief h^FF with unit-plus-cost actions; fills the ground actions (>= 0)
+  ///        and running ends (index into `running`) of the relaxed plan whose
+  ///        preconditions hold now: the helpful actions.
+  double hff(const std::vector<std::uint64_t>& facts, const std::vector<RelaxedRunningEnd>& running,
+             std::vector<int>* helpful_actions, std::vector<int>* helpful_running) const;
+
+  int numActions() const { return static_cast<int>(pre_.size()); }
+
+ private:
+  struct Graph;  // the per-evaluation graph: base actions + running ends + goal action
+  void buildGraph(const std::vector<std::uint64_t>& facts, const std::vector<RelaxedRunningEnd>& running,
+                  Graph* g) const;
+  int num_facts_ = 0;
+  std::vector<std::vector<int>> pre_, add_;
+  std::vector<double> cost_;
+  std::vector<int> goal_;
+  std::vector<std::vector<int>> pre_of_;  ///< fact -> base actions with it as a precondition
+};
+
+}  // namespace task
+}  // namespace mptp
+
+#endif  // MPTP_TASK_RELAXED_HEURISTIC_H

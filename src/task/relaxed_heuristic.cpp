@@ -1,0 +1,293 @@
+#include "mptp/task/relaxed_heuristic.h"
+
+#include <algorithm>
+#include <queue>
+#include <utility>
+
+namespace mptp {
+namespace task {
+
+namespace {
+inline bool testBit(const std::vector<std::uint64_t>& bits, int i) {
+  return (bits[static_cast<size_t>(i) >> 6] >> (static_cast<unsigned>(i) & 63u)) & 1u;
+}
+}  // namespace
+
+/// Facts: [0, F) ground facts, F = the init fact I, F+1 = the goal fact G,
+/// F+2+k = "running action k has ended". Actions: [0, A) base, then one per
+/// running end, then the goal action (pre: goal facts and ended facts, add G).
+struct RelaxedHeuristic::Graph {
+  int num_facts = 0;
+  int init = 0, goal = 0;
+  std::vector<const std::vector<int>*> pre, add;
+  std::vector<std::vector<int>> extra_pre, extra_add;  // owned storage for the extra actions
+  std::vector<double> cost;
+  std::vector<std::vector<int>> pre_of;  // extra actions' preconditions, by fact (base ones from pre_of_)
+  std::vector<char> in_state;
+  std::vector<int> source;  // >= 0 base action, -1 - k running end k, kGoalAction
+};
+
+namespace {
+constexpr int kGoalAction = -1000000;
+}  // namespace
+
+RelaxedHeuristic::RelaxedHeuristic(int num_facts, std::vector<std::vector<int>> pre,
+                                   std::vector<std::vector<int>> add, std::vector<double> cost,
+                                   std::vector<int> goal)
+    : num_facts_(num_facts), pre_(std::move(pre)), add_(std::move(add)), cost_(std::move(cost)),
+      goal_(std::move(goal)) {
+  pre_of_.assign(static_cast<size_t>(num_facts_ + 2), {});
+  for (size_t a = 0; a < pre_.size(); ++a) {
+    if (pre_[a].empty()) pre_[a].push_back(num_facts_);  // the init fact I
+    for (int f : pre_[a]) pre_of_[static_cast<size_t>(f)].push_back(static_cast<int>(a));
+  }
+}
+
+void RelaxedHeuristic::buildGraph(const std::vector<std::uint64_t>& facts,
+                                  const std::vector<RelaxedRunningEnd>& running, Graph* g) const {
+  const int F = num_facts_;
+  const int R = static_cast<int>(running.size());
+  g->num_facts = F + 2 + R;
+  g->init = F;
+  g->goal = F + 1;
+  const int A = static_cast<int>(pre_.size());
+  g->pre.resize(static_cast<size_t>(A + R + 1));
+  g->add.resize(static_cast<size_t>(A + R + 1));
+  g->cost.resize(static_cast<size_t>(A + R + 1));
+  g->source.resize(static_cast<size_t>(A + R + 1));
+  for (int a = 0; a < A; ++a) {
+    g->pre[static_cast<size_t>(a)] = &pre_[static_cast<size_t>(a)];
+    g->add[static_cast<size_t>(a)] = &add_[static_cast<size_t>(a)];
+    g->cost[static_cast<size_t>(a)] = cost_[static_cast<size_t>(a)];
+    g->source[static_cast<size_t>(a)] = a;
+  }
+  g->extra_pre.assign(static_cast<size_t>(R + 1), {});
+  g->extra_add.assign(static_cast<size_t>(R + 1), {});
+  for (int k = 0; k < R; ++k) {
+    auto& p = g->extra_pre[static_cast<size_t>(k)];
+    p = running[static_cast<size_t>(k)].pre;
+    if (p.empty()) p.push_back(F);
+    auto& ad = g->extra_add[static_cast<size_t>(k)];
+    ad = running[static_cast<size_t>(k)].add;
+    ad.push_back(F + 2 + k);
+    g->pre[static_cast<size_t>(A + k)] = &p;
+    g->add[static_cast<size_t>(A + k)] = &ad;
+    g->cost[static_cast<size_t>(A + k)] = std::max(0.0, running[static_cast<size_t>(k)].cost);
+    g->source[static_cast<size_t>(A + k)] = -1 - k;
+  }
+  auto& gp = g->extra_pre[static_cast<size_t>(R)];
+  gp = goal_;
+  for (int k = 0; k < R; ++k) gp.push_back(F + 2 + k);
+  if (gp.empty()) gp.push_back(F);
+  g->extra_add[static_cast<size_t>(R)] = {F + 1};
+  g->pre[static_cast<size_t>(A + R)] = &gp;
+  g->add[static_cast<size_t>(A + R)] = &g->extra_add[static_cast<size_t>(R)];
+  g->cost[static_cast<size_t>(A + R)] = 0.0;
+  g->source[static_cast<size_t>(A + R)] = kGoalAction;
+  // Preconditions of the extra actions, by fact.
+  g->pre_of.assign(static_cast<size_t>(g->num_facts), {});
+  for (int k = 0; k <= R; ++k)
+    for (int f : g->extra_pre[static_cast<size_t>(k)]) g->pre_of[static_cast<size_t>(f)].push_back(A + k);
+  g->in_state.assign(static_cast<size_t>(g->num_facts), 0);
+  for (int f = 0; f < F; ++f) g->in_state[static_cast<size_t>(f)] = testBit(facts, f);
+  g->in_state[static_cast<size_t>(F)] = 1;
+}
+
+namespace {
+
+/// h^max costs of all facts and the precondition choice function (the
+/// precondition of maximal cost) of every action, by generalised Dijkstra.
+void computeHmax(const RelaxedHeuristic::Graph& g, const std::vector<std::vector<int>>& base_pre_of,
+                 std::vector<double>* fact_cost, std::vector<int>* pcf) {
+  const size_t nf = static_cast<size_t>(g.num_facts);
+  const size_t na = g.pre.size();
+  fact_cost->assign(nf, RelaxedHeuristic::kInfinity);
+  pcf->assign(na, -1);
+  std::vector<int> unsat(na);
+  for (size_t a = 0; a < na; ++a) unsat[a] = static_cast<int>(g.pre[a]->size());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> q;
+  for (size_t f = 0; f < nf; ++f)
+    if (g.in_state[f]) {
+      (*fact_cost)[f] = 0.0;
+      q.push({0.0, static_cast<int>(f)});
+    }
+  std::vector<char> done(nf, 0);
+  auto relax = [&](int a, double pre_cost, int via) {
+    auto& u = unsat[static_cast<size_t>(a)];
+    if (--u > 0) return;
+    (*pcf)[static_cast<size_t>(a)] = via;
+    const double c = pre_cost + g.cost[static_cast<size_t>(a)];
+    for (int q2 : *g.add[static_cast<size_t>(a)]) {
+      if (c < (*fact_cost)[static_cast<size_t>(q2)]) {
+        (*fact_cost)[static_cast<size_t>(q2)] = c;
+        q.push({c, q2});
+      }
+    }
+  };
+  while (!q.empty()) {
+    const auto [c, f] = q.top();
+    q.pop();
+    if (done[static_cast<size_t>(f)] || c > (*fact_cost)[static_cast<size_t>(f)]) continue;
+    done[static_cast<size_t>(f)] = 1;
+    if (static_cast<size_t>(f) < base_pre_of.size())
+      for (int a : base_pre_of[static_cast<size_t>(f)]) relax(a, c, f);
+    for (int a : g.pre_of[static_cast<size_t>(f)]) relax(a, c, f);
+  }
+}
+
+}  // namespace
+
+double RelaxedHeuristic::hmax(const std::vector<std::uint64_t>& facts,
+                              const std::vector<RelaxedRunningEnd>& running) const {
+  Graph g;
+  buildGraph(facts, running, &g);
+  std::vector<double> fc;
+  std::vector<int> pcf;
+  computeHmax(g, pre_of_, &fc, &pcf);
+  return fc[static_cast<size_t>(g.goal)];
+}
+
+double RelaxedHeuristic::lmcut(const std::vector<std::uint64_t>& facts,
+                               const std::vector<RelaxedRunningEnd>& running) const {
+  Graph g;
+  buildGraph(facts, running, &g);
+  const size_t na = g.pre.size();
+  const size_t nf = static_cast<size_t>(g.num_facts);
+  // adders_of: fact -> actions adding it (for the backward goal-zone search).
+  std::vector<std::vector<int>> adders(nf);
+  for (size_t a = 0; a < na; ++a)
+    for (int q : *g.add[a]) adders[static_cast<size_t>(q)].push_back(static_cast<int>(a));
+  std::vector<double> fc;
+  std::vector<int> pcf;
+  double h = 0.0;
+  const double eps = 1e-9;
+  for (int iteration = 0; iteration < 100000; ++iteration) {
+    computeHmax(g, pre_of_, &fc, &pcf);
+    const double hg = fc[static_cast<size_t>(g.goal)];
+    if (hg == kInfinity) return kInfinity;
+    if (hg <= eps) break;
+    // Goal zone: facts from which G is reached through zero-cost justification edges.
+    std::vector<char> zone(nf, 0);
+    std::vector<int> stack{g.goal};
+    zone[static_cast<size_t>(g.goal)] = 1;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int a : adders[static_cast<size_t>(f)]) {
+        if (g.cost[static_cast<size_t>(a)] > eps) continue;
+        const int p = pcf[static_cast<size_t>(a)];
+        if (p < 0 || zone[static_cast<size_t>(p)]) continue;
+        zone[static_cast<size_t>(p)] = 1;
+        stack.push_back(p);
+      }
+    }
+    // Forward from the state's facts, without entering the goal zone; the
+    // actions whose edges cross into it form the cut.
+    std::vector<char> reached(nf, 0);
+    std::vector<char> in_cut(na, 0);
+    std::vector<int> cut;
+    for (size_t f = 0; f < nf; ++f)
+      if (g.in_state[f] && !zone[f]) {
+        reached[f] = 1;
+        stack.push_back(static_cast<int>(f));
+      }
+    // pcf -> actions index for the forward pass
+    std::vector<std::vector<int>> by_pcf(nf);
+    for (size_t a = 0; a < na; ++a)
+      if (pcf[a] >= 0) by_pcf[static_cast<size_t>(pcf[a])].push_back(static_cast<int>(a));
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int a : by_pcf[static_cast<size_t>(f)]) {
+        for (int q : *g.add[static_cast<size_t>(a)]) {
+          if (zone[static_cast<size_t>(q)]) {
+            if (!in_cut[static_cast<size_t>(a)]) {
+              in_cut[static_cast<size_t>(a)] = 1;
+              cut.push_back(a);
+            }
+          } else if (!reached[static_cast<size_t>(q)]) {
+            reached[static_cast<size_t>(q)] = 1;
+            stack.push_back(q);
+          }
+        }
+      }
+    }
+    if (cut.empty()) break;  // cannot happen for hg > 0; guard against float noise
+    double m = kInfinity;
+    for (int a : cut) m = std::min(m, g.cost[static_cast<size_t>(a)]);
+    if (!(m > eps)) break;
+    h += m;
+    for (int a : cut) g.cost[static_cast<size_t>(a)] -= m;
+  }
+  return h;
+}
+
+double RelaxedHeuristic::hff(const std::vector<std::uint64_t>& facts,
+                             const std::vector<RelaxedRunningEnd>& running, std::vector<int>* helpful_actions,
+                             std::vector<int>* helpful_running) const {
+  Graph g;
+  buildGraph(facts, running, &g);
+  const size_t na = g.pre.size();
+  const size_t nf = static_cast<size_t>(g.num_facts);
+  // h^add with unit-plus-cost actions (LAMA's cost + 1), by label correction.
+  std::vector<double> fc(nf, kInfinity);
+  std::vector<int> best(nf, -1);
+  for (size_t f = 0; f < nf; ++f)
+    if (g.in_state[f]) fc[f] = 0.0;
+  std::vector<double> act_cost(na, kInfinity);
+  bool changed = true;
+  for (int round = 0; changed && round < static_cast<int>(nf) + 2; ++round) {
+    changed = false;
+    for (size_t a = 0; a < na; ++a) {
+      double s = 0.0;
+      for (int p : *g.pre[a]) {
+        const double c = fc[static_cast<size_t>(p)];
+        if (c == kInfinity) { s = kInfinity; break; }
+        s += c;
+      }
+      if (s == kInfinity) continue;
+      const double c = s + g.cost[a] + (g.source[a] == kGoalAction ? 0.0 : 1.0);
+      act_cost[a] = c;
+      for (int q : *g.add[a]) {
+        if (c + 1e-12 < fc[static_cast<size_t>(q)]) {
+          fc[static_cast<size_t>(q)] = c;
+          best[static_cast<size_t>(q)] = static_cast<int>(a);
+          changed = true;
+        }
+      }
+    }
+  }
+  if (fc[static_cast<size_t>(g.goal)] == kInfinity) return kInfinity;
+  // Relaxed plan: best supporters backwards from G.
+  std::vector<char> marked_fact(nf, 0), in_plan(na, 0);
+  std::vector<int> stack{g.goal};
+  marked_fact[static_cast<size_t>(g.goal)] = 1;
+  double h = 0.0;
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    if (g.in_state[static_cast<size_t>(f)]) continue;
+    const int a = best[static_cast<size_t>(f)];
+    if (a < 0 || in_plan[static_cast<size_t>(a)]) continue;
+    in_plan[static_cast<size_t>(a)] = 1;
+    if (g.source[static_cast<size_t>(a)] != kGoalAction) h += 1.0 + g.cost[static_cast<size_t>(a)];
+    bool applicable = true;
+    for (int p : *g.pre[static_cast<size_t>(a)]) {
+      if (!g.in_state[static_cast<size_t>(p)]) applicable = false;
+      if (!marked_fact[static_cast<size_t>(p)]) {
+        marked_fact[static_cast<size_t>(p)] = 1;
+        stack.push_back(p);
+      }
+    }
+    if (applicable) {
+      const int src = g.source[static_cast<size_t>(a)];
+      if (src >= 0 && helpful_actions) helpful_actions->push_back(src);
+      if (src < 0 && src != kGoalAction && helpful_running) helpful_running->push_back(-1 - src);
+    }
+  }
+  return h;
+}
+
+}  // namespace task
+}  // namespace mptp
