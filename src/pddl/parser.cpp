@@ -200,9 +200,11 @@ Status Parser::parseTypedList(bool variables, const std::string& what, std::vect
       const Token dash = next();
       if (pending.empty()) return error(dash, std::string(variables ? "a variable" : "a name") + " before '-'");
       std::vector<std::string> types;
+      const SourceLocation type_loc = peek().loc;
       MPTP_TRY(parseTypeSpec(&types));
       for (auto& p : pending) {
         p.types = types;
+        p.type_loc = type_loc;
         out->push_back(std::move(p));
       }
       pending.clear();
@@ -215,6 +217,7 @@ Status Parser::parseTypedList(bool variables, const std::string& what, std::vect
     TypedName n;
     n.name = t.text;
     n.loc = t.loc;
+    n.type_loc = t.loc;
     pending.push_back(std::move(n));
     next();
   }
@@ -258,7 +261,7 @@ Status Parser::parseTypes(Domain* d) {
     if (t.name == "object") return errorAt(t.loc, "type 'object' is predefined; expected a new type name, found 'object'");
   }
   d->types = list;
-  for (const auto& t : d->types) MPTP_TRY(checkTypesDefined(t.types, t.loc));
+  for (const auto& t : d->types) MPTP_TRY(checkTypesDefined(t.types, t.type_loc));
   // Reject cycles: a type may not be its own ancestor.
   for (const auto& t : d->types) {
     for (const auto& parent : t.types) {
@@ -280,7 +283,7 @@ Status Parser::parsePredicates(Domain* d) {
     if (d->findPredicate(p.name)) return errorAt(p.loc, "duplicate definition of predicate '" + p.name + "'");
     if (p.name == "=") return errorAt(p.loc, "'=' is the built-in equality; expected a predicate name");
     MPTP_TRY(parseTypedList(true, "the parameters of predicate '" + p.name + "'", &p.parameters));
-    for (const auto& prm : p.parameters) MPTP_TRY(checkTypesDefined(prm.types, prm.loc));
+    for (const auto& prm : p.parameters) MPTP_TRY(checkTypesDefined(prm.types, prm.type_loc));
     MPTP_TRY(expectClose("the predicate declaration"));
     d->predicates.push_back(std::move(p));
   }
@@ -306,7 +309,7 @@ Status Parser::parseFunctions(Domain* d) {
     if (d->findFunction(f.name)) return errorAt(f.loc, "duplicate definition of function '" + f.name + "'");
     if (d->findPredicate(f.name)) return errorAt(f.loc, "duplicate definition: '" + f.name + "' is already a predicate");
     MPTP_TRY(parseTypedList(true, "the parameters of function '" + f.name + "'", &f.parameters));
-    for (const auto& prm : f.parameters) MPTP_TRY(checkTypesDefined(prm.types, prm.loc));
+    for (const auto& prm : f.parameters) MPTP_TRY(checkTypesDefined(prm.types, prm.type_loc));
     MPTP_TRY(expectClose("the function declaration"));
     d->functions.push_back(std::move(f));
   }
@@ -315,7 +318,7 @@ Status Parser::parseFunctions(Domain* d) {
 
 Status Parser::registerObjects(const std::vector<TypedName>& list, const char* kind) {
   for (const auto& o : list) {
-    MPTP_TRY(checkTypesDefined(o.types, o.loc));
+    MPTP_TRY(checkTypesDefined(o.types, o.type_loc));
     if (objects_.count(o.name)) {
       return errorAt(o.loc, std::string("duplicate definition of ") + kind + " '" + o.name + "'");
     }
@@ -336,6 +339,7 @@ Status Parser::parseDomain(Domain* d) {
   MPTP_TRY(expectClose("(domain NAME)"));
   std::set<std::string> seen_sections;
   while (!atClose()) {
+    if (peek().kind == Token::Kind::kEnd) return error(peek(), "')' to close the domain definition");
     MPTP_TRY(expectOpen("a domain section"));
     const Token key = next();
     if (key.kind != Token::Kind::kSymbol || key.text.empty() || key.text[0] != ':') {
@@ -398,7 +402,7 @@ Status Parser::parseAction(Domain* d, bool durative) {
       MPTP_TRY(expectOpen("the parameter list"));
       MPTP_TRY(parseTypedList(true, "the parameters of action '" + a.name + "'", &a.parameters));
       for (const auto& prm : a.parameters) {
-        MPTP_TRY(checkTypesDefined(prm.types, prm.loc));
+        MPTP_TRY(checkTypesDefined(prm.types, prm.type_loc));
         if (prm.name == "?duration") return errorAt(prm.loc, "'?duration' is reserved; expected another parameter name");
       }
       next();
@@ -488,7 +492,15 @@ Status Parser::parseAtomArgs(const Scope& scope, const std::vector<TypedName>& p
     Term term;
     std::vector<std::string> types;
     MPTP_TRY(parseTerm(scope, &term, &types));
-    if (i < params.size() && !domain_->isCompatible(types, params[i].types)) {
+    // Objects must have a declared type; a variable may also be a supertype
+    // of the declared type (only objects of the declared type ground it).
+    bool compatible = i >= params.size() || domain_->isCompatible(types, params[i].types);
+    if (!compatible && term.variable) {
+      for (const auto& t : types) {
+        for (const auto& u : params[i].types) compatible = compatible || domain_->isSubtype(u, t);
+      }
+    }
+    if (!compatible) {
       return errorAt(term.loc, "type mismatch in argument " + std::to_string(i + 1) + " of " + kind +
                                    " '" + atom->name + "': expected " + typeText(params[i].types) +
                                    ", found '" + term.name + "' of type " + typeText(types));
@@ -666,7 +678,7 @@ Status Parser::parseConditionBody(const Scope& scope, const Token& open, Conditi
   if (unsupportedConditionKeywords().count(h)) {
     return unsupported(head, "condition '" + h + "' (quantifiers, disjunctions and preferences are outside the supported PDDL 2.1 subset)");
   }
-  if (h == "at" || h == "over") {
+  if ((h == "at" || h == "over") && !domain_->findPredicate(h)) {
     return errorAt(head.loc, "expected a condition, found temporal qualifier '" + h +
                                  "' (allowed only at the top of a durative action's :condition)");
   }
@@ -775,7 +787,7 @@ Status Parser::parseEffect(const Scope& scope, TimeSpec time, std::vector<Effect
     return Status::ok();
   }
   if (h == "when" || h == "forall") return unsupported(head, std::string(h == "when" ? "conditional" : "universal") + " effect '" + h + "'");
-  if (h == "at" || h == "over") {
+  if ((h == "at" || h == "over") && !domain_->findPredicate(h)) {
     return errorAt(head.loc, "expected an effect, found temporal qualifier '" + h + "'" +
                                  (time == TimeSpec::kNone ? " in a classical action" : " nested inside another"));
   }
@@ -944,6 +956,7 @@ Status Parser::parseProblem(Problem* p) {
   MPTP_TRY(expectClose("(problem NAME)"));
   std::set<std::string> seen;
   while (!atClose()) {
+    if (peek().kind == Token::Kind::kEnd) return error(peek(), "')' to close the problem definition");
     MPTP_TRY(expectOpen("a problem section"));
     const Token key = next();
     if (key.kind != Token::Kind::kSymbol || key.text.empty() || key.text[0] != ':') {

@@ -23,6 +23,7 @@ struct TypedName {
   std::string name;
   std::vector<std::string> types{"object"};
   SourceLocation loc;
+  SourceLocation type_loc;  ///< where the type was written (loc if implicit)
 };
 bool operator==(const TypedName& a, const TypedName& b);
 

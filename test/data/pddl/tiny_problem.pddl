@@ -1,0 +1,7 @@
+(define (problem tiny-1)
+  (:domain tiny)
+  (:objects r1 r2 r3 - room h - hall)
+  (:init (at r1) (link r1 h) (link h r1) (link h r2) (link r2 h)
+         (= (fuel) 10) (= (cost r1 h) 2) (= (cost h r1) 2) (= (cost h r2) 3) (= (cost r2 h) 3))
+  (:goal (and (lit r2) (not (at r1)) (>= (fuel) 1)))
+  (:metric maximize (fuel)))
