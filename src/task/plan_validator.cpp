@@ -532,7 +532,25 @@ Result<ValidationReport> Validator::run(const pddl::Plan& plan) {
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto& group = groups[g];
     const double t = group.front().time;
-    // 1. Conditions and duration constraints, in the state before the happening.
+    // 1. No conflicting simultaneous events.
+    if (group.size() > 1) {
+      std::vector<Footprint> fps;
+      for (const auto& ev : group) fps.push_back(footprint(ev));
+      for (std::size_t a = 0; a < group.size(); ++a) {
+        for (std::size_t b = a + 1; b < group.size(); ++b) {
+          if (group[a].step == group[b].step) continue;
+          const std::string c = conflict(fps[a], fps[b]);
+          if (!c.empty()) {
+            const int later = std::max(group[a].step, group[b].step);
+            const int other = std::min(group[a].step, group[b].step);
+            return fail(later, stepName(later) + " and step " + std::to_string(other + 1) +
+                                   " are mutex at time " + fmt(t) + " (within epsilon " +
+                                   pddl::printNumber(eps) + "): " + c);
+          }
+        }
+      }
+    }
+    // 2. Conditions and duration constraints, in the state before the happening.
     for (const auto& ev : group) {
       const Instance& in = inst_[static_cast<std::size_t>(ev.step)];
       std::string why;
@@ -556,24 +574,6 @@ Result<ValidationReport> Validator::run(const pddl::Plan& plan) {
             return fail(ev.step, stepName(ev.step) + ": duration " + fmt(in.duration) + " violates (" +
                                      pddl::comparisonSymbol(dc.comparison) + " ?duration " +
                                      groundExpr(dc.value, in.binding) + ") = " + fmtValue(v));
-          }
-        }
-      }
-    }
-    // 2. No conflicting simultaneous events.
-    if (group.size() > 1) {
-      std::vector<Footprint> fps;
-      for (const auto& ev : group) fps.push_back(footprint(ev));
-      for (std::size_t a = 0; a < group.size(); ++a) {
-        for (std::size_t b = a + 1; b < group.size(); ++b) {
-          if (group[a].step == group[b].step) continue;
-          const std::string c = conflict(fps[a], fps[b]);
-          if (!c.empty()) {
-            const int later = std::max(group[a].step, group[b].step);
-            const int other = std::min(group[a].step, group[b].step);
-            return fail(later, stepName(later) + " and step " + std::to_string(other + 1) +
-                                   " are mutex at time " + fmt(t) + " (within epsilon " +
-                                   pddl::printNumber(eps) + "): " + c);
           }
         }
       }
