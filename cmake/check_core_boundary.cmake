@@ -1,35 +1,29 @@
 # Proves at configure time that the ROS-free core stays ROS-free
-# (DESIGN.md §2): mptp_core must not be given any catkin include directory or
-# library, and no core source or header may include a ROS header.
-function(mptp_check_core_boundary target modules)
+# (DESIGN.md §2):
+#  - every include directory of mptp_core is one of the allowed third-party
+#    ones (Eigen, OMPL, Bullet, OpenCV, apriltag, yaml-cpp) or our include/;
+#    catkin's include directories reach it only where they coincide with those;
+#  - no catkin library is linked into mptp_core;
+#  - no core source or header includes a ROS header.
+function(mptp_check_core_boundary target modules allowed_dirs)
   get_target_property(incs ${target} INCLUDE_DIRECTORIES)
-  get_target_property(sys_incs ${target} INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  foreach(dir ${incs})
+    list(FIND allowed_dirs "${dir}" ok)
+    if(ok EQUAL -1)
+      message(FATAL_ERROR "mptp_core boundary: include directory '${dir}' of ${target} is not an allowed third-party directory")
+    endif()
+  endforeach()
   get_target_property(libs ${target} LINK_LIBRARIES)
-  # Directories every compiler searches anyway do not count, nor do those of the
-  # core's own non-ROS dependencies that catkin packages also export (tf2
-  # exports Eigen's include directory, for example).
-  set(implicit /usr/include /usr/local/include
-    ${EIGEN3_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS}
-    ${OpenCV_INCLUDE_DIRS})
-  foreach(dir ${catkin_INCLUDE_DIRS})
-    list(FIND implicit "${dir}" is_implicit)
-    if(is_implicit EQUAL -1)
-      foreach(list_name incs sys_incs)
-        list(FIND ${list_name} "${dir}" found)
-        if(NOT found EQUAL -1)
-          message(FATAL_ERROR "mptp_core boundary: catkin include directory '${dir}' reached ${target}")
-        endif()
-      endforeach()
-    endif()
-  endforeach()
   foreach(lib ${catkin_LIBRARIES})
-    if(lib MATCHES "(roscpp|rosconsole|roslib|rostime|cpp_common|xmlrpcpp|tf2_ros|actionlib|message_filters)")
-      list(FIND libs "${lib}" found)
-      if(NOT found EQUAL -1)
-        message(FATAL_ERROR "mptp_core boundary: catkin library '${lib}' is linked into ${target}")
-      endif()
+    list(FIND libs "${lib}" found)
+    if(NOT found EQUAL -1)
+      message(FATAL_ERROR "mptp_core boundary: catkin library '${lib}' is linked into ${target}")
     endif()
   endforeach()
+  get_directory_property(dir_incs INCLUDE_DIRECTORIES)
+  if(dir_incs)
+    message(FATAL_ERROR "mptp_core boundary: directory-wide include_directories(${dir_incs}) would reach ${target}; use target_include_directories")
+  endif()
   set(files)
   foreach(module ${modules})
     file(GLOB_RECURSE module_files CONFIGURE_DEPENDS
@@ -38,10 +32,11 @@ function(mptp_check_core_boundary target modules)
     list(APPEND files ${module_files})
   endforeach()
   foreach(f ${files})
-    file(STRINGS ${f} hits REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](ros|tf2_ros|actionlib|nav_msgs|geometry_msgs|sensor_msgs|std_msgs|visualization_msgs|mptp/ros)/")
+    file(STRINGS ${f} hits REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](ros|tf2_ros|tf2_geometry_msgs|actionlib|actionlib_msgs|nav_msgs|geometry_msgs|sensor_msgs|std_msgs|visualization_msgs|mptp/ros)/")
     if(hits)
       message(FATAL_ERROR "mptp_core boundary: ${f} includes a ROS header: ${hits}")
     endif()
   endforeach()
-  message(STATUS "mptp_core boundary check passed: no catkin include directories, libraries or ROS headers (${target})")
+  list(LENGTH files nfiles)
+  message(STATUS "mptp_core boundary check passed: ${nfiles} core files, no catkin libraries, no ROS headers")
 endfunction()
