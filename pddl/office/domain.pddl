@@ -11,6 +11,8 @@
 ;  * collect_document requires (not (collected ?r)) and holds the lock
 ;    (free ?v) while it runs, so a document is never collected twice.
 ;  * Delivery is (reached ?l) for the lift, the goal of every problem.
+;  * Both moves require (not (= ?from ?to)): a move in place is meaningless
+;    and has no cost entry in the attachment.
 ;  * Semantic attachment: (triggered ?from ?to) is the trigger function and
 ;    (external), (bound) are the indirect functions; their values default to
 ;    0 and are computed by the attachment when the action starts. The budget
@@ -66,6 +68,7 @@
     :parameters (?v - robot ?from - region ?to - lift)
     :duration (= ?duration 100)
     :condition (and (at start (robot_in ?v ?from))
+                    (at start (not (= ?from ?to)))
                     (at start (= (pending) 0)))
     :effect (and (at start (not (robot_in ?v ?from)))
                  (at start (increase (triggered ?from ?to) 1))

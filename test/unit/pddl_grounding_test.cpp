@@ -82,11 +82,11 @@ TEST(PddlGrounding, OfficeSmallCountsAndAttachmentData) {
   ASSERT_TRUE(t.isOk()) << t.status().toString();
   // goto_region: from in {s,c1,c2,l} x to in {c1,c2} = 8, minus from = to: 6.
   // collect_document: c1, c2; (get c1) = 0 prunes c1: 1.
-  // goto_lift: from in {s,c1,c2,l} x to = l: 4.
+  // goto_lift: from in {s,c1,c2,l} x to = l: 4, minus from = to: 3.
   EXPECT_EQ(t->stats.candidate_actions, 14u);
-  EXPECT_EQ(t->stats.static_pruned, 3u);
+  EXPECT_EQ(t->stats.static_pruned, 4u);
   EXPECT_EQ(t->stats.unreachable_pruned, 0u);
-  EXPECT_EQ(t->actions.size(), 11u);
+  EXPECT_EQ(t->actions.size(), 10u);
   // robot_in x 4, free, collected c2, reached l.
   EXPECT_EQ(t->facts.size(), 7u);
   const int g = t->findAction("(goto_region r s c2)");
