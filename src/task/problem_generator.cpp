@@ -56,12 +56,13 @@ std::string tableYaml(const std::string& world_file, const std::string& what, co
 // Office
 // ---------------------------------------------------------------------------
 
-/// The paper's scenarios: c3, c4, c6, c9; and c = 2, 4, 6 cubicles.
+/// The paper's scenarios: c3, c4, c6, c9; and c = 2, 4, 6 cubicles (c = 9 for the planner benchmark).
 const std::vector<std::pair<std::string, std::vector<std::string>>> kOfficeSubsets{
     {"office_c3_c4_c6_c9", {"c3", "c4", "c6", "c9"}},
     {"office_c2", {"c2", "c8"}},
     {"office_c4", {"c1", "c4", "c7", "c9"}},
     {"office_c6", {"c1", "c2", "c4", "c5", "c7", "c9"}},
+    {"office_c9", {"c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"}},
 };
 
 Status office(const World& w, const std::string& wf, std::vector<GeneratedFile>* out) {
@@ -93,8 +94,12 @@ Status office(const World& w, const std::string& wf, std::vector<GeneratedFile>*
       const bool get = std::find(scenario.second.begin(), scenario.second.end(), c->name) != scenario.second.end();
       o << "    (= (get " << c->name << ") " << (get ? 1 : 0) << ")\n";
     }
+    // (pending) = 0 already implies every document is collected; the explicit
+    // (collected ..) goals say so to the planner's relaxed heuristics too.
     o << "    (= (pending) " << scenario.second.size() << ") (= (act-cost) 0) (= (goal-trace) 0))\n"
-      << "  (:goal (reached " << lifts[0]->name << "))\n  (:metric minimize (act-cost)))\n";
+      << "  (:goal (and (reached " << lifts[0]->name << ")";
+    for (const auto& c : scenario.second) o << " (collected " << c << ")";
+    o << "))\n  (:metric minimize (act-cost)))\n";
     out->push_back({"pddl/office/problems/" + scenario.first + ".pddl", o.str()});
   }
   CostTable costs;

@@ -1104,7 +1104,7 @@ PlanResult TemporalPlanner::Impl::solve() {
   const bool exhausted = !out_of_time_ && !out_of_memory_;
   if (have_plan) {
     result = best;
-    const bool proof = exhausted && metric_monotone_ && opt_.heuristic != HeuristicKind::kHmax + 100;
+    const bool proof = exhausted && metric_monotone_;
     result.status = proof ? PlanStatus::kOptimal : PlanStatus::kBestFound;
     if (!exhausted)
       result.message = out_of_time_ ? "time limit reached: best plan found so far" : "memory limit reached: best plan found so far";

@@ -91,14 +91,14 @@ TEST(ShippedPddl, EveryDomainAndProblemParsesGroundsAndRoundTrips) {
       }
     }
   }
-  // office: 4, corridor: 1 + 9, willow: 3.
-  EXPECT_EQ(problems, 17u);
+  // office: 5 (c3-c4-c6-c9, c = 2, 4, 6, 9), corridor: 1 + 9, willow: 3.
+  EXPECT_EQ(problems, 18u);
 }
 
 TEST(ShippedPddl, GeneratedFilesAreUpToDateWithTheWorlds) {
   auto files = task::generateProblemFiles(kRoot);
   ASSERT_TRUE(files.isOk()) << files.status().toString();
-  EXPECT_EQ(files->size(), 20u);
+  EXPECT_EQ(files->size(), 21u);  // 18 problems + 3 tables
   for (const auto& f : *files) {
     std::ifstream in(kRoot + "/" + f.path);
     std::stringstream ss;

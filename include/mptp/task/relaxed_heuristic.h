@@ -57,8 +57,9 @@ class RelaxedHeuristic {
 
   int numActions() const { return static_cast<int>(pre_.size()); }
 
+  struct Graph;  ///< the per-evaluation graph: base actions + running ends + goal action
+
  private:
-  struct Graph;  // the per-evaluation graph: base actions + running ends + goal action
   void buildGraph(const std::vector<std::uint64_t>& facts, const std::vector<RelaxedRunningEnd>& running,
                   Graph* g) const;
   int num_facts_ = 0;

@@ -104,6 +104,9 @@ class SemanticAttachment {
   /// @brief Evaluates one starting action from context `in`.
   virtual Result<AttachmentAnswer> evaluate(const AttachmentQuery& query,
                                             const GeometricContext& in) = 0;
+  /// @brief The context of the initial state (e.g. the robot's start node and
+  ///        belief); empty by default.
+  virtual GeometricContext initialContext() const { return GeometricContext(); }
   /// @brief Context-free lower bounds on the indirect values (for heuristics);
   ///        must never overestimate what evaluate() can return.
   virtual std::map<std::string, double> lowerBound(const AttachmentQuery& query) const = 0;

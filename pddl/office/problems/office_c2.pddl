@@ -14,5 +14,5 @@
     (= (get c8) 1)
     (= (get c9) 0)
     (= (pending) 2) (= (act-cost) 0) (= (goal-trace) 0))
-  (:goal (reached l))
+  (:goal (and (reached l) (collected c2) (collected c8)))
   (:metric minimize (act-cost)))

@@ -14,5 +14,5 @@
     (= (get c8) 0)
     (= (get c9) 1)
     (= (pending) 4) (= (act-cost) 0) (= (goal-trace) 0))
-  (:goal (reached l))
+  (:goal (and (reached l) (collected c3) (collected c4) (collected c6) (collected c9)))
   (:metric minimize (act-cost)))

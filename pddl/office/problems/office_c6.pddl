@@ -14,5 +14,5 @@
     (= (get c8) 0)
     (= (get c9) 1)
     (= (pending) 6) (= (act-cost) 0) (= (goal-trace) 0))
-  (:goal (reached l))
+  (:goal (and (reached l) (collected c1) (collected c2) (collected c4) (collected c5) (collected c7) (collected c9)))
   (:metric minimize (act-cost)))

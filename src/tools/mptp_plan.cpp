@@ -1,0 +1,225 @@
+// mptp_plan DOMAIN PROBLEM [--attachment NAME] [--attachment-config FILE]
+//           [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]
+//           [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]
+//
+// Plans with the POPF-style temporal planner. Prints the plan in the common
+// temporal format (as mptp_validate and VAL read it), then "; cost", then the
+// search statistics. Exit codes: 0 plan found, 2 no plan (proven unsolvable, or
+// no feasible plan on this roadmap), 3 input error, 4 time limit with no plan,
+// 5 memory limit with no plan.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mptp/pddl/grounding.h"
+#include "mptp/pddl/parser.h"
+#include "mptp/task/attachment_config.h"
+#include "mptp/task/temporal_planner.h"
+
+namespace {
+
+using mptp::task::PlanResult;
+
+int usage() {
+  std::cerr << "usage: mptp_plan DOMAIN PROBLEM [--attachment NAME] [--attachment-config FILE]\n"
+               "                 [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]\n"
+               "                 [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]\n"
+               "  --set feasibility=prune|check_final chooses the feasibility policy\n";
+  return 3;
+}
+
+int inputError(const std::string& m) {
+  std::cerr << "error: " << m << "\n";
+  return 3;
+}
+
+bool parseNumber(const std::string& s, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(s.c_str(), &end);
+  return end != s.c_str() && *end == '\0';
+}
+
+std::string jsonEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') { o += "\\n"; continue; }
+    o += c;
+  }
+  return o;
+}
+
+void printStats(const PlanResult& r, std::ostream& os) {
+  const auto& s = r.stats;
+  os << std::fixed << std::setprecision(3);
+  os << "; states expanded " << s.expanded << ", generated " << s.generated << ", duplicates " << s.duplicates
+     << ", dominated " << s.dominated << ", infeasible pruned " << s.infeasible_pruned << "\n";
+  os << "; attachment calls " << s.attachment_calls << " (" << s.attachment_seconds << " s), heuristic evaluations "
+     << s.heuristic_evaluations << "\n";
+  os << "; first plan " << s.first_plan_seconds << " s, total time " << s.total_seconds << " s, peak memory "
+     << std::setprecision(1) << s.peak_memory_mb << " MB\n";
+}
+
+void writeJson(const PlanResult& r, const std::string& path) {
+  std::ofstream o(path);
+  o << std::setprecision(10);
+  o << "{\n  \"status\": \"" << mptp::task::planStatusName(r.status) << "\",\n";
+  o << "  \"exit_code\": " << r.exitCode() << ",\n";
+  o << "  \"message\": \"" << jsonEscape(r.message) << "\",\n";
+  o << "  \"cost\": " << r.cost << ",\n  \"makespan\": " << r.makespan << ",\n  \"steps\": [";
+  for (size_t i = 0; i < r.steps.size(); ++i) {
+    const auto& s = r.steps[i];
+    o << (i ? "," : "") << "\n    {\"time\": " << s.start << ", \"action\": \"" << s.action << "\", \"arguments\": [";
+    for (size_t k = 0; k < s.args.size(); ++k) o << (k ? ", " : "") << "\"" << s.args[k] << "\"";
+    o << "], \"duration\": " << s.duration << ", \"cost\": " << s.cost << ", \"feasible\": " << (s.feasible ? "true" : "false");
+    if (!s.feasible) o << ", \"infeasible_reason\": \"" << jsonEscape(s.infeasible_reason) << "\"";
+    o << ", \"attachment_values\": {";
+    size_t k = 0;
+    for (const auto& [name, v] : s.attachment_values) o << (k++ ? ", " : "") << "\"" << name << "\": " << v;
+    o << "}, \"motion_plan\": [";
+    for (size_t w = 0; w < s.motion_plan.size(); ++w) {
+      const auto& wp = s.motion_plan[w];
+      o << (w ? ", " : "") << "{\"x\": " << wp.x << ", \"y\": " << wp.y << ", \"theta\": " << wp.theta
+        << ", \"covariance\": [";
+      for (int c = 0; c < 9; ++c) o << (c ? ", " : "") << wp.covariance[static_cast<size_t>(c)];
+      o << "]}";
+    }
+    o << "]}";
+  }
+  const auto& st = r.stats;
+  o << "\n  ],\n  \"improvements\": [";
+  for (size_t i = 0; i < r.improvements.size(); ++i)
+    o << (i ? ", " : "") << "{\"time\": " << r.improvements[i].first << ", \"cost\": " << r.improvements[i].second << "}";
+  o << "],\n  \"statistics\": {\"expanded\": " << st.expanded << ", \"generated\": " << st.generated
+    << ", \"duplicates\": " << st.duplicates << ", \"dominated\": " << st.dominated
+    << ", \"infeasible_pruned\": " << st.infeasible_pruned << ", \"attachment_calls\": " << st.attachment_calls
+    << ", \"attachment_seconds\": " << st.attachment_seconds << ", \"heuristic_evaluations\": "
+    << st.heuristic_evaluations << ", \"first_plan_seconds\": " << st.first_plan_seconds
+    << ", \"total_seconds\": " << st.total_seconds << ", \"peak_memory_mb\": " << st.peak_memory_mb << "}\n}\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> positional, overrides;
+  std::string attachment_name, attachment_config, json_path;
+  mptp::task::PlannerOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string* out) {
+      if (i + 1 >= argc) return false;
+      *out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--attachment") {
+      if (!value(&attachment_name)) return usage();
+    } else if (a == "--attachment-config") {
+      if (!value(&attachment_config)) return usage();
+    } else if (a == "--set") {
+      if (!value(&v)) return usage();
+      overrides.push_back(v);
+    } else if (a == "--seed") {
+      if (!value(&v)) return usage();
+      double seed = 0;
+      if (!parseNumber(v, &seed) || seed < 0) return inputError("--seed expects a non-negative integer, found '" + v + "'");
+      overrides.push_back("seed=" + v);
+    } else if (a == "-n") {
+      options.mode = mptp::task::SearchMode::kAnytime;
+    } else if (a == "-t") {
+      if (!value(&v) || !parseNumber(v, &options.time_limit) || !(options.time_limit > 0))
+        return inputError("-t expects a positive number of seconds, found '" + v + "'");
+    } else if (a == "--memory-limit") {
+      if (!value(&v) || !parseNumber(v, &options.memory_limit_mb) || !(options.memory_limit_mb > 0))
+        return inputError("--memory-limit expects a positive number of MB, found '" + v + "'");
+    } else if (a == "--json") {
+      if (!value(&json_path)) return usage();
+    } else if (a == "--epsilon") {
+      if (!value(&v) || !parseNumber(v, &options.epsilon) || !(options.epsilon > 0))
+        return inputError("--epsilon expects a positive number, found '" + v + "'");
+    } else if (a == "--heuristic") {
+      if (!value(&v)) return usage();
+      if (v == "lmcut") options.heuristic = mptp::task::HeuristicKind::kLmCut;
+      else if (v == "hmax") options.heuristic = mptp::task::HeuristicKind::kHmax;
+      else if (v == "blind") options.heuristic = mptp::task::HeuristicKind::kBlind;
+      else return inputError("--heuristic expects lmcut, hmax or blind, found '" + v + "'");
+    } else if (a == "--no-dominance") {
+      options.dominance = false;
+    } else if (a == "-h" || a == "--help") {
+      usage();
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "error: unknown option '" << a << "'\n";
+      return usage();
+    } else {
+      positional.push_back(a);
+    }
+  }
+  if (positional.size() != 2) return usage();
+  if (attachment_name.empty() && (!attachment_config.empty() || !overrides.empty()))
+    return inputError("--attachment-config, --set and --seed need --attachment NAME");
+
+  auto domain = mptp::pddl::loadDomain(positional[0]);
+  if (!domain) return inputError(domain.status().message());
+  auto problem = mptp::pddl::loadProblem(positional[1], *domain);
+  if (!problem) return inputError(problem.status().message());
+
+  std::unique_ptr<mptp::task::SemanticAttachment> attachment;
+  mptp::pddl::GroundingOptions gopt;
+  if (!attachment_name.empty()) {
+    auto config = mptp::task::loadAttachmentConfig(attachment_config, overrides);
+    if (!config) return inputError(config.status().message());
+    if ((*config)["feasibility"]) {
+      const std::string f = (*config)["feasibility"].as<std::string>("");
+      if (f == "prune") options.feasibility = mptp::task::FeasibilityPolicy::kPrune;
+      else if (f == "check_final") options.feasibility = mptp::task::FeasibilityPolicy::kCheckFinal;
+      else return inputError("feasibility: expected prune or check_final, found '" + f + "'");
+    }
+    auto made = mptp::task::makeAttachment(attachment_name, attachment_config, overrides);
+    if (!made) return inputError(made.status().message());
+    attachment = std::move(made).value();
+    gopt.indirect_functions = attachment->indirectFunctions();
+    gopt.trigger_functions = attachment->triggerFunctions();
+    options.initial_context = attachment->initialContext();
+  }
+  auto task = mptp::pddl::ground(*domain, *problem, gopt);
+  if (!task) return inputError(task.status().message());
+
+  const double eps = options.epsilon;
+  if (options.mode == mptp::task::SearchMode::kAnytime) {
+    options.on_plan = [eps](const PlanResult& r) {
+      std::cout << "; plan found after " << std::fixed << std::setprecision(3) << r.stats.total_seconds
+                << " s, cost " << r.cost << "\n"
+                << mptp::task::formatPlan(r, eps) << std::flush;
+    };
+  }
+  mptp::task::TemporalPlanner planner(*task, attachment.get(), options);
+  const PlanResult result = planner.solve();
+  std::cout << "; " << mptp::pddl::describeCounts(*task) << "\n";
+  std::cout << "; status: " << mptp::task::planStatusName(result.status) << " — " << result.message << "\n";
+  if (result.hasPlan() || result.status == mptp::task::PlanStatus::kNoFeasiblePlan) {
+    if (!result.hasPlan()) std::cout << "; the rejected plan:\n";
+    std::cout << mptp::task::formatPlan(result, eps);
+    double length = 0;
+    bool has_length = false;
+    for (const auto& s : result.steps) {
+      auto it = s.attachment_values.find("length");
+      if (it != s.attachment_values.end()) {
+        length += it->second;
+        has_length = true;
+      }
+    }
+    std::cout << std::fixed << std::setprecision(3) << "; cost " << result.cost << "\n";
+    if (has_length) std::cout << "; path length " << std::setprecision(2) << length << " m\n";
+    std::cout << "; makespan " << std::setprecision(3) << result.makespan << "\n";
+  }
+  printStats(result, std::cout);
+  if (!json_path.empty()) writeJson(result, json_path);
+  return result.exitCode();
+}
