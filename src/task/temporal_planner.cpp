@@ -575,7 +575,8 @@ bool TemporalPlanner::Impl::addStep(const Node& parent, Node* child, int action,
   child->earliest.push_back(t);
   bool ok = true;
   for (const auto& e : step->edges)
-    if (e.to != step->point && child->earliest[static_cast<size_t>(e.from)] + e.weight > t + 1e-9) ok = false;
+    if (child->earliest[static_cast<size_t>(e.from)] + e.weight > child->earliest[static_cast<size_t>(e.to)] + 1e-9)
+      ok = false;
   if (!ok) {
     std::vector<StnEdge> all;
     for (const StepNode* s = step.get(); s != nullptr; s = s->parent.get())

@@ -1,0 +1,471 @@
+// Tests of the POPF-style temporal planner. Every plan produced here is
+// re-checked by the independent plan validator (task::validatePlan), which
+// replays it through the same attachment.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mptp/pddl/grounding.h"
+#include "mptp/pddl/parser.h"
+#include "mptp/pddl/plan.h"
+#include "mptp/task/plan_validator.h"
+#include "mptp/task/table_attachment.h"
+#include "mptp/task/temporal_planner.h"
+
+using namespace mptp;
+using task::PlannerOptions;
+using task::PlanResult;
+using task::PlanStatus;
+
+namespace {
+
+const std::string kRoot = MPTP_SOURCE_DIR;
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+struct Solved {
+  PlanResult result;
+  bool validated = false;
+  std::string validation;
+  double validated_metric = 0;
+};
+
+/// Parses, grounds, plans, and validates the plan with the validator.
+Solved solve(const std::string& domain_text, const std::string& problem_text, task::SemanticAttachment* att,
+             PlannerOptions options = {}) {
+  Solved out;
+  auto domain = pddl::parseDomain(domain_text, "domain.pddl");
+  EXPECT_TRUE(domain.isOk()) << domain.status().message();
+  if (!domain) return out;
+  auto problem = pddl::parseProblem(problem_text, "problem.pddl", *domain);
+  EXPECT_TRUE(problem.isOk()) << problem.status().message();
+  if (!problem) return out;
+  pddl::GroundingOptions gopt;
+  if (att != nullptr) {
+    gopt.indirect_functions = att->indirectFunctions();
+    gopt.trigger_functions = att->triggerFunctions();
+    options.initial_context = att->initialContext();
+  }
+  auto gt = pddl::ground(*domain, *problem, gopt);
+  EXPECT_TRUE(gt.isOk()) << gt.status().message();
+  if (!gt) return out;
+  task::TemporalPlanner planner(*gt, att, options);
+  out.result = planner.solve();
+  if (out.result.hasPlan()) {
+    const std::string text = task::formatPlan(out.result, options.epsilon, false);
+    auto plan = pddl::parsePlan(text, "plan");
+    EXPECT_TRUE(plan.isOk()) << plan.status().message() << "\n" << text;
+    if (!plan) return out;
+    task::ValidatorOptions vopt;
+    vopt.attachment = att;
+    if (att != nullptr) vopt.initial_context = att->initialContext();
+    auto report = task::validatePlan(*domain, *problem, *plan, vopt);
+    EXPECT_TRUE(report.isOk()) << report.status().message();
+    if (!report) return out;
+    out.validated = report->valid;
+    out.validation = report->toString() + "\n" + text;
+    out.validated_metric = report->metric;
+  }
+  return out;
+}
+
+std::unique_ptr<task::TableAttachment> officeTable() {
+  auto t = std::make_unique<task::TableAttachment>();
+  const std::string path = kRoot + "/pddl/office/tables/office.yaml";
+  EXPECT_TRUE(t->configure(YAML::LoadFile(path), path).isOk());
+  return t;
+}
+
+/// An office problem collecting from `cubicles`.
+std::string officeProblem(const std::vector<std::string>& cubicles) {
+  std::ostringstream o;
+  o << "(define (problem p) (:domain office)\n (:objects r - robot s - start c1 c2 c3 c4 c5 c6 c7 c8 c9 - cubicle l - lift)\n"
+    << " (:init (robot_in r s) (free r)";
+  for (int i = 1; i <= 9; ++i) {
+    const std::string c = "c" + std::to_string(i);
+    o << " (= (get " << c << ") " << (std::count(cubicles.begin(), cubicles.end(), c) ? 1 : 0) << ")";
+  }
+  o << " (= (pending) " << cubicles.size() << ") (= (act-cost) 0) (= (goal-trace) 0))\n (:goal (and (reached l)";
+  for (const auto& c : cubicles) o << " (collected " << c << ")";
+  o << "))\n (:metric minimize (act-cost)))\n";
+  return o.str();
+}
+
+/// Minimum over every visiting order: the brute-force optimum (the table's
+/// costs are distances, so detours through other regions never help).
+double bruteForce(const task::TableAttachment& t, std::vector<std::string> cubicles) {
+  std::sort(cubicles.begin(), cubicles.end());
+  double best = 1e300;
+  do {
+    double c = 0;
+    std::string at = "s";
+    for (const auto& x : cubicles) {
+      c += *t.cost(at, x) + 4.0;
+      at = x;
+    }
+    c += *t.cost(at, "l");
+    best = std::min(best, c);
+  } while (std::next_permutation(cubicles.begin(), cubicles.end()));
+  return best;
+}
+
+/// A test attachment over the office table that records each call's context.
+/// Its context carries the branch's history of regions; it checks that the
+/// robot is where the branch left it (sibling isolation), and makes any move
+/// into `needs_to` infeasible until `needs_first` has been visited.
+class HistoryAttachment : public task::SemanticAttachment {
+ public:
+  HistoryAttachment(const task::TableAttachment* table, std::string needs_to, std::string needs_first)
+      : table_(table), needs_to_(std::move(needs_to)), needs_first_(std::move(needs_first)) {}
+  std::string name() const override { return "history"; }
+  std::set<std::string> indirectFunctions() const override { return {"external", "bound"}; }
+  std::set<std::string> triggerFunctions() const override { return {"triggered"}; }
+  Status configure(const YAML::Node&, const std::string&) override { return Status::ok(); }
+  task::GeometricContext initialContext() const override {
+    task::GeometricContext c;
+    c.location = "s";
+    c.extension_key = "s";
+    return c;
+  }
+  Result<task::AttachmentAnswer> evaluate(const task::AttachmentQuery& q, const task::GeometricContext& in) override {
+    std::string from, to;
+    for (const auto& t : q.triggers)
+      if (t.value != 0 && t.args.size() == 2) {
+        from = t.args[0];
+        to = t.args[1];
+      }
+    ++calls;
+    if (in.location != from) ++violations;
+    const std::string last = in.extension_key.substr(in.extension_key.find_last_of(',') + 1);
+    if (last != from) ++violations;
+    task::AttachmentAnswer a;
+    const double* c = table_->cost(from, to);
+    if (c == nullptr) return Status::notFound("no cost for " + from + " -> " + to);
+    a.values["external"] = *c;
+    a.values["bound"] = 0.0;
+    const bool visited = ("," + in.extension_key + ",").find("," + needs_first_ + ",") != std::string::npos;
+    if (to == needs_to_ && !visited) {
+      a.feasible = false;
+      a.reason = needs_to_ + " needs " + needs_first_ + " first";
+    }
+    verdicts[from + "->" + to].insert(a.feasible);
+    a.successor = in;
+    a.successor.location = to;
+    a.successor.extension_key = in.extension_key + "," + to;
+    return a;
+  }
+  std::map<std::string, double> lowerBound(const task::AttachmentQuery& q) const override {
+    for (const auto& t : q.triggers)
+      if (t.args.size() == 2)
+        if (const double* c = table_->cost(t.args[0], t.args[1])) return {{"external", *c}, {"bound", 0.0}};
+    return {{"external", 0.0}, {"bound", 0.0}};
+  }
+  int calls = 0;
+  int violations = 0;
+  std::map<std::string, std::set<bool>> verdicts;
+
+ private:
+  const task::TableAttachment* table_;
+  std::string needs_to_, needs_first_;
+};
+
+std::vector<std::string> visitOrder(const PlanResult& r) {
+  std::vector<std::string> order;
+  for (const auto& s : r.steps)
+    if (s.action == "goto_region") order.push_back(s.args[2]);
+  return order;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Optimality against brute force, for 2-5 cubicles, with every heuristic
+// ---------------------------------------------------------------------------
+
+TEST(TemporalPlanner, OfficeTableIsOptimalAgainstBruteForce) {
+  auto table = officeTable();
+  const std::string domain = readFile(kRoot + "/pddl/office/domain.pddl");
+  const std::vector<std::vector<std::string>> sets = {
+      {"c1", "c9"}, {"c3", "c6", "c8"}, {"c9", "c5", "c2", "c7"}, {"c1", "c4", "c6", "c8", "c9"}, {"c2", "c3", "c4", "c5", "c7"}};
+  for (const auto& cubicles : sets) {
+    const double expected = bruteForce(*table, cubicles);
+    for (auto h : {task::HeuristicKind::kLmCut, task::HeuristicKind::kHmax, task::HeuristicKind::kBlind}) {
+      PlannerOptions o;
+      o.heuristic = h;
+      Solved s = solve(domain, officeProblem(cubicles), table.get(), o);
+      ASSERT_EQ(s.result.status, PlanStatus::kOptimal) << s.result.message;
+      EXPECT_NEAR(s.result.cost, expected, 1e-6) << cubicles.size() << " cubicles, heuristic " << static_cast<int>(h);
+      EXPECT_TRUE(s.validated) << s.validation;
+      EXPECT_NEAR(s.validated_metric, s.result.cost, 1e-6);
+    }
+  }
+}
+
+TEST(TemporalPlanner, SamePlanEveryTime) {
+  auto table = officeTable();
+  const std::string domain = readFile(kRoot + "/pddl/office/domain.pddl");
+  const std::string problem = officeProblem({"c3", "c4", "c6", "c9"});
+  Solved a = solve(domain, problem, table.get()), b = solve(domain, problem, table.get());
+  EXPECT_EQ(task::formatPlan(a.result, 0.01), task::formatPlan(b.result, 0.01));
+}
+
+// ---------------------------------------------------------------------------
+// Anytime mode
+// ---------------------------------------------------------------------------
+
+TEST(TemporalPlanner, AnytimeCostsStrictlyDecreaseAndEndOptimal) {
+  auto table = officeTable();
+  const std::string domain = readFile(kRoot + "/pddl/office/domain.pddl");
+  for (const auto& cubicles : std::vector<std::vector<std::string>>{{"c1", "c2", "c4", "c5", "c7", "c9"},
+                                                                    {"c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"}}) {
+    PlannerOptions o;
+    o.mode = task::SearchMode::kAnytime;
+    std::vector<double> reported;
+    o.on_plan = [&](const PlanResult& r) { reported.push_back(r.cost); };
+    Solved s = solve(domain, officeProblem(cubicles), table.get(), o);
+    ASSERT_TRUE(s.result.hasPlan());
+    EXPECT_EQ(s.result.status, PlanStatus::kOptimal) << "anytime mode must terminate with a proof";
+    ASSERT_FALSE(reported.empty());
+    for (size_t i = 1; i < reported.size(); ++i) EXPECT_LT(reported[i], reported[i - 1]);
+    EXPECT_NEAR(reported.back(), s.result.cost, 1e-9);
+    EXPECT_NEAR(s.result.cost, bruteForce(*table, cubicles), 1e-6);
+    EXPECT_TRUE(s.validated) << s.validation;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Semantic attachments: context isolation and feasibility
+// ---------------------------------------------------------------------------
+
+TEST(TemporalPlanner, AttachmentContextIsIsolatedBetweenSiblingBranches) {
+  auto table = officeTable();
+  HistoryAttachment att(table.get(), "none", "none");
+  Solved s = solve(readFile(kRoot + "/pddl/office/domain.pddl"), officeProblem({"c2", "c5", "c8"}), &att);
+  ASSERT_EQ(s.result.status, PlanStatus::kOptimal);
+  EXPECT_GT(att.calls, 20) << "the search should have explored sibling branches";
+  EXPECT_EQ(att.violations, 0) << "a call saw a context from another branch";
+  EXPECT_TRUE(s.validated) << s.validation;
+}
+
+TEST(TemporalPlanner, InfeasibleActionBecomesFeasibleInAnotherState) {
+  auto table = officeTable();
+  // Any move into c2 is infeasible until c1 has been visited.
+  HistoryAttachment att(table.get(), "c2", "c1");
+  // Blind search explores every branch cheaper than the optimum, so the move
+  // c3 -> c2 is tried both without (infeasible) and after (feasible) c1.
+  PlannerOptions o;
+  o.heuristic = task::HeuristicKind::kBlind;
+  Solved s = solve(readFile(kRoot + "/pddl/office/domain.pddl"), officeProblem({"c2", "c3"}), &att, o);
+  ASSERT_EQ(s.result.status, PlanStatus::kOptimal) << s.result.message;
+  const auto order = visitOrder(s.result);
+  const auto c1 = std::find(order.begin(), order.end(), "c1"), c2 = std::find(order.begin(), order.end(), "c2");
+  ASSERT_NE(c2, order.end());
+  ASSERT_NE(c1, order.end());
+  EXPECT_LT(c1 - order.begin(), c2 - order.begin());
+  bool both = false;
+  for (const auto& [pair, v] : att.verdicts) both |= v.size() == 2;
+  EXPECT_TRUE(both) << "the same ground move should be infeasible in one state and feasible in another";
+  for (const auto& step : s.result.steps) EXPECT_TRUE(step.feasible);
+  EXPECT_TRUE(s.validated) << s.validation;
+}
+
+TEST(TemporalPlanner, FeasibilityPoliciesDiffer) {
+  auto table = officeTable();
+  const std::string domain = readFile(kRoot + "/pddl/office/domain.pddl");
+  const std::string problem = officeProblem({"c2"});
+  HistoryAttachment a1(table.get(), "c2", "c1");
+  PlannerOptions prune;
+  prune.feasibility = task::FeasibilityPolicy::kPrune;
+  Solved p = solve(domain, problem, &a1, prune);
+  ASSERT_EQ(p.result.status, PlanStatus::kOptimal);
+  EXPECT_EQ(p.result.exitCode(), 0);
+  EXPECT_TRUE(p.validated) << p.validation;
+
+  HistoryAttachment a2(table.get(), "c2", "c1");
+  PlannerOptions check;
+  check.feasibility = task::FeasibilityPolicy::kCheckFinal;
+  Solved c = solve(domain, problem, &a2, check);
+  EXPECT_EQ(c.result.status, PlanStatus::kNoFeasiblePlan);
+  EXPECT_EQ(c.result.exitCode(), 2);
+  EXPECT_NE(c.result.message.find("infeasible"), std::string::npos) << c.result.message;
+  // The rejected optimal plan went straight to c2, cheaper than the feasible one.
+  EXPECT_LT(c.result.cost, p.result.cost);
+}
+
+// ---------------------------------------------------------------------------
+// Plain temporal PDDL, and where POPF falls short
+// ---------------------------------------------------------------------------
+
+namespace {
+// Mending a fuse needs light: it must run inside a match's burning interval.
+const char* kMatchDomain = R"(
+(define (domain matchcellar)
+  (:requirements :typing :durative-actions)
+  (:types match fuse)
+  (:predicates (handfree) (unused ?m - match) (light ?m - match) (mended ?f - fuse))
+  (:durative-action light_match
+    :parameters (?m - match)
+    :duration (= ?duration 8)
+    :condition (at start (unused ?m))
+    :effect (and (at start (not (unused ?m))) (at start (light ?m)) (at end (not (light ?m)))))
+  (:durative-action mend_fuse
+    :parameters (?f - fuse ?m - match)
+    :duration (= ?duration 5)
+    :condition (and (at start (handfree)) (over all (light ?m)))
+    :effect (and (at start (not (handfree))) (at end (mended ?f)) (at end (handfree)))))
+)";
+const char* kMatchProblem = R"(
+(define (problem two-fuses) (:domain matchcellar)
+  (:objects m1 m2 - match f1 f2 - fuse)
+  (:init (handfree) (unused m1) (unused m2))
+  (:goal (and (mended f1) (mended f2)))
+  (:metric minimize (total-time)))
+)";
+}  // namespace
+
+TEST(TemporalPlanner, SolvesPlainTemporalPddlThatNeedsConcurrency) {
+  Solved s = solve(kMatchDomain, kMatchProblem, nullptr);
+  ASSERT_TRUE(s.result.hasPlan()) << s.result.message;
+  EXPECT_TRUE(s.validated) << s.validation;
+  // Each mend runs strictly inside the burning of the match it uses.
+  std::map<std::string, std::pair<double, double>> burning;
+  for (const auto& st : s.result.steps)
+    if (st.action == "light_match") burning[st.args[0]] = {st.start, st.start + st.duration};
+  int mends = 0;
+  for (const auto& st : s.result.steps) {
+    if (st.action != "mend_fuse") continue;
+    ++mends;
+    const auto& b = burning.at(st.args[1]);
+    EXPECT_GT(st.start, b.first);
+    EXPECT_LT(st.start + st.duration, b.second);
+  }
+  EXPECT_EQ(mends, 2);
+  EXPECT_EQ(s.result.status, PlanStatus::kOptimal);
+}
+
+TEST(TemporalPlanner, HandlesStrictSubtypesOfParameterTypes) {
+  // Every object is of a strict subtype of the parameter's type.
+  const char* domain = R"(
+(define (domain sub) (:requirements :typing :durative-actions)
+  (:types place - object room hall - place)
+  (:predicates (at ?p - place) (seen ?p - place))
+  (:durative-action move :parameters (?a ?b - place) :duration (= ?duration 2)
+    :condition (at start (at ?a))
+    :effect (and (at start (not (at ?a))) (at end (at ?b)) (at end (seen ?b)))))
+)";
+  const char* problem = R"(
+(define (problem p) (:domain sub) (:objects r1 r2 - room h - hall)
+  (:init (at h)) (:goal (and (seen r1) (seen r2))))
+)";
+  Solved s = solve(domain, problem, nullptr);
+  ASSERT_TRUE(s.result.hasPlan()) << s.result.message;
+  EXPECT_TRUE(s.validated) << s.validation;
+}
+
+TEST(TemporalPlanner, HandlesNegativePreconditions) {
+  const char* domain = R"(
+(define (domain neg) (:requirements :typing :durative-actions :negative-preconditions)
+  (:types door)
+  (:predicates (locked ?d - door) (open ?d - door) (alarm))
+  (:durative-action open_door :parameters (?d - door) :duration (= ?duration 3)
+    :condition (and (at start (not (locked ?d))) (over all (not (alarm))))
+    :effect (at end (open ?d)))
+  (:durative-action unlock :parameters (?d - door) :duration (= ?duration 1)
+    :condition (at start (locked ?d))
+    :effect (at end (not (locked ?d)))))
+)";
+  const char* problem = R"(
+(define (problem p) (:domain neg) (:objects d1 d2 - door)
+  (:init (locked d1)) (:goal (and (open d1) (open d2))))
+)";
+  Solved s = solve(domain, problem, nullptr);
+  ASSERT_TRUE(s.result.hasPlan()) << s.result.message;
+  EXPECT_TRUE(s.validated) << s.validation;
+}
+
+TEST(TemporalPlanner, UnsolvableProblemsReturnTwoAndTerminate) {
+  // p and q exclude each other; the goal wants both. Relaxed-reachable, so
+  // only an exhausted search proves it.
+  const char* domain = R"(
+(define (domain mutex) (:requirements :durative-actions :negative-preconditions)
+  (:predicates (p) (q))
+  (:durative-action make_p :parameters () :duration (= ?duration 1)
+    :condition (at start (not (p))) :effect (and (at end (p)) (at end (not (q)))))
+  (:durative-action make_q :parameters () :duration (= ?duration 1)
+    :condition (at start (not (q))) :effect (and (at end (q)) (at end (not (p))))))
+)";
+  const char* problem = "(define (problem p) (:domain mutex) (:init) (:goal (and (p) (q))))";
+  for (auto mode : {task::SearchMode::kOptimal, task::SearchMode::kAnytime}) {
+    PlannerOptions o;
+    o.mode = mode;
+    Solved s = solve(domain, problem, nullptr, o);
+    EXPECT_EQ(s.result.status, PlanStatus::kUnsolvable) << s.result.message;
+    EXPECT_EQ(s.result.exitCode(), 2);
+    EXPECT_NE(s.result.message.find("proven unsolvable"), std::string::npos);
+  }
+}
+
+TEST(TemporalPlanner, MemoryLimitStopsCleanlyAndSaysWhy) {
+  auto table = officeTable();
+  PlannerOptions o;
+  o.heuristic = task::HeuristicKind::kBlind;
+  o.memory_limit_mb = 1.0;  // below what the process already uses: the first check stops the search
+  Solved s = solve(readFile(kRoot + "/pddl/office/domain.pddl"),
+                   officeProblem({"c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"}), table.get(), o);
+  EXPECT_EQ(s.result.status, PlanStatus::kMemoryLimit);
+  EXPECT_EQ(s.result.exitCode(), 5);
+  EXPECT_NE(s.result.message.find("memory limit"), std::string::npos);
+  // With a plan already found (anytime), the limit returns it as "best found".
+  PlannerOptions a = o;
+  a.mode = task::SearchMode::kAnytime;
+  a.heuristic = task::HeuristicKind::kLmCut;
+  Solved b = solve(readFile(kRoot + "/pddl/office/domain.pddl"),
+                   officeProblem({"c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"}), table.get(), a);
+  if (b.result.hasPlan()) {
+    EXPECT_EQ(b.result.status, PlanStatus::kBestFound);
+    EXPECT_NE(b.result.message.find("memory limit"), std::string::npos);
+    EXPECT_TRUE(b.validated) << b.validation;
+  } else {
+    EXPECT_EQ(b.result.status, PlanStatus::kMemoryLimit);
+  }
+}
+
+TEST(TemporalPlanner, MissingAttachmentIsAnInputError) {
+  auto domain = pddl::loadDomain(kRoot + "/pddl/office/domain.pddl");
+  ASSERT_TRUE(domain.isOk());
+  auto problem = pddl::loadProblem(kRoot + "/pddl/office/problems/office_c2.pddl", *domain);
+  ASSERT_TRUE(problem.isOk());
+  pddl::GroundingOptions gopt;
+  gopt.indirect_functions = {"external", "bound"};
+  gopt.trigger_functions = {"triggered"};
+  auto gt = pddl::ground(*domain, *problem, gopt);
+  ASSERT_TRUE(gt.isOk()) << gt.status().message();
+  task::TemporalPlanner planner(*gt, nullptr, {});
+  const PlanResult r = planner.solve();
+  EXPECT_EQ(r.status, PlanStatus::kInputError);
+  EXPECT_EQ(r.exitCode(), 3);
+  EXPECT_NE(r.message.find("--attachment"), std::string::npos);
+}
+
+TEST(TemporalPlanner, CorridorWithDoorsValidates) {
+  auto t = std::make_unique<task::TableAttachment>();
+  const std::string path = kRoot + "/pddl/corridor/tables/corridor.yaml";
+  ASSERT_TRUE(t->configure(YAML::LoadFile(path), path).isOk());
+  for (const std::string p : {"corridor_r2_r3", "corridor_rooms_4"}) {
+    Solved s = solve(readFile(kRoot + "/pddl/corridor/domain.pddl"),
+                     readFile(kRoot + "/pddl/corridor/problems/" + p + ".pddl"), t.get());
+    ASSERT_EQ(s.result.status, PlanStatus::kOptimal) << p << ": " << s.result.message;
+    EXPECT_TRUE(s.validated) << s.validation;
+    EXPECT_NEAR(s.validated_metric, s.result.cost, 1e-6);
+  }
+}
