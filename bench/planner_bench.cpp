@@ -1,0 +1,116 @@
+// planner_bench [--reps N] [--csv FILE]
+// The office domain with the `table` attachment for c = 2, 4, 6 and 9
+// cubicles: time to the first plan (anytime mode), time to the optimal plan
+// and to the proof, expansions per second, and expansions with LM-cut against
+// h = 0. Then how close to a -t bound the planner exits. Medians over N runs.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "mptp/pddl/grounding.h"
+#include "mptp/pddl/parser.h"
+#include "mptp/task/table_attachment.h"
+#include "mptp/task/temporal_planner.h"
+
+using namespace mptp;
+
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  int reps = 5;
+  std::string csv = "bench/out/planner_bench.csv";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
+    else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
+  }
+  const std::string root = MPTP_SOURCE_DIR;
+  auto domain = pddl::loadDomain(root + "/pddl/office/domain.pddl");
+  if (!domain) {
+    std::fprintf(stderr, "%s\n", domain.status().message().c_str());
+    return 3;
+  }
+  task::TableAttachment table;
+  const std::string tpath = root + "/pddl/office/tables/office.yaml";
+  if (!table.configure(YAML::LoadFile(tpath), tpath)) return 3;
+  std::ofstream out(csv);
+  out << "c,mode,heuristic,first_plan_s,optimal_s,total_s,cost,expanded,expansions_per_s\n";
+  std::printf("office domain, table attachment, median of %d runs\n", reps);
+  std::printf("%3s | %-22s | %10s | %10s | %10s | %9s | %9s | %12s\n", "c", "search", "first [s]", "optimal [s]",
+              "proof [s]", "cost", "expanded", "expanded/s");
+  std::printf("----+------------------------+------------+------------+------------+-----------+-----------+-------------\n");
+  for (int c : {2, 4, 6, 9}) {
+    auto problem = pddl::loadProblem(root + "/pddl/office/problems/office_c" + std::to_string(c) + ".pddl", *domain);
+    if (!problem) {
+      std::fprintf(stderr, "%s\n", problem.status().message().c_str());
+      return 3;
+    }
+    pddl::GroundingOptions g;
+    g.indirect_functions = table.indirectFunctions();
+    g.trigger_functions = table.triggerFunctions();
+    auto gt = pddl::ground(*domain, *problem, g);
+    if (!gt) return 3;
+    struct Config {
+      const char* name;
+      task::SearchMode mode;
+      task::HeuristicKind h;
+    };
+    for (const Config& cfg : {Config{"A* LM-cut", task::SearchMode::kOptimal, task::HeuristicKind::kLmCut},
+                              Config{"A* h=0", task::SearchMode::kOptimal, task::HeuristicKind::kBlind},
+                              Config{"anytime (h^FF, AWA*)", task::SearchMode::kAnytime, task::HeuristicKind::kLmCut}}) {
+      std::vector<double> first, optimal, total, rate;
+      double cost = 0;
+      long expanded = 0;
+      for (int r = 0; r < reps; ++r) {
+        task::PlannerOptions o;
+        o.mode = cfg.mode;
+        o.heuristic = cfg.h;
+        task::TemporalPlanner planner(*gt, &table, o);
+        const auto res = planner.solve();
+        first.push_back(res.stats.first_plan_seconds);
+        optimal.push_back(res.improvements.empty() ? -1 : res.improvements.back().first);
+        total.push_back(res.stats.total_seconds);
+        rate.push_back(res.stats.expanded / std::max(1e-9, res.stats.total_seconds));
+        cost = res.cost;
+        expanded = res.stats.expanded;
+      }
+      std::printf("%3d | %-22s | %10.4f | %10.4f | %10.4f | %9.3f | %9ld | %12.0f\n", c, cfg.name, median(first),
+                  median(optimal), median(total), cost, expanded, median(rate));
+      out << c << "," << (cfg.mode == task::SearchMode::kOptimal ? "optimal" : "anytime") << ","
+          << (cfg.h == task::HeuristicKind::kBlind ? "blind" : "lmcut") << "," << median(first) << ","
+          << median(optimal) << "," << median(total) << "," << cost << "," << expanded << "," << median(rate) << "\n";
+    }
+  }
+  // Time bound: anytime search with h = 0 on c = 9 so it cannot finish early.
+  std::printf("\n-t bound (anytime, h=0 bound, office c=9): wall-clock exit time\n");
+  std::printf("%10s | %10s | %10s | %s\n", "bound [s]", "exit [s]", "over [ms]", "status");
+  auto problem = pddl::loadProblem(root + "/pddl/office/problems/office_c9.pddl", *domain);
+  pddl::GroundingOptions g;
+  g.indirect_functions = table.indirectFunctions();
+  g.trigger_functions = table.triggerFunctions();
+  auto gt = pddl::ground(*domain, *problem, g);
+  for (double bound : {0.02, 0.05, 0.1, 0.2}) {
+    task::PlannerOptions o;
+    o.mode = task::SearchMode::kAnytime;
+    o.heuristic = task::HeuristicKind::kBlind;
+    o.time_limit = bound;
+    const auto t0 = std::chrono::steady_clock::now();
+    task::TemporalPlanner planner(*gt, &table, o);
+    const auto res = planner.solve();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%10.3f | %10.4f | %10.2f | %s\n", bound, t, (t - bound) * 1000.0, task::planStatusName(res.status));
+  }
+  std::printf("\nCSV: %s\n", csv.c_str());
+  return 0;
+}
