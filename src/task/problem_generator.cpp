@@ -65,6 +65,53 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kOfficeSubse
     {"office_c9", {"c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"}},
 };
 
+/// The office problem collecting from `cubicles`, with the robot in `start`;
+/// documents in `collected` are already collected.
+Result<std::string> officeProblemText(const World& w, const std::string& wf, const std::string& file,
+                                      const std::string& comment, const std::vector<std::string>& wanted,
+                                      const std::string& start, const std::set<std::string>& collected) {
+  const auto starts = regionsOfKind(w, {"start"});
+  const auto cubicles = regionsOfKind(w, {"cubicle"});
+  const auto lifts = regionsOfKind(w, {"lift"});
+  if (starts.size() != 1 || lifts.empty() || cubicles.empty())
+    return Status::inputError(wf + ": the office needs one start region, cubicles and a lift");
+  std::set<std::string> cubicle_names;
+  std::string known;
+  for (const auto* c : cubicles) {
+    cubicle_names.insert(c->name);
+    known += (known.empty() ? "" : ", ") + c->name;
+  }
+  for (const auto& c : wanted)
+    if (!cubicle_names.count(c))
+      return Status::notFound("unknown region '" + c + "': documents are collected from cubicles (" + known + ")");
+  if (!w.findRegion(start)) return Status::notFound("unknown start region '" + start + "'");
+  std::vector<std::string> pending;
+  for (const auto& c : wanted)
+    if (!collected.count(c)) pending.push_back(c);
+  std::ostringstream o;
+  o << header(wf) << "; " << comment << "\n";
+  std::string name = file;
+  std::replace(name.begin(), name.end(), '_', '-');
+  o << "(define (problem " << name << ")\n  (:domain office)\n  (:objects r - robot " << starts[0]->name
+    << " - start";
+  for (const auto* c : cubicles) o << " " << c->name;
+  o << " - cubicle";
+  for (const auto* l : lifts) o << " " << l->name;
+  o << " - lift)\n  (:init (robot_in r " << start << ") (free r)\n";
+  for (const auto& c : collected) o << "    (collected " << c << ")\n";
+  for (const auto* c : cubicles) {
+    const bool get = std::find(pending.begin(), pending.end(), c->name) != pending.end();
+    o << "    (= (get " << c->name << ") " << (get ? 1 : 0) << ")\n";
+  }
+  // (pending) = 0 already implies every document is collected; the explicit
+  // (collected ..) goals say so to the planner's relaxed heuristics too.
+  o << "    (= (pending) " << pending.size() << ") (= (act-cost) 0) (= (goal-trace) 0))\n"
+    << "  (:goal (and (reached " << lifts[0]->name << ")";
+  for (const auto& c : wanted) o << " (collected " << c << ")";
+  o << "))\n  (:metric minimize (act-cost)))\n";
+  return o.str();
+}
+
 Status office(const World& w, const std::string& wf, std::vector<GeneratedFile>* out) {
   const auto starts = regionsOfKind(w, {"start"});
   const auto cubicles = regionsOfKind(w, {"cubicle"});
@@ -75,32 +122,12 @@ Status office(const World& w, const std::string& wf, std::vector<GeneratedFile>*
   std::set<std::string> cubicle_names;
   for (const auto* c : cubicles) cubicle_names.insert(c->name);
   for (const auto& scenario : kOfficeSubsets) {
-    for (const auto& c : scenario.second) {
-      if (!cubicle_names.count(c)) return Status::inputError(wf + ": no cubicle '" + c + "' for " + scenario.first);
-    }
-    std::ostringstream o;
-    o << header(wf) << "; Collect the documents in";
-    for (const auto& c : scenario.second) o << " " << c;
-    o << " and deliver them through the lift.\n";
-    std::string name = scenario.first;
-    std::replace(name.begin(), name.end(), '_', '-');
-    o << "(define (problem " << name << ")\n  (:domain office)\n  (:objects r - robot " << starts[0]->name
-      << " - start";
-    for (const auto* c : cubicles) o << " " << c->name;
-    o << " - cubicle";
-    for (const auto* l : lifts) o << " " << l->name;
-    o << " - lift)\n  (:init (robot_in r " << starts[0]->name << ") (free r)\n";
-    for (const auto* c : cubicles) {
-      const bool get = std::find(scenario.second.begin(), scenario.second.end(), c->name) != scenario.second.end();
-      o << "    (= (get " << c->name << ") " << (get ? 1 : 0) << ")\n";
-    }
-    // (pending) = 0 already implies every document is collected; the explicit
-    // (collected ..) goals say so to the planner's relaxed heuristics too.
-    o << "    (= (pending) " << scenario.second.size() << ") (= (act-cost) 0) (= (goal-trace) 0))\n"
-      << "  (:goal (and (reached " << lifts[0]->name << ")";
-    for (const auto& c : scenario.second) o << " (collected " << c << ")";
-    o << "))\n  (:metric minimize (act-cost)))\n";
-    out->push_back({"pddl/office/problems/" + scenario.first + ".pddl", o.str()});
+    std::string comment = "Collect the documents in";
+    for (const auto& c : scenario.second) comment += " " + c;
+    comment += " and deliver them through the lift.";
+    auto text = officeProblemText(w, wf, scenario.first, comment, scenario.second, starts[0]->name, {});
+    if (!text) return text.status();
+    out->push_back({"pddl/office/problems/" + scenario.first + ".pddl", *text});
   }
   CostTable costs;
   auto places = regionsOfKind(w, {"start", "cubicle", "lift"});
@@ -119,24 +146,32 @@ Status office(const World& w, const std::string& wf, std::vector<GeneratedFile>*
 // Corridor
 // ---------------------------------------------------------------------------
 
-Status corridor(const World& w, const std::string& wf, std::vector<GeneratedFile>* out) {
-  auto rooms = regionsOfKind(w, {"room"});
-  if (rooms.empty()) return Status::inputError(wf + ": the corridor world has no rooms");
+/// Rooms, automatic doors and room-to-room costs of a corridor world.
+struct CorridorModel {
+  std::vector<const Region*> rooms;
+  std::vector<const Door*> automatic;
+  CostTable costs;
+  std::string start;
+};
+
+Result<CorridorModel> corridorModel(const World& w, const std::string& wf) {
+  CorridorModel m;
+  m.rooms = regionsOfKind(w, {"room"});
+  if (m.rooms.empty()) return Status::inputError(wf + ": the corridor world has no rooms");
   std::map<std::string, const Region*> by_name;
   for (const auto& r : w.regions()) by_name[r.name] = &r;
   std::set<std::string> room_names;
-  for (const auto* r : rooms) room_names.insert(r->name);
+  for (const auto* r : m.rooms) room_names.insert(r->name);
   // Human (or open) doors from rooms into corridors: room -> [(corridor, door)].
   std::map<std::string, std::vector<std::pair<std::string, const Door*>>> exits;
-  std::vector<const Door*> automatic;
-  CostTable costs;
+  CostTable& costs = m.costs;
   for (const auto& d : w.doors()) {
     const bool from_room = room_names.count(d.from) > 0, to_room = room_names.count(d.to) > 0;
     if (d.opening == Door::Opening::kAutomatic) {
       if (!from_room || !to_room) {
         return Status::inputError(wf + ": automatic door '" + d.name + "' must join two rooms");
       }
-      automatic.push_back(&d);
+      m.automatic.push_back(&d);
       for (const std::string& r : {d.from, d.to}) {
         const double dist = (by_name[r]->center() - d.center).norm();
         costs[r][d.name] = dist;
@@ -156,8 +191,8 @@ Status corridor(const World& w, const std::string& wf, std::vector<GeneratedFile
       exits[room].push_back({from_room ? d.to : d.from, &d});
     }
   }
-  for (const auto* a : rooms) {
-    for (const auto* b : rooms) {
+  for (const auto* a : m.rooms) {
+    for (const auto* b : m.rooms) {
       if (a == b) continue;
       for (const auto& ea : exits[a->name]) {
         for (const auto& eb : exits[b->name]) {
@@ -170,53 +205,89 @@ Status corridor(const World& w, const std::string& wf, std::vector<GeneratedFile
       }
     }
   }
-  std::string start = w.robot().start_region;
-  if (start.empty()) start = w.regionAt(Vec2(w.robot().start.x(), w.robot().start.y()));
-  if (!room_names.count(start)) return Status::inputError(wf + ": the robot must start in a room, found '" + start + "'");
-  auto problem = [&](const std::string& file, const std::vector<std::string>& goal_rooms, const std::string& what) {
-    std::ostringstream o;
-    o << header(wf) << "; " << what << "\n";
-    std::string name = file;
-    std::replace(name.begin(), name.end(), '_', '-');
-    o << "(define (problem " << name << ")\n  (:domain corridor)\n  (:objects";
-    for (const auto* r : rooms) o << " " << r->name;
-    o << " - room";
-    if (!automatic.empty()) {
-      for (const auto* d : automatic) o << " " << d->name;
-      o << " - door";
+  m.start = w.robot().start_region;
+  if (m.start.empty()) m.start = w.regionAt(Vec2(w.robot().start.x(), w.robot().start.y()));
+  if (!room_names.count(m.start))
+    return Status::inputError(wf + ": the robot must start in a room, found '" + m.start + "'");
+  // Rooms without any pair get an empty row, so that the table lists every room.
+  for (const auto* r : m.rooms) costs[r->name];
+  return m;
+}
+
+/// The corridor problem visiting `goal_rooms` from `start`; `visited` rooms
+/// count as visited already.
+Result<std::string> corridorProblemText(const CorridorModel& m, const std::string& wf, const std::string& file,
+                                        const std::string& comment, const std::vector<std::string>& goal_rooms,
+                                        const std::string& start, const std::set<std::string>& visited) {
+  std::set<std::string> room_names;
+  std::string known;
+  for (const auto* r : m.rooms) {
+    room_names.insert(r->name);
+    known += (known.empty() ? "" : ", ") + r->name;
+  }
+  for (const auto& g : goal_rooms)
+    if (!room_names.count(g)) return Status::notFound("unknown region '" + g + "': the rooms are " + known);
+  if (!room_names.count(start)) return Status::notFound("unknown start room '" + start + "': the rooms are " + known);
+  std::ostringstream o;
+  o << header(wf) << "; " << comment << "\n";
+  std::string name = file;
+  std::replace(name.begin(), name.end(), '_', '-');
+  o << "(define (problem " << name << ")\n  (:domain corridor)\n  (:objects";
+  for (const auto* r : m.rooms) o << " " << r->name;
+  o << " - room";
+  if (!m.automatic.empty()) {
+    for (const auto* d : m.automatic) o << " " << d->name;
+    o << " - door";
+  }
+  o << ")\n  (:init (robot_in " << start << ") (visited " << start << ")";
+  for (const auto& v : visited)
+    if (v != start) o << " (visited " << v << ")";
+  o << " (= (act-cost) 0)\n";
+  for (const auto* a : m.rooms) {
+    for (const auto* b : m.rooms) {
+      if (a == b) continue;
+      auto row = m.costs.find(a->name);
+      if (row != m.costs.end() && row->second.count(b->name)) o << "    (connected " << a->name << " " << b->name << ")\n";
     }
-    o << ")\n  (:init (robot_in " << start << ") (visited " << start << ") (= (act-cost) 0)\n";
-    for (const auto* a : rooms) {
-      for (const auto* b : rooms) {
-        if (a == b) continue;
-        auto row = costs.find(a->name);
-        if (row != costs.end() && row->second.count(b->name)) o << "    (connected " << a->name << " " << b->name << ")\n";
-      }
-    }
-    for (const auto* d : automatic) {
-      o << "    (hasdoor " << d->from << " " << d->name << ") (hasdoor " << d->to << " " << d->name << ")\n";
-    }
-    o << "  )\n  (:goal (and";
-    for (const auto& g : goal_rooms) o << " (visited " << g << ")";
-    o << "))\n  (:metric minimize (act-cost)))\n";
-    out->push_back({"pddl/corridor/problems/" + file + ".pddl", o.str()});
+  }
+  for (const auto* d : m.automatic) {
+    o << "    (hasdoor " << d->from << " " << d->name << ") (hasdoor " << d->to << " " << d->name << ")\n";
+  }
+  o << "  )\n  (:goal (and";
+  for (const auto& g : goal_rooms) o << " (visited " << g << ")";
+  o << "))\n  (:metric minimize (act-cost)))\n";
+  return o.str();
+}
+
+Status corridor(const World& w, const std::string& wf, std::vector<GeneratedFile>* out) {
+  auto model = corridorModel(w, wf);
+  if (!model) return model.status();
+  const CorridorModel& m = *model;
+  auto problem = [&](const std::string& file, const std::vector<std::string>& goal_rooms,
+                     const std::string& what) -> Status {
+    auto text = corridorProblemText(m, wf, file, what, goal_rooms, m.start, {});
+    if (!text) return text.status();
+    out->push_back({"pddl/corridor/problems/" + file + ".pddl", *text});
+    return Status::ok();
   };
+  std::set<std::string> room_names;
+  for (const auto* r : m.rooms) room_names.insert(r->name);
   if (!room_names.count("r2") || !room_names.count("r3")) return Status::inputError(wf + ": rooms r2 and r3 are needed");
-  problem("corridor_r2_r3", {"r2", "r3"}, "Visit r2 and r3 from " + start + ".");
+  Status s = problem("corridor_r2_r3", {"r2", "r3"}, "Visit r2 and r3 from " + m.start + ".");
+  if (!s) return s;
   std::vector<std::string> others;
-  for (const auto* r : rooms) if (r->name != start) others.push_back(r->name);
+  for (const auto* r : m.rooms) if (r->name != m.start) others.push_back(r->name);
   for (std::size_t n = 1; n <= others.size() && n <= 9; ++n) {
     std::vector<std::string> goal(others.begin(), others.begin() + static_cast<long>(n));
-    problem("corridor_rooms_" + std::to_string(n), goal, "|R| = " + std::to_string(n) + ": visit the first " +
-                                                             std::to_string(n) + " rooms after " + start + ".");
+    s = problem("corridor_rooms_" + std::to_string(n), goal, "|R| = " + std::to_string(n) + ": visit the first " +
+                                                             std::to_string(n) + " rooms after " + m.start + ".");
+    if (!s) return s;
   }
-  // Rooms without any pair get an empty row, so that the file lists every room.
-  for (const auto* r : rooms) costs[r->name];
   out->push_back({"pddl/corridor/tables/corridor.yaml",
                   tableYaml(wf,
                             "room -> room through the corridor (centre, door, door, centre), "
                             "room <-> automatic door (centre to door centre)",
-                            costs)});
+                            m.costs)});
   return Status::ok();
 }
 
@@ -255,6 +326,40 @@ Status willow(const World& w, const std::string& wf, std::vector<GeneratedFile>*
 }
 
 }  // namespace
+
+Result<std::string> makeProblem(const world::World& w, const std::string& world_file, const ProblemRequest& req) {
+  std::set<std::string> achieved_args[2];  // collected / visited arguments
+  for (const auto& f : req.achieved) {
+    std::string t = f;
+    t.erase(std::remove(t.begin(), t.end(), '('), t.end());
+    t.erase(std::remove(t.begin(), t.end(), ')'), t.end());
+    std::istringstream is(t);
+    std::string pred, arg, extra;
+    is >> pred >> arg >> extra;
+    if (pred == "collected" && !arg.empty() && extra.empty()) achieved_args[0].insert(arg);
+    else if (pred == "visited" && !arg.empty() && extra.empty()) achieved_args[1].insert(arg);
+    else
+      return Status::inputError("achieved fact '" + f + "': expected (collected <cubicle>) or (visited <room>)");
+  }
+  std::string comment = "Requested goal:";
+  for (const auto& g : req.goal_regions) comment += " " + g;
+  if (w.name() == "office") {
+    const auto starts = regionsOfKind(w, {"start"});
+    const std::string start = req.start_region.empty() ? (starts.empty() ? "" : starts[0]->name) : req.start_region;
+    for (const auto& c : achieved_args[0])
+      if (std::find(req.goal_regions.begin(), req.goal_regions.end(), c) == req.goal_regions.end())
+        return Status::inputError("achieved fact '(collected " + c + ")' is not one of the goal regions");
+    return officeProblemText(w, world_file, "request", comment, req.goal_regions, start, achieved_args[0]);
+  }
+  if (w.name() == "corridor") {
+    auto model = corridorModel(w, world_file);
+    if (!model) return model.status();
+    const std::string start = req.start_region.empty() ? model->start : req.start_region;
+    return corridorProblemText(*model, world_file, "request", comment, req.goal_regions, start, achieved_args[1]);
+  }
+  return Status::inputError("goal regions are supported for the office and corridor worlds, not '" + w.name() +
+                            "': pass a problem instead");
+}
 
 Result<std::vector<GeneratedFile>> generateProblemFiles(const std::string& source_dir) {
   std::vector<GeneratedFile> out;

@@ -24,6 +24,8 @@
 
 #include "mptp/common/status.h"
 
+#include "mptp/world/world.h"
+
 namespace mptp {
 namespace task {
 
@@ -31,6 +33,21 @@ struct GeneratedFile {
   std::string path;     ///< relative to the source directory
   std::string content;
 };
+
+/// @brief A problem asked for by goal regions (the ROS plan service's request).
+struct ProblemRequest {
+  /// office: the cubicles to collect from (then deliver through the lift);
+  /// corridor: the rooms to visit.
+  std::vector<std::string> goal_regions;
+  std::string start_region;           ///< "" = the world's start region
+  std::vector<std::string> achieved;  ///< facts already achieved: "(collected c3)", "(visited r2)"
+};
+
+/// @brief The problem text for `request` in the world's own domain (the
+///        world's name: office or corridor). Unknown regions are kNotFound
+///        errors that list the known ones.
+Result<std::string> makeProblem(const world::World& world, const std::string& world_file,
+                                const ProblemRequest& request);
 
 /// @brief Generates every problem and table file from the worlds under `source_dir`.
 Result<std::vector<GeneratedFile>> generateProblemFiles(const std::string& source_dir);
