@@ -74,6 +74,11 @@ target_compile_options(mptp_core PRIVATE ${MPTP_WARNINGS})
 target_include_directories(mptp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 set(MPTP_CORE_THIRD_PARTY_INCLUDES
   ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+# Only our headers and the third-party ones: directory-wide include
+# directories that catkin adds (e.g. devel/include for generated messages)
+# are dropped from the core.
+set_property(TARGET mptp_core PROPERTY INCLUDE_DIRECTORIES "")
+target_include_directories(mptp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(mptp_core SYSTEM PUBLIC ${MPTP_CORE_THIRD_PARTY_INCLUDES})
 target_link_libraries(mptp_core PUBLIC
   ${OMPL_LIBRARIES} ${BULLET_LIBRARIES} ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils yaml-cpp

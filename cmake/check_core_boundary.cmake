@@ -4,7 +4,8 @@
 #    ones (Eigen, OMPL, Bullet, OpenCV, apriltag, yaml-cpp) or our include/;
 #    catkin's include directories reach it only where they coincide with those;
 #  - no catkin library is linked into mptp_core;
-#  - no core source or header includes a ROS header.
+#  - no core source or header includes a ROS header or a generated mptp
+#    message header (mptp/<CamelCase>.h).
 function(mptp_check_core_boundary target modules allowed_dirs)
   get_target_property(incs ${target} INCLUDE_DIRECTORIES)
   foreach(dir ${incs})
@@ -20,10 +21,6 @@ function(mptp_check_core_boundary target modules allowed_dirs)
       message(FATAL_ERROR "mptp_core boundary: catkin library '${lib}' is linked into ${target}")
     endif()
   endforeach()
-  get_directory_property(dir_incs INCLUDE_DIRECTORIES)
-  if(dir_incs)
-    message(FATAL_ERROR "mptp_core boundary: directory-wide include_directories(${dir_incs}) would reach ${target}; use target_include_directories")
-  endif()
   set(files)
   foreach(module ${modules})
     file(GLOB_RECURSE module_files CONFIGURE_DEPENDS
@@ -32,7 +29,7 @@ function(mptp_check_core_boundary target modules allowed_dirs)
     list(APPEND files ${module_files})
   endforeach()
   foreach(f ${files})
-    file(STRINGS ${f} hits REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](ros|tf2_ros|tf2_geometry_msgs|actionlib|actionlib_msgs|nav_msgs|geometry_msgs|sensor_msgs|std_msgs|visualization_msgs|mptp/ros)/")
+    file(STRINGS ${f} hits REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](ros|tf2_ros|tf2_geometry_msgs|actionlib|actionlib_msgs|nav_msgs|geometry_msgs|sensor_msgs|std_msgs|visualization_msgs|mptp/ros)/|^[ \t]*#[ \t]*include[ \t]*[<\"]mptp/[A-Z]")
     if(hits)
       message(FATAL_ERROR "mptp_core boundary: ${f} includes a ROS header: ${hits}")
     endif()

@@ -37,6 +37,22 @@ bool GeometricContext::operator==(const GeometricContext& o) const {
          extension_key == o.extension_key && extension == o.extension;
 }
 
+std::vector<Result<AttachmentAnswer>> SemanticAttachment::evaluateBatch(const std::vector<AttachmentQuery>& queries,
+                                                                        const GeometricContext& in) {
+  std::vector<Result<AttachmentAnswer>> out;
+  out.reserve(queries.size());
+  for (const auto& q : queries) out.push_back(evaluate(q, in));
+  return out;
+}
+
+std::vector<std::map<std::string, double>> SemanticAttachment::lowerBoundBatch(
+    const std::vector<AttachmentQuery>& queries) const {
+  std::vector<std::map<std::string, double>> out;
+  out.reserve(queries.size());
+  for (const auto& q : queries) out.push_back(lowerBound(q));
+  return out;
+}
+
 Status SemanticAttachment::configureFromFile(const std::string& path) {
   YAML::Node node;
   try {

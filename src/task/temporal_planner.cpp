@@ -205,7 +205,15 @@ class TemporalPlanner::Impl {
 
   // successors
   void successors(const Node& n, std::vector<std::unique_ptr<Node>>* out);
-  std::unique_ptr<Node> applyStart(const Node& n, int a);
+  struct PreparedStart {
+    int action = -1;
+    std::unique_ptr<Node> child;
+    double lb = 0, ub = 0;
+    GroundEffects indirect_effects;
+    AttachmentQuery query;
+  };
+  bool prepareStart(const Node& n, int a, PreparedStart* p);
+  std::unique_ptr<Node> finishStart(const Node& n, PreparedStart& p, const Result<AttachmentAnswer>* ans);
   std::unique_ptr<Node> applyEnd(const Node& n, size_t running_index);
   bool addStep(const Node& parent, Node* child, int action, SnapKind kind, const SnapFootprint& fp,
                int start_point, double dur_lb, double dur_ub, std::shared_ptr<const AttachmentRecord> record,
@@ -367,6 +375,30 @@ Status TemporalPlanner::Impl::setup() {
   std::vector<double> cost(na, 0.0);
   relaxed_end_pre_.resize(na);
   relaxed_end_add_.resize(na);
+  // The attachment's lower bounds, in one batch.
+  std::vector<std::map<std::string, double>> lb_answers(na);
+  if (attachment_ != nullptr) {
+    std::vector<AttachmentQuery> qs;
+    std::vector<size_t> which;
+    for (size_t a = 0; a < na; ++a) {
+      const GroundAction& ga = task_.actions[a];
+      if (!ga.uses_attachment) continue;
+      AttachmentQuery q;
+      q.action = ga.name;
+      q.args = ga.args;
+      for (int tv : ga.trigger_vars) {
+        TriggerAtom t;
+        t.function = task_.variables[static_cast<size_t>(tv)].function;
+        t.args = task_.variables[static_cast<size_t>(tv)].args;
+        t.value = 1.0;
+        q.triggers.push_back(t);
+      }
+      qs.push_back(q);
+      which.push_back(a);
+    }
+    const auto bounds = attachment_->lowerBoundBatch(qs);
+    for (size_t i = 0; i < which.size() && i < bounds.size(); ++i) lb_answers[which[i]] = bounds[i];
+  }
   for (size_t a = 0; a < na; ++a) {
     const GroundAction& ga = task_.actions[a];
     pre[a] = ga.at_start.positive;
@@ -380,20 +412,10 @@ Status TemporalPlanner::Impl::setup() {
     for (int f : ga.at_end.positive)
       if (!contains(relaxed_end_pre_[a], f)) relaxed_end_pre_[a].push_back(f);
     relaxed_end_add_[a] = ga.end_effects.add;
-    // Lower bound on the metric increase.
+    // Lower bound on the metric increase (attachment bounds filled below).
     std::vector<double> lbvars(task_.variables.size(), 0.0);
-    if (ga.uses_attachment && attachment_ != nullptr) {
-      AttachmentQuery q;
-      q.action = ga.name;
-      q.args = ga.args;
-      for (int tv : ga.trigger_vars) {
-        TriggerAtom t;
-        t.function = task_.variables[static_cast<size_t>(tv)].function;
-        t.args = task_.variables[static_cast<size_t>(tv)].args;
-        t.value = 1.0;
-        q.triggers.push_back(t);
-      }
-      const auto lb = attachment_->lowerBound(q);
+    if (ga.uses_attachment && a < lb_answers.size()) {
+      const auto& lb = lb_answers[a];
       for (size_t k = 0; k < indirect_vars_.size(); ++k) {
         auto it = lb.find(indirect_names_[k]);
         lbvars[static_cast<size_t>(indirect_vars_[k])] = it == lb.end() ? 0.0 : std::max(0.0, it->second);
@@ -590,28 +612,29 @@ bool TemporalPlanner::Impl::addStep(const Node& parent, Node* child, int action,
   return true;
 }
 
-std::unique_ptr<Node> TemporalPlanner::Impl::applyStart(const Node& n, int a) {
+bool TemporalPlanner::Impl::prepareStart(const Node& n, int a, PreparedStart* p) {
   const GroundAction& ga = task_.actions[static_cast<size_t>(a)];
   for (const auto& r : n.running)
-    if (r.action == a) return nullptr;  // no self-overlap
-  if (!holds(ga.at_start, n.facts, n.vars, 0.0)) return nullptr;
+    if (r.action == a) return false;  // no self-overlap
+  if (!holds(ga.at_start, n.facts, n.vars, 0.0)) return false;
   // Duration bounds, in the state where it starts.
   double lb = 0.0, ub = std::numeric_limits<double>::infinity();
-  bool reads_duration = false;
   if (ga.durative) {
     for (const auto& d : ga.duration) {
       const double v = d.value.evaluate(n.vars, 0.0);
-      if (!std::isfinite(v)) return nullptr;
+      if (!std::isfinite(v)) return false;
       if (d.comparison == pddl::GroundComparison::kEqual) {
         lb = std::max(lb, v);
         ub = std::min(ub, v);
-      } else if (d.comparison == pddl::GroundComparison::kGreaterEqual || d.comparison == pddl::GroundComparison::kGreater) {
+      } else if (d.comparison == pddl::GroundComparison::kGreaterEqual ||
+                 d.comparison == pddl::GroundComparison::kGreater) {
         lb = std::max(lb, v);
       } else {
         ub = std::min(ub, v);
       }
     }
-    if (lb > ub + 1e-9) return nullptr;
+    if (lb > ub + 1e-9) return false;
+    bool reads_duration = false;
     for (const GroundEffects* e : {&ga.start_effects, &ga.end_effects})
       for (const auto& ne : e->numeric)
         for (const auto& nd : ne.value.nodes) reads_duration |= nd.op == NumericExpr::Op::kDuration;
@@ -621,55 +644,64 @@ std::unique_ptr<Node> TemporalPlanner::Impl::applyStart(const Node& n, int a) {
           for (const auto& nd : ex->nodes) reads_duration |= nd.op == NumericExpr::Op::kDuration;
     // Effects that read ?duration fix it at its lower bound, so the printed
     // schedule and the effects agree.
-    if (reads_duration || !std::isfinite(ub)) ub = std::isfinite(ub) && !reads_duration ? ub : (reads_duration ? lb : ub);
+    if (reads_duration) ub = lb;
   }
-  auto child = std::make_unique<Node>();
+  p->action = a;
+  p->lb = lb;
+  p->ub = ub;
+  p->child = std::make_unique<Node>();
+  Node* child = p->child.get();
   child->facts = n.facts;
   child->vars = n.vars;
   child->running = n.running;
   child->context = n.context;
   child->has_infeasible = n.has_infeasible;
-  const double g_before = metricValue(n.vars, 0.0);
-
   // Effects that do not read indirect values first: they set the trigger atoms.
-  GroundEffects plain, indirect_effects;
+  GroundEffects plain;
   plain.add = ga.start_effects.add;
   plain.del = ga.start_effects.del;
-  for (const auto& ne : ga.start_effects.numeric) (ne.uses_indirect ? indirect_effects : plain).numeric.push_back(ne);
-  applyEffects(plain, n.vars, lb, child.get());
-
-  std::vector<double> indirect(indirect_vars_.size(), 0.0);
-  std::shared_ptr<AttachmentRecord> record;
+  for (const auto& ne : ga.start_effects.numeric) (ne.uses_indirect ? p->indirect_effects : plain).numeric.push_back(ne);
+  applyEffects(plain, n.vars, lb, child);
   if (ga.uses_attachment) {
-    AttachmentQuery q;
-    q.action = ga.name;
-    q.args = ga.args;
+    p->query.action = ga.name;
+    p->query.args = ga.args;
     for (int tv : ga.trigger_vars) {
       TriggerAtom t;
       t.function = task_.variables[static_cast<size_t>(tv)].function;
       t.args = task_.variables[static_cast<size_t>(tv)].args;
       t.value = child->vars[static_cast<size_t>(tv)];
-      q.triggers.push_back(t);
+      p->query.triggers.push_back(t);
     }
-    const auto c0 = Clock::now();
-    Result<AttachmentAnswer> ans = attachment_->evaluate(q, n.context);
-    stats_.attachment_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
-    ++stats_.attachment_calls;
-    if (!ans) {
+  }
+  return true;
+}
+
+std::unique_ptr<Node> TemporalPlanner::Impl::finishStart(const Node& n, PreparedStart& p,
+                                                         const Result<AttachmentAnswer>* ans) {
+  const int a = p.action;
+  const GroundAction& ga = task_.actions[static_cast<size_t>(a)];
+  std::unique_ptr<Node> child = std::move(p.child);
+  const double lb = p.lb, ub = p.ub;
+  const double g_before = metricValue(n.vars, 0.0);
+  std::vector<double> indirect(indirect_vars_.size(), 0.0);
+  std::shared_ptr<AttachmentRecord> record;
+  if (ga.uses_attachment) {
+    if (ans == nullptr || !ans->isOk()) {
       // An error in the module for this action: report it once, treat the action as inapplicable here.
       if (message_.empty())
         message_ = "attachment '" + attachment_->name() + "' failed on " + ga.toString() + ": " +
-                   ans.status().message();
+                   (ans == nullptr ? std::string("no answer") : ans->status().message());
       ++stats_.infeasible_pruned;
       unsafe_pruning_ = true;
       return nullptr;
     }
+    const AttachmentAnswer& answer = ans->value();
     record = std::make_shared<AttachmentRecord>();
-    record->values = ans->values;
-    record->motion_plan = ans->motion_plan;
-    record->feasible = ans->feasible;
-    record->reason = ans->reason;
-    if (!ans->feasible) {
+    record->values = answer.values;
+    record->motion_plan = answer.motion_plan;
+    record->feasible = answer.feasible;
+    record->reason = answer.reason;
+    if (!answer.feasible) {
       if (opt_.feasibility == FeasibilityPolicy::kPrune) {
         ++stats_.infeasible_pruned;
         unsafe_pruning_ = true;
@@ -678,14 +710,14 @@ std::unique_ptr<Node> TemporalPlanner::Impl::applyStart(const Node& n, int a) {
       child->has_infeasible = true;
     }
     for (size_t k = 0; k < indirect_vars_.size(); ++k) {
-      auto it = ans->values.find(indirect_names_[k]);
-      indirect[k] = it == ans->values.end() ? 0.0 : it->second;
+      auto it = answer.values.find(indirect_names_[k]);
+      indirect[k] = it == answer.values.end() ? 0.0 : it->second;
       if (indirect[k] < 0) metric_monotone_ = false;  // negative motion costs void the optimality proof
     }
-    child->context = ans->successor;
+    child->context = answer.successor;
   }
-  if (!indirect_effects.numeric.empty()) applyEffects(indirect_effects, withIndirect(n.vars, indirect), lb, child.get());
-
+  if (!p.indirect_effects.numeric.empty())
+    applyEffects(p.indirect_effects, withIndirect(n.vars, indirect), lb, child.get());
   if (ga.durative) {
     if (!holds(ga.over_all, child->facts, withIndirect(child->vars, indirect), lb)) return nullptr;
   }
@@ -742,8 +774,35 @@ void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_pt
   out->clear();
   for (size_t ri = 0; ri < n.running.size(); ++ri)
     if (auto c = applyEnd(n, ri)) out->push_back(std::move(c));
-  for (size_t a = 0; a < task_.actions.size(); ++a)
-    if (auto c = applyStart(n, static_cast<int>(a))) out->push_back(std::move(c));
+  // Starts: prepared first, so that the attachment answers all of this
+  // state's queries in one batch (one round trip for a remote module).
+  std::vector<PreparedStart> prepared;
+  std::vector<AttachmentQuery> queries;
+  std::vector<int> query_of;
+  for (size_t a = 0; a < task_.actions.size(); ++a) {
+    PreparedStart p;
+    if (!prepareStart(n, static_cast<int>(a), &p)) continue;
+    if (task_.actions[a].uses_attachment) {
+      query_of.push_back(static_cast<int>(queries.size()));
+      queries.push_back(p.query);
+    } else {
+      query_of.push_back(-1);
+    }
+    prepared.push_back(std::move(p));
+  }
+  std::vector<Result<AttachmentAnswer>> answers;
+  if (!queries.empty() && attachment_ != nullptr) {
+    const auto c0 = Clock::now();
+    answers = attachment_->evaluateBatch(queries, n.context);
+    stats_.attachment_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
+    stats_.attachment_calls += static_cast<long>(queries.size());
+  }
+  for (size_t i = 0; i < prepared.size(); ++i) {
+    const int qi = query_of[i];
+    const Result<AttachmentAnswer>* ans =
+        qi >= 0 && static_cast<size_t>(qi) < answers.size() ? &answers[static_cast<size_t>(qi)] : nullptr;
+    if (auto c = finishStart(n, prepared[i], ans)) out->push_back(std::move(c));
+  }
   stats_.generated += static_cast<long>(out->size());
 }
 

@@ -104,6 +104,14 @@ class SemanticAttachment {
   /// @brief Evaluates one starting action from context `in`.
   virtual Result<AttachmentAnswer> evaluate(const AttachmentQuery& query,
                                             const GeometricContext& in) = 0;
+  /// @brief Evaluates several actions starting from the same context (a
+  ///        search state's successors); one round trip for remote modules.
+  ///        The default calls evaluate() for each.
+  virtual std::vector<Result<AttachmentAnswer>> evaluateBatch(const std::vector<AttachmentQuery>& queries,
+                                                              const GeometricContext& in);
+  /// @brief lowerBound() for several queries; the default calls it for each.
+  virtual std::vector<std::map<std::string, double>> lowerBoundBatch(
+      const std::vector<AttachmentQuery>& queries) const;
   /// @brief The context of the initial state (e.g. the robot's start node and
   ///        belief); empty by default.
   virtual GeometricContext initialContext() const { return GeometricContext(); }

@@ -1,0 +1,68 @@
+/**
+ * @file task_planner_server.h
+ * @brief task_planner_node's logic: serves ~plan (mptp/PlanTask) with the
+ *        core's TemporalPlanner, publishes the last plan latched (~last_plan,
+ *        mptp/TaskMotionPlan; ~plan_path, nav_msgs/Path), and calls the
+ *        motion module in-process or through belief_prm_node's ~motion_cost
+ *        service (attachment_transport: service).
+ */
+#ifndef MPTP_ROS_TASK_PLANNER_SERVER_H
+#define MPTP_ROS_TASK_PLANNER_SERVER_H
+
+#include <mptp/PlanTask.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "mptp/common/status.h"
+#include "mptp/task/semantic_attachment.h"
+#include "mptp/world/world.h"
+
+namespace mptp {
+namespace ros_adapter {
+
+/// @brief The node's parameters (config/task_planner.yaml documents each).
+struct TaskPlannerOptions {
+  std::string world_file = "config/worlds/office.yaml";
+  std::string domain_file = "pddl/office/domain.pddl";
+  std::string attachment = "belief_prm";
+  std::string attachment_config = "config/belief_prm.yaml";
+  std::string attachment_transport = "in_process";  ///< in_process | service
+  std::string motion_service = "/belief_prm/motion_cost";
+  std::string cost_mode;  ///< "" = the attachment configuration's
+  std::string frame_id = "map";
+  double time_limit = 60.0;
+  double memory_limit_mb = 4000.0;
+  double epsilon = 0.01;
+  std::string feasibility = "prune";
+  int seed = -1;  ///< >= 0 overrides the attachment's seed
+};
+
+/// @brief Reads the options from the private node handle.
+TaskPlannerOptions readTaskPlannerOptions(const ros::NodeHandle& pnh);
+
+class TaskPlannerServer {
+ public:
+  TaskPlannerServer(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// @brief Loads the world and the default attachment and advertises ~plan.
+  Status start();
+  /// @brief The service callback; always returns true (errors are in status/message).
+  bool plan(mptp::PlanTask::Request& req, mptp::PlanTask::Response& res);
+
+ private:
+  Result<task::SemanticAttachment*> attachmentFor(const std::string& cost_mode);
+  ros::NodeHandle nh_, pnh_;
+  TaskPlannerOptions opt_;
+  world::World world_;
+  std::string world_path_;
+  std::map<std::string, std::unique_ptr<task::SemanticAttachment>> attachments_;  ///< by cost mode
+  ros::ServiceServer service_;
+  ros::Publisher plan_pub_, path_pub_;
+};
+
+}  // namespace ros_adapter
+}  // namespace mptp
+
+#endif  // MPTP_ROS_TASK_PLANNER_SERVER_H

@@ -1,0 +1,8 @@
+# Search statistics of one planning call.
+int64 expanded
+int64 generated
+int64 attachment_calls
+float64 attachment_seconds    # [s] spent in the motion module
+float64 first_plan_seconds    # [s]; -1 if no plan
+float64 total_seconds         # [s]
+float64 peak_memory_mb

@@ -1,0 +1,209 @@
+#include "mptp/ros/task_planner_server.h"
+
+#include <mptp/TaskMotionPlan.h>
+#include <nav_msgs/Path.h>
+
+#include <exception>
+
+#include "mptp/pddl/grounding.h"
+#include "mptp/pddl/parser.h"
+#include "mptp/ros/params.h"
+#include "mptp/ros/plan_conversions.h"
+#include "mptp/ros/service_attachment.h"
+#include "mptp/task/attachment_config.h"
+#include "mptp/task/problem_generator.h"
+#include "mptp/task/temporal_planner.h"
+
+namespace mptp {
+namespace ros_adapter {
+
+TaskPlannerOptions readTaskPlannerOptions(const ros::NodeHandle& pnh) {
+  TaskPlannerOptions o;
+  readParam(pnh, "world_file", o.world_file);
+  readParam(pnh, "domain_file", o.domain_file);
+  readParam(pnh, "attachment", o.attachment);
+  readParam(pnh, "attachment_config", o.attachment_config);
+  readParam(pnh, "attachment_transport", o.attachment_transport);
+  readParam(pnh, "motion_service", o.motion_service);
+  readParam(pnh, "cost_mode", o.cost_mode);
+  readParam(pnh, "frame_id", o.frame_id);
+  readParam(pnh, "time_limit", o.time_limit);
+  readParam(pnh, "memory_limit_mb", o.memory_limit_mb);
+  readParam(pnh, "epsilon", o.epsilon);
+  readParam(pnh, "feasibility", o.feasibility);
+  readParam(pnh, "seed", o.seed);
+  return o;
+}
+
+TaskPlannerServer::TaskPlannerServer(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), opt_(readTaskPlannerOptions(pnh)) {}
+
+Status TaskPlannerServer::start() {
+  if (opt_.attachment_transport != "in_process" && opt_.attachment_transport != "service")
+    return Status::inputError("~attachment_transport must be in_process or service, found '" +
+                              opt_.attachment_transport + "'");
+  if (opt_.feasibility != "prune" && opt_.feasibility != "check_final")
+    return Status::inputError("~feasibility must be prune or check_final, found '" + opt_.feasibility + "'");
+  world_path_ = resolvePackagePath(opt_.world_file);
+  auto w = world::World::load(world_path_);
+  if (!w) return w.status();
+  world_ = std::move(w).value();
+  auto a = attachmentFor("");
+  if (!a) return a.status();
+  plan_pub_ = pnh_.advertise<mptp::TaskMotionPlan>("last_plan", 1, /*latch=*/true);
+  path_pub_ = pnh_.advertise<nav_msgs::Path>("plan_path", 1, /*latch=*/true);
+  service_ = pnh_.advertiseService("plan", &TaskPlannerServer::plan, this);
+  ROS_INFO("task_planner: world '%s', domain %s, attachment '%s' (%s), serving %s", world_.name().c_str(),
+           opt_.domain_file.c_str(), opt_.attachment.c_str(), opt_.attachment_transport.c_str(),
+           service_.getService().c_str());
+  return Status::ok();
+}
+
+Result<task::SemanticAttachment*> TaskPlannerServer::attachmentFor(const std::string& cost_mode) {
+  const std::string mode = cost_mode.empty() ? opt_.cost_mode : cost_mode;
+  auto it = attachments_.find(mode);
+  if (it != attachments_.end()) return it->second.get();
+  std::vector<std::string> overrides;
+  if (!mode.empty()) overrides.push_back("cost_mode=" + mode);
+  if (opt_.seed >= 0) overrides.push_back("seed=" + std::to_string(opt_.seed));
+  overrides.push_back("world_file=" + world_path_);
+  std::unique_ptr<task::SemanticAttachment> att;
+  if (opt_.attachment_transport == "service") {
+    auto made = makeServiceAttachment(nh_, opt_.motion_service, opt_.attachment,
+                                      resolvePackagePath(opt_.attachment_config), overrides, mode);
+    if (!made) return made.status();
+    att = std::move(made).value();
+  } else {
+    // The table attachment has no world_file or cost_mode key.
+    if (opt_.attachment == "table") overrides.clear();
+    auto made = task::makeAttachment(opt_.attachment, resolvePackagePath(opt_.attachment_config), overrides);
+    if (!made) return made.status();
+    att = std::move(made).value();
+  }
+  task::SemanticAttachment* raw = att.get();
+  attachments_[mode] = std::move(att);
+  return raw;
+}
+
+namespace {
+void fail(mptp::PlanTask::Response& res, int code, const std::string& message) {
+  res.status = code;
+  res.message = message;
+  res.plan.status = code;
+  res.plan.message = message;
+  ROS_WARN("task_planner: request refused (status %d): %s", code, message.c_str());
+}
+}  // namespace
+
+bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Response& res) {
+  try {
+    if (req.time_limit < 0) {
+      fail(res, 3, "time_limit must be >= 0 s (0 = the node's default), got " + std::to_string(req.time_limit));
+      return true;
+    }
+    // The domain.
+    Result<pddl::Domain> domain = Status::inputError("no domain");
+    if (!req.domain_text.empty()) domain = pddl::parseDomain(req.domain_text, "<request domain_text>");
+    else domain = pddl::loadDomain(resolvePackagePath(req.domain_path.empty() ? opt_.domain_file : req.domain_path));
+    if (!domain) {
+      fail(res, 3, domain.status().message());
+      return true;
+    }
+    // The start belief, if given.
+    task::GeometricContext start_ctx;
+    bool have_start = false;
+    std::string start_region;
+    if (req.use_start_belief) {
+      const task::Waypoint w = fromPoseWithCovariance(req.start_belief);
+      start_ctx.mean = {w.x, w.y, w.theta};
+      start_ctx.covariance = w.covariance;
+      start_ctx.roadmap_node = -1;
+      start_region = world_.regionAt(world::Vec2(w.x, w.y));
+      start_ctx.location = start_region;
+      have_start = true;
+      if (!world_.isPointFree(world::Vec2(w.x, w.y), 0.0)) {
+        fail(res, 3, "start_belief (" + std::to_string(w.x) + ", " + std::to_string(w.y) + ") is not in free space");
+        return true;
+      }
+    }
+    // The problem.
+    Result<pddl::Problem> problem = Status::inputError("no problem");
+    if (!req.problem_text.empty() || !req.problem_path.empty()) {
+      if (!req.achieved_facts.empty()) {
+        fail(res, 3, "achieved_facts are supported with goal_regions; for a given problem, put them in its :init");
+        return true;
+      }
+      problem = !req.problem_text.empty() ? pddl::parseProblem(req.problem_text, "<request problem_text>", *domain)
+                                          : pddl::loadProblem(resolvePackagePath(req.problem_path), *domain);
+    } else if (!req.goal_regions.empty()) {
+      task::ProblemRequest pr;
+      pr.goal_regions = req.goal_regions;
+      pr.achieved = req.achieved_facts;
+      if (have_start) {
+        if (start_region.empty()) {
+          fail(res, 3, "start_belief lies in no region of world '" + world_.name() + "'");
+          return true;
+        }
+        pr.start_region = start_region;
+      }
+      auto text = task::makeProblem(world_, world_path_, pr);
+      if (!text) {
+        fail(res, 3, text.status().message());
+        return true;
+      }
+      problem = pddl::parseProblem(*text, "<generated problem>", *domain);
+    } else {
+      fail(res, 3, "no problem: give problem_path, problem_text or goal_regions");
+      return true;
+    }
+    if (!problem) {
+      fail(res, 3, problem.status().message());
+      return true;
+    }
+    auto att = attachmentFor(req.cost_mode);
+    if (!att) {
+      fail(res, 3, att.status().message());
+      return true;
+    }
+    task::SemanticAttachment* attachment = *att;
+    pddl::GroundingOptions gopt;
+    gopt.indirect_functions = attachment->indirectFunctions();
+    gopt.trigger_functions = attachment->triggerFunctions();
+    auto gt = pddl::ground(*domain, *problem, gopt);
+    if (!gt) {
+      fail(res, 3, gt.status().message());
+      return true;
+    }
+    task::PlannerOptions po;
+    po.mode = req.anytime ? task::SearchMode::kAnytime : task::SearchMode::kOptimal;
+    po.time_limit = req.time_limit > 0 ? req.time_limit : opt_.time_limit;
+    po.memory_limit_mb = opt_.memory_limit_mb;
+    po.epsilon = opt_.epsilon;
+    po.feasibility = opt_.feasibility == "check_final" ? task::FeasibilityPolicy::kCheckFinal
+                                                       : task::FeasibilityPolicy::kPrune;
+    po.initial_context = attachment->initialContext();
+    if (have_start) {
+      po.initial_context.mean = start_ctx.mean;
+      po.initial_context.covariance = start_ctx.covariance;
+      po.initial_context.roadmap_node = -1;
+      po.initial_context.location = start_ctx.location;
+    }
+    task::TemporalPlanner planner(*gt, attachment, po);
+    const task::PlanResult result = planner.solve();
+    res.plan = toMessage(result, opt_.frame_id);
+    res.status = result.exitCode();
+    res.message = std::string(task::planStatusName(result.status)) + ": " + result.message;
+    ROS_INFO("task_planner: %s, cost %.3f, %zu steps, %.3f s", task::planStatusName(result.status), result.cost,
+             result.steps.size(), result.stats.total_seconds);
+    if (result.hasPlan()) {
+      plan_pub_.publish(res.plan);
+      path_pub_.publish(toPath(result, opt_.frame_id));
+    }
+  } catch (const std::exception& e) {
+    fail(res, 3, std::string("internal error while planning: ") + e.what());
+  }
+  return true;
+}
+
+}  // namespace ros_adapter
+}  // namespace mptp
