@@ -1,0 +1,142 @@
+/**
+ * @file path_follower.h
+ * @brief Follows a sequence of waypoints (x, y, theta) by steering on the
+ *        current pose *estimate* (issue 5): turn in place towards the next
+ *        waypoint when the heading error is large, then drive with
+ *        proportional heading control towards a look-ahead point on the
+ *        straight segment (the planner's edges are straight lines), slowing
+ *        down before waypoints that need a stop; optional final orientation
+ *        alignment; blocked detection; optional local reactive avoidance.
+ *
+ * ROS-free and clock-free: every update() gets the estimate and the time, so
+ * the same object runs in the ROS executor node and in Monte Carlo programs.
+ */
+#ifndef MPTP_EXECUTION_PATH_FOLLOWER_H
+#define MPTP_EXECUTION_PATH_FOLLOWER_H
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mptp/common/status.h"
+
+namespace mptp {
+namespace execution {
+
+/// @brief Parameters (config/path_follower.yaml documents units and defaults).
+struct PathFollowerOptions {
+  double max_linear_speed = 0.4;        ///< [m/s]
+  double min_linear_speed = 0.05;       ///< floor while driving towards a waypoint [m/s]
+  double max_angular_speed = 1.2;       ///< [rad/s]
+  double min_angular_speed = 0.15;      ///< floor while turning in place [rad/s]
+  double max_linear_accel = 0.8;        ///< ramp of the commanded speed [m/s^2]
+  double decel = 0.5;                   ///< planned braking before stops [m/s^2]
+  double heading_gain = 2.0;            ///< w = gain * heading error [1/s]
+  double turn_in_place_threshold = 0.6; ///< |heading error| above which it stops and turns [rad]
+  double drive_threshold = 0.15;        ///< |heading error| below which it drives again [rad]
+  double lookahead = 0.4;               ///< look-ahead along the segment [m]
+  double waypoint_tolerance = 0.15;     ///< intermediate waypoint reached within [m]
+  double goal_tolerance = 0.08;         ///< final waypoint reached within [m]
+  bool align_final_heading = true;      ///< turn to the final waypoint's theta at the end
+  double yaw_tolerance = 0.08;          ///< final alignment tolerance [rad]
+  double stuck_timeout = 8.0;           ///< no progress for this long -> blocked [s]
+  double progress_distance = 0.05;      ///< distance gain that counts as progress [m]
+  double progress_angle = 0.1;          ///< heading gain that counts as progress (turning) [rad]
+  // Local reactive avoidance (used only when obstacle points are given).
+  double robot_radius = 0.18;           ///< [m]
+  double avoid_margin = 0.1;            ///< extra lateral clearance of the corridor ahead [m]
+  double stop_distance = 0.1;           ///< gap ahead at which it stops [m]
+  double slowdown_distance = 0.8;       ///< gap ahead at which slowing starts [m]
+  double avoid_influence = 0.7;         ///< obstacle points nearer than this steer [m]
+  double avoid_gain = 0.8;              ///< steering per unit obstacle weight [rad/s]
+  double avoid_filter_time = 0.4;       ///< low-pass time constant of avoidance steering [s]
+  double avoid_release_time = 1.0;      ///< obstacle-free time before the side choice is dropped [s]
+};
+
+/// @brief Checks ranges; kInputError on the first bad value.
+Status validatePathFollowerOptions(const PathFollowerOptions& options);
+/// @brief Loads options from YAML (format: config/path_follower.yaml; every
+///        key optional; unknown keys are errors).
+Result<PathFollowerOptions> loadPathFollowerOptions(const std::string& path);
+Result<PathFollowerOptions> parsePathFollowerOptions(const std::string& yaml_text,
+                                                     const std::string& source_name);
+
+/// @brief What the follower is doing.
+enum class FollowStatus {
+  kIdle,      ///< no path
+  kRunning,   ///< following
+  kReached,   ///< final waypoint (and heading, if aligning) reached; commands zero
+  kBlocked,   ///< no progress for stuck_timeout; commands zero until a new path
+};
+
+/// @brief Name of a status ("running", ...).
+const char* followStatusName(FollowStatus s);
+
+/// @brief One control output.
+struct FollowCommand {
+  double v = 0.0;  ///< [m/s]
+  double w = 0.0;  ///< [rad/s]
+  FollowStatus status = FollowStatus::kIdle;
+};
+
+class PathFollower {
+ public:
+  explicit PathFollower(const PathFollowerOptions& options = PathFollowerOptions{});
+
+  /**
+   * @brief Starts following `waypoints` (x [m], y [m], theta [rad]) from
+   *        `start` (the current estimate), at time `now` [s]. Theta of an
+   *        intermediate waypoint is ignored; the final one's is used when
+   *        align_final_heading. kInputError for an empty path or non-finite values.
+   */
+  Status setPath(const std::vector<Eigen::Vector3d>& waypoints, const Eigen::Vector3d& start,
+                 double now);
+  /// @brief Stops following (status kIdle).
+  void cancel();
+
+  /**
+   * @brief One control tick.
+   * @param estimate the current pose estimate (map frame)
+   * @param now time [s] (monotonic; sim time in simulation)
+   * @param obstacles optional obstacle points in the robot frame (x ahead,
+   *        y left) [m], e.g. a range scan; nullptr disables avoidance
+   */
+  FollowCommand update(const Eigen::Vector3d& estimate, double now,
+                       const std::vector<Eigen::Vector2d>* obstacles = nullptr);
+
+  FollowStatus status() const { return status_; }
+  /// @brief Index of the waypoint being approached (== size() when done).
+  size_t currentWaypoint() const { return index_; }
+  /// @brief Why it is blocked / what it does, for logs.
+  const std::string& statusMessage() const { return message_; }
+  const PathFollowerOptions& options() const { return options_; }
+
+ private:
+  FollowCommand stop(FollowStatus s, const std::string& why);
+  double avoidance(const std::vector<Eigen::Vector2d>& pts, double dt, double* speed_factor);
+  void resetProgress(double now);
+
+  PathFollowerOptions options_;
+  std::vector<Eigen::Vector3d> waypoints_;
+  Eigen::Vector3d segment_start_ = Eigen::Vector3d::Zero();
+  size_t index_ = 0;
+  FollowStatus status_ = FollowStatus::kIdle;
+  std::string message_;
+  bool turning_ = true;
+  bool aligning_ = false;
+  double last_time_ = 0.0;
+  double last_v_ = 0.0;
+  // progress monitoring
+  double progress_time_ = 0.0;
+  double best_distance_ = 0.0;
+  double best_heading_error_ = 0.0;
+  // avoidance state
+  double avoid_w_ = 0.0;
+  int avoid_side_ = 0;  ///< +1 steer left, -1 right, 0 none chosen
+  double clear_since_ = 0.0;
+};
+
+}  // namespace execution
+}  // namespace mptp
+
+#endif  // MPTP_EXECUTION_PATH_FOLLOWER_H

@@ -1,0 +1,301 @@
+#include "mptp/execution/path_follower.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "mptp/belief/angles.h"
+
+namespace mptp {
+namespace execution {
+
+using belief::wrapAngle;
+
+const char* followStatusName(FollowStatus s) {
+  switch (s) {
+    case FollowStatus::kIdle: return "idle";
+    case FollowStatus::kRunning: return "running";
+    case FollowStatus::kReached: return "reached";
+    case FollowStatus::kBlocked: return "blocked";
+  }
+  return "unknown";
+}
+
+Status validatePathFollowerOptions(const PathFollowerOptions& o) {
+  const std::pair<const char*, double> positive[] = {
+      {"max_linear_speed", o.max_linear_speed}, {"max_angular_speed", o.max_angular_speed},
+      {"max_linear_accel", o.max_linear_accel}, {"decel", o.decel},
+      {"heading_gain", o.heading_gain}, {"turn_in_place_threshold", o.turn_in_place_threshold},
+      {"waypoint_tolerance", o.waypoint_tolerance}, {"goal_tolerance", o.goal_tolerance},
+      {"yaw_tolerance", o.yaw_tolerance}, {"stuck_timeout", o.stuck_timeout},
+      {"robot_radius", o.robot_radius}, {"slowdown_distance", o.slowdown_distance},
+      {"avoid_influence", o.avoid_influence}};
+  for (const auto& kv : positive)
+    if (!(kv.second > 0.0)) return Status::inputError(std::string(kv.first) + " must be > 0");
+  const std::pair<const char*, double> non_negative[] = {
+      {"min_linear_speed", o.min_linear_speed}, {"min_angular_speed", o.min_angular_speed},
+      {"drive_threshold", o.drive_threshold}, {"lookahead", o.lookahead},
+      {"progress_distance", o.progress_distance}, {"progress_angle", o.progress_angle},
+      {"avoid_margin", o.avoid_margin}, {"stop_distance", o.stop_distance},
+      {"avoid_gain", o.avoid_gain}, {"avoid_filter_time", o.avoid_filter_time},
+      {"avoid_release_time", o.avoid_release_time}};
+  for (const auto& kv : non_negative)
+    if (!(kv.second >= 0.0)) return Status::inputError(std::string(kv.first) + " must be >= 0");
+  if (o.min_linear_speed > o.max_linear_speed)
+    return Status::inputError("min_linear_speed must be <= max_linear_speed");
+  if (o.min_angular_speed > o.max_angular_speed)
+    return Status::inputError("min_angular_speed must be <= max_angular_speed");
+  if (o.drive_threshold >= o.turn_in_place_threshold)
+    return Status::inputError("drive_threshold must be < turn_in_place_threshold (hysteresis)");
+  if (o.stop_distance >= o.slowdown_distance)
+    return Status::inputError("stop_distance must be < slowdown_distance");
+  return Status::ok();
+}
+
+Result<PathFollowerOptions> parsePathFollowerOptions(const std::string& text,
+                                                     const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return Status::inputError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " +
+                              e.msg);
+  }
+  PathFollowerOptions o;
+  if (root.IsNull()) return o;
+  if (!root.IsMap()) return Status::inputError(source + ": expected a map of options");
+  std::map<std::string, double*> numbers = {
+      {"max_linear_speed", &o.max_linear_speed}, {"min_linear_speed", &o.min_linear_speed},
+      {"max_angular_speed", &o.max_angular_speed}, {"min_angular_speed", &o.min_angular_speed},
+      {"max_linear_accel", &o.max_linear_accel}, {"decel", &o.decel},
+      {"heading_gain", &o.heading_gain}, {"turn_in_place_threshold", &o.turn_in_place_threshold},
+      {"drive_threshold", &o.drive_threshold}, {"lookahead", &o.lookahead},
+      {"waypoint_tolerance", &o.waypoint_tolerance}, {"goal_tolerance", &o.goal_tolerance},
+      {"yaw_tolerance", &o.yaw_tolerance}, {"stuck_timeout", &o.stuck_timeout},
+      {"progress_distance", &o.progress_distance}, {"progress_angle", &o.progress_angle},
+      {"robot_radius", &o.robot_radius}, {"avoid_margin", &o.avoid_margin},
+      {"stop_distance", &o.stop_distance}, {"slowdown_distance", &o.slowdown_distance},
+      {"avoid_influence", &o.avoid_influence}, {"avoid_gain", &o.avoid_gain},
+      {"avoid_filter_time", &o.avoid_filter_time}, {"avoid_release_time", &o.avoid_release_time}};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string at = source + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
+    try {
+      if (key == "align_final_heading") {
+        o.align_final_heading = kv.second.as<bool>();
+        continue;
+      }
+      auto it = numbers.find(key);
+      if (it == numbers.end()) return Status::inputError(at + ": unknown key");
+      if (!kv.second.IsScalar()) return Status::inputError(at + ": expected a number");
+      *it->second = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      return Status::inputError(at + ": wrong type");
+    }
+  }
+  Status s = validatePathFollowerOptions(o);
+  if (!s) return Status::inputError(source + ": " + s.message());
+  return o;
+}
+
+Result<PathFollowerOptions> loadPathFollowerOptions(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Status::notFound(path + ": cannot open path follower options file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parsePathFollowerOptions(ss.str(), path);
+}
+
+PathFollower::PathFollower(const PathFollowerOptions& options) : options_(options) {}
+
+Status PathFollower::setPath(const std::vector<Eigen::Vector3d>& waypoints,
+                             const Eigen::Vector3d& start, double now) {
+  if (waypoints.empty()) return Status::inputError("path has no waypoints");
+  for (const auto& w : waypoints)
+    if (!w.allFinite()) return Status::inputError("path has a non-finite waypoint");
+  if (!start.allFinite()) return Status::inputError("start pose is not finite");
+  waypoints_ = waypoints;
+  segment_start_ = start;
+  index_ = 0;
+  status_ = FollowStatus::kRunning;
+  message_ = "following";
+  turning_ = true;
+  aligning_ = false;
+  last_time_ = now;
+  last_v_ = 0.0;
+  avoid_w_ = 0.0;
+  avoid_side_ = 0;
+  clear_since_ = now;
+  resetProgress(now);
+  return Status::ok();
+}
+
+void PathFollower::cancel() {
+  waypoints_.clear();
+  status_ = FollowStatus::kIdle;
+  message_ = "cancelled";
+}
+
+void PathFollower::resetProgress(double now) {
+  progress_time_ = now;
+  best_distance_ = std::numeric_limits<double>::infinity();
+  best_heading_error_ = std::numeric_limits<double>::infinity();
+}
+
+FollowCommand PathFollower::stop(FollowStatus s, const std::string& why) {
+  status_ = s;
+  message_ = why;
+  last_v_ = 0.0;
+  return FollowCommand{0.0, 0.0, s};
+}
+
+double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double dt,
+                               double* speed_factor) {
+  const PathFollowerOptions& o = options_;
+  const double half = o.robot_radius + o.avoid_margin;
+  double front_gap = std::numeric_limits<double>::infinity();
+  double left = 0.0, right = 0.0, front_weight = 0.0;
+  for (const auto& p : pts) {
+    if (!p.allFinite()) continue;
+    const double d = p.norm();
+    if (p.x() > 0.0 && std::abs(p.y()) < half) {
+      front_gap = std::min(front_gap, p.x() - o.robot_radius);
+      if (d < o.avoid_influence) front_weight = std::max(front_weight, (o.avoid_influence - d) / o.avoid_influence);
+    }
+    if (d < o.avoid_influence && p.x() > -0.5 * o.robot_radius) {
+      const double w = (o.avoid_influence - d) / o.avoid_influence;
+      (p.y() >= 0.0 ? left : right) += w;
+    }
+  }
+  *speed_factor = std::clamp((front_gap - o.stop_distance) / (o.slowdown_distance - o.stop_distance),
+                             0.0, 1.0);
+  // Lateral repulsion: away from the heavier side (symmetric walls cancel).
+  double target = o.avoid_gain * std::clamp(right - left, -1.0, 1.0);
+  // A blocker ahead: swerve to a side chosen once and kept until clear, so a
+  // symmetric obstacle cannot make it dither between left and right.
+  if (front_weight > 0.0) {
+    if (avoid_side_ == 0) avoid_side_ = right > left ? 1 : (left > right ? -1 : 1);
+    clear_since_ = last_time_;
+    target += avoid_side_ * o.avoid_gain * front_weight;
+  } else if (last_time_ - clear_since_ > o.avoid_release_time) {
+    avoid_side_ = 0;
+  }
+  const double a = o.avoid_filter_time > 0.0 ? dt / (o.avoid_filter_time + dt) : 1.0;
+  avoid_w_ += a * (target - avoid_w_);
+  return avoid_w_;
+}
+
+FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
+                                   const std::vector<Eigen::Vector2d>* obstacles) {
+  if (status_ != FollowStatus::kRunning) return FollowCommand{0.0, 0.0, status_};
+  if (!est.allFinite()) return stop(FollowStatus::kBlocked, "pose estimate is not finite");
+  const PathFollowerOptions& o = options_;
+  const double dt = std::clamp(now - last_time_, 0.0, 0.5);
+  last_time_ = now;
+  const Eigen::Vector2d pos = est.head<2>();
+  const double th = est(2);
+
+  // Advance over reached waypoints.
+  while (!aligning_) {
+    const Eigen::Vector3d& wp = waypoints_[index_];
+    const bool final = index_ + 1 == waypoints_.size();
+    const double d = (wp.head<2>() - pos).norm();
+    const Eigen::Vector2d seg = wp.head<2>() - segment_start_.head<2>();
+    const double len = seg.norm();
+    const bool passed = len > 1e-6 && (pos - segment_start_.head<2>()).dot(seg) / len >= len;
+    const bool reached = final ? d <= o.goal_tolerance
+                               : (d <= o.waypoint_tolerance || (passed && d <= 2.0 * o.waypoint_tolerance));
+    if (!reached) break;
+    resetProgress(now);
+    if (final) {
+      if (!o.align_final_heading) {
+        index_ = waypoints_.size();
+        return stop(FollowStatus::kReached, "final waypoint reached");
+      }
+      aligning_ = true;
+      break;
+    }
+    segment_start_ = Eigen::Vector3d(wp.x(), wp.y(), th);
+    ++index_;
+  }
+
+  const Eigen::Vector3d& wp = waypoints_[index_];
+  const bool final = index_ + 1 == waypoints_.size();
+  const double d = (wp.head<2>() - pos).norm();
+  auto turnRate = [&](double err) {
+    const double mag = std::clamp(o.heading_gain * std::abs(err), o.min_angular_speed, o.max_angular_speed);
+    return err >= 0.0 ? mag : -mag;
+  };
+
+  double v = 0.0, w = 0.0, err = 0.0;
+  if (aligning_) {
+    err = wrapAngle(wp(2) - th);
+    if (std::abs(err) <= o.yaw_tolerance) {
+      index_ = waypoints_.size();
+      return stop(FollowStatus::kReached, "final pose reached");
+    }
+    w = turnRate(err);
+  } else {
+    // Carrot: look-ahead point on the straight segment towards the waypoint.
+    const Eigen::Vector2d a = segment_start_.head<2>();
+    const Eigen::Vector2d seg = wp.head<2>() - a;
+    const double len = seg.norm();
+    Eigen::Vector2d carrot = wp.head<2>();
+    if (len > 1e-6 && d > o.lookahead) {
+      const double along = std::clamp((pos - a).dot(seg) / len + o.lookahead, 0.0, len);
+      carrot = a + seg * (along / len);
+    }
+    const Eigen::Vector2d to = carrot - pos;
+    err = to.norm() > 1e-9 ? wrapAngle(std::atan2(to.y(), to.x()) - th) : 0.0;
+    if (turning_ && std::abs(err) < o.drive_threshold) turning_ = false;
+    if (!turning_ && std::abs(err) > o.turn_in_place_threshold) turning_ = true;
+    if (turning_) {
+      w = turnRate(err);
+    } else {
+      w = std::clamp(o.heading_gain * err, -o.max_angular_speed, o.max_angular_speed);
+      // Speed allowed at the waypoint: 0 at the end or before a turn in place.
+      double v_wp = 0.0;
+      if (!final) {
+        const Eigen::Vector2d next = waypoints_[index_ + 1].head<2>() - wp.head<2>();
+        const double in = std::atan2(seg.y(), seg.x()), out = std::atan2(next.y(), next.x());
+        const double turn = std::abs(wrapAngle(out - in));
+        if (next.norm() > 1e-6 && turn < o.turn_in_place_threshold)
+          v_wp = o.max_linear_speed * (1.0 - turn / o.turn_in_place_threshold);
+      }
+      v = std::min(o.max_linear_speed, std::sqrt(v_wp * v_wp + 2.0 * o.decel * d));
+      const double heading_factor = std::max(0.0, 1.0 - std::abs(err) / o.turn_in_place_threshold);
+      v = std::max(v, o.min_linear_speed) * heading_factor;
+      if (obstacles) {
+        double factor = 1.0;
+        w = std::clamp(w + avoidance(*obstacles, dt, &factor), -o.max_angular_speed, o.max_angular_speed);
+        v *= factor;
+      }
+    }
+  }
+  v = std::min(v, last_v_ + o.max_linear_accel * dt);
+  last_v_ = v;
+
+  // Progress: closer to the waypoint, or (turning) closer to the heading.
+  bool progress = false;
+  if (!aligning_ && d < best_distance_ - o.progress_distance) {
+    best_distance_ = d;
+    progress = true;
+  }
+  if (std::abs(err) < best_heading_error_ - o.progress_angle) {
+    best_heading_error_ = std::abs(err);
+    progress = true;
+  }
+  if (progress) progress_time_ = now;
+  if (now - progress_time_ > o.stuck_timeout)
+    return stop(FollowStatus::kBlocked, "no progress towards waypoint " + std::to_string(index_) +
+                                            " for " + std::to_string(o.stuck_timeout) + " s");
+  return FollowCommand{v, w, FollowStatus::kRunning};
+}
+
+}  // namespace execution
+}  // namespace mptp
