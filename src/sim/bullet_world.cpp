@@ -128,6 +128,8 @@ struct BulletWorld::Impl {
   std::unique_ptr<btCompoundShape> wall_shape;
   std::unique_ptr<btCollisionObject> walls;
   std::unique_ptr<btRigidBody> robot;
+  std::unique_ptr<btSphereShape> probe_shape;
+  std::unique_ptr<btCollisionObject> probe;  // collision queries; not in the world
   int wall_boxes = 0;
 
   struct DoorRt {
@@ -266,6 +268,10 @@ Status BulletWorld::build() {
   im.robot->setUserPointer(im.addInfo(BodyKind::kObstacle, "robot"));
   im.shapes.push_back(std::move(cyl));
   im.dynamics.addRigidBody(im.robot.get(), kGroupRobot, kMaskOthers);
+  im.probe_shape = std::make_unique<btSphereShape>(btScalar(rr));
+  im.probe = std::make_unique<btCollisionObject>();
+  im.probe->setCollisionShape(im.probe_shape.get());
+  im.probe->setUserPointer(im.robot->getUserPointer());
 
   if (options_.dynamic_obstacles) {
     for (const auto& o : world_.dynamicObstacles()) {
@@ -316,10 +322,12 @@ void BulletWorld::placeRobot(const Eigen::Vector3d& pose) {
   impl_->robot->setWorldTransform(
       planarTransform(pose(0), pose(1), 0.5 * options_.robot.height, pose(2)));
   impl_->dynamics.updateSingleAabb(impl_->robot.get());
+  impl_->probe->setWorldTransform(
+      planarTransform(pose(0), pose(1), 0.5 * options_.robot.height, pose(2)));
 }
 
 double BulletWorld::penetrationAt(const Eigen::Vector3d& pose) const {
-  btRigidBody* robot = impl_->robot.get();
+  btCollisionObject* robot = impl_->probe.get();
   const btTransform saved = robot->getWorldTransform();
   robot->setWorldTransform(planarTransform(pose(0), pose(1), 0.5 * options_.robot.height, pose(2)));
   ClosestPerBody cb;
@@ -334,7 +342,7 @@ double BulletWorld::penetrationAt(const Eigen::Vector3d& pose) const {
 }
 
 double BulletWorld::robotClearance(double query_distance) const {
-  btRigidBody* robot = impl_->robot.get();
+  btCollisionObject* robot = impl_->probe.get();
   ClosestPerBody cb;
   cb.self = robot;
   cb.m_collisionFilterGroup = kGroupRobot;
@@ -428,7 +436,7 @@ void BulletWorld::moveRobot(double dt) {
 }
 
 void BulletWorld::reportContacts(bool blocked) {
-  btRigidBody* robot = impl_->robot.get();
+  btCollisionObject* robot = impl_->probe.get();
   ClosestPerBody cb;
   cb.self = robot;
   cb.m_collisionFilterGroup = kGroupRobot;

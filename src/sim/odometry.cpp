@@ -35,8 +35,7 @@ void WheelOdometry::startSegment() {
   odom_start_ = odom_;
   path_length_ = 0.0;
   rotation_sum_ = 0.0;
-  // Same order as MotionModel::sample draws its three normals.
-  z_ = Eigen::Vector3d(rng_.normal(), rng_.normal(), rng_.normal());
+  z_drawn_ = false;  // drawn on the segment's first update
   ++segments_;
 }
 
@@ -59,6 +58,11 @@ const Eigen::Vector3d& WheelOdometry::update(const Eigen::Vector3d& true_pose) {
   } else {
     path_length_ = path;
     rotation_sum_ = rot;
+  }
+  if (!z_drawn_) {
+    // Same order as MotionModel::sample draws its three normals.
+    z_ = Eigen::Vector3d(rng_.normal(), rng_.normal(), rng_.normal());
+    z_drawn_ = true;
   }
   const Eigen::Vector3d sd = model_.controlNoise(u).diagonal().cwiseSqrt();
   odom_ = belief::MotionModel::transition(odom_start_, u + sd.cwiseProduct(z_));

@@ -16,7 +16,13 @@
  *    removed while open. kOpen doorways have no leaf. Doors close only when the
  *    leaf's footprint is clear of the robot.
  *  - Robot: a kinematic cylinder (radius = world robot radius, height
- *    RobotBodyOptions::height) driven by the DiffDrive twist. Each step the
+ *    RobotBodyOptions::height) driven by the DiffDrive twist. Its collision
+ *    queries use a probe sphere of the same radius at the cylinder's
+ *    mid-height: against vertical prisms spanning the robot's height band
+ *    (every wall, furniture box, door leaf and other robot here) the sphere and
+ *    the cylinder have exactly the same contacts, and Bullet's GJK is exact
+ *    for a sphere (a point core plus margin) while for a cylinder against a box
+ *    it stops several mm short (measured 3.6 mm of penetration). Each step the
  *    motion is applied in chunks of at most max_substep_translation; a chunk
  *    whose Bullet contact test (GJK/EPA) shows penetration beyond
  *    penetration_tolerance is cut back by bisection to the largest admissible

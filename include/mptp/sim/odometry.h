@@ -89,6 +89,7 @@ class WheelOdometry {
   OdometryOptions options_;
   belief::Random rng_;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
+  bool z_drawn_ = false;
   Eigen::Vector3d true_start_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d odom_start_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d true_last_ = Eigen::Vector3d::Zero();
