@@ -27,7 +27,12 @@ robot_radius: 0.18             # [m]
 avoid_margin: 0.1              # [m] lateral margin of the corridor swept ahead
 stop_distance: 0.1             # [m] gap ahead at which it stops
 slowdown_distance: 0.8         # [m] gap ahead at which it starts slowing
-avoid_influence: 0.7           # [m] points nearer than this steer it
-avoid_gain: 0.8                # [rad/s] steering per unit weight (weight 1 at contact)
-avoid_filter_time: 0.4         # [s] low-pass on the avoidance steering (no dithering)
+# VFH-lite: if the robot-wide corridor towards the carrot is not clear for
+# avoid_influence, steer to the nearest clear direction, searched first on the
+# side chosen when the blocker appeared (kept until clear), so it cannot dither.
+avoid_influence: 0.7           # [m] corridor depth that must be clear to steer that way
+avoid_angle_step: 0.1          # [rad] resolution of the searched directions
+avoid_max_angle: 0.8           # [rad] largest deflection from the goal direction: a wall or
+                               #     closed door across the way is not circumvented (it stops
+                               #     in front: blocked, or a human door opens); a robot is
 avoid_release_time: 1.0        # [s] clear time before the chosen side is forgotten

@@ -34,7 +34,8 @@ Status validatePathFollowerOptions(const PathFollowerOptions& o) {
       {"waypoint_tolerance", o.waypoint_tolerance}, {"goal_tolerance", o.goal_tolerance},
       {"yaw_tolerance", o.yaw_tolerance}, {"stuck_timeout", o.stuck_timeout},
       {"robot_radius", o.robot_radius}, {"slowdown_distance", o.slowdown_distance},
-      {"avoid_influence", o.avoid_influence}};
+      {"avoid_influence", o.avoid_influence}, {"avoid_angle_step", o.avoid_angle_step},
+      {"avoid_max_angle", o.avoid_max_angle}};
   for (const auto& kv : positive)
     if (!(kv.second > 0.0)) return Status::inputError(std::string(kv.first) + " must be > 0");
   const std::pair<const char*, double> non_negative[] = {
@@ -42,7 +43,6 @@ Status validatePathFollowerOptions(const PathFollowerOptions& o) {
       {"drive_threshold", o.drive_threshold}, {"lookahead", o.lookahead},
       {"progress_distance", o.progress_distance}, {"progress_angle", o.progress_angle},
       {"avoid_margin", o.avoid_margin}, {"stop_distance", o.stop_distance},
-      {"avoid_gain", o.avoid_gain}, {"avoid_filter_time", o.avoid_filter_time},
       {"avoid_release_time", o.avoid_release_time}};
   for (const auto& kv : non_negative)
     if (!(kv.second >= 0.0)) return Status::inputError(std::string(kv.first) + " must be >= 0");
@@ -80,8 +80,9 @@ Result<PathFollowerOptions> parsePathFollowerOptions(const std::string& text,
       {"progress_distance", &o.progress_distance}, {"progress_angle", &o.progress_angle},
       {"robot_radius", &o.robot_radius}, {"avoid_margin", &o.avoid_margin},
       {"stop_distance", &o.stop_distance}, {"slowdown_distance", &o.slowdown_distance},
-      {"avoid_influence", &o.avoid_influence}, {"avoid_gain", &o.avoid_gain},
-      {"avoid_filter_time", &o.avoid_filter_time}, {"avoid_release_time", &o.avoid_release_time}};
+      {"avoid_influence", &o.avoid_influence}, {"avoid_angle_step", &o.avoid_angle_step},
+      {"avoid_max_angle", &o.avoid_max_angle},
+      {"avoid_release_time", &o.avoid_release_time}};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     const std::string at = source + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
@@ -128,7 +129,6 @@ Status PathFollower::setPath(const std::vector<Eigen::Vector3d>& waypoints,
   aligning_ = false;
   last_time_ = now;
   last_v_ = 0.0;
-  avoid_w_ = 0.0;
   avoid_side_ = 0;
   clear_since_ = now;
   resetProgress(now);
@@ -154,40 +154,70 @@ FollowCommand PathFollower::stop(FollowStatus s, const std::string& why) {
   return FollowCommand{0.0, 0.0, s};
 }
 
-double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double dt,
+double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double goal_error,
                                double* speed_factor) {
   const PathFollowerOptions& o = options_;
   const double half = o.robot_radius + o.avoid_margin;
-  double front_gap = std::numeric_limits<double>::infinity();
-  double left = 0.0, right = 0.0, front_weight = 0.0;
-  for (const auto& p : pts) {
-    if (!p.allFinite()) continue;
-    const double d = p.norm();
-    if (p.x() > 0.0 && std::abs(p.y()) < half) {
-      front_gap = std::min(front_gap, p.x() - o.robot_radius);
-      if (d < o.avoid_influence) front_weight = std::max(front_weight, (o.avoid_influence - d) / o.avoid_influence);
+  // Free gap [m] of the robot-wide corridor in direction phi (robot frame), up to `depth`.
+  auto gap = [&](double phi, double depth) {
+    const Eigen::Vector2d dir(std::cos(phi), std::sin(phi));
+    double g = depth;
+    for (const auto& p : pts) {
+      if (!p.allFinite()) continue;
+      const double along = p.dot(dir);
+      const double lateral = std::abs(dir.x() * p.y() - dir.y() * p.x());
+      if (along > 0.0 && lateral < half) g = std::min(g, along - o.robot_radius);
     }
-    if (d < o.avoid_influence && p.x() > -0.5 * o.robot_radius) {
-      const double w = (o.avoid_influence - d) / o.avoid_influence;
-      (p.y() >= 0.0 ? left : right) += w;
+    return g;
+  };
+  // Speed: by the gap straight ahead (where the base actually goes).
+  const double ahead = gap(0.0, o.slowdown_distance + o.robot_radius);
+  *speed_factor =
+      std::clamp((ahead - o.stop_distance) / (o.slowdown_distance - o.stop_distance), 0.0, 1.0);
+  // Direction (VFH-lite): the goal direction if its corridor is clear for
+  // avoid_influence. Else the nearest direction (within avoid_max_angle) whose
+  // corridor is clear past the blocker (to the blocker's gap + avoid_influence),
+  // searched first on the side away from the blocker, and on the side chosen
+  // before until clear for avoid_release_time, so it cannot dither. A wall or
+  // a closed door across the way has no such direction: it slows and stops.
+  const double depth = o.avoid_influence;
+  const double blocker = gap(goal_error, depth);
+  if (blocker >= depth) {
+    if (last_time_ - clear_since_ > o.avoid_release_time) avoid_side_ = 0;
+    return goal_error;
+  }
+  clear_since_ = last_time_;
+  // Starting a manoeuvre: at most avoid_max_angle (a wall does not start one);
+  // during one: up to 90 degrees, on the committed side first.
+  const bool manoeuvre = avoid_side_ != 0;
+  if (!manoeuvre) {
+    // Away from the blocking points' side (robot frame, relative to the goal direction).
+    const Eigen::Vector2d dir(std::cos(goal_error), std::sin(goal_error));
+    double lateral_sum = 0.0;
+    for (const auto& p : pts)
+      if (p.allFinite() && p.dot(dir) > 0.0 && (p - dir * p.dot(dir)).norm() < half &&
+          p.norm() < depth + 2.0 * o.robot_radius)
+        lateral_sum += dir.x() * p.y() - dir.y() * p.x();
+    avoid_side_ = lateral_sum > 0.0 ? -1 : 1;
+  }
+  const double needed = blocker + depth;
+  const double max_angle = manoeuvre ? 0.5 * belief::kPi : o.avoid_max_angle;
+  const int steps = static_cast<int>(std::floor(max_angle / o.avoid_angle_step + 1e-9));
+  for (int side : {avoid_side_, -avoid_side_}) {
+    for (int k = 1; k <= steps; ++k) {
+      const double phi = goal_error + side * k * o.avoid_angle_step;
+      if (std::abs(phi) > 0.5 * belief::kPi + 1e-9) break;
+      if (gap(phi, needed) >= needed) {
+        avoid_side_ = side;
+        return phi;
+      }
     }
+    if (!manoeuvre) continue;
+    break;  // committed: never switch sides mid-manoeuvre
   }
-  *speed_factor = std::clamp((front_gap - o.stop_distance) / (o.slowdown_distance - o.stop_distance),
-                             0.0, 1.0);
-  // Lateral repulsion: away from the heavier side (symmetric walls cancel).
-  double target = o.avoid_gain * std::clamp(right - left, -1.0, 1.0);
-  // A blocker ahead: swerve to a side chosen once and kept until clear, so a
-  // symmetric obstacle cannot make it dither between left and right.
-  if (front_weight > 0.0) {
-    if (avoid_side_ == 0) avoid_side_ = right > left ? 1 : (left > right ? -1 : 1);
-    clear_since_ = last_time_;
-    target += avoid_side_ * o.avoid_gain * front_weight;
-  } else if (last_time_ - clear_since_ > o.avoid_release_time) {
-    avoid_side_ = 0;
-  }
-  const double a = o.avoid_filter_time > 0.0 ? dt / (o.avoid_filter_time + dt) : 1.0;
-  avoid_w_ += a * (target - avoid_w_);
-  return avoid_w_;
+  if (!manoeuvre) avoid_side_ = 0;  // nothing to steer around: stop in front
+  *speed_factor = 0.0;  // boxed in: stand still (blocked after stuck_timeout)
+  return goal_error;
 }
 
 FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
@@ -252,6 +282,8 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
     }
     const Eigen::Vector2d to = carrot - pos;
     err = to.norm() > 1e-9 ? wrapAngle(std::atan2(to.y(), to.x()) - th) : 0.0;
+    double factor = 1.0;
+    if (obstacles) err = avoidance(*obstacles, err, &factor);
     if (turning_ && std::abs(err) < o.drive_threshold) turning_ = false;
     if (!turning_ && std::abs(err) > o.turn_in_place_threshold) turning_ = true;
     if (turning_) {
@@ -269,12 +301,7 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
       }
       v = std::min(o.max_linear_speed, std::sqrt(v_wp * v_wp + 2.0 * o.decel * d));
       const double heading_factor = std::max(0.0, 1.0 - std::abs(err) / o.turn_in_place_threshold);
-      v = std::max(v, o.min_linear_speed) * heading_factor;
-      if (obstacles) {
-        double factor = 1.0;
-        w = std::clamp(w + avoidance(*obstacles, dt, &factor), -o.max_angular_speed, o.max_angular_speed);
-        v *= factor;
-      }
+      v = std::max(v, o.min_linear_speed) * heading_factor * factor;
     }
   }
   v = std::min(v, last_v_ + o.max_linear_accel * dt);

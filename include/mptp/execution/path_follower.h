@@ -47,9 +47,13 @@ struct PathFollowerOptions {
   double avoid_margin = 0.1;            ///< extra lateral clearance of the corridor ahead [m]
   double stop_distance = 0.1;           ///< gap ahead at which it stops [m]
   double slowdown_distance = 0.8;       ///< gap ahead at which slowing starts [m]
-  double avoid_influence = 0.7;         ///< obstacle points nearer than this steer [m]
-  double avoid_gain = 0.8;              ///< steering per unit obstacle weight [rad/s]
-  double avoid_filter_time = 0.4;       ///< low-pass time constant of avoidance steering [s]
+  double avoid_influence = 0.7;         ///< corridor depth that must be clear to steer that way [m]
+  double avoid_angle_step = 0.1;        ///< resolution of the searched directions [rad]
+  /// Largest deflection from the goal direction that starts an avoidance
+  /// manoeuvre [rad] (during one, up to 90 degrees on the committed side): a
+  /// wall or a closed door across the way is not circumvented (it stops in
+  /// front: blocked, or a human door opens), a robot-sized obstacle is.
+  double avoid_max_angle = 0.8;
   double avoid_release_time = 1.0;      ///< obstacle-free time before the side choice is dropped [s]
 };
 
@@ -113,7 +117,8 @@ class PathFollower {
 
  private:
   FollowCommand stop(FollowStatus s, const std::string& why);
-  double avoidance(const std::vector<Eigen::Vector2d>& pts, double dt, double* speed_factor);
+  /// Heading error to steer by (VFH-lite) and the speed factor from the gap ahead.
+  double avoidance(const std::vector<Eigen::Vector2d>& pts, double goal_error, double* speed_factor);
   void resetProgress(double now);
 
   PathFollowerOptions options_;
@@ -131,7 +136,6 @@ class PathFollower {
   double best_distance_ = 0.0;
   double best_heading_error_ = 0.0;
   // avoidance state
-  double avoid_w_ = 0.0;
   int avoid_side_ = 0;  ///< +1 steer left, -1 right, 0 none chosen
   double clear_since_ = 0.0;
 };
