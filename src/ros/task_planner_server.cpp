@@ -32,6 +32,7 @@ TaskPlannerOptions readTaskPlannerOptions(const ros::NodeHandle& pnh) {
   readParam(pnh, "epsilon", o.epsilon);
   readParam(pnh, "feasibility", o.feasibility);
   readParam(pnh, "seed", o.seed);
+  readParam(pnh, "density", o.density);
   return o;
 }
 
@@ -66,6 +67,8 @@ Result<task::SemanticAttachment*> TaskPlannerServer::attachmentFor(const std::st
   std::vector<std::string> overrides;
   if (!mode.empty()) overrides.push_back("cost_mode=" + mode);
   if (opt_.seed >= 0) overrides.push_back("seed=" + std::to_string(opt_.seed));
+  if (opt_.seed >= 0) overrides.push_back("observation_seed=" + std::to_string(opt_.seed));
+  if (opt_.density > 0) overrides.push_back("density=" + std::to_string(opt_.density));
   overrides.push_back("world_file=" + world_path_);
   std::unique_ptr<task::SemanticAttachment> att;
   if (opt_.attachment_transport == "service") {

@@ -38,6 +38,7 @@ struct TaskPlannerOptions {
   double epsilon = 0.01;
   std::string feasibility = "prune";
   int seed = -1;  ///< >= 0 overrides the attachment's seed
+  double density = -1.0;  ///< > 0 overrides the attachment's roadmap density
 };
 
 /// @brief Reads the options from the private node handle.

@@ -1,0 +1,41 @@
+# task_planner_node parameters (private namespace ~). Paths that do not start
+# with '/' are relative to the mptp package's source directory.
+
+# world_file: the world YAML (regions, landmarks, doors); used for goal_regions
+#   requests and for the start region of a start_belief. (string)
+world_file: config/worlds/office.yaml
+# domain_file: the PDDL domain used when a request gives none. (string)
+domain_file: pddl/office/domain.pddl
+# attachment: the semantic attachment (motion module) by registry name:
+#   belief_prm (belief-space PRM) or table (fixed costs from a YAML). (string)
+attachment: belief_prm
+# attachment_config: the attachment's YAML. (string)
+attachment_config: config/belief_prm.yaml
+# attachment_transport: in_process (call the module in this node) or service
+#   (call belief_prm_node's motion_service, e.g. on another machine). Both give
+#   identical plans. (string, default in_process)
+attachment_transport: in_process
+# motion_service: belief_prm_node's batch query service, for the service
+#   transport; its sibling <namespace>/describe must exist too. (string)
+motion_service: /belief_prm/motion_cost
+# cost_mode: euclidean | sigma_euclidean | petlon | mptp; "" keeps the
+#   attachment configuration's. A request's cost_mode overrides it. (string)
+cost_mode: ""
+# frame_id: frame of the published plan paths (REP-105). (string, default map)
+frame_id: map
+# time_limit: planning time limit when a request gives 0 [s]. (double, default 60)
+time_limit: 60.0
+# memory_limit_mb: the planner stops cleanly above this resident memory [MB]. (double, default 4000)
+memory_limit_mb: 4000.0
+# epsilon: separation of dependent happenings [s]. (double, default 0.01)
+epsilon: 0.01
+# feasibility: prune (cheapest plan whose actions are all feasible) or
+#   check_final (the paper's: search ignoring feasibility, then reject the
+#   optimal plan if one of its actions is infeasible). (string, default prune)
+feasibility: prune
+# seed: >= 0 overrides the attachment's seed (roadmap sampling and simulated
+#   observations); -1 keeps the configuration's. (int, default -1)
+seed: -1
+# density: > 0 overrides the attachment's roadmap density d [samples/m^2]
+#   (paper: 1, 1.5, 2); -1 keeps the configuration's. (double, default -1)
+density: -1

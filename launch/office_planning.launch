@@ -1,0 +1,33 @@
+<launch>
+  <!-- MPTP planning for the office world: belief_prm_node (motion service, map,
+       roadmap and belief ellipses) and task_planner_node (~plan service).
+       roslaunch mptp office_planning.launch cost_mode:=mptp density:=1.5 seed:=1 rviz:=false
+       Then: rosservice call /task_planner/plan ... (see README). -->
+  <arg name="cost_mode" default="mptp"/>   <!-- euclidean | sigma_euclidean | petlon | mptp -->
+  <arg name="density" default="1.5"/>      <!-- pose instantiations per m^2 in each region -->
+  <arg name="seed" default="1"/>           <!-- roadmap and simulated-observation seed -->
+  <arg name="transport" default="in_process"/>  <!-- in_process | service -->
+  <arg name="rviz" default="false"/>
+  <arg name="world_file" default="config/worlds/office.yaml"/>
+
+  <node pkg="mptp" type="belief_prm_node" name="belief_prm" output="screen" required="true">
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="attachment" value="belief_prm"/>
+    <param name="attachment_config" value="config/belief_prm.yaml"/>
+    <param name="cost_mode" value="$(arg cost_mode)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="density" value="$(arg density)"/>
+  </node>
+
+  <node pkg="mptp" type="task_planner_node" name="task_planner" output="screen" required="true">
+    <rosparam command="load" file="$(find mptp)/config/task_planner.yaml"/>
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="domain_file" value="pddl/office/domain.pddl"/>
+    <param name="cost_mode" value="$(arg cost_mode)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="density" value="$(arg density)"/>
+    <param name="attachment_transport" value="$(arg transport)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find mptp)/config/mptp.rviz"/>
+</launch>

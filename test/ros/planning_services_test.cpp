@@ -1,0 +1,198 @@
+// rostest: the plan service and the motion service.
+//  - the paper's office and corridor scenarios give valid, validator-checked plans;
+//  - the service transport gives the same plan as the in-process one (office,
+//    and the corridor with doors);
+//  - a plan requested from a given belief and set of achieved facts starts from them;
+//  - bad requests get a non-success code and a message, and the node then
+//    answers a good request correctly.
+#include <gtest/gtest.h>
+#include <mptp/PlanTask.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "mptp/pddl/parser.h"
+#include "mptp/pddl/plan.h"
+#include "mptp/task/attachment_config.h"
+#include "mptp/task/plan_validator.h"
+
+namespace {
+
+const std::string kRoot = MPTP_SOURCE_DIR;
+
+mptp::PlanTask::Response call(const std::string& service, mptp::PlanTask::Request req) {
+  EXPECT_TRUE(ros::service::waitForService(service, ros::Duration(120.0))) << service;
+  mptp::PlanTask srv;
+  srv.request = req;
+  EXPECT_TRUE(ros::service::call(service, srv)) << service;
+  return srv.response;
+}
+
+std::string planText(const mptp::TaskMotionPlan& plan) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(3);
+  for (const auto& s : plan.steps) {
+    os << s.start << ": (" << s.action;
+    for (const auto& a : s.arguments) os << " " << a;
+    os << ") [" << s.duration << "]\n";
+  }
+  return os.str();
+}
+
+/// Validates a returned plan with the independent validator, replaying it
+/// through a fresh in-process belief_prm attachment.
+void expectValid(const std::string& world, const std::string& domain_path, const std::string& problem_path,
+                 const mptp::TaskMotionPlan& plan) {
+  auto domain = mptp::pddl::loadDomain(kRoot + "/" + domain_path);
+  ASSERT_TRUE(domain.isOk());
+  auto problem = mptp::pddl::loadProblem(kRoot + "/" + problem_path, *domain);
+  ASSERT_TRUE(problem.isOk());
+  auto att = mptp::task::makeAttachment("belief_prm", kRoot + "/config/belief_prm.yaml",
+                                        {"world_file=" + kRoot + "/config/worlds/" + world + ".yaml"});
+  ASSERT_TRUE(att.isOk()) << att.status().message();
+  auto p = mptp::pddl::parsePlan(planText(plan), "returned plan");
+  ASSERT_TRUE(p.isOk()) << p.status().message();
+  mptp::task::ValidatorOptions vo;
+  vo.attachment = att->get();
+  vo.initial_context = (*att)->initialContext();
+  auto report = mptp::task::validatePlan(*domain, *problem, *p, vo);
+  ASSERT_TRUE(report.isOk()) << report.status().message();
+  EXPECT_TRUE(report->valid) << report->reason << "\n" << planText(plan);
+  EXPECT_NEAR(report->metric, plan.total_cost, 1e-6 * std::max(1.0, plan.total_cost));
+}
+
+void expectSamePlan(const mptp::TaskMotionPlan& a, const mptp::TaskMotionPlan& b) {
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  EXPECT_EQ(a.total_cost, b.total_cost);
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].action, b.steps[i].action);
+    EXPECT_EQ(a.steps[i].arguments, b.steps[i].arguments);
+    EXPECT_EQ(a.steps[i].start, b.steps[i].start);
+    EXPECT_EQ(a.steps[i].cost, b.steps[i].cost) << i;
+    EXPECT_EQ(a.steps[i].path.size(), b.steps[i].path.size());
+  }
+}
+
+mptp::PlanTask::Request problemRequest(const std::string& problem) {
+  mptp::PlanTask::Request r;
+  r.problem_path = problem;
+  return r;
+}
+
+}  // namespace
+
+TEST(PlanningServices, OfficePaperScenarioIsValid) {
+  const std::string problem = "pddl/office/problems/office_c3_c4_c6_c9.pddl";
+  auto res = call("/task_planner/plan", problemRequest(problem));
+  ASSERT_EQ(res.status, 0) << res.message;
+  EXPECT_FALSE(res.plan.steps.empty());
+  expectValid("office", "pddl/office/domain.pddl", problem, res.plan);
+  for (const auto& s : res.plan.steps)
+    if (s.action == "goto_region" || s.action == "goto_lift") EXPECT_FALSE(s.path.empty()) << s.action;
+}
+
+TEST(PlanningServices, CorridorPaperScenarioIsValid) {
+  const std::string problem = "pddl/corridor/problems/corridor_r2_r3.pddl";
+  auto res = call("/corridor_planner/plan", problemRequest(problem));
+  ASSERT_EQ(res.status, 0) << res.message;
+  expectValid("corridor", "pddl/corridor/domain.pddl", problem, res.plan);
+}
+
+TEST(PlanningServices, ServiceTransportGivesTheSamePlan) {
+  const std::string office = "pddl/office/problems/office_c2.pddl";
+  auto local = call("/task_planner/plan", problemRequest(office));
+  auto remote = call("/task_planner_remote/plan", problemRequest(office));
+  ASSERT_EQ(local.status, 0) << local.message;
+  ASSERT_EQ(remote.status, 0) << remote.message;
+  expectSamePlan(local.plan, remote.plan);
+  const std::string corridor = "pddl/corridor/problems/corridor_r2_r3.pddl";
+  auto clocal = call("/corridor_planner/plan", problemRequest(corridor));
+  auto cremote = call("/corridor_planner_remote/plan", problemRequest(corridor));
+  ASSERT_EQ(clocal.status, 0) << clocal.message;
+  ASSERT_EQ(cremote.status, 0) << cremote.message;
+  expectSamePlan(clocal.plan, cremote.plan);
+}
+
+TEST(PlanningServices, PlanStartsFromTheGivenBeliefAndFacts) {
+  mptp::PlanTask::Request req;
+  req.goal_regions = {"c3", "c6"};
+  req.achieved_facts = {"(collected c3)"};
+  req.use_start_belief = true;
+  req.start_belief.pose.position.x = 19.0;  // inside c3
+  req.start_belief.pose.position.y = 22.0;
+  req.start_belief.pose.orientation.w = 1.0;
+  req.start_belief.covariance[0] = 0.05;
+  req.start_belief.covariance[7] = 0.05;
+  req.start_belief.covariance[35] = 0.01;
+  auto res = call("/task_planner/plan", req);
+  ASSERT_EQ(res.status, 0) << res.message;
+  ASSERT_FALSE(res.plan.steps.empty());
+  const auto& first = res.plan.steps.front();
+  EXPECT_EQ(first.action, "goto_region");
+  ASSERT_GE(first.arguments.size(), 3u);
+  EXPECT_EQ(first.arguments[1], "c3");
+  ASSERT_FALSE(first.path.empty());
+  EXPECT_LT(std::hypot(first.path.front().pose.position.x - 19.0, first.path.front().pose.position.y - 22.0), 1.5);
+  for (const auto& s : res.plan.steps)
+    if (s.action == "collect_document") EXPECT_NE(s.arguments.back(), "c3") << "c3 was already collected";
+}
+
+TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {
+  const std::string srv = "/task_planner/plan";
+  {
+    mptp::PlanTask::Request r;
+    r.goal_regions = {"c42"};
+    auto res = call(srv, r);
+    EXPECT_EQ(res.status, 3);
+    EXPECT_NE(res.message.find("c42"), std::string::npos) << res.message;
+  }
+  {
+    mptp::PlanTask::Request r;
+    r.domain_text = "(define (domain broken)\n  (:requirements :strips)\n  (:predicates (p)\n";
+    r.problem_text = "(define (problem p) (:domain broken) (:init) (:goal (p)))";
+    auto res = call(srv, r);
+    EXPECT_EQ(res.status, 3);
+    EXPECT_NE(res.message.find("<request domain_text>:"), std::string::npos) << res.message;
+  }
+  {
+    auto res = call(srv, problemRequest("/nonexistent/problem.pddl"));
+    EXPECT_EQ(res.status, 3);
+    EXPECT_NE(res.message.find("/nonexistent/problem.pddl"), std::string::npos) << res.message;
+  }
+  {
+    mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
+    r.time_limit = -1.0;
+    auto res = call(srv, r);
+    EXPECT_EQ(res.status, 3);
+    EXPECT_NE(res.message.find("time_limit"), std::string::npos) << res.message;
+  }
+  {
+    // A document is pending, but none can be collected: the lift is never allowed.
+    mptp::PlanTask::Request r;
+    r.problem_text =
+        "(define (problem stuck) (:domain office)\n"
+        " (:objects r - robot s - start c1 c2 c3 c4 c5 c6 c7 c8 c9 - cubicle l - lift)\n"
+        " (:init (robot_in r s) (free r) (= (get c1) 0) (= (get c2) 0) (= (get c3) 0) (= (get c4) 0)\n"
+        "  (= (get c5) 0) (= (get c6) 0) (= (get c7) 0) (= (get c8) 0) (= (get c9) 0)\n"
+        "  (= (pending) 1) (= (act-cost) 0) (= (goal-trace) 0))\n"
+        " (:goal (reached l)) (:metric minimize (act-cost)))\n";
+    r.cost_mode = "euclidean";
+    auto res = call(srv, r);
+    EXPECT_EQ(res.status, 2) << res.message;
+    EXPECT_FALSE(res.message.empty());
+  }
+  // And a good request still works.
+  auto good = call(srv, problemRequest("pddl/office/problems/office_c2.pddl"));
+  ASSERT_EQ(good.status, 0) << good.message;
+  expectValid("office", "pddl/office/domain.pddl", "pddl/office/problems/office_c2.pddl", good.plan);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "planning_services_test");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
