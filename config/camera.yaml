@@ -41,7 +41,12 @@ render:
   black_level: 25         # [0-255] printed black cells
   noise_sigma: 2.0        # [gray levels] std of additive pixel noise (a well-lit
                           # VGA sensor shows ~1-3); 0 = noise-free
-  blur_sigma: 0.0         # [px] Gaussian blur std before noise (defocus); 0 = none
+  blur_sigma: 1.0         # [px] Gaussian blur std before noise; 0 = none. A
+                          # Kinect-class VGA image (Bayer demosaicing, cheap
+                          # lens) is soft: with 1.0 the detection rate falls
+                          # off below ~2.5 px per cell (bench/camera_bench), just
+                          # under belief.yaml's min_tag_pixels = 24 (3 px/cell);
+                          # with 0.0 tags are found down to ~2 px per cell.
   margin_cells: 1         # [cells] white paper around the pattern's own 1-cell
                           # white border (one cell = tag_size / 8)
 

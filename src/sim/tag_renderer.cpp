@@ -125,7 +125,7 @@ cv::Mat TagRenderer::render(const PinholeCamera& camera, const Eigen::Isometry3d
                             belief::Random& rng) {
   const Intrinsics& k = camera.intrinsics();
   const int s = options_.supersampling;
-  cv::Mat canvas(k.height * s, k.width * s, CV_32F, cv::Scalar(options_.background_level));
+  cv::Mat image(k.height, k.width, CV_32F, cv::Scalar(options_.background_level));
   const Eigen::Isometry3d optical_from_map = map_from_optical.inverse();
 
   // Far to near (painter's algorithm).
@@ -142,41 +142,50 @@ cv::Mat TagRenderer::render(const PinholeCamera& camera, const Eigen::Isometry3d
   for (const auto& entry : order) {
     const world::Landmark& lm = *entry.second;
     if (!project(camera, map_from_optical, lm)) continue;
-    // Texture corners (texel centres at integers) -> canvas pixels (canvas
-    // pixel centres at integers; image coordinate x is canvas s (x + 0.5) - 0.5).
-    cv::Point2f src[4], dst[4];
+    // The sheet's corners in the image, and the image pixels they cover.
     const double ca[4] = {0.0, n, n, 0.0};
     const double cb[4] = {0.0, 0.0, n, n};
+    Eigen::Vector2d px[4];
     double xmin = 1e18, ymin = 1e18, xmax = -1e18, ymax = -1e18;
     for (int i = 0; i < 4; ++i) {
-      const Eigen::Vector2d px = *camera.project(optical_from_map * tagPoint(lm, ca[i], cb[i]));
-      src[i] = cv::Point2f(static_cast<float>(ca[i] - 0.5), static_cast<float>(cb[i] - 0.5));
-      const double cx = s * (px.x() + 0.5) - 0.5;
-      const double cy = s * (px.y() + 0.5) - 0.5;
-      dst[i] = cv::Point2f(static_cast<float>(cx), static_cast<float>(cy));
-      xmin = std::min(xmin, cx);
-      xmax = std::max(xmax, cx);
-      ymin = std::min(ymin, cy);
-      ymax = std::max(ymax, cy);
+      px[i] = *camera.project(optical_from_map * tagPoint(lm, ca[i], cb[i]));
+      xmin = std::min(xmin, px[i].x());
+      xmax = std::max(xmax, px[i].x());
+      ymin = std::min(ymin, px[i].y());
+      ymax = std::max(ymax, px[i].y());
     }
-    const int x0 = std::max(0, static_cast<int>(std::floor(xmin)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(ymin)));
-    const int x1 = std::min(canvas.cols - 1, static_cast<int>(std::ceil(xmax)));
-    const int y1 = std::min(canvas.rows - 1, static_cast<int>(std::ceil(ymax)));
+    const double lim = 1e6;  // keeps the casts below defined for near-plane tags
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::max(xmin, -lim))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::max(ymin, -lim))));
+    const int x1 = std::min(k.width - 1, static_cast<int>(std::ceil(std::min(xmax, lim))));
+    const int y1 = std::min(k.height - 1, static_cast<int>(std::ceil(std::min(ymax, lim))));
     if (x1 < x0 || y1 < y0) continue;  // entirely outside the image
-    cv::Mat h = cv::getPerspectiveTransform(src, dst);  // CV_64F, texture -> canvas
-    cv::Mat shift = (cv::Mat_<double>(3, 3) << 1, 0, -x0, 0, 1, -y0, 0, 0, 1);
-    cv::Mat roi = canvas(cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1));
-    cv::warpPerspective(texture(lm.tag_id), roi, shift * h, roi.size(), cv::INTER_NEAREST,
+    // Supersample only the covered pixels: a patch s times finer, starting
+    // from the current content (so tags drawn before stay under this one).
+    const cv::Rect roi(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+    cv::Mat patch;
+    cv::resize(image(roi), patch, cv::Size(roi.width * s, roi.height * s), 0.0, 0.0,
+               cv::INTER_NEAREST);
+    // Texture corners (texel centres at integers) -> patch pixels (patch pixel
+    // centres at integers; image coordinate x is patch s (x - x0 + 0.5) - 0.5).
+    cv::Point2f src[4], dst[4];
+    for (int i = 0; i < 4; ++i) {
+      src[i] = cv::Point2f(static_cast<float>(ca[i] - 0.5), static_cast<float>(cb[i] - 0.5));
+      dst[i] = cv::Point2f(static_cast<float>(s * (px[i].x() - x0 + 0.5) - 0.5),
+                           static_cast<float>(s * (px[i].y() - y0 + 0.5) - 0.5));
+    }
+    const cv::Mat h = cv::getPerspectiveTransform(src, dst);  // texture -> patch
+    cv::warpPerspective(texture(lm.tag_id), patch, h, patch.size(), cv::INTER_NEAREST,
                         cv::BORDER_TRANSPARENT);
+    if (s > 1) {
+      cv::Mat down;
+      cv::resize(patch, down, roi.size(), 0.0, 0.0, cv::INTER_AREA);  // box filter
+      down.copyTo(image(roi));
+    } else {
+      patch.copyTo(image(roi));
+    }
   }
 
-  cv::Mat image;
-  if (s > 1) {
-    cv::resize(canvas, image, cv::Size(k.width, k.height), 0.0, 0.0, cv::INTER_AREA);
-  } else {
-    image = canvas;
-  }
   if (options_.blur_sigma > 0.0) {
     cv::GaussianBlur(image, image, cv::Size(0, 0), options_.blur_sigma, options_.blur_sigma,
                      cv::BORDER_REPLICATE);

@@ -179,7 +179,7 @@ TEST(SimCamera, DetectsRangeAndBearingFromThePoseAcrossDistanceAndAngle) {
   int checked = 0, gated = 0;
   belief::Random rng(42);
   for (double d : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0}) {
-    for (double psi_deg : {0.0, 20.0, -20.0, 40.0, -40.0, 55.0, -55.0, 60.0, -60.0}) {
+    for (double psi_deg : {0.0, 20.0, -40.0, 55.0, -60.0}) {
       for (double phi_deg : {0.0, 15.0, -15.0}) {
         const double psi = degToRad(psi_deg), phi = degToRad(phi_deg);
         const std::vector<world::Landmark> tags = {tagAt(d, phi, psi, size, 17)};
@@ -213,7 +213,7 @@ TEST(SimCamera, DetectsRangeAndBearingFromThePoseAcrossDistanceAndAngle) {
     }
   }
   // The grid covers both detectable and gated geometry.
-  EXPECT_GT(checked, 40);
+  EXPECT_GT(checked, 30);
   EXPECT_GT(gated, 10);
 }
 

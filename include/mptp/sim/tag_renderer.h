@@ -8,10 +8,12 @@
  * landmark's (x, y, z) and facing its yaw. The black square's edge is the
  * landmark's tag_size, so one cell is tag_size / 8. The texture is warped into
  * the image by the homography of its four corners projected through the
- * pinhole model (cv::warpPerspective, nearest texel, so cell edges are sharp),
- * on a canvas `supersampling` times finer than the image; the canvas is box-
- * filtered down (anti-aliasing), optionally Gaussian-blurred (defocus), and
- * Gaussian pixel noise from a seeded belief::Random is added.
+ * pinhole model (cv::warpPerspective, nearest texel, so cell edges are sharp)
+ * into a patch `supersampling` times finer than the image pixels it covers;
+ * the patch is box-filtered down (anti-aliasing: each image pixel gets its
+ * area-weighted coverage, edges resolved to 1/supersampling px). The whole
+ * image is then optionally Gaussian-blurred (defocus), and Gaussian pixel
+ * noise from a seeded belief::Random is added.
  */
 #ifndef MPTP_SIM_TAG_RENDERER_H
 #define MPTP_SIM_TAG_RENDERER_H
@@ -35,12 +37,12 @@ namespace sim {
 
 /// @brief Image formation parameters (gray levels are 0..255).
 struct RenderOptions {
-  int supersampling = 3;           ///< canvas pixels per image pixel per axis, >= 1
+  int supersampling = 4;           ///< patch pixels per image pixel per axis, in [1, 16]
   double background_level = 128.0; ///< mid-gray walls
   double white_level = 230.0;      ///< white paper and white cells
   double black_level = 25.0;       ///< black cells (ink reflects a little)
   double noise_sigma = 2.0;        ///< std of additive Gaussian pixel noise, >= 0
-  double blur_sigma = 0.0;         ///< Gaussian blur std [px] before noise; 0 = none
+  double blur_sigma = 1.0;         ///< Gaussian blur std [px] before noise; 0 = none
   int margin_cells = 1;            ///< white paper beyond the pattern's own border [cells]
 };
 
