@@ -115,7 +115,21 @@ struct CaptureResult {
 using LineOfSightTest =
     std::function<bool(const Eigen::Vector3d& from, const Eigen::Vector3d& to)>;
 
-/// @brief The simulated camera: render the visible tags, detect, measure.
+/**
+ * @brief The simulated camera: render the visible tags, detect, measure.
+ *
+ * Typical use (ROS-free):
+ * @code
+ *   auto config = sim::loadCameraConfig("config/camera.yaml", "config/belief.yaml");
+ *   auto camera = sim::AprilTagCamera::create(*config);
+ *   camera->setLineOfSightTest(bullet_ray_test);  // optional; default: the world's grid
+ *   belief::Random rng(seed);
+ *   for (const sim::Detection& d : camera->capture(true_pose, world, rng))
+ *     ekf.update(d.measurement(), landmark_of(d.landmark));
+ * @endcode
+ * Not thread-safe (the detector and the texture cache are stateful); use one
+ * camera per thread. Move-only.
+ */
 class AprilTagCamera {
  public:
   /// @brief A camera; kInputError on an invalid configuration.
