@@ -135,8 +135,7 @@ int main(int argc, char** argv) {
       int detected = 0;
       const double psi_abs = belief::degToRad(angle_deg);
       // The limits' verdict for this cell (at zero bearing).
-      const bool limits_ok = limits.canDetect(r, 0.0, std::min(psi_abs, limits.max_viewing_angle)) &&
-                             psi_abs <= limits.max_viewing_angle + 1e-9;
+      const bool limits_ok = limits.canDetect(r, 0.0, psi_abs);
       const double max_phi =
           std::max(0.0, fov_margin - std::atan2(0.5 * tag_size, r) - belief::degToRad(2.0));
       for (int t = 0; t < trials; ++t) {
@@ -173,10 +172,7 @@ int main(int argc, char** argv) {
           fit_r.push_back(r);
           fit_s.push_back(range_err.rms());
         }
-        bearing_err.n ? (void)0 : (void)0;
-      }
-      if (limits_ok) {
-        // Pool bearing errors of this cell.
+        // Pool the bearing errors of this cell.
         bearing_all.n += bearing_err.n;
         bearing_all.sum += bearing_err.sum;
         bearing_all.sum2 += bearing_err.sum2;
