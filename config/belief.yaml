@@ -19,14 +19,22 @@
 # look hopeless to a belief-space planner.
 # ---------------------------------------------------------------------------
 motion:
-  # [rad^2/rad^2] rotation noise from rotation: sigma = 5% of the commanded turn.
-  # Kobuki fuses a factory-calibrated yaw gyro, so turns are good; 5% covers
-  # wheel slip when turning on the spot on carpet and controller overshoot.
-  alpha1: 0.0025
-  # [rad^2/m^2] rotation noise from translation: sigma = 0.032 rad (1.8 deg)
-  # of heading per metre driven — unequal effective wheel radii and slip while
-  # driving straight; the dominant cause of lateral drift.
-  alpha2: 0.001
+  # [rad^2/rad^2] rotation noise from rotation: sigma = 1% of the commanded turn.
+  # Kobuki fuses a factory-calibrated yaw gyro, so a turn's error is the gyro's
+  # scale-factor error (~1%), not wheel slip. (Was 0.0025, sigma = 5%: the
+  # belief-PRM's roadmap nodes carry uniformly sampled yaws, so every edge
+  # turns twice by ~90 deg on average; at 5% heading sigma grew ~9 deg per
+  # edge and tr(Sigma) reached ~40 m^2 after 20 m, making every office plan
+  # infeasible under the paper's eta = 3 m^2 — see the bprm issue note.)
+  alpha1: 0.0001
+  # [rad^2/m^2] rotation noise from translation: sigma = 0.01 rad (0.57 deg) of
+  # heading per metre driven — gyro-fused heading drifts little while driving
+  # straight; wheel-radius mismatch is corrected by the gyro. (Was 0.001,
+  # 1.8 deg/m, an encoder-only figure.) With these values a 20 m landmark-poor
+  # trip ends at tr(Sigma) ~ 3-4 m^2 (the start heading sigma of 4 deg
+  # contributes ~2 of it), so the paper's eta = 3 m^2 binds on long
+  # landmark-poor trips and not on short ones.
+  alpha2: 0.0001
   # [m^2/m^2] translation noise from translation: sigma = 5% of the distance.
   # Kobuki encoders (~11.7 ticks/mm) give ~1-2% on hard floors; 5% allows for
   # carpet, thresholds and the simulator's contact slip.

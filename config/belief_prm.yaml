@@ -1,0 +1,86 @@
+# belief_prm.yaml — options of the belief-PRM motion module
+# (mptp::motion::BeliefPrmOptions, loaded by motion::loadBeliefPrmOptions).
+#
+# Every key is optional; the value written here is the default used when the
+# key is absent. Unknown keys are rejected. Any key can be overridden on the
+# command line of the tools as `--set KEY=VALUE` (dotted for weights, e.g.
+# `--set weights.msigma=2`). Units follow REP-103 (m, rad); traces mix m² and
+# rad² exactly as the paper's tr(Σ) does.
+
+# ---------------------------------------------------------------------------
+# Roadmap (motion::RoadmapOptions; paper §IV-B "Motion Planning").
+# ---------------------------------------------------------------------------
+# [samples/m²] pose instantiations per square metre inside each region (the
+# paper's d; Table 1 uses 1, 1.5, 2). Default 1.5.
+density: 1.5
+# [samples/m²] extra uniform samples over the whole map's free space, so that
+# the corridors between regions are covered. Default 1.0.
+free_density: 1.0
+# [m] nodes closer than this are candidate neighbours. Default 3.0.
+connection_radius: 3.0
+# [-] at most this many nearest candidates per node (0: no cap). Default 15.
+max_neighbours: 15
+# [m] distance of the two door-front nodes from each door's centre. Default 0.6.
+door_approach: 0.6
+# [-] seed of the roadmap sampler. Default 1.
+seed: 1
+
+# ---------------------------------------------------------------------------
+# Search (paper Algorithms 1 and 2).
+# ---------------------------------------------------------------------------
+# greedy: the paper's Algorithm 2 (min-cost neighbour, no revisits) toward every
+# goal instantiation; best_first: best-first label search over (node, belief)
+# with PSD dominance pruning, never costlier than greedy. Default best_first.
+search: best_first
+# [m² + rad²] best-first dominance slack ε: a label is pruned if another at
+# the same node has g_o <= g + MΣ·ε and Σ_o <= Σ + ε·I (PSD order). 0 is the
+# exact PSD dominance, which is intractable on the office roadmaps (tiny
+# covariance differences leave almost every label incomparable: 100k labels
+# were not enough for s->c3); 0.01 (0.1 m of standard deviation) answers in
+# tens of ms. The answer is still never costlier than greedy's. Default 0.01.
+dominance_epsilon: 0.01
+# [labels] best-first label budget per query (the answer reports if reached;
+# the best answer found so far, at worst greedy's, is returned). Default 200000.
+max_labels: 200000
+# [steps] greedy: steps per run before giving up (0: the number of nodes). Default 0.
+max_greedy_steps: 0
+
+# ---------------------------------------------------------------------------
+# Cost (paper §IV-C "Cost Function", §V-B "Plan Metrics").
+# ---------------------------------------------------------------------------
+# mptp: Mu·cu + MΣ·cΣ; petlon: Mu·cu; sigma_euclidean: M_euc·c_euc + MΣ·cΣ;
+# euclidean: c_euc to the nearest goal instantiation (no motion planning).
+# cu = path length [m]; cΣ = Σ tr(Σ) over the path's nodes after the start
+# (the start belief is given, so it is not counted; a zero-length answer costs
+# 0). Default mptp.
+cost_mode: mptp
+# [m² + rad²] uncertainty budget on tr(Σ). auto: the world's parameters.eta
+# (office 3.0 at the goal node, corridor 0.75 at the door-front node); no value
+# there = no budget. A number overrides it. Default auto.
+eta: auto
+# Whether η is checked on the goal node of region queries (goto_region/room/
+# lift). auto: yes unless the world has automatic doors (paper: the office
+# checks at cubicle goals, the corridor only in front of doors, where goto_door
+# always checks). true / false force it. Default auto.
+eta_at_goal: auto
+# [-] global seed of the simulated future observations; hashed with the query's
+# inputs (start node, belief, target, mode, open doors). Default 1.
+observation_seed: 1
+# Memoise answers on everything that determines them. Default true.
+memoise: true
+weights:
+  # [1/m] Mu, weight of the control usage cu (path length). Default 1.0.
+  mu: 1.0
+  # [1/m] MG, weight of the distance to goal cG: guides greedy's choice of the
+  # next node; best-first uses min(MG, Mu)·cG as its admissible heuristic.
+  # Default 1.0.
+  mg: 1.0
+  # [1/(m² + rad²)] MΣ, weight of the uncertainty cost cΣ. 3 makes the MPTP
+  # cost of office trips ~1.7x their PETLON cost, the ratio of the paper's
+  # Table 1 (c=2: 83.84 vs 47.80 at d=1); MPTP then detours by landmarks
+  # (notice board, lounge, coffee machine) where PETLON goes straight. Only at
+  # ~10 does s->c3 take the south corridor on some roadmaps. Default 3.0.
+  msigma: 3.0
+  # [1/m] M_euc, weight of the straight-line distance in sigma_euclidean.
+  # Default 1.0.
+  meuc: 1.0

@@ -1,0 +1,194 @@
+/**
+ * @file belief_prm.h
+ * @brief The belief-PRM motion module of MPTP (paper §IV-B, §IV-C, Algorithms
+ *        1 and 2): owns the world, the roadmap, the belief parameters and the
+ *        options, and answers the motion queries of the navigation actions
+ *        (goto_region / goto_room / goto_lift and goto_door) from a
+ *        MotionContext. ROS-free; the task-planner's semantic attachment and the
+ *        ROS nodes wrap it.
+ *
+ *  - goto_region(region): belief-space search from ctx.node with ctx.belief to
+ *    every pose instantiation of the region, on the static roadmap plus the
+ *    edges of ctx.open_doors; the cheapest feasible answer (Algorithm 1 lines
+ *    9-15). η (office: 3 m²) is checked on the goal trace when eta_at_goal
+ *    applies. Doors whose edge the path traverses are closed again in the
+ *    successor context (paper: "the newly added edge is removed").
+ *  - goto_door(door): plan to the front node of an automatic door on the
+ *    robot's side; feasible iff the trace there is <= η (corridor: 0.75 m²);
+ *    then the successor context opens the door, i.e. adds the edge between its
+ *    two front nodes.
+ * Answers are deterministic: the simulated observations are seeded by a stable
+ * hash of the query's inputs (query kind, start node, belief bits, target,
+ * cost mode, open doors, observation_seed), and answers are memoised on
+ * everything that determines them.
+ */
+#ifndef MPTP_MOTION_BELIEF_PRM_H
+#define MPTP_MOTION_BELIEF_PRM_H
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mptp/belief/ekf.h"
+#include "mptp/belief/params.h"
+#include "mptp/common/status.h"
+#include "mptp/motion/belief_prm_options.h"
+#include "mptp/motion/belief_propagation.h"
+#include "mptp/motion/belief_search.h"
+#include "mptp/motion/cost.h"
+#include "mptp/motion/motion_context.h"
+#include "mptp/motion/roadmap.h"
+#include "mptp/world/world.h"
+
+namespace mptp {
+namespace motion {
+
+/// @brief The kinds of motion query (paper: A_s = {goto_region, goto_lift, goto_room, goto_door}).
+enum class ActionKind {
+  kGotoRegion,  ///< goto_region, goto_room, goto_lift: reach a region
+  kGotoDoor,    ///< goto_door: reach the front node of an automatic door, open it
+};
+const char* actionKindName(ActionKind kind);
+/// @brief Accepts goto_region, goto_room, goto_lift (-> kGotoRegion) and goto_door.
+Result<ActionKind> parseActionKind(const std::string& name);
+
+/// @brief One motion query; unset optionals take the module's options.
+struct MotionQuery {
+  ActionKind kind = ActionKind::kGotoRegion;
+  std::string target;                     ///< region name, or door name for kGotoDoor
+  std::optional<CostMode> mode;
+  std::optional<SearchAlgorithm> search;
+  std::optional<bool> enforce_eta;        ///< kGotoRegion only (kGotoDoor always checks η)
+};
+
+/// @brief The answer to a motion query.
+struct MotionAnswer {
+  MotionQuery query;                      ///< with every optional resolved
+  MotionContext start;                    ///< the context queried from
+  bool found = false;                     ///< a path to the target exists
+  double cost = 0;                        ///< under query.mode (cost.h)
+  std::vector<PathNode> path;             ///< node ids, poses, (μ, Σ) at every node
+  double path_length = 0;                 ///< [m]
+  double sum_trace = 0;                   ///< cΣ [m² + rad²]
+  double goal_trace = 0;                  ///< tr(Σ) at the goal node [m² + rad²]
+  double eta = 0;                         ///< the budget checked (+inf: none)
+  bool feasible = false;
+  std::string reason;                     ///< "ok" or why not
+  int goal_node = -1;
+  long ekf_predicts = 0, ekf_updates = 0;
+  long labels_expanded = 0, labels_generated = 0;
+  bool label_limit_reached = false;
+  std::vector<std::string> doors_traversed;
+  std::uint64_t noise_seed = 0;           ///< seed of the simulated observations
+  bool memo_hit = false;                  ///< served from the memo
+  MotionContext successor;                ///< the context after the action (== start if !found)
+};
+
+/// @brief The belief-PRM module.
+class BeliefPrm {
+ public:
+  /**
+   * @brief Loads the world, the belief parameters and the options (with
+   *        `overrides`, see loadBeliefPrmOptions) and builds the roadmap.
+   *        Errors name the file and key.
+   */
+  static Result<std::unique_ptr<BeliefPrm>> create(const std::string& world_yaml, const std::string& belief_yaml,
+                                                   const std::string& belief_prm_yaml,
+                                                   const std::map<std::string, std::string>& overrides = {});
+  /// @brief Builds the roadmap on an already loaded world.
+  static Result<std::unique_ptr<BeliefPrm>> create(world::World world, belief::BeliefParams params,
+                                                   BeliefPrmOptions options);
+
+  BeliefPrm(const BeliefPrm&) = delete;
+  BeliefPrm& operator=(const BeliefPrm&) = delete;
+
+  /// @brief The robot at roadmap node 0 with the world's start belief, all doors closed.
+  MotionContext initialContext() const;
+
+  /// @brief Answers a motion query from `ctx` (memoised). kNotFound for an
+  ///        unknown region/door, kInputError for an invalid context or a door
+  ///        that is not automatic. Infeasibility is an answer, not an error.
+  Result<MotionAnswer> query(const MotionContext& ctx, const MotionQuery& q);
+  Result<MotionAnswer> gotoRegion(const MotionContext& ctx, const std::string& region,
+                                  std::optional<CostMode> mode = std::nullopt);
+  Result<MotionAnswer> gotoDoor(const MotionContext& ctx, const std::string& door,
+                                std::optional<CostMode> mode = std::nullopt);
+
+  /**
+   * @brief A lower bound on query(ctx, q).cost that never overestimates:
+   *        Mu (kMptp, kPetlon), M_euc (kSigmaEuclidean) or 1 (kEuclidean) times
+   *        the straight-line distance from the start node to the nearest goal
+   *        node; the trace term is bounded by 0.
+   */
+  Result<double> lowerBound(const MotionContext& ctx, const MotionQuery& q) const;
+  /// @brief As above from roadmap node `from_node` to a region.
+  Result<double> lowerBound(int from_node, const std::string& to_region,
+                            std::optional<CostMode> mode = std::nullopt) const;
+  /// @brief As above from any instantiation of `from_region` (min over pairs).
+  Result<double> lowerBound(const std::string& from_region, const std::string& to_region,
+                            std::optional<CostMode> mode = std::nullopt) const;
+
+  /**
+   * @brief Evaluates a given node path (nodes[0] = start, with belief `start`)
+   *        under `mode`, with the simulated observations of `noise_seed` and the
+   *        edges of `open_doors` (paper §V-C: the Euclidean plan re-costed with
+   *        its uncertainty cost). η is checked if `enforce_eta`.
+   */
+  Result<SearchOutcome> recost(const std::vector<int>& nodes, const belief::Belief& start, CostMode mode,
+                               std::uint64_t noise_seed, const std::set<std::string>& open_doors = {},
+                               bool enforce_eta = false) const;
+  /// @brief Re-costs an answer's path under `mode` with the answer's own
+  ///        observations, doors and η rule; recost(a, a.query.mode).cost == a.cost.
+  Result<SearchOutcome> recost(const MotionAnswer& answer, CostMode mode) const;
+
+  /// @brief The edges that `open_doors` add to the roadmap (kInputError for a
+  ///        name that is not an automatic door).
+  Result<std::vector<ExtraEdge>> extraEdges(const std::set<std::string>& open_doors) const;
+  /// @brief The front node of `door` on the side of the robot at `node`
+  ///        (by the node's region, or its own door side), or an error.
+  Result<int> doorFrontOnSide(const std::string& door, int node) const;
+
+  const world::World& world() const { return world_; }
+  const Roadmap& roadmap() const { return roadmap_; }
+  const belief::BeliefParams& params() const { return params_; }
+  const BeliefPrmOptions& options() const { return options_; }
+  const BeliefPropagator& propagator() const { return *propagator_; }
+  /// @brief The budget η in force [m² + rad²] (+inf if none).
+  double eta() const { return eta_; }
+  /// @brief Whether η is checked at region goals by default.
+  bool etaAtRegionGoals() const { return eta_at_goal_; }
+
+  long memoHits() const { return memo_hits_; }
+  long memoMisses() const { return memo_misses_; }
+  size_t memoSize() const { return memo_.size(); }
+  void clearMemo() { memo_.clear(); }
+
+ private:
+  BeliefPrm(world::World world, belief::BeliefParams params, BeliefPrmOptions options, Roadmap roadmap);
+
+  world::World world_;
+  belief::BeliefParams params_;
+  BeliefPrmOptions options_;
+  Roadmap roadmap_;
+  std::unique_ptr<BeliefPropagator> propagator_;
+  mutable std::unique_ptr<NodeVisibility> visibility_;
+  std::unique_ptr<BeliefSearch> search_;
+  double eta_;
+  bool eta_at_goal_;
+  std::map<std::string, MotionAnswer> memo_;
+  long memo_hits_ = 0, memo_misses_ = 0;
+
+  Result<std::vector<int>> goalNodes(const MotionContext& ctx, const MotionQuery& q) const;
+  Status checkContext(const MotionContext& ctx) const;
+  double lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode) const;
+  MotionQuery resolve(const MotionQuery& q) const;
+};
+
+}  // namespace motion
+}  // namespace mptp
+
+#endif  // MPTP_MOTION_BELIEF_PRM_H

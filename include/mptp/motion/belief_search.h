@@ -1,0 +1,136 @@
+/**
+ * @file belief_search.h
+ * @brief Belief-space search on the roadmap from a start node with belief
+ *        (μ, Σ) to the pose instantiations of a goal region (paper §IV-C,
+ *        Algorithms 1 and 2), plus path evaluation (re-costing).
+ *
+ * Two searches over the same propagation (BeliefPropagator) and cost (cost.h):
+ *  - greedy(): the paper's Algorithm 2, run toward every goal instantiation as
+ *    Algorithm 1 does: at each node all neighbours are propagated and the one
+ *    with the least c = (mode's step cost) + MG·cG is taken; a neighbour already
+ *    on the path is never taken (the next best is, paper §IV-C); with no
+ *    unvisited neighbour the run ends in a dead end. The cheapest feasible of
+ *    the runs is returned.
+ *  - bestFirst(): a label-setting best-first search over (node, belief),
+ *    ordered by f = g + h with h = min(MG, Mu)·(distance to the nearest goal
+ *    node) for kMptp/kPetlon (never overestimates: the remaining path is at
+ *    least that long and traces are >= 0) and the least terminal cost for
+ *    kSigmaEuclidean. A label is pruned if another label at the same node has
+ *    no larger cost-so-far and a covariance no larger in the PSD order
+ *    (Σ_other − Σ_this negative semidefinite). Greedy's answer is the initial
+ *    incumbent (branch and bound), so on the same roadmap and observations
+ *    best_first is never costlier than greedy. Labels never revisit a node of
+ *    their own path. Bounded by max_labels.
+ * Feasibility (paper, Algorithm 1 and §IV-C): with enforce_eta a goal whose
+ * trace exceeds η is infeasible; the cheapest feasible answer wins, and only if
+ * none exists the cheapest infeasible one is returned, flagged.
+ */
+#ifndef MPTP_MOTION_BELIEF_SEARCH_H
+#define MPTP_MOTION_BELIEF_SEARCH_H
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "mptp/belief/ekf.h"
+#include "mptp/common/status.h"
+#include "mptp/motion/belief_propagation.h"
+#include "mptp/motion/cost.h"
+#include "mptp/motion/roadmap.h"
+
+namespace mptp {
+namespace motion {
+
+/// @brief An edge added to the static roadmap by a search context (an opened door).
+struct ExtraEdge {
+  std::string door;  ///< the door it passes
+  int a = -1, b = -1;
+  double length = 0;  ///< [m]
+};
+
+/// @brief One node of a planned path with the belief on arrival there.
+struct PathNode {
+  int node = -1;
+  Eigen::Vector3d pose{0, 0, 0};  ///< the roadmap node's pose [m, m, rad]
+  belief::Belief belief;          ///< (μ, Σ) after the node's EKF update(s)
+};
+
+/// @brief Everything that determines a search's result.
+struct SearchProblem {
+  int start_node = 0;
+  belief::Belief start_belief;
+  std::vector<int> goal_nodes;          ///< pose instantiations of the goal
+  std::vector<ExtraEdge> extra_edges;   ///< context edits (open door edges)
+  std::set<std::string> open_doors;     ///< automatic doors open (line of sight)
+  CostMode mode = CostMode::kMptp;
+  CostWeights weights;
+  double eta = std::numeric_limits<double>::infinity();  ///< [m² + rad²]
+  bool enforce_eta = true;              ///< infeasible if tr(Σ_goal) > eta
+  std::uint64_t noise_seed = 0;         ///< seed of the simulated observations
+  long max_labels = 200000;             ///< best-first: labels created at most
+  /// Best-first: relaxes dominance to g_o <= g + MΣ·ε and Σ_o <= Σ + ε·I
+  /// [m² + rad²]; 0 = exact PSD dominance.
+  double dominance_epsilon = 0.0;
+  long max_greedy_steps = 0;            ///< greedy: steps per run (0: number of nodes)
+};
+
+/// @brief The result of a search or of a path evaluation.
+struct SearchOutcome {
+  bool found = false;            ///< a path to a goal node exists in the result
+  std::vector<PathNode> path;    ///< start .. goal
+  double cost = std::numeric_limits<double>::infinity();
+  double length = 0;             ///< cu, path length [m]
+  double sum_trace = 0;          ///< cΣ, Σ tr(Σ) over the nodes after the start
+  double goal_trace = std::numeric_limits<double>::quiet_NaN();
+  bool feasible = false;
+  std::string reason;            ///< why infeasible / not found, or "ok"
+  int goal_node = -1;
+  long predicts = 0, updates = 0;        ///< EKF steps
+  long labels_expanded = 0, labels_generated = 0;
+  bool limit_reached = false;            ///< best-first stopped at max_labels
+  std::vector<std::string> doors_traversed;  ///< extra edges used, in order
+};
+
+/// @brief True if a is a better answer than b: found, then feasible, then cheaper.
+bool isBetter(const SearchOutcome& a, const SearchOutcome& b);
+
+/// @brief True if B − A is positive semidefinite (A ≤ B in the Loewner order),
+///        to a tolerance relative to the matrices' scale.
+bool psdLessEqual(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
+
+/// @brief The searches; holds references to the roadmap, propagator and visibility cache.
+class BeliefSearch {
+ public:
+  BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propagator, NodeVisibility& visibility);
+
+  /// @brief Algorithm 2 toward every goal node; the best run.
+  SearchOutcome greedy(const SearchProblem& problem) const;
+  /// @brief Best-first label search (see file comment), greedy as incumbent.
+  SearchOutcome bestFirst(const SearchProblem& problem) const;
+  /// @brief Propagates along a given node path (consecutive nodes must share a
+  ///        roadmap or extra edge) and costs it under problem.mode; the last
+  ///        node is the goal. kInputError for a broken path.
+  Result<SearchOutcome> evaluate(const SearchProblem& problem, const std::vector<int>& nodes) const;
+
+ private:
+  const Roadmap& roadmap_;
+  const BeliefPropagator& propagator_;
+  NodeVisibility& visibility_;
+
+  struct Neighbour {
+    int to;
+    double length;
+    int extra;  ///< index into extra_edges, or -1 for a static edge
+  };
+  std::vector<Neighbour> neighbours(const SearchProblem& p, int node) const;
+  SearchOutcome greedyToward(const SearchProblem& p, int goal, PropagationCounters* counters) const;
+  void finish(const SearchProblem& p, SearchOutcome* out) const;
+};
+
+}  // namespace motion
+}  // namespace mptp
+
+#endif  // MPTP_MOTION_BELIEF_SEARCH_H

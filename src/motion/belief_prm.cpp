@@ -1,0 +1,382 @@
+#include "mptp/motion/belief_prm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <utility>
+
+#include "mptp/motion/stable_hash.h"
+
+namespace mptp {
+namespace motion {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double planarDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a.head<2>() - b.head<2>()).norm();
+}
+
+/// Appends the exact bytes of values to a memo key.
+class KeyWriter {
+ public:
+  KeyWriter& i64(std::int64_t v) { return raw(&v, sizeof v); }
+  KeyWriter& f64(double v) { return raw(&v, sizeof v); }
+  KeyWriter& str(const std::string& s) {
+    i64(static_cast<std::int64_t>(s.size()));
+    key_ += s;
+    return *this;
+  }
+  KeyWriter& belief(const belief::Belief& b) {
+    raw(b.mean.data(), 3 * sizeof(double));
+    return raw(b.cov.data(), 9 * sizeof(double));
+  }
+  const std::string& key() const { return key_; }
+
+ private:
+  KeyWriter& raw(const void* p, size_t n) {
+    key_.append(static_cast<const char*>(p), n);
+    return *this;
+  }
+  std::string key_;
+};
+
+}  // namespace
+
+const char* actionKindName(ActionKind kind) { return kind == ActionKind::kGotoDoor ? "goto_door" : "goto_region"; }
+
+Result<ActionKind> parseActionKind(const std::string& name) {
+  if (name == "goto_region" || name == "goto_room" || name == "goto_lift") return ActionKind::kGotoRegion;
+  if (name == "goto_door") return ActionKind::kGotoDoor;
+  return Status::inputError("unknown motion action '" + name +
+                            "' (expected one of: goto_region, goto_room, goto_lift, goto_door)");
+}
+
+Result<std::unique_ptr<BeliefPrm>> BeliefPrm::create(const std::string& world_yaml, const std::string& belief_yaml,
+                                                     const std::string& belief_prm_yaml,
+                                                     const std::map<std::string, std::string>& overrides) {
+  auto world = world::World::load(world_yaml);
+  if (!world) return world.status();
+  auto params = belief::loadBeliefParams(belief_yaml);
+  if (!params) return params.status();
+  auto options = loadBeliefPrmOptions(belief_prm_yaml, overrides);
+  if (!options) return options.status();
+  return create(std::move(world).value(), std::move(params).value(), std::move(options).value());
+}
+
+Result<std::unique_ptr<BeliefPrm>> BeliefPrm::create(world::World world, belief::BeliefParams params,
+                                                     BeliefPrmOptions options) {
+  auto roadmap = Roadmap::build(world, options.roadmap);
+  if (!roadmap) return roadmap.status();
+  return std::unique_ptr<BeliefPrm>(
+      new BeliefPrm(std::move(world), std::move(params), std::move(options), std::move(roadmap).value()));
+}
+
+BeliefPrm::BeliefPrm(world::World world, belief::BeliefParams params, BeliefPrmOptions options, Roadmap roadmap)
+    : world_(std::move(world)),
+      params_(std::move(params)),
+      options_(std::move(options)),
+      roadmap_(std::move(roadmap)) {
+  propagator_ = std::make_unique<BeliefPropagator>(world_, params_);
+  visibility_ = std::make_unique<NodeVisibility>(*propagator_, roadmap_);
+  search_ = std::make_unique<BeliefSearch>(roadmap_, *propagator_, *visibility_);
+  eta_ = options_.eta ? *options_.eta : world_.parameter("eta", kInf);
+  bool has_automatic = false;
+  for (const auto& d : world_.doors()) has_automatic |= d.opening == world::Door::Opening::kAutomatic;
+  switch (options_.eta_at_goal) {
+    case EtaAtGoal::kAuto: eta_at_goal_ = !has_automatic; break;
+    case EtaAtGoal::kAlways: eta_at_goal_ = true; break;
+    case EtaAtGoal::kNever: eta_at_goal_ = false; break;
+  }
+}
+
+MotionContext BeliefPrm::initialContext() const {
+  MotionContext c;
+  c.node = roadmap_.startNode();
+  c.belief.mean = world_.robot().start;
+  c.belief.cov = world_.robot().start_covariance;
+  return c;
+}
+
+Result<std::vector<ExtraEdge>> BeliefPrm::extraEdges(const std::set<std::string>& open_doors) const {
+  std::vector<ExtraEdge> out;
+  for (const auto& name : open_doors) {
+    const world::Door* d = world_.findDoor(name);
+    if (!d || d->opening != world::Door::Opening::kAutomatic)
+      return Status::inputError("context: '" + name + "' is not an automatic door of world '" + world_.name() + "'");
+    ExtraEdge e;
+    e.door = name;
+    e.a = roadmap_.doorFrontNode(name, -1);
+    e.b = roadmap_.doorFrontNode(name, +1);
+    if (e.a < 0 || e.b < 0) return Status::internal("roadmap has no front nodes for door '" + name + "'");
+    e.length = planarDistance(roadmap_.node(e.a).pose, roadmap_.node(e.b).pose);
+    out.push_back(e);
+  }
+  return out;
+}
+
+Result<int> BeliefPrm::doorFrontOnSide(const std::string& door, int node) const {
+  const world::Door* d = world_.findDoor(door);
+  if (!d) return Status::notFound("unknown door '" + door + "' in world '" + world_.name() + "'");
+  const RoadmapNode& n = roadmap_.node(node);
+  int side = 0;
+  if (n.kind == RoadmapNode::Kind::kDoorFront && n.door == door) side = n.door_side;
+  else if (!n.region.empty() && n.region == d->from) side = -1;
+  else if (!n.region.empty() && n.region == d->to) side = +1;
+  if (side == 0)
+    return Status(StatusCode::kInfeasible, "robot at node " + std::to_string(node) + " (region '" + n.region +
+                                               "') is on neither side of door '" + door + "' (" + d->from + " | " +
+                                               d->to + ")");
+  return roadmap_.doorFrontNode(door, side);
+}
+
+Status BeliefPrm::checkContext(const MotionContext& ctx) const {
+  if (ctx.node < 0 || static_cast<size_t>(ctx.node) >= roadmap_.nodes().size())
+    return Status::inputError("context: node " + std::to_string(ctx.node) + " is not in the roadmap (" +
+                              std::to_string(roadmap_.nodes().size()) + " nodes)");
+  if (!ctx.belief.mean.allFinite() || !belief::isSymmetricPositiveDefinite(ctx.belief.cov))
+    return Status::inputError("context: belief covariance is not symmetric positive definite");
+  auto e = extraEdges(ctx.open_doors);
+  return e ? Status::ok() : e.status();
+}
+
+MotionQuery BeliefPrm::resolve(const MotionQuery& q) const {
+  MotionQuery r = q;
+  if (!r.mode) r.mode = options_.cost_mode;
+  if (!r.search) r.search = options_.search;
+  // η is the belief-space planner's budget: checked by default in the modes
+  // whose cost has an uncertainty term (PETLON's planner is geometric, paper
+  // Table 1), at door fronts always and at region goals if eta_at_goal applies.
+  if (!r.enforce_eta)
+    r.enforce_eta = (r.kind == ActionKind::kGotoDoor || eta_at_goal_) &&
+                    (*r.mode == CostMode::kMptp || *r.mode == CostMode::kSigmaEuclidean);
+  return r;
+}
+
+Result<std::vector<int>> BeliefPrm::goalNodes(const MotionContext& ctx, const MotionQuery& q) const {
+  if (q.kind == ActionKind::kGotoDoor) {
+    const world::Door* d = world_.findDoor(q.target);
+    if (!d) return Status::notFound("goto_door: unknown door '" + q.target + "' in world '" + world_.name() + "'");
+    if (d->opening != world::Door::Opening::kAutomatic)
+      return Status::inputError("goto_door: door '" + q.target + "' is not automatic");
+    auto front = doorFrontOnSide(q.target, ctx.node);
+    if (!front) return front.status();
+    return std::vector<int>{*front};
+  }
+  if (!world_.findRegion(q.target))
+    return Status::notFound("goto_region: unknown region '" + q.target + "' in world '" + world_.name() + "'");
+  const auto& nodes = roadmap_.regionNodes(q.target);
+  if (nodes.empty()) return Status(StatusCode::kInfeasible, "goto_region: region '" + q.target + "' has no roadmap nodes");
+  return nodes;
+}
+
+Result<MotionAnswer> BeliefPrm::gotoRegion(const MotionContext& ctx, const std::string& region,
+                                           std::optional<CostMode> mode) {
+  MotionQuery q;
+  q.kind = ActionKind::kGotoRegion;
+  q.target = region;
+  q.mode = mode;
+  return query(ctx, q);
+}
+
+Result<MotionAnswer> BeliefPrm::gotoDoor(const MotionContext& ctx, const std::string& door,
+                                         std::optional<CostMode> mode) {
+  MotionQuery q;
+  q.kind = ActionKind::kGotoDoor;
+  q.target = door;
+  q.mode = mode;
+  return query(ctx, q);
+}
+
+Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuery& raw) {
+  Status ok = checkContext(ctx);
+  if (!ok) return ok;
+  const MotionQuery q = resolve(raw);
+  const CostMode mode = *q.mode;
+
+  KeyWriter key;
+  key.i64(static_cast<int>(q.kind)).str(q.target).i64(static_cast<int>(mode)).i64(static_cast<int>(*q.search));
+  key.i64(*q.enforce_eta ? 1 : 0).i64(ctx.node).belief(ctx.belief).i64(static_cast<std::int64_t>(ctx.open_doors.size()));
+  for (const auto& d : ctx.open_doors) key.str(d);
+  if (options_.memoise) {
+    auto it = memo_.find(key.key());
+    if (it != memo_.end()) {
+      ++memo_hits_;
+      MotionAnswer a = it->second;
+      a.memo_hit = true;
+      return a;
+    }
+  }
+  ++memo_misses_;
+
+  auto goals = goalNodes(ctx, q);
+  if (!goals) {
+    if (goals.status().code() != StatusCode::kInfeasible) return goals.status();
+    MotionAnswer a;  // e.g. goto_door from the wrong side: an infeasible answer
+    a.query = q;
+    a.start = ctx;
+    a.eta = eta_;
+    a.reason = goals.status().message();
+    a.successor = ctx;
+    return a;
+  }
+  auto extra = extraEdges(ctx.open_doors);
+  if (!extra) return extra.status();
+
+  SearchProblem p;
+  p.start_node = ctx.node;
+  p.start_belief = ctx.belief;
+  p.goal_nodes = *goals;
+  p.extra_edges = *extra;
+  p.open_doors = ctx.open_doors;
+  p.mode = mode;
+  p.weights = options_.weights;
+  p.eta = eta_;
+  p.enforce_eta = *q.enforce_eta;
+  p.max_labels = options_.max_labels;
+  p.dominance_epsilon = options_.dominance_epsilon;
+  p.max_greedy_steps = options_.max_greedy_steps;
+  StableHasher h;
+  h.i64(static_cast<int>(q.kind)).i64(ctx.node).matrix(ctx.belief.mean).matrix(ctx.belief.cov).str(q.target);
+  h.i64(static_cast<int>(mode)).u64(ctx.open_doors.size());
+  for (const auto& d : ctx.open_doors) h.str(d);
+  h.u64(options_.observation_seed);
+  p.noise_seed = h.value();
+
+  SearchOutcome o;
+  if (mode == CostMode::kEuclidean) {
+    // No motion planning: straight line to the nearest instantiation (ties: lowest id).
+    const auto& sp = roadmap_.node(ctx.node).pose;
+    int best = -1;
+    double bd = kInf;
+    for (int g : p.goal_nodes) {
+      const double d = planarDistance(sp, roadmap_.node(g).pose);
+      if (d < bd) {
+        bd = d;
+        best = g;
+      }
+    }
+    o.path.push_back({ctx.node, sp, ctx.belief});
+    if (best != ctx.node) {
+      belief::Belief carried = ctx.belief;  // not propagated: the mean moves, Σ is carried unchanged
+      carried.mean = roadmap_.node(best).pose;
+      o.path.push_back({best, roadmap_.node(best).pose, carried});
+    }
+    o.found = true;
+    o.cost = bd;
+    o.length = bd;
+    o.sum_trace = 0;
+    o.goal_node = best;
+    o.goal_trace = o.path.back().belief.cov.trace();
+    o.feasible = true;
+    o.reason = "ok (euclidean: no motion planning, eta not checked)";
+  } else if (*q.search == SearchAlgorithm::kGreedy) {
+    o = search_->greedy(p);
+  } else {
+    o = search_->bestFirst(p);
+  }
+
+  MotionAnswer a;
+  a.query = q;
+  a.start = ctx;
+  a.found = o.found;
+  a.cost = o.found ? o.cost : kInf;
+  a.path = o.path;
+  a.path_length = o.length;
+  a.sum_trace = o.sum_trace;
+  a.goal_trace = o.goal_trace;
+  a.eta = *q.enforce_eta ? eta_ : kInf;
+  a.feasible = o.found && o.feasible;
+  a.reason = o.reason;
+  a.goal_node = o.goal_node;
+  a.ekf_predicts = o.predicts;
+  a.ekf_updates = o.updates;
+  a.labels_expanded = o.labels_expanded;
+  a.labels_generated = o.labels_generated;
+  a.label_limit_reached = o.limit_reached;
+  a.doors_traversed = o.doors_traversed;
+  a.noise_seed = p.noise_seed;
+  a.successor = ctx;
+  if (o.found) {
+    a.successor.node = o.goal_node;
+    a.successor.belief = o.path.back().belief;
+    for (const auto& d : o.doors_traversed) a.successor.open_doors.erase(d);
+    if (q.kind == ActionKind::kGotoDoor) {
+      if (a.feasible) {
+        a.successor.open_doors.insert(q.target);
+      } else {
+        a.reason = "goto_door '" + q.target + "': " + a.reason;
+      }
+    }
+  }
+  if (options_.memoise) memo_.emplace(key.key(), a);
+  return a;
+}
+
+double BeliefPrm::lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode) const {
+  double d = kInf;
+  for (int a : from)
+    for (int b : to) d = std::min(d, planarDistance(roadmap_.node(a).pose, roadmap_.node(b).pose));
+  if (!std::isfinite(d)) return 0.0;
+  switch (mode) {
+    case CostMode::kMptp:
+    case CostMode::kPetlon: return options_.weights.mu * d;
+    case CostMode::kSigmaEuclidean: return options_.weights.meuc * d;
+    case CostMode::kEuclidean: return d;
+  }
+  return 0.0;
+}
+
+Result<double> BeliefPrm::lowerBound(const MotionContext& ctx, const MotionQuery& raw) const {
+  Status ok = checkContext(ctx);
+  if (!ok) return ok;
+  const MotionQuery q = resolve(raw);
+  auto goals = goalNodes(ctx, q);
+  if (!goals) return goals.status().code() == StatusCode::kInfeasible ? Result<double>(0.0) : goals.status();
+  return lowerBoundBetween({ctx.node}, *goals, *q.mode);
+}
+
+Result<double> BeliefPrm::lowerBound(int from_node, const std::string& to_region, std::optional<CostMode> mode) const {
+  if (from_node < 0 || static_cast<size_t>(from_node) >= roadmap_.nodes().size())
+    return Status::inputError("lowerBound: node " + std::to_string(from_node) + " is not in the roadmap");
+  if (!world_.findRegion(to_region)) return Status::notFound("lowerBound: unknown region '" + to_region + "'");
+  return lowerBoundBetween({from_node}, roadmap_.regionNodes(to_region), mode ? *mode : options_.cost_mode);
+}
+
+Result<double> BeliefPrm::lowerBound(const std::string& from_region, const std::string& to_region,
+                                     std::optional<CostMode> mode) const {
+  if (!world_.findRegion(from_region)) return Status::notFound("lowerBound: unknown region '" + from_region + "'");
+  if (!world_.findRegion(to_region)) return Status::notFound("lowerBound: unknown region '" + to_region + "'");
+  return lowerBoundBetween(roadmap_.regionNodes(from_region), roadmap_.regionNodes(to_region),
+                           mode ? *mode : options_.cost_mode);
+}
+
+Result<SearchOutcome> BeliefPrm::recost(const std::vector<int>& nodes, const belief::Belief& start, CostMode mode,
+                                        std::uint64_t noise_seed, const std::set<std::string>& open_doors,
+                                        bool enforce_eta) const {
+  auto extra = extraEdges(open_doors);
+  if (!extra) return extra.status();
+  SearchProblem p;
+  p.start_node = nodes.empty() ? 0 : nodes.front();
+  p.start_belief = start;
+  p.extra_edges = *extra;
+  p.open_doors = open_doors;
+  p.mode = mode;
+  p.weights = options_.weights;
+  p.eta = eta_;
+  p.enforce_eta = enforce_eta;
+  p.noise_seed = noise_seed;
+  return search_->evaluate(p, nodes);
+}
+
+Result<SearchOutcome> BeliefPrm::recost(const MotionAnswer& a, CostMode mode) const {
+  if (!a.found) return Status::inputError("recost: the answer has no path");
+  std::vector<int> nodes;
+  for (const auto& n : a.path) nodes.push_back(n.node);
+  return recost(nodes, a.start.belief, mode, a.noise_seed, a.start.open_doors, a.query.enforce_eta.value_or(false));
+}
+
+}  // namespace motion
+}  // namespace mptp
