@@ -1,0 +1,66 @@
+/**
+ * @file belief_prm_attachment.h
+ * @brief The belief-PRM motion module as the task planner's semantic
+ *        attachment `belief_prm` (paper Algorithm 1, lines 4-18): it computes
+ *        `external` (the motion cost) and `bound` (the goal trace), reads the
+ *        trigger functions `triggered` and `expanded`, and keeps the robot's
+ *        roadmap node, belief and opened doors in the GeometricContext.
+ *
+ * Query mapping: among the action's trigger atoms with a non-zero value, the
+ * last argument of the last one is the target. If it names an automatic door
+ * the query is goto_door (plan to the door's front node, open it if
+ * tr(Σ) <= η); otherwise it is a region and the query reaches it
+ * (goto_region, goto_lift, goto_room, goto_room_via_door).
+ *
+ * Configuration (YAML; every key of config/belief_prm.yaml plus):
+ *   world_file:  the world YAML (required)
+ *   belief_file: the belief model YAML (default config/belief.yaml)
+ * Relative paths are taken from the package's source directory.
+ *
+ * A context with roadmap_node = -1 (a plan asked from the robot's current
+ * belief) starts at the roadmap node nearest to its mean that the robot can
+ * reach in a straight line, with the given belief.
+ */
+#ifndef MPTP_MOTION_BELIEF_PRM_ATTACHMENT_H
+#define MPTP_MOTION_BELIEF_PRM_ATTACHMENT_H
+
+#include <memory>
+#include <string>
+
+#include "mptp/motion/belief_prm.h"
+#include "mptp/task/semantic_attachment.h"
+
+namespace mptp {
+namespace motion {
+
+class BeliefPrmAttachment : public task::SemanticAttachment {
+ public:
+  std::string name() const override { return "belief_prm"; }
+  std::set<std::string> indirectFunctions() const override { return {"external", "bound"}; }
+  std::set<std::string> triggerFunctions() const override { return {"triggered", "expanded"}; }
+  Status configure(const YAML::Node& config, const std::string& source) override;
+  Result<task::AttachmentAnswer> evaluate(const task::AttachmentQuery& query,
+                                          const task::GeometricContext& in) override;
+  std::map<std::string, double> lowerBound(const task::AttachmentQuery& query) const override;
+  task::GeometricContext initialContext() const override;
+
+  /// @brief The module (configure() must have succeeded).
+  BeliefPrm& module() { return *prm_; }
+  const BeliefPrm& module() const { return *prm_; }
+  const Roadmap& roadmap() const { return prm_->roadmap(); }
+
+  /// @brief Conversions between the planner's and the module's contexts.
+  task::GeometricContext toGeometric(const MotionContext& c) const;
+  Result<MotionContext> toMotion(const task::GeometricContext& c) const;
+
+ private:
+  /// The target of a query and whether it is a door.
+  Result<std::pair<std::string, bool>> target(const task::AttachmentQuery& q) const;
+  std::unique_ptr<BeliefPrm> prm_;
+  std::string source_;
+};
+
+}  // namespace motion
+}  // namespace mptp
+
+#endif  // MPTP_MOTION_BELIEF_PRM_ATTACHMENT_H

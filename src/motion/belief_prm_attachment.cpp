@@ -1,0 +1,163 @@
+#include "mptp/motion/belief_prm_attachment.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <limits>
+
+namespace mptp {
+namespace motion {
+
+namespace {
+
+std::string resolve(const std::string& p) {
+  if (p.empty() || p.front() == '/') return p;
+  return std::string(MPTP_SOURCE_DIR) + "/" + p;
+}
+
+}  // namespace
+
+Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::string& source) {
+  source_ = source;
+  if (config && !config.IsNull() && !config.IsMap())
+    return Status::inputError(source + ": the belief_prm configuration must be a map");
+  std::string world_file, belief_file = "config/belief.yaml";
+  YAML::Node options(YAML::NodeType::Map);
+  if (config && config.IsMap()) {
+    for (auto it = config.begin(); it != config.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      if (key == "world_file") world_file = it->second.as<std::string>("");
+      else if (key == "belief_file") belief_file = it->second.as<std::string>("");
+      else if (key == "feasibility") continue;  // the planner's key, in the same file
+      else options[key] = it->second;
+    }
+  }
+  if (world_file.empty())
+    return Status::inputError(source + ": key 'world_file': missing (required): the world the roadmap is built on");
+  auto world = world::World::load(resolve(world_file));
+  if (!world) return world.status();
+  auto params = belief::loadBeliefParams(resolve(belief_file));
+  if (!params) return params.status();
+  YAML::Emitter e;
+  e << options;
+  auto opts = parseBeliefPrmOptions(e.c_str(), source);
+  if (!opts) return opts.status();
+  auto prm = BeliefPrm::create(std::move(world).value(), std::move(params).value(), std::move(opts).value());
+  if (!prm) return Status(prm.status().code(), source + ": " + prm.status().message());
+  prm_ = std::move(prm).value();
+  return Status::ok();
+}
+
+task::GeometricContext BeliefPrmAttachment::toGeometric(const MotionContext& c) const {
+  task::GeometricContext g;
+  g.roadmap_node = c.node;
+  const auto& n = prm_->roadmap().node(c.node);
+  g.location = n.region;
+  for (int i = 0; i < 3; ++i) g.mean[static_cast<size_t>(i)] = c.belief.mean(i);
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) g.covariance[static_cast<size_t>(r * 3 + k)] = c.belief.cov(r, k);
+  g.roadmap_edits = c.open_doors;
+  return g;
+}
+
+Result<MotionContext> BeliefPrmAttachment::toMotion(const task::GeometricContext& g) const {
+  MotionContext c;
+  for (int i = 0; i < 3; ++i) c.belief.mean(i) = g.mean[static_cast<size_t>(i)];
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) c.belief.cov(r, k) = g.covariance[static_cast<size_t>(r * 3 + k)];
+  c.open_doors = g.roadmap_edits;
+  const Roadmap& rm = prm_->roadmap();
+  if (g.roadmap_node >= 0) {
+    if (g.roadmap_node >= static_cast<int>(rm.nodes().size()))
+      return Status::inputError("context: roadmap node " + std::to_string(g.roadmap_node) + " does not exist (the roadmap has " +
+                                std::to_string(rm.nodes().size()) + " nodes)");
+    c.node = g.roadmap_node;
+    return c;
+  }
+  // From a pose: the nearest node reachable in a straight line.
+  const world::Vec2 p(g.mean[0], g.mean[1]);
+  int best = -1;
+  double bd = std::numeric_limits<double>::infinity();
+  for (const auto& n : rm.nodes()) {
+    const double d = (n.pose.head<2>() - p).norm();
+    if (d < bd && prm_->world().isSegmentFree(p, n.pose.head<2>(), 0.5 * prm_->world().robot().radius)) {
+      bd = d;
+      best = n.id;
+    }
+  }
+  if (best < 0) return Status(StatusCode::kInfeasible, "no roadmap node is reachable from the start belief's mean");
+  c.node = best;
+  return c;
+}
+
+task::GeometricContext BeliefPrmAttachment::initialContext() const {
+  if (!prm_) return {};
+  return toGeometric(prm_->initialContext());
+}
+
+Result<std::pair<std::string, bool>> BeliefPrmAttachment::target(const task::AttachmentQuery& q) const {
+  const task::TriggerAtom* last = nullptr;
+  for (const auto& t : q.triggers)
+    if (t.value != 0.0 && !t.args.empty()) last = &t;
+  if (last == nullptr)
+    return Status::inputError("belief_prm: action " + q.action + " set no trigger atom (triggered/expanded)");
+  const std::string& name = last->args.back();
+  const world::Door* d = prm_->world().findDoor(name);
+  const bool door = d != nullptr && d->opening == world::Door::Opening::kAutomatic;
+  if (!door && prm_->world().findRegion(name) == nullptr)
+    return Status::notFound("belief_prm: unknown region or door '" + name + "' in " + q.action);
+  return std::make_pair(name, door);
+}
+
+Result<task::AttachmentAnswer> BeliefPrmAttachment::evaluate(const task::AttachmentQuery& query,
+                                                             const task::GeometricContext& in) {
+  if (!prm_) return Status::internal("belief_prm: not configured");
+  auto tgt = target(query);
+  if (!tgt) return tgt.status();
+  auto ctx = toMotion(in);
+  if (!ctx) return ctx.status();
+  auto ans = tgt->second ? prm_->gotoDoor(*ctx, tgt->first) : prm_->gotoRegion(*ctx, tgt->first);
+  if (!ans) return ans.status();
+  task::AttachmentAnswer out;
+  out.values["external"] = ans->cost;
+  out.values["bound"] = ans->goal_trace;
+  out.values["length"] = ans->path_length;
+  out.values["sum_trace"] = ans->sum_trace;
+  out.values["goal_trace"] = ans->goal_trace;
+  out.feasible = ans->found && ans->feasible;
+  out.reason = ans->found ? (ans->feasible ? "" : ans->reason) : "no path on this roadmap: " + ans->reason;
+  for (const auto& p : ans->path) {
+    task::Waypoint w;
+    w.x = p.pose.x();
+    w.y = p.pose.y();
+    w.theta = p.pose.z();
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) w.covariance[static_cast<size_t>(r * 3 + k)] = p.belief.cov(r, k);
+    out.motion_plan.push_back(w);
+  }
+  out.successor = toGeometric(ans->successor);
+  if (!tgt->second) out.successor.location = tgt->first;
+  return out;
+}
+
+std::map<std::string, double> BeliefPrmAttachment::lowerBound(const task::AttachmentQuery& query) const {
+  std::map<std::string, double> lb{{"external", 0.0}, {"bound", 0.0}};
+  if (!prm_) return lb;
+  auto tgt = target(query);
+  if (!tgt || tgt->second) return lb;  // doors: 0 (admissible)
+  std::string from;
+  for (const auto& t : query.triggers)
+    if (t.value != 0.0 && t.args.size() >= 2) from = t.args.front();
+  if (from.empty() || prm_->world().findRegion(from) == nullptr) {
+    // From a door (or unknown): no bound beyond 0.
+    return lb;
+  }
+  auto v = prm_->lowerBound(from, tgt->first);
+  if (v && std::isfinite(*v)) lb["external"] = std::max(0.0, *v);
+  return lb;
+}
+
+MPTP_REGISTER_ATTACHMENT(BeliefPrmAttachment, "belief_prm")
+
+}  // namespace motion
+}  // namespace mptp
