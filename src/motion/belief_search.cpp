@@ -1,6 +1,6 @@
 #include "mptp/motion/belief_search.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -39,15 +39,19 @@ bool isBetter(const SearchOutcome& a, const SearchOutcome& b) {
 }
 
 bool psdLessEqual(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const Eigen::Matrix3d d = b - a;
-  const double scale = std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), 1e-300});
-  const double tol = 1e-12 * scale;
-  if (d.trace() < -tol) return false;  // cheap necessary condition
+  // B − A is PSD iff all seven principal minors are >= 0 (not only the leading
+  // ones). Closed form, no eigen-solver error (Eigen's computeDirect is off by
+  // ~1e-9 relative on repeated eigenvalues); tolerances scale with the entries.
+  const Eigen::Matrix3d d = 0.5 * ((b - a) + (b - a).transpose());
+  const double s = std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), 1e-300});
+  const double tol = 1e-12;
   for (int i = 0; i < 3; ++i)
-    if (d(i, i) < -tol) return false;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(0.5 * (d + d.transpose()), Eigen::EigenvaluesOnly);
-  return eig.eigenvalues().minCoeff() >= -tol;
+    if (d(i, i) < -tol * s) return false;
+  const double m01 = d(0, 0) * d(1, 1) - d(0, 1) * d(0, 1);
+  const double m02 = d(0, 0) * d(2, 2) - d(0, 2) * d(0, 2);
+  const double m12 = d(1, 1) * d(2, 2) - d(1, 2) * d(1, 2);
+  if (m01 < -tol * s * s || m02 < -tol * s * s || m12 < -tol * s * s) return false;
+  return d.determinant() >= -tol * s * s * s;
 }
 
 BeliefSearch::BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propagator,
