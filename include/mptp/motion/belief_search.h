@@ -17,7 +17,11 @@
  *    least that long and traces are >= 0) and the least terminal cost for
  *    kSigmaEuclidean. A label is pruned if another label at the same node has
  *    no larger cost-so-far and a covariance no larger in the PSD order
- *    (Σ_other − Σ_this negative semidefinite). Greedy's answer is the initial
+ *    (Σ_other − Σ_this negative semidefinite; with dominance_epsilon ε > 0,
+ *    Σ_other − Σ_this − ε·I and g_other − g_this − MΣ·ε — the shipped 0.01
+ *    keeps office queries at tens of ms; ε = 0 is exact but intractable there).
+ *    Where neither cost nor feasibility depends on Σ (PETLON, η unchecked)
+ *    dominance is on g alone, i.e. plain A*. Greedy's answer is the initial
  *    incumbent (branch and bound), so on the same roadmap and observations
  *    best_first is never costlier than greedy. Labels never revisit a node of
  *    their own path. Bounded by max_labels.
