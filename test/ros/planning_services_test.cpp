@@ -91,7 +91,9 @@ TEST(PlanningServices, OfficePaperScenarioIsValid) {
   EXPECT_FALSE(res.plan.steps.empty());
   expectValid("office", "pddl/office/domain.pddl", problem, res.plan);
   for (const auto& s : res.plan.steps)
-    if (s.action == "goto_region" || s.action == "goto_lift") EXPECT_FALSE(s.path.empty()) << s.action;
+    if (s.action == "goto_region" || s.action == "goto_lift") {
+      EXPECT_FALSE(s.path.empty()) << s.action;
+    }
 }
 
 TEST(PlanningServices, CorridorPaperScenarioIsValid) {
@@ -137,7 +139,9 @@ TEST(PlanningServices, PlanStartsFromTheGivenBeliefAndFacts) {
   ASSERT_FALSE(first.path.empty());
   EXPECT_LT(std::hypot(first.path.front().pose.position.x - 19.0, first.path.front().pose.position.y - 22.0), 1.5);
   for (const auto& s : res.plan.steps)
-    if (s.action == "collect_document") EXPECT_NE(s.arguments.back(), "c3") << "c3 was already collected";
+    if (s.action == "collect_document") {
+      EXPECT_NE(s.arguments.back(), "c3") << "c3 was already collected";
+    }
 }
 
 TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {
