@@ -136,7 +136,23 @@ struct Running {
   }
 };
 
+struct Node;
+
+/// A start snap whose checks and attachment-free effects are done, waiting
+/// for the attachment's answer.
+struct PreparedStart {
+  int action = -1;
+  std::unique_ptr<Node> child;
+  double lb = 0, ub = 0;
+  GroundEffects indirect_effects;
+  AttachmentQuery query;
+};
+
 struct Node {
+  /// Deferred evaluation: a successor whose attachment call waits until it is
+  /// popped; `g` is then a lower bound (the attachment's lower bound).
+  std::shared_ptr<PreparedStart> deferred;
+  const Node* parent = nullptr;
   std::vector<std::uint64_t> facts;
   std::vector<double> vars;
   std::vector<Running> running;  ///< sorted by action id
@@ -204,14 +220,9 @@ class TemporalPlanner::Impl {
   bool isGoal(const Node& n) const;
 
   // successors
-  void successors(const Node& n, std::vector<std::unique_ptr<Node>>* out);
-  struct PreparedStart {
-    int action = -1;
-    std::unique_ptr<Node> child;
-    double lb = 0, ub = 0;
-    GroundEffects indirect_effects;
-    AttachmentQuery query;
-  };
+  void successors(const Node& n, std::vector<std::unique_ptr<Node>>* out, bool defer = false);
+  std::unique_ptr<Node> evaluateDeferred(Node& d);
+  std::vector<double> action_lb_;  ///< per action: lower bound on its metric increase
   bool prepareStart(const Node& n, int a, PreparedStart* p);
   std::unique_ptr<Node> finishStart(const Node& n, PreparedStart& p, const Result<AttachmentAnswer>* ans);
   std::unique_ptr<Node> applyEnd(const Node& n, size_t running_index);
@@ -433,6 +444,7 @@ Status TemporalPlanner::Impl::setup() {
       }
     cost[a] = metric_monotone_ ? std::max(0.0, c) : 0.0;
   }
+  action_lb_ = cost;
   relaxed_ = RelaxedHeuristic(num_facts_, pre, add, cost, task_.goal.positive);
   return Status::ok();
 }
@@ -770,7 +782,7 @@ std::unique_ptr<Node> TemporalPlanner::Impl::applyEnd(const Node& n, size_t ri) 
   return child;
 }
 
-void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_ptr<Node>>* out) {
+void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_ptr<Node>>* out, bool defer) {
   out->clear();
   for (size_t ri = 0; ri < n.running.size(); ++ri)
     if (auto c = applyEnd(n, ri)) out->push_back(std::move(c));
@@ -782,6 +794,17 @@ void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_pt
   for (size_t a = 0; a < task_.actions.size(); ++a) {
     PreparedStart p;
     if (!prepareStart(n, static_cast<int>(a), &p)) continue;
+    if (defer && task_.actions[a].uses_attachment && attachment_ != nullptr) {
+      // Deferred: the attachment is called only if this successor is popped.
+      auto d = std::make_unique<Node>();
+      d->parent = &n;
+      d->g = n.g + action_lb_[a];
+      d->h = std::max(0.0, n.g + n.h - d->g);
+      d->has_infeasible = n.has_infeasible;
+      d->deferred = std::make_shared<PreparedStart>(std::move(p));
+      out->push_back(std::move(d));
+      continue;
+    }
     if (task_.actions[a].uses_attachment) {
       query_of.push_back(static_cast<int>(queries.size()));
       queries.push_back(p.query);
@@ -964,6 +987,16 @@ void TemporalPlanner::Impl::report(PlanResult* r) const {
   r->stats.peak_memory_mb = std::max(stats_.peak_memory_mb, residentMemoryMb());
 }
 
+std::unique_ptr<Node> TemporalPlanner::Impl::evaluateDeferred(Node& d) {
+  const auto c0 = Clock::now();
+  std::vector<Result<AttachmentAnswer>> ans = attachment_->evaluateBatch({d.deferred->query}, d.parent->context);
+  stats_.attachment_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
+  ++stats_.attachment_calls;
+  auto child = finishStart(*d.parent, *d.deferred, ans.empty() ? nullptr : &ans.front());
+  d.deferred.reset();
+  return child;
+}
+
 // A* (weight 1) or weighted A*, with duplicate detection and reopening. In
 // anytime mode it goes on after a goal, pruning by the incumbent's cost with
 // the admissible heuristic, until the open list is empty.
@@ -1002,6 +1035,30 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
     const Entry e = open.top();
     open.pop();
     Node* n = e.node;
+    if (n->deferred) {
+      // Evaluate the attachment now, and queue the real successor.
+      if (n->g + n->h >= incumbent - 1e-9) continue;
+      std::unique_ptr<Node> c = evaluateDeferred(*n);
+      if (!c) continue;
+      const std::string key = stateKey(*c, true);
+      auto bg = best_g.find(key);
+      if (bg != best_g.end() && bg->second <= c->g + 1e-12) {
+        ++stats_.duplicates;
+        continue;
+      }
+      if (dominated(*c, dom)) {
+        ++stats_.dominated;
+        continue;
+      }
+      c->h = admissibleH(*c);
+      if (!std::isfinite(c->h) || c->g + c->h >= incumbent - 1e-9) continue;
+      best_g[key] = c->g;
+      c->id = next_id++;
+      store.push_back(std::move(c));
+      Node* cn = store.back().get();
+      open.push({cn->g + weight * cn->h, cn->h, cn->id, cn});
+      continue;
+    }
     auto it = best_g.find(stateKey(*n, true));
     if (it != best_g.end() && it->second < n->g - 1e-12) continue;  // stale
     if (n->g + n->h >= incumbent - 1e-9) continue;                   // cannot improve
@@ -1022,8 +1079,16 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
       continue;
     }
     ++stats_.expanded;
-    successors(*n, &succ);
+    successors(*n, &succ, opt_.defer_attachment_calls);
     for (auto& c : succ) {
+      if (c->deferred) {
+        if (c->g + c->h >= incumbent - 1e-9) continue;
+        c->id = next_id++;
+        store.push_back(std::move(c));
+        Node* cn = store.back().get();
+        open.push({cn->g + weight * cn->h, cn->h, cn->id, cn});
+        continue;
+      }
       const std::string key = stateKey(*c, true);
       auto bg = best_g.find(key);
       if (bg != best_g.end() && bg->second <= c->g + 1e-12) {

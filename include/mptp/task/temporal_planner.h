@@ -60,6 +60,10 @@ struct PlannerOptions {
   bool dominance = true;          ///< covariance dominance pruning
   HeuristicKind heuristic = HeuristicKind::kLmCut;  ///< admissible heuristic of A* / the bound
   double anytime_weight = 2.0;    ///< weight of the anytime phase's weighted A*
+  /// A*: call the attachment for a successor only when it is popped (its key
+  /// until then uses the attachment's lower bound); saves the calls of
+  /// successors that are never expanded. Batches a state's calls otherwise.
+  bool defer_attachment_calls = true;
   GeometricContext initial_context;
   /// Called with every improved plan in anytime mode (and the final plan).
   std::function<void(const struct PlanResult&)> on_plan;
