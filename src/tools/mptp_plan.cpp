@@ -172,6 +172,18 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<mptp::task::SemanticAttachment> attachment;
   mptp::pddl::GroundingOptions gopt;
+  if (attachment_name == "belief_prm") {
+    // Convenience: the world of a shipped domain (office, corridor, willow),
+    // unless the configuration or --set names one.
+    auto probe = mptp::task::loadAttachmentConfig(attachment_config, overrides);
+    if (probe && !(*probe)["world_file"]) {
+      const std::string guess = std::string(MPTP_SOURCE_DIR) + "/config/worlds/" + domain->name + ".yaml";
+      if (std::ifstream(guess).good()) {
+        overrides.push_back("world_file=" + guess);
+        std::cout << "; world_file: " << guess << " (the domain's world; --set world_file=... to change)\n";
+      }
+    }
+  }
   if (!attachment_name.empty()) {
     auto config = mptp::task::loadAttachmentConfig(attachment_config, overrides);
     if (!config) return inputError(config.status().message());
