@@ -12,6 +12,7 @@
 #include "mptp/common/status.h"
 #include "mptp/pddl/parser.h"
 #include "mptp/pddl/plan.h"
+#include "mptp/task/attachment_config.h"
 #include "mptp/task/plan_validator.h"
 #include "mptp/task/semantic_attachment.h"
 
@@ -19,7 +20,7 @@ namespace {
 
 int usage(const char* argv0) {
   std::cerr << "usage: " << argv0
-            << " DOMAIN PROBLEM PLAN [--attachment NAME --attachment-config FILE] [--epsilon E]\n";
+            << " DOMAIN PROBLEM PLAN [--attachment NAME --attachment-config FILE] [--set KEY=VALUE ...] [--epsilon E]\n";
   return static_cast<int>(mptp::StatusCode::kInputError);
 }
 
@@ -33,6 +34,7 @@ int inputError(const mptp::Status& s) {
 int main(int argc, char** argv) {
   std::vector<std::string> positional;
   std::string attachment_name, attachment_config;
+  std::vector<std::string> overrides;
   mptp::task::ValidatorOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -45,6 +47,10 @@ int main(int argc, char** argv) {
       if (!value(&attachment_name)) return usage(argv[0]);
     } else if (a == "--attachment-config") {
       if (!value(&attachment_config)) return usage(argv[0]);
+    } else if (a == "--set") {
+      std::string kv;
+      if (!value(&kv)) return usage(argv[0]);
+      overrides.push_back(kv);
     } else if (a == "--epsilon") {
       std::string e;
       if (!value(&e)) return usage(argv[0]);
@@ -77,13 +83,10 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<mptp::task::SemanticAttachment> attachment;
   if (!attachment_name.empty()) {
-    auto created = mptp::task::AttachmentRegistry::instance().create(attachment_name);
-    if (!created) return inputError(created.status());
-    attachment = std::move(created).value();
-    const mptp::Status s = attachment_config.empty()
-                               ? attachment->configure(YAML::Node(), "<no --attachment-config>")
-                               : attachment->configureFromFile(attachment_config);
-    if (!s) return inputError(s);
+    auto made = mptp::task::makeAttachment(attachment_name, attachment_config, overrides);
+    if (!made) return inputError(made.status());
+    attachment = std::move(made).value();
+    options.initial_context = attachment->initialContext();
     options.attachment = attachment.get();
   }
 
