@@ -1,0 +1,62 @@
+# ekf_localization_node parameters (mptp::ros_adapter::EkfLocalizationOptions).
+# The filter is the paper's EKF (belief::Ekf): predict with odometry controls
+# u = (drot1, dtrans, drot2) and the control noise W of config/belief.yaml's
+# alphas (eq:predict), update with range-bearing detections and Q of
+# belief.yaml's `observation` (eq:update). Units: REP-103 (m, rad, s).
+# Relative paths are taken from the mptp package's source directory.
+#
+# Subscribes odom (nav_msgs/Odometry), tag_detections (mptp/TagDetectionArray),
+# initialpose (geometry_msgs/PoseWithCovarianceStamped, map frame: resets the
+# belief). Publishes belief (geometry_msgs/PoseWithCovarianceStamped, map frame,
+# x/y/yaw entries of the 6x6 covariance; one per odometry message) and TF
+# map -> odom. Runs on message stamps (use /use_sim_time with the simulator).
+
+# world_file: the landmark map (and the start belief). (string)
+world_file: config/worlds/office.yaml
+# belief_config: alphas (motion) and Q (observation). (string)
+belief_config: config/belief.yaml
+
+# Frames (REP-105). (strings)
+map_frame: map
+odom_frame: odom
+base_frame: base_link
+
+# use_world_start: start from the world's robot.start and start_covariance;
+# false: wait for initialpose. (bool, default true)
+use_world_start: true
+
+# mahalanobis_gate: largest accepted squared Mahalanobis distance nu^T S^-1 nu
+# of a detection's innovation (2 dof); larger ones are rejected as outliers.
+# 13.82 = chi^2(2) 99.9% quantile; 9.21 = 99%. <= 0 disables the gate.
+# (double, default 13.82)
+mahalanobis_gate: 13.82
+
+# Noise scaling (1.0 = exactly the planner's model in belief.yaml). An
+# inflation > 1 of the process noise would be documented here with its reason.
+motion_noise_scale: 1.0        # [-] multiplies alpha1..alpha4 (double, default 1.0)
+observation_noise_scale: 1.0   # [-] multiplies sigma_r0, k_r, sigma_phi (double, default 1.0)
+
+# detection_timeout: a detection newer than the latest odometry waits for the
+# odometry of its time at most this long (sim time) before it is dropped. [s]
+# (double, default 1.0)
+detection_timeout: 1.0
+
+# publish_tf: broadcast map -> odom. (bool, default true)
+publish_tf: true
+# transform_tolerance: added to the map -> odom stamp (post-dating, as amcl). [s]
+# (double, default 0.0)
+transform_tolerance: 0.0
+
+# Odometry segments: W is evaluated per straight-line control, so the filter
+# predicts from the belief at the start of a segment with the control from the
+# segment's first to its latest odometry pose. A segment ends at every
+# accepted detection and where the motion is no longer rotate-translate-rotate
+# — the same rules, with the same values, as the simulator's wheel odometry
+# (config/sim.yaml `odometry`), evaluated on the odometry poses.
+segments:
+  path_tolerance: 0.1       # [m] path length - straight distance (double, default 0.1)
+  rotation_tolerance: 0.3   # [rad] sum|dtheta| - (|drot1| + |drot2|) (double, default 0.3)
+  max_segment_length: 0.0   # [m] 0 = no limit (double, default 0.0)
+  max_odom_jump: 1.0        # [m] a larger jump between two odometry messages is an
+                            #     odometry reset (e.g. sim set_pose): belief kept (double, default 1.0)
+  history: 5.0              # [s] odometry kept to interpolate at detection stamps (double, default 5.0)

@@ -1,0 +1,28 @@
+<launch>
+  <!-- The simulated TurtleBot (Bullet + AprilTag camera), its URDF through
+       robot_state_publisher and the EKF localisation, all on sim time.
+       roslaunch mptp sim.launch world:=office real_time_factor:=1.0 rviz:=false -->
+  <arg name="world" default="office"/>             <!-- office | corridor -->
+  <arg name="real_time_factor" default="1.0"/>     <!-- <= 0: as fast as possible -->
+  <arg name="rviz" default="false"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find mptp)/urdf/turtlebot.urdf"/>
+
+  <node pkg="mptp" type="sim_node" name="sim" output="screen" required="true">
+    <rosparam command="load" file="$(find mptp)/config/sim_node.yaml"/>
+    <param name="world_file" value="config/worlds/$(arg world).yaml"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+  </node>
+
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="20.0"/>
+  </node>
+
+  <node pkg="mptp" type="ekf_localization_node" name="ekf_localization" output="screen">
+    <rosparam command="load" file="$(find mptp)/config/ekf_localization.yaml"/>
+    <param name="world_file" value="config/worlds/$(arg world).yaml"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find mptp)/config/mptp.rviz"/>
+</launch>

@@ -1,0 +1,477 @@
+#include "mptp/ros/sim_server.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <mptp/Collision.h>
+#include <mptp/DoorStateArray.h>
+#include <mptp/TagDetectionArray.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mptp/belief/params.h"
+#include "mptp/ros/params.h"
+#include "mptp/sim/sim_clock.h"
+
+namespace mptp {
+namespace ros_adapter {
+
+namespace {
+
+geometry_msgs::Quaternion yawToQuaternion(double yaw) {
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, yaw);
+  geometry_msgs::Quaternion out;
+  out.x = q.x();
+  out.y = q.y();
+  out.z = q.z();
+  out.w = q.w();
+  return out;
+}
+
+geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
+  geometry_msgs::Point out;
+  out.x = p.x();
+  out.y = p.y();
+  out.z = p.z();
+  return out;
+}
+
+const char* bodyKindName(sim::BodyKind kind) {
+  switch (kind) {
+    case sim::BodyKind::kWall: return mptp::Collision::KIND_WALL.c_str();
+    case sim::BodyKind::kDoor: return mptp::Collision::KIND_DOOR.c_str();
+    case sim::BodyKind::kObstacle: return mptp::Collision::KIND_OBSTACLE.c_str();
+  }
+  return "unknown";
+}
+
+std::string openingName(world::Door::Opening opening) {
+  switch (opening) {
+    case world::Door::Opening::kHuman: return mptp::DoorState::OPENING_HUMAN;
+    case world::Door::Opening::kAutomatic: return mptp::DoorState::OPENING_AUTOMATIC;
+    case world::Door::Opening::kOpen: return mptp::DoorState::OPENING_OPEN;
+  }
+  return "unknown";
+}
+
+const char* overrideName(sim::DoorOverride mode) {
+  switch (mode) {
+    case sim::DoorOverride::kNone: return "none";
+    case sim::DoorOverride::kForceOpen: return "force_open";
+    case sim::DoorOverride::kForceClosed: return "force_closed";
+  }
+  return "unknown";
+}
+
+std_msgs::ColorRGBA color(float r, float g, float b, float a) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+template <typename T>
+void readOptional(const ros::NodeHandle& nh, const std::string& key, std::optional<T>& out) {
+  T value;
+  if (nh.getParam(key, value)) out = value;
+}
+
+}  // namespace
+
+SimServerOptions readSimServerOptions(const ros::NodeHandle& nh) {
+  SimServerOptions o;
+  readParam(nh, "world_file", o.world_file);
+  readParam(nh, "sim_config", o.sim_config);
+  readParam(nh, "belief_config", o.belief_config);
+  readParam(nh, "camera_config", o.camera_config);
+  readOptional(nh, "real_time_factor", o.real_time_factor);
+  readOptional(nh, "seed", o.seed);
+  readOptional(nh, "dynamic_obstacles", o.dynamic_obstacles);
+  readParam(nh, "camera_seed", o.camera_seed);
+  readParam(nh, "map_frame", o.map_frame);
+  readParam(nh, "odom_frame", o.odom_frame);
+  readParam(nh, "base_frame", o.base_frame);
+  readParam(nh, "camera_frame", o.camera_frame);
+  readParam(nh, "clock_rate", o.clock_rate);
+  readParam(nh, "odom_rate", o.odom_rate);
+  readParam(nh, "camera_rate", o.camera_rate);
+  readParam(nh, "scan_rate", o.scan_rate);
+  readParam(nh, "marker_rate", o.marker_rate);
+  readParam(nh, "publish_tf", o.publish_tf);
+  readParam(nh, "publish_image", o.publish_image);
+  readParam(nh, "scan_rays", o.scan_rays);
+  readParam(nh, "scan_fov", o.scan_fov);
+  readParam(nh, "scan_range", o.scan_range);
+  readParam(nh, "scan_height", o.scan_height);
+  return o;
+}
+
+int stepsPerPublication(double rate, double time_step) {
+  if (!(rate > 0.0) || !(time_step > 0.0)) return 0;
+  return std::max(1, static_cast<int>(std::lround(1.0 / (rate * time_step))));
+}
+
+SimServer::SimServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh), private_nh_(private_nh), options_(readSimServerOptions(private_nh)) {}
+
+SimServer::~SimServer() = default;
+
+Status SimServer::start() {
+  auto world = world::World::load(resolvePackagePath(options_.world_file));
+  if (!world) return world.status();
+  world_ = std::move(world).value();
+
+  auto sim_options = sim::loadSimOptions(resolvePackagePath(options_.sim_config));
+  if (!sim_options) return sim_options.status();
+  sim_options_ = *sim_options;
+  auto belief = belief::loadBeliefParams(resolvePackagePath(options_.belief_config));
+  if (!belief) return belief.status();
+  // The simulated robot is the planner's model: odometry alphas from belief.yaml.
+  sim_options_.odometry_noise = belief->motion;
+  if (options_.real_time_factor) sim_options_.real_time_factor = *options_.real_time_factor;
+  if (options_.seed) sim_options_.seed = static_cast<std::uint64_t>(*options_.seed);
+  if (options_.dynamic_obstacles) sim_options_.dynamic_obstacles = *options_.dynamic_obstacles;
+
+  auto sim = sim::BulletWorld::create(world_, sim_options_);
+  if (!sim) return sim.status();
+  sim_ = std::move(sim).value();
+
+  if (options_.camera_rate > 0.0) {
+    auto camera_config = sim::loadCameraConfig(resolvePackagePath(options_.camera_config),
+                                               resolvePackagePath(options_.belief_config));
+    if (!camera_config) return camera_config.status();
+    auto camera = sim::AprilTagCamera::create(*camera_config);
+    if (!camera) return camera.status();
+    camera_.emplace(std::move(camera).value());
+    // Occlusion from Bullet ray tests (walls, closed doors, other robots). As
+    // World::hasLineOfSight, the last tag_clearance metres before the tag are
+    // ignored: they lie on the object that carries it.
+    const double clearance = camera_config->tag_clearance;
+    const sim::BulletWorld* bullet = sim_.get();
+    camera_->setLineOfSightTest(
+        [bullet, clearance](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+          const Eigen::Vector3d d = to - from;
+          const double length = d.norm();
+          if (length <= clearance) return true;
+          return bullet->rayFree(from, from + d * ((length - clearance) / length));
+        });
+    camera_rng_ = std::make_unique<belief::Random>(static_cast<std::uint64_t>(options_.camera_seed));
+  }
+
+  const double dt = sim_options_.time_step;
+  clock_every_ = std::max(1, stepsPerPublication(options_.clock_rate, dt));
+  odom_every_ = stepsPerPublication(options_.odom_rate, dt);
+  camera_every_ = camera_ ? stepsPerPublication(options_.camera_rate, dt) : 0;
+  scan_every_ = stepsPerPublication(options_.scan_rate, dt);
+  marker_every_ = stepsPerPublication(options_.marker_rate, dt);
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 50);
+  detections_pub_ = nh_.advertise<mptp::TagDetectionArray>("tag_detections", 10);
+  if (options_.publish_image) image_pub_ = nh_.advertise<sensor_msgs::Image>("camera/image", 2);
+  if (scan_every_ > 0) scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
+  collision_pub_ = nh_.advertise<mptp::Collision>("collisions", 100);
+  doors_pub_ = nh_.advertise<mptp::DoorStateArray>("door_states", 1, /*latch=*/true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("sim_markers", 2);
+  if (options_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+
+  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimServer::onCmdVel, this);
+  drop_sub_ = private_nh_.subscribe("drop_detections", 10, &SimServer::onDropDetections, this);
+  set_pose_srv_ = private_nh_.advertiseService("set_pose", &SimServer::onSetPose, this);
+
+  publishDoorsIfChanged(/*force=*/true);
+  ROS_INFO(
+      "sim_node: world '%s', %d wall boxes, %zu doors, %zu other robots; dt %.3f s, real-time "
+      "factor %.2f, odometry seed %llu; camera %s at %.1f Hz",
+      world_.name().c_str(), sim_->wallBoxCount(), sim_->doorStates().size(),
+      sim_->obstacleStates().size(), dt, sim_options_.real_time_factor,
+      static_cast<unsigned long long>(sim_options_.seed), camera_ ? "on" : "off",
+      options_.camera_rate);
+  return Status::ok();
+}
+
+void SimServer::spin() {
+  const double rtf = sim_options_.real_time_factor;
+  // Free-running: small batches, so callbacks (cmd_vel) are served often.
+  sim::SimClock clock(sim_options_.time_step, rtf, rtf > 0.0 ? 100 : 10);
+  clock.start(ros::WallTime::now().toSec());
+  while (ros::ok()) {
+    ros::spinOnce();
+    const int due = clock.stepsDue(ros::WallTime::now().toSec());
+    for (int i = 0; i < due && ros::ok(); ++i) {
+      stepOnce();
+      if (i % 10 == 9) ros::spinOnce();
+    }
+    if (rtf > 0.0) {
+      const double wait = clock.nextStepWallTime() - ros::WallTime::now().toSec();
+      if (wait > 0.0) ros::WallDuration(std::min(wait, 0.005)).sleep();
+    }
+  }
+}
+
+ros::Time SimServer::stamp() const { return ros::Time(sim_->time()); }
+
+void SimServer::stepOnce() {
+  sim_->step(sim_options_.time_step);
+  ++step_count_;
+  publishContacts();
+  publishDoorsIfChanged(/*force=*/false);
+  if (odom_every_ > 0 && step_count_ % odom_every_ == 0) publishOdometry();
+  if (camera_every_ > 0 && step_count_ % camera_every_ == 0) publishCamera();
+  if (scan_every_ > 0 && step_count_ % scan_every_ == 0) publishScan();
+  if (marker_every_ > 0 && step_count_ % marker_every_ == 0) publishMarkers();
+  // Last: the data stamped with this time is out before the clock reaches it.
+  if (step_count_ % clock_every_ == 0) publishClock();
+}
+
+void SimServer::publishClock() {
+  rosgraph_msgs::Clock msg;
+  msg.clock = stamp();
+  clock_pub_.publish(msg);
+}
+
+void SimServer::publishOdometry() {
+  const ros::Time t = stamp();
+  const Eigen::Vector3d& odom = sim_->odometry();
+  const Eigen::Vector3d& truth = sim_->groundTruth();
+  const sim::Twist& vel = sim_->velocity();
+
+  nav_msgs::Odometry msg;
+  msg.header.stamp = t;
+  msg.header.frame_id = options_.odom_frame;
+  msg.child_frame_id = options_.base_frame;
+  msg.pose.pose.position.x = odom.x();
+  msg.pose.pose.position.y = odom.y();
+  msg.pose.pose.orientation = yawToQuaternion(odom.z());
+  msg.twist.twist.linear.x = vel.v;
+  msg.twist.twist.angular.z = vel.w;
+  odom_pub_.publish(msg);
+
+  nav_msgs::Odometry gt = msg;
+  gt.header.frame_id = options_.map_frame;
+  gt.pose.pose.position.x = truth.x();
+  gt.pose.pose.position.y = truth.y();
+  gt.pose.pose.orientation = yawToQuaternion(truth.z());
+  truth_pub_.publish(gt);
+
+  if (tf_) {
+    geometry_msgs::TransformStamped tf;
+    tf.header = msg.header;
+    tf.child_frame_id = options_.base_frame;
+    tf.transform.translation.x = odom.x();
+    tf.transform.translation.y = odom.y();
+    tf.transform.rotation = msg.pose.pose.orientation;
+    tf_->sendTransform(tf);
+  }
+}
+
+void SimServer::publishCamera() {
+  const bool want_image = options_.publish_image && image_pub_.getNumSubscribers() > 0;
+  cv::Mat image;
+  const std::vector<sim::Detection> detections =
+      camera_->capture(sim_->groundTruth(), world_, *camera_rng_, want_image ? &image : nullptr);
+  mptp::TagDetectionArray msg;
+  msg.header.stamp = stamp();
+  msg.header.frame_id = options_.base_frame;
+  if (sim_->time() >= drop_detections_until_) {
+    for (const sim::Detection& d : detections) {
+      mptp::TagDetection det;
+      det.tag_id = d.tag_id;
+      det.landmark = d.landmark;
+      det.range = d.range;
+      det.bearing = d.bearing;
+      det.decision_margin = d.decision_margin;
+      det.hamming = d.hamming;
+      det.position = toPoint(d.position_base);
+      msg.detections.push_back(det);
+    }
+  }
+  detections_pub_.publish(msg);
+  if (want_image && !image.empty()) {
+    sensor_msgs::Image img;
+    img.header.stamp = msg.header.stamp;
+    img.header.frame_id = options_.camera_frame;
+    img.height = static_cast<uint32_t>(image.rows);
+    img.width = static_cast<uint32_t>(image.cols);
+    img.encoding = "mono8";
+    img.is_bigendian = 0;
+    img.step = static_cast<uint32_t>(image.cols);
+    img.data.resize(static_cast<size_t>(image.rows) * image.cols);
+    for (int r = 0; r < image.rows; ++r)
+      std::copy(image.ptr<uint8_t>(r), image.ptr<uint8_t>(r) + image.cols,
+                img.data.begin() + static_cast<long>(r) * image.cols);
+    image_pub_.publish(img);
+  }
+}
+
+void SimServer::publishScan() {
+  const int rays = std::max(1, options_.scan_rays);
+  const double fov = options_.scan_fov;
+  sensor_msgs::LaserScan scan;
+  scan.header.stamp = stamp();
+  scan.header.frame_id = options_.base_frame;
+  scan.angle_min = static_cast<float>(rays == 1 ? 0.0 : -0.5 * fov);
+  scan.angle_max = static_cast<float>(rays == 1 ? 0.0 : 0.5 * fov);
+  scan.angle_increment = static_cast<float>(rays == 1 ? 0.0 : fov / (rays - 1));
+  scan.time_increment = 0.0f;
+  scan.scan_time = static_cast<float>(scan_every_ * sim_options_.time_step);
+  scan.range_min = 0.0f;
+  scan.range_max = static_cast<float>(options_.scan_range);
+  // REP-117: +Inf where a ray returned nothing within range.
+  scan.ranges.assign(static_cast<size_t>(rays), std::numeric_limits<float>::infinity());
+  // scan() returns only the hits, in ray order, each on its own ray: recover
+  // the ray index from the point's bearing.
+  for (const Eigen::Vector2d& p :
+       sim_->scan(rays, fov, options_.scan_range, options_.scan_height)) {
+    const double a = std::atan2(p.y(), p.x());
+    const int i = rays == 1 ? 0 : static_cast<int>(std::lround((a + 0.5 * fov) / fov * (rays - 1)));
+    if (i < 0 || i >= rays) continue;
+    scan.ranges[static_cast<size_t>(i)] = static_cast<float>(p.norm());
+  }
+  scan_pub_.publish(scan);
+}
+
+void SimServer::publishContacts() {
+  for (const sim::ContactEvent& c : sim_->takeContacts()) {
+    mptp::Collision msg;
+    msg.header.stamp = ros::Time(c.time);
+    msg.header.frame_id = options_.map_frame;
+    msg.kind = bodyKindName(c.kind);
+    msg.name = c.other;
+    msg.point_on_robot = toPoint(c.point_on_robot);
+    msg.point_on_other = toPoint(c.point_on_other);
+    msg.normal.x = c.normal.x();
+    msg.normal.y = c.normal.y();
+    msg.normal.z = c.normal.z();
+    msg.distance = c.distance;
+    msg.blocked = c.blocked;
+    collision_pub_.publish(msg);
+  }
+}
+
+void SimServer::publishDoorsIfChanged(bool force) {
+  std::vector<sim::DoorStatus> doors = sim_->doorStates();
+  bool changed = force || doors.size() != last_doors_.size();
+  for (size_t i = 0; !changed && i < doors.size(); ++i)
+    changed = doors[i].open != last_doors_[i].open ||
+              doors[i].override_mode != last_doors_[i].override_mode;
+  if (!changed) return;
+  mptp::DoorStateArray msg;
+  msg.header.stamp = stamp();
+  msg.header.frame_id = options_.map_frame;
+  for (const sim::DoorStatus& d : doors) {
+    mptp::DoorState s;
+    s.name = d.name;
+    s.opening = openingName(d.opening);
+    s.open = d.open;
+    s.override_mode = overrideName(d.override_mode);
+    s.waited = d.waited;
+    msg.doors.push_back(s);
+  }
+  doors_pub_.publish(msg);
+  if (!force) {
+    for (size_t i = 0; i < doors.size(); ++i)
+      if (i >= last_doors_.size() || doors[i].open != last_doors_[i].open)
+        ROS_INFO("sim_node: t = %.2f s: door '%s' %s", sim_->time(), doors[i].name.c_str(),
+                 doors[i].open ? "opened" : "closed");
+  }
+  last_doors_ = std::move(doors);
+}
+
+void SimServer::publishMarkers() {
+  visualization_msgs::MarkerArray array;
+  const ros::Time t = stamp();
+  auto base = [&](const std::string& ns, int id, int type) {
+    visualization_msgs::Marker m;
+    m.header.stamp = t;
+    m.header.frame_id = options_.map_frame;
+    m.ns = ns;
+    m.id = id;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    return m;
+  };
+  int id = 0;
+  for (const sim::DoorStatus& d : sim_->doorStates()) {
+    const world::Door* door = world_.findDoor(d.name);
+    if (!door || door->opening == world::Door::Opening::kOpen) continue;
+    const world::Segment leaf = door->leaf();
+    visualization_msgs::Marker m = base("sim_doors", id++, visualization_msgs::Marker::CUBE);
+    const Eigen::Vector2d c = 0.5 * (leaf.a + leaf.b);
+    const Eigen::Vector2d dir = leaf.b - leaf.a;
+    m.pose.position.x = c.x();
+    m.pose.position.y = c.y();
+    m.pose.position.z = 0.5 * sim_options_.wall_height;
+    m.pose.orientation = yawToQuaternion(std::atan2(dir.y(), dir.x()));
+    m.scale.x = std::max(leaf.length(), 0.01);
+    m.scale.y = 0.08;
+    m.scale.z = sim_options_.wall_height;
+    m.color = d.open ? color(0.1f, 0.8f, 0.1f, 0.25f) : color(0.8f, 0.1f, 0.1f, 0.8f);
+    array.markers.push_back(m);
+  }
+  id = 0;
+  for (const sim::ObstacleStatus& o : sim_->obstacleStates()) {
+    visualization_msgs::Marker m = base("sim_obstacles", id++, visualization_msgs::Marker::CYLINDER);
+    m.pose.position.x = o.position.x();
+    m.pose.position.y = o.position.y();
+    m.pose.position.z = 0.5 * sim_options_.obstacle_height;
+    m.scale.x = m.scale.y = 2.0 * o.radius;
+    m.scale.z = sim_options_.obstacle_height;
+    m.color = o.waiting ? color(0.9f, 0.6f, 0.0f, 0.9f) : color(0.9f, 0.4f, 0.0f, 0.9f);
+    array.markers.push_back(m);
+  }
+  {
+    const Eigen::Vector3d& truth = sim_->groundTruth();
+    visualization_msgs::Marker m = base("sim_robot_truth", 0, visualization_msgs::Marker::ARROW);
+    m.pose.position.x = truth.x();
+    m.pose.position.y = truth.y();
+    m.pose.position.z = 0.05;
+    m.pose.orientation = yawToQuaternion(truth.z());
+    m.scale.x = 0.4;
+    m.scale.y = 0.06;
+    m.scale.z = 0.06;
+    m.color = color(0.1f, 0.3f, 0.9f, 0.9f);
+    array.markers.push_back(m);
+  }
+  markers_pub_.publish(array);
+}
+
+void SimServer::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+  sim_->setCommand(sim::Twist{msg->linear.x, msg->angular.z});
+}
+
+void SimServer::onDropDetections(const std_msgs::Float64::ConstPtr& msg) {
+  drop_detections_until_ = sim_->time() + std::max(0.0, msg->data);
+  ROS_INFO("sim_node: t = %.2f s: dropping tag detections until t = %.2f s", sim_->time(),
+           drop_detections_until_);
+}
+
+bool SimServer::onSetPose(mptp::SetPose::Request& req, mptp::SetPose::Response& res) {
+  const Eigen::Vector3d pose(req.pose.position.x, req.pose.position.y,
+                             tf2::getYaw(req.pose.orientation));
+  const Status status = sim_->setRobotPose(pose);
+  res.success = status.isOk();
+  res.message = status.isOk() ? "" : status.toString();
+  if (status) {
+    ROS_INFO("sim_node: t = %.2f s: robot teleported to (%.3f, %.3f, %.3f); odometry restarted",
+             sim_->time(), pose.x(), pose.y(), pose.z());
+  } else {
+    ROS_WARN("sim_node: set_pose failed: %s", res.message.c_str());
+  }
+  return true;
+}
+
+}  // namespace ros_adapter
+}  // namespace mptp
