@@ -1,0 +1,34 @@
+# executor_node parameters (private namespace ~).
+# plan_service: the task planner's plan service, used to plan a mission given
+#   by goal_regions and to replan from the current belief. (string)
+plan_service: /task_planner/plan
+# rate: control loop rate [Hz, sim time]. (double, default 20)
+rate: 20.0
+# eta: the mission's uncertainty budget tr(Sigma) [m^2 + rad^2] (office 3.0,
+#   corridor 0.75); <= 0 disables the check. (double, default 3.0)
+eta: 3.0
+# eta_factor: execution fails (and replans) when the belief's trace exceeds
+#   eta * eta_factor for eta_grace seconds: the planner's budget holds at goal
+#   nodes, the trace may peak between them. (double, default 1.5)
+eta_factor: 1.5
+# eta_grace: [s] how long the trace may exceed the limit. (double, default 2)
+eta_grace: 2.0
+# max_replans: give up after this many replans. (int, default 5)
+max_replans: 5
+# wait_scale: a non-motion step (collect_document, ...) waits its PDDL
+#   duration times this [s]. (double, default 0.25)
+wait_scale: 0.25
+# step_timeout_base: [s] a step fails after this plus 3x its path length at
+#   0.3 m/s. (double, default 60)
+step_timeout_base: 60.0
+# use_scan: local reactive avoidance from the `scan` topic. (bool, default true)
+use_scan: true
+# scan_range: [m] obstacle points beyond this are ignored. (double, default 1.5)
+scan_range: 1.5
+# replan_time_limit: [s] the planner's time limit for a replan. (double, default 60)
+replan_time_limit: 60.0
+# anytime: plan requests use the planner's anytime mode, so a plan (the best
+#   found within replan_time_limit) always comes back. (bool, default true)
+anytime: true
+# path_follower_config: the core path follower's YAML. (string)
+path_follower_config: config/path_follower.yaml

@@ -1,0 +1,72 @@
+/**
+ * @file executor_server.h
+ * @brief executor_node's logic: the actionlib server `execute_plan`
+ *        (mptp/ExecutePlan). It runs the core's PlanExecutor on the EKF belief
+ *        (`belief`), sends `cmd_vel`, avoids obstacles seen in `scan`, watches
+ *        `collisions`, gives feedback per step (action, progress, trace), and on
+ *        a failure stops, asks the task planner for a new plan from the current
+ *        belief and the facts achieved so far, and continues.
+ */
+#ifndef MPTP_ROS_EXECUTOR_SERVER_H
+#define MPTP_ROS_EXECUTOR_SERVER_H
+
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <mptp/Collision.h>
+#include <mptp/ExecutePlanAction.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "mptp/execution/plan_executor.h"
+
+namespace mptp {
+namespace ros_adapter {
+
+struct ExecutorNodeOptions {
+  std::string plan_service = "/task_planner/plan";
+  double rate = 20.0;               ///< control rate [Hz, sim time]
+  double eta = 3.0;                 ///< trace budget during motion; <= 0: off
+  double eta_factor = 1.5;          ///< fail when trace > eta * eta_factor (for eta_grace s)
+  bool use_scan = true;             ///< local reactive avoidance from `scan`
+  double scan_range = 1.5;          ///< obstacle points farther than this are ignored [m]
+  double replan_time_limit = 60.0;  ///< [s]
+  bool anytime = true;              ///< plan requests use the anytime mode (best plan within the limit)
+  std::string path_follower_config = "config/path_follower.yaml";
+};
+
+class ExecutorServer {
+ public:
+  ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh);
+  Status start();
+
+ private:
+  void execute(const mptp::ExecutePlanGoalConstPtr& goal);
+  void onBelief(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m);
+  void onCollision(const mptp::Collision::ConstPtr& m);
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& m);
+  bool requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
+                   std::vector<execution::ExecutionStep>* steps, std::string* why);
+  void stopRobot();
+
+  ros::NodeHandle nh_, pnh_;
+  ExecutorNodeOptions opt_;
+  execution::PlanExecutorOptions exec_opt_;
+  std::unique_ptr<actionlib::SimpleActionServer<mptp::ExecutePlanAction>> server_;
+  ros::Subscriber belief_sub_, collision_sub_, scan_sub_;
+  ros::Publisher cmd_pub_;
+  std::mutex mutex_;
+  bool have_belief_ = false;
+  geometry_msgs::PoseWithCovarianceStamped belief_;
+  int collisions_since_tick_ = 0;
+  std::vector<Eigen::Vector2d> obstacles_;
+};
+
+}  // namespace ros_adapter
+}  // namespace mptp
+
+#endif  // MPTP_ROS_EXECUTOR_SERVER_H

@@ -1,0 +1,34 @@
+<launch>
+  <!-- The corridor mission end to end: the simulated TurtleBot (Bullet, AprilTag
+       camera), EKF localisation, the MPTP planners, the executor, and a
+       mission client that prints each step and ends the launch when done.
+       roslaunch mptp corridor_demo.launch [cost_mode:=mptp] [rviz:=true] [real_time_factor:=0] -->
+  <arg name="cost_mode" default="mptp"/>
+  <arg name="density" default="1.5"/>
+  <arg name="seed" default="1"/>
+  <arg name="rviz" default="false"/>
+  <arg name="real_time_factor" default="0"/>   <!-- 0: as fast as possible -->
+  <arg name="goal_regions" default="[r2, r3]"/>
+  <arg name="plan_time_limit" default="30"/>
+
+  <include file="$(find mptp)/launch/sim.launch">
+    <arg name="world" value="corridor"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="rviz" value="false"/>
+  </include>
+  <include file="$(find mptp)/launch/corridor_planning.launch">
+    <arg name="cost_mode" value="$(arg cost_mode)"/>
+    <arg name="density" value="$(arg density)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <node pkg="mptp" type="executor_node" name="executor" output="screen" required="true">
+    <rosparam command="load" file="$(find mptp)/config/executor.yaml"/>
+    <param name="eta" value="0.75"/>
+    <param name="replan_time_limit" value="$(arg plan_time_limit)"/>
+  </node>
+  <node pkg="mptp" type="mission_node" name="mission" output="screen" required="true">
+    <rosparam param="goal_regions" subst_value="true">$(arg goal_regions)</rosparam>
+    <param name="cost_mode" value="$(arg cost_mode)"/>
+  </node>
+</launch>

@@ -1,0 +1,221 @@
+#include "mptp/ros/executor_server.h"
+
+#include <geometry_msgs/Twist.h>
+#include <mptp/PlanTask.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "mptp/ros/params.h"
+#include "mptp/ros/plan_conversions.h"
+
+namespace mptp {
+namespace ros_adapter {
+
+namespace {
+std::vector<execution::ExecutionStep> toSteps(const mptp::TaskMotionPlan& plan) {
+  std::vector<execution::ExecutionStep> steps;
+  for (const auto& s : plan.steps) {
+    execution::ExecutionStep e;
+    e.action = s.action;
+    e.args = s.arguments;
+    e.duration = s.duration;
+    for (const auto& p : s.path) {
+      const task::Waypoint w = fromPoseWithCovariance(p);
+      e.path.emplace_back(w.x, w.y, w.theta);
+    }
+    steps.push_back(std::move(e));
+  }
+  return steps;
+}
+}  // namespace
+
+ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  readParam(pnh_, "plan_service", opt_.plan_service);
+  readParam(pnh_, "rate", opt_.rate);
+  readParam(pnh_, "eta", opt_.eta);
+  readParam(pnh_, "eta_factor", opt_.eta_factor);
+  readParam(pnh_, "use_scan", opt_.use_scan);
+  readParam(pnh_, "scan_range", opt_.scan_range);
+  readParam(pnh_, "replan_time_limit", opt_.replan_time_limit);
+  readParam(pnh_, "anytime", opt_.anytime);
+  readParam(pnh_, "path_follower_config", opt_.path_follower_config);
+  readParam(pnh_, "max_replans", exec_opt_.max_replans);
+  readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
+  readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
+  readParam(pnh_, "step_timeout_base", exec_opt_.step_timeout_base);
+}
+
+Status ExecutorServer::start() {
+  if (!(opt_.rate > 0)) return Status::inputError("~rate must be > 0 Hz");
+  auto fo = execution::loadPathFollowerOptions(resolvePackagePath(opt_.path_follower_config));
+  if (!fo) return fo.status();
+  exec_opt_.follower = *fo;
+  exec_opt_.eta = opt_.eta > 0 ? opt_.eta * opt_.eta_factor : 0.0;
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  belief_sub_ = nh_.subscribe("belief", 10, &ExecutorServer::onBelief, this);
+  collision_sub_ = nh_.subscribe("collisions", 100, &ExecutorServer::onCollision, this);
+  if (opt_.use_scan) scan_sub_ = nh_.subscribe("scan", 5, &ExecutorServer::onScan, this);
+  server_ = std::make_unique<actionlib::SimpleActionServer<mptp::ExecutePlanAction>>(
+      nh_, "execute_plan", [this](const mptp::ExecutePlanGoalConstPtr& g) { execute(g); }, false);
+  server_->start();
+  ROS_INFO("executor: serving execute_plan; replans through %s", opt_.plan_service.c_str());
+  return Status::ok();
+}
+
+void ExecutorServer::onBelief(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  belief_ = *m;
+  have_belief_ = true;
+}
+
+void ExecutorServer::onCollision(const mptp::Collision::ConstPtr& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // A touch that stopped the robot, or any penetration, is a collision.
+  if (m->blocked || m->distance < -0.001) ++collisions_since_tick_;
+}
+
+void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
+  std::vector<Eigen::Vector2d> pts;
+  for (size_t i = 0; i < m->ranges.size(); ++i) {
+    const double r = m->ranges[i];
+    if (!std::isfinite(r) || r < m->range_min || r > std::min<double>(m->range_max, opt_.scan_range)) continue;
+    const double a = m->angle_min + static_cast<double>(i) * m->angle_increment;
+    pts.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  obstacles_.swap(pts);
+}
+
+void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
+
+bool ExecutorServer::requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
+                                 std::vector<execution::ExecutionStep>* steps, std::string* why) {
+  mptp::PlanTask srv;
+  srv.request.goal_regions = goal.goal_regions;
+  srv.request.cost_mode = goal.cost_mode;
+  srv.request.time_limit = opt_.replan_time_limit;
+  srv.request.anytime = opt_.anytime;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (have_belief_) {
+      srv.request.use_start_belief = true;
+      srv.request.start_belief = belief_.pose;
+    }
+  }
+  if (ex != nullptr) {
+    for (const auto& f : ex->achievedFacts())
+      if (f.rfind("(collected", 0) == 0 || f.rfind("(visited", 0) == 0) srv.request.achieved_facts.push_back(f);
+  }
+  if (!ros::service::waitForService(opt_.plan_service, ros::Duration(30.0))) {
+    *why = "plan service " + opt_.plan_service + " is not available";
+    return false;
+  }
+  if (!ros::service::call(opt_.plan_service, srv)) {
+    *why = "call to " + opt_.plan_service + " failed";
+    return false;
+  }
+  if (srv.response.status != 0) {
+    *why = "planner: " + srv.response.message;
+    return false;
+  }
+  *steps = toSteps(srv.response.plan);
+  *why = srv.response.message;
+  return true;
+}
+
+void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
+  mptp::ExecutePlanResult result;
+  auto finish = [&](int status, const std::string& message, const execution::PlanExecutor& ex, double t0) {
+    stopRobot();
+    result.status = status;
+    result.message = message;
+    result.steps_executed = ex.stepsExecuted();
+    result.replans = ex.replans();
+    result.collisions = ex.collisions();
+    result.execution_time = (ros::Time::now() - ros::Time(t0)).toSec();
+    result.achieved_facts = ex.achievedFacts();
+    result.events = ex.events();
+    ROS_INFO("executor: %s (%d steps, %d replans, %d collisions, %.1f s)", message.c_str(), ex.stepsExecuted(),
+             ex.replans(), ex.collisions(), result.execution_time);
+    if (status == 0) server_->setSucceeded(result, message);
+    else if (status == 6) server_->setPreempted(result, message);
+    else server_->setAborted(result, message);
+  };
+  execution::PlanExecutor ex(exec_opt_);
+  // Wait for the first belief.
+  for (int i = 0; i < 200 && ros::ok(); ++i) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (have_belief_) break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  const double t0 = ros::Time::now().toSec();
+  auto estimate = [&](double* trace) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const task::Waypoint w = fromPoseWithCovariance(belief_.pose);
+    *trace = w.covariance[0] + w.covariance[4] + w.covariance[8];
+    return Eigen::Vector3d(w.x, w.y, w.theta);
+  };
+  std::vector<execution::ExecutionStep> steps;
+  std::string why;
+  if (!goal->plan.steps.empty()) {
+    steps = toSteps(goal->plan);
+  } else if (!goal->goal_regions.empty()) {
+    if (!requestPlan(*goal, nullptr, &steps, &why)) return finish(2, "no plan: " + why, ex, t0);
+  } else {
+    return finish(3, "the goal has neither a plan nor goal_regions", ex, t0);
+  }
+  double trace = 0;
+  Status s = ex.setPlan(steps, estimate(&trace), ros::Time::now().toSec());
+  if (!s) return finish(3, s.message(), ex, t0);
+  ros::Rate rate(opt_.rate);
+  size_t last_step = static_cast<size_t>(-1);
+  while (ros::ok()) {
+    if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
+    int collided = 0;
+    std::vector<Eigen::Vector2d> obstacles;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      collided = collisions_since_tick_;
+      collisions_since_tick_ = 0;
+      obstacles = obstacles_;
+    }
+    const Eigen::Vector3d est = estimate(&trace);
+    const auto tick = ex.tick(est, trace, ros::Time::now().toSec(), collided > 0, opt_.use_scan ? &obstacles : nullptr);
+    geometry_msgs::Twist cmd;
+    cmd.linear.x = tick.v;
+    cmd.angular.z = tick.w;
+    cmd_pub_.publish(cmd);
+    if (!tick.event.empty()) ROS_INFO("executor: %s", tick.event.c_str());
+    if (ex.stepIndex() != last_step && ex.currentStep() != nullptr) {
+      last_step = ex.stepIndex();
+      ROS_INFO("executor: step %zu/%zu %s", ex.stepIndex() + 1, ex.stepCount(), ex.currentStep()->toString().c_str());
+    }
+    mptp::ExecutePlanFeedback fb;
+    fb.step_index = static_cast<int>(ex.stepIndex());
+    fb.action = ex.currentStep() ? ex.currentStep()->toString() : "";
+    fb.progress = ex.progress();
+    fb.belief_trace = trace;
+    fb.event = tick.event;
+    server_->publishFeedback(fb);
+    using S = execution::ExecutorTick::Status;
+    if (tick.status == S::kDone) return finish(0, "mission complete", ex, t0);
+    if (tick.status == S::kFailed) return finish(1, "failed: " + ex.lastFailure(), ex, t0);
+    if (tick.status == S::kNeedReplan) {
+      stopRobot();
+      ROS_WARN("executor: %s; replanning from the current belief", ex.lastFailure().c_str());
+      std::vector<execution::ExecutionStep> next;
+      if (!requestPlan(*goal, &ex, &next, &why)) return finish(1, "replanning failed: " + why, ex, t0);
+      ex.noteReplan(ex.lastFailure());
+      s = ex.setPlan(next, estimate(&trace), ros::Time::now().toSec());
+      if (!s) return finish(1, "the new plan cannot be executed: " + s.message(), ex, t0);
+    }
+    rate.sleep();
+  }
+  finish(1, "shut down", ex, t0);
+}
+
+}  // namespace ros_adapter
+}  // namespace mptp
