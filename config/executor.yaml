@@ -11,6 +11,10 @@ eta: 3.0
 #   eta * eta_factor for eta_grace seconds: the planner's budget holds at goal
 #   nodes, the trace may peak between them. (double, default 1.5)
 eta_factor: 1.5
+# trace_factor: ... or exceeds trace_factor times the plan's own trace at the
+#   current waypoint (after a replan from an uncertain belief the plan expects
+#   it). (double, default 2)
+trace_factor: 2.0
 # eta_grace: [s] how long the trace may exceed the limit. (double, default 2)
 eta_grace: 2.0
 # max_replans: give up after this many replans. (int, default 5)

@@ -47,8 +47,11 @@ void PlanExecutor::startStep(const Eigen::Vector3d& estimate, double now) {
     // The first waypoint is where the plan believed the robot to be: skip it
     // when the robot is already there.
     std::vector<Eigen::Vector3d> path = s.path;
-    if (path.size() > 1 && (path.front().head<2>() - estimate.head<2>()).norm() < opt_.follower.waypoint_tolerance)
+    path_offset_ = 0;
+    if (path.size() > 1 && (path.front().head<2>() - estimate.head<2>()).norm() < opt_.follower.waypoint_tolerance) {
       path.erase(path.begin());
+      path_offset_ = 1;
+    }
     (void)follower_.setPath(path, estimate, now);
   } else {
     waiting_ = true;
@@ -114,12 +117,17 @@ ExecutorTick PlanExecutor::tick(const Eigen::Vector3d& estimate, double trace, d
     }
     return t;
   }
-  // Motion: the belief must stay within the budget.
-  if (opt_.eta > 0 && trace > opt_.eta) {
+  // Motion: the belief must stay within the budget, or near what the plan expected.
+  double limit = opt_.eta;
+  if (!s.planned_trace.empty()) {
+    const size_t k = std::min(s.planned_trace.size() - 1, follower_.currentWaypoint() + path_offset_);
+    limit = std::max(limit, opt_.trace_factor * s.planned_trace[k]);
+  }
+  if (opt_.eta > 0 && trace > limit) {
     if (eta_since_ < 0) eta_since_ = now;
     if (now - eta_since_ >= opt_.eta_grace) {
       std::ostringstream os;
-      os << "uncertainty above eta: trace " << trace << " > " << opt_.eta << " during " << s.toString();
+      os << "uncertainty above eta: trace " << trace << " > " << limit << " during " << s.toString();
       return fail(os.str());
     }
   } else {

@@ -23,6 +23,7 @@ std::vector<execution::ExecutionStep> toSteps(const mptp::TaskMotionPlan& plan) 
     for (const auto& p : s.path) {
       const task::Waypoint w = fromPoseWithCovariance(p);
       e.path.emplace_back(w.x, w.y, w.theta);
+      e.planned_trace.push_back(w.covariance[0] + w.covariance[4] + w.covariance[8]);
     }
     steps.push_back(std::move(e));
   }
@@ -52,6 +53,7 @@ Status ExecutorServer::start() {
   if (!fo) return fo.status();
   exec_opt_.follower = *fo;
   exec_opt_.eta = opt_.eta > 0 ? opt_.eta * opt_.eta_factor : 0.0;
+  readParam(pnh_, "trace_factor", exec_opt_.trace_factor);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   belief_sub_ = nh_.subscribe("belief", 10, &ExecutorServer::onBelief, this);
   collision_sub_ = nh_.subscribe("collisions", 100, &ExecutorServer::onCollision, this);

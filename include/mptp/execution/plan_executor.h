@@ -29,12 +29,17 @@ struct ExecutionStep {
   std::vector<std::string> args;
   double duration = 0.0;               ///< planned duration [PDDL time units]
   std::vector<Eigen::Vector3d> path;   ///< planned waypoints (x, y, theta); empty: no motion
+  std::vector<double> planned_trace;   ///< the plan's tr(Σ) at each waypoint (optional)
   /// @brief "(goto_region r s c3)".
   std::string toString() const;
 };
 
 struct PlanExecutorOptions {
-  double eta = 3.0;                  ///< trace budget during motion [m² + rad²]; <= 0 disables
+  /// Execution fails when the belief's trace exceeds max(eta, trace_factor x
+  /// the plan's trace at the current waypoint) for eta_grace seconds: the
+  /// robot is then much less certain than the plan assumed. <= 0 disables.
+  double eta = 3.0;                  ///< [m² + rad²]
+  double trace_factor = 2.0;
   double eta_grace = 2.0;            ///< the trace must stay above eta this long to fail [s]
   double wait_scale = 0.25;          ///< a non-motion step waits duration * wait_scale [s]
   double step_timeout_base = 60.0;   ///< a motion step fails after base + factor * path length / speed [s]
@@ -104,6 +109,7 @@ class PlanExecutor {
   double step_start_ = 0.0;
   double step_deadline_ = 0.0;
   double eta_since_ = -1.0;
+  size_t path_offset_ = 0;  ///< waypoints skipped at the start of the current step
   bool waiting_ = false;
   double wait_until_ = 0.0;
   std::vector<std::string> achieved_;
