@@ -32,9 +32,9 @@ TEST(PlanExecutor, RunsAnOfficeMissionInTheSimulator) {
   auto leg2 = (*prm)->gotoRegion(leg1->successor, "l");
   ASSERT_TRUE(leg2.isOk() && leg2->found);
   std::vector<ExecutionStep> steps(3);
-  steps[0] = {"goto_region", {"r", "s", "c3"}, 100, pathOf(*leg1)};
-  steps[1] = {"collect_document", {"r", "c3"}, 20, {}};
-  steps[2] = {"goto_lift", {"r", "c3", "l"}, 100, pathOf(*leg2)};
+  steps[0] = {"goto_region", {"r", "s", "c3"}, 100, pathOf(*leg1), {}};
+  steps[1] = {"collect_document", {"r", "c3"}, 20, {}, {}};
+  steps[2] = {"goto_lift", {"r", "c3", "l"}, 100, pathOf(*leg2), {}};
 
   sim::SimOptions so;
   auto sim = sim::BulletWorld::create((*prm)->world(), so);
@@ -64,7 +64,7 @@ TEST(PlanExecutor, RunsAnOfficeMissionInTheSimulator) {
 
 TEST(PlanExecutor, FailuresAskForAReplanAndAreRecorded) {
   std::vector<ExecutionStep> steps(1);
-  steps[0] = {"goto_region", {"r", "s", "c1"}, 100, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5, 0, 0)}};
+  steps[0] = {"goto_region", {"r", "s", "c1"}, 100, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5, 0, 0)}, {}};
   execution::PlanExecutorOptions eo;
   eo.eta = 1.0;
   eo.eta_grace = 1.0;
@@ -97,6 +97,6 @@ TEST(PlanExecutor, FailuresAskForAReplanAndAreRecorded) {
 TEST(PlanExecutor, MotionStepsNeedAPath) {
   PlanExecutor ex;
   std::vector<ExecutionStep> steps(1);
-  steps[0] = {"goto_region", {"r", "s", "c1"}, 100, {}};
+  steps[0] = {"goto_region", {"r", "s", "c1"}, 100, {}, {}};
   EXPECT_FALSE(ex.setPlan(steps, Eigen::Vector3d(0, 0, 0), 0.0).isOk());
 }
