@@ -1,7 +1,7 @@
 // mptp_monte_carlo [--scenario office_c3|corridor_r2_r3|all] [--modes petlon,mptp]
 //                  [--plan-json NAME=FILE --world W ...] [--runs N] [--seed N] [--dt S]
 //                  [--observation-period S] [--correlation per_edge|per_increment]
-//                  [--no-stop-on-collision] [--set KEY=VALUE ...]
+//                  [--no-stop-on-collision] [--no-noise] [--set KEY=VALUE ...]
 //                  [--csv FILE] [--runs-csv FILE] [--traces-dir DIR]
 //
 // Monte Carlo execution of planned navigations (paper Figs. BSP and BSP2):
@@ -12,6 +12,8 @@
 // NEES), writes a summary CSV (default bench/out/monte_carlo.csv), a per-run
 // CSV and the true/estimated traces (for mptp_plot_plan --traces).
 //
+// --no-noise: exact start, noise-free motion and measurements (the nominal
+// execution; truth == estimate), e.g. to check the follower's own tracking.
 // Scenarios: office_c3 — s -> c3 in the office, one BeliefPrm query per mode;
 // corridor_r2_r3 — the temporal planner with the belief_prm attachment on
 // pddl/corridor/problems/corridor_r2_r3.pddl, one plan per mode; or any plan
@@ -52,7 +54,7 @@ int usage() {
   std::cerr << "usage: mptp_monte_carlo [--scenario office_c3|corridor_r2_r3|all] [--modes petlon,mptp]\n"
                "         [--plan-json NAME=FILE --world W ...] [--runs N] [--seed N] [--dt S]\n"
                "         [--observation-period S] [--correlation per_edge|per_increment]\n"
-               "         [--no-stop-on-collision] [--set KEY=VALUE ...] [--csv FILE] [--runs-csv FILE]\n"
+               "         [--no-stop-on-collision] [--no-noise] [--set KEY=VALUE ...] [--csv FILE] [--runs-csv FILE]\n"
                "         [--traces-dir DIR]\n";
   return 3;
 }
@@ -185,6 +187,7 @@ int main(int argc, char** argv) {
       if (!c) { std::cerr << "error: " << c.status().message() << "\n"; return 3; }
       mc.correlation = *c;
     } else if (a == "--no-stop-on-collision") mc.stop_on_collision = false;
+    else if (a == "--no-noise") mc.sample_start = mc.motion_noise = mc.observation_noise = false;
     else if (a == "--set") sets.push_back(next());
     else if (a == "--csv") csv = next();
     else if (a == "--runs-csv") runs_csv = next();
