@@ -14,6 +14,7 @@
 // node, and optionally the true-state traces of Monte Carlo runs (green: no
 // collision, red: collided, ending in an x). Panels are laid out in a grid.
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -252,7 +253,7 @@ int main(int argc, char** argv) {
       cv::polylines(img, std::vector<std::vector<cv::Point>>{pts}, false, path_colour, 2, cv::LINE_AA);
       for (size_t i = 0; i < leg.waypoints.size(); ++i) {
         cv::circle(img, pts[i], std::max(2, static_cast<int>(s / 10)), path_colour, cv::FILLED, cv::LINE_AA);
-        if (i < leg.covariances.size())
+        if (i < leg.covariances.size() && p.sigma > 0)
           drawEllipse(canvas, leg.waypoints[i].head<2>(), leg.covariances[i].topLeftCorner<2, 2>(), p.sigma,
                       ell_colour);
       }
@@ -277,7 +278,7 @@ int main(int argc, char** argv) {
       items.emplace_back("planned path", path_colour);
       std::ostringstream e;
       e << p.sigma << "-sigma x-y covariance";
-      items.emplace_back(e.str(), ell_colour);
+      if (p.sigma > 0) items.emplace_back(e.str(), ell_colour);
     }
     if (runs > 0) {
       items.emplace_back("true trace, no collision", cv::Scalar(40, 160, 40));
@@ -300,7 +301,18 @@ int main(int argc, char** argv) {
   const int n = static_cast<int>(images.size());
   if (cols <= 0) cols = n;
   const int rows = (n + cols - 1) / cols;
-  const int w = images[0].cols, h = images[0].rows, gap = 8;
+  int w = 0, h = 0;
+  const int gap = 8;
+  for (const auto& im : images) {
+    w = std::max(w, im.cols);
+    h = std::max(h, im.rows);
+  }
+  for (auto& im : images) {
+    if (im.cols == w && im.rows == h) continue;
+    cv::Mat padded(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+    im.copyTo(padded(cv::Rect(0, 0, im.cols, im.rows)));
+    im = padded;
+  }
   cv::Mat out(rows * h + (rows - 1) * gap, cols * w + (cols - 1) * gap, CV_8UC3, cv::Scalar(200, 200, 200));
   for (int i = 0; i < n; ++i)
     images[static_cast<size_t>(i)].copyTo(out(cv::Rect((i % cols) * (w + gap), (i / cols) * (h + gap), w, h)));
