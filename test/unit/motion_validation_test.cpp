@@ -37,7 +37,8 @@ Planned plan(const std::string& mode, double time_limit) {
   auto problem = pddl::loadProblem(src("pddl/office/problems/office_c3_c4_c6_c9.pddl"), *domain);
   EXPECT_TRUE(problem) << problem.status().toString();
   auto att = task::makeAttachment("belief_prm", src("config/belief_prm.yaml"),
-                                  {"world_file=config/worlds/office.yaml", "cost_mode=" + mode});
+                                  {"world_file=config/worlds/office.yaml", "cost_mode=" + mode, "density=1.0",
+                                   "free_density=0.5", "search=greedy"});
   EXPECT_TRUE(att) << att.status().toString();
   p.attachment = std::move(att).value();
   pddl::GroundingOptions g;
@@ -100,10 +101,13 @@ std::string join(const std::vector<std::string>& v) {
 TEST(MotionValidation, EuclideanAndSigmaEuclideanPlansDifferAndTheEuclideanPlanCostsMore) {
   Planned euc = plan("euclidean", 0.0);
   ASSERT_TRUE(euc.result.hasPlan()) << euc.result.message;
-  // sigma-Euclidean: the optimal search currently takes minutes on this
-  // problem (the belief-PRM queries dominate; being sped up elsewhere), so the
-  // anytime mode with a time limit is used; its best plan is a real plan.
-  Planned sig = plan("sigma_euclidean", 45.0);
+  // sigma-Euclidean on the shipped roadmap (d = 1.5, best-first belief
+  // search) currently takes more than 6 minutes to prove optimal (greedy
+  // search: ~3.5 min; anytime with 40 s: no plan yet) — the belief-PRM
+  // queries dominate and are being sped up elsewhere. So both modes plan,
+  // optimally and without time limit, on a sparser roadmap (d = 1.0, free
+  // 0.5) with the paper's greedy belief search (Algorithm 2): ~1 min.
+  Planned sig = plan("sigma_euclidean", 0.0);
   ASSERT_TRUE(sig.result.hasPlan()) << sig.result.message;
   const auto eo = order(euc.result), so = order(sig.result);
   std::cout << "[ validation ] Euclidean plan:       " << join(eo) << "  (cost " << euc.result.cost << ")\n";
