@@ -82,6 +82,10 @@ BeliefPrm::BeliefPrm(world::World world, belief::BeliefParams params, BeliefPrmO
   propagator_ = std::make_unique<BeliefPropagator>(world_, params_);
   visibility_ = std::make_unique<NodeVisibility>(*propagator_, roadmap_);
   search_ = std::make_unique<BeliefSearch>(roadmap_, *propagator_, *visibility_);
+  std::set<std::string> all_automatic;
+  for (const auto& d : world_.doors())
+    if (d.opening == world::Door::Opening::kAutomatic) all_automatic.insert(d.name);
+  if (auto e = extraEdges(all_automatic)) all_door_edges_ = *e;
   eta_ = options_.eta ? *options_.eta : world_.parameter("eta", kInf);
   bool has_automatic = false;
   for (const auto& d : world_.doors()) has_automatic |= d.opening == world::Door::Opening::kAutomatic;
@@ -293,6 +297,8 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   a.goal_node = o.goal_node;
   a.ekf_predicts = o.predicts;
   a.ekf_updates = o.updates;
+  ekf_predicts_ += o.predicts;
+  ekf_updates_ += o.updates;
   a.labels_expanded = o.labels_expanded;
   a.labels_generated = o.labels_generated;
   a.label_limit_reached = o.limit_reached;
@@ -315,18 +321,43 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   return a;
 }
 
-double BeliefPrm::lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode) const {
-  double d = kInf;
-  for (int a : from)
+double BeliefPrm::lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode,
+                                   const std::vector<ExtraEdge>& extra, double label_floor) const {
+  if (from.empty() || to.empty()) return 0.0;
+  auto straight = [&](int a) {
+    double d = kInf;
     for (int b : to) d = std::min(d, planarDistance(roadmap_.node(a).pose, roadmap_.node(b).pose));
-  if (!std::isfinite(d)) return 0.0;
-  switch (mode) {
-    case CostMode::kMptp:
-    case CostMode::kPetlon: return options_.weights.mu * d;
-    case CostMode::kSigmaEuclidean: return options_.weights.meuc * d;
-    case CostMode::kEuclidean: return d;
+    return d;
+  };
+  double best = kInf;
+  if (mode == CostMode::kEuclidean) {
+    for (int a : from) best = std::min(best, straight(a));
+    return best;
   }
-  return 0.0;
+  const CostToGo& t = search_->costToGo(to, extra, mode, options_.weights);
+  for (int a : from) {
+    double v = t.h(a, label_floor);
+    if (mode == CostMode::kSigmaEuclidean && std::isfinite(v)) v += options_.weights.meuc * straight(a);
+    best = std::min(best, v);
+  }
+  return best;
+}
+
+std::vector<int> BeliefPrm::nodesOfRegion(const std::string& region) const {
+  std::vector<int> out = roadmap_.regionNodes(region);
+  for (const auto& d : world_.doors()) {
+    for (int side : {-1, +1}) {
+      if ((side < 0 ? d.from : d.to) != region) continue;
+      const int f = roadmap_.doorFrontNode(d.name, side);
+      if (f >= 0) out.push_back(f);
+    }
+  }
+  const int s = roadmap_.startNode();
+  if (!roadmap_.nodes().empty() && (roadmap_.node(s).region == region || roadmap_.node(s).region.empty()))
+    out.push_back(s);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 Result<double> BeliefPrm::lowerBound(const MotionContext& ctx, const MotionQuery& raw) const {
@@ -335,22 +366,55 @@ Result<double> BeliefPrm::lowerBound(const MotionContext& ctx, const MotionQuery
   const MotionQuery q = resolve(raw);
   auto goals = goalNodes(ctx, q);
   if (!goals) return goals.status().code() == StatusCode::kInfeasible ? Result<double>(0.0) : goals.status();
-  return lowerBoundBetween({ctx.node}, *goals, *q.mode);
+  auto extra = extraEdges(ctx.open_doors);
+  if (!extra) return extra.status();
+  return lowerBoundBetween({ctx.node}, *goals, *q.mode, *extra, TraceFloor::labelFloor(ctx.belief.cov));
 }
 
 Result<double> BeliefPrm::lowerBound(int from_node, const std::string& to_region, std::optional<CostMode> mode) const {
   if (from_node < 0 || static_cast<size_t>(from_node) >= roadmap_.nodes().size())
     return Status::inputError("lowerBound: node " + std::to_string(from_node) + " is not in the roadmap");
   if (!world_.findRegion(to_region)) return Status::notFound("lowerBound: unknown region '" + to_region + "'");
-  return lowerBoundBetween({from_node}, roadmap_.regionNodes(to_region), mode ? *mode : options_.cost_mode);
+  return lowerBoundBetween({from_node}, roadmap_.regionNodes(to_region), mode ? *mode : options_.cost_mode,
+                           all_door_edges_, 0.0);
 }
 
 Result<double> BeliefPrm::lowerBound(const std::string& from_region, const std::string& to_region,
                                      std::optional<CostMode> mode) const {
   if (!world_.findRegion(from_region)) return Status::notFound("lowerBound: unknown region '" + from_region + "'");
   if (!world_.findRegion(to_region)) return Status::notFound("lowerBound: unknown region '" + to_region + "'");
-  return lowerBoundBetween(roadmap_.regionNodes(from_region), roadmap_.regionNodes(to_region),
-                           mode ? *mode : options_.cost_mode);
+  return lowerBoundBetween(nodesOfRegion(from_region), roadmap_.regionNodes(to_region),
+                           mode ? *mode : options_.cost_mode, all_door_edges_, 0.0);
+}
+
+Result<double> BeliefPrm::lowerBoundToDoor(const std::string& from_region, const std::string& door,
+                                           std::optional<CostMode> mode) const {
+  if (!world_.findRegion(from_region)) return Status::notFound("lowerBound: unknown region '" + from_region + "'");
+  const world::Door* d = world_.findDoor(door);
+  if (!d) return Status::notFound("lowerBound: unknown door '" + door + "'");
+  // Group the start nodes by the front node they would head for.
+  std::map<int, std::vector<int>> by_front;
+  for (int a : nodesOfRegion(from_region)) {
+    auto f = doorFrontOnSide(door, a);
+    if (!f) return 0.0;  // an answer from neither side costs 0
+    by_front[*f].push_back(a);
+  }
+  double best = kInf;
+  for (const auto& [front, from] : by_front)
+    best = std::min(best, lowerBoundBetween(from, {front}, mode ? *mode : options_.cost_mode, all_door_edges_, 0.0));
+  return std::isfinite(best) || !by_front.empty() ? best : 0.0;
+}
+
+Result<double> BeliefPrm::lowerBoundFromDoor(const std::string& door, const std::string& to_region,
+                                             std::optional<CostMode> mode) const {
+  const world::Door* d = world_.findDoor(door);
+  if (!d) return Status::notFound("lowerBound: unknown door '" + door + "'");
+  if (!world_.findRegion(to_region)) return Status::notFound("lowerBound: unknown region '" + to_region + "'");
+  std::vector<int> from;
+  for (int side : {-1, +1})
+    if (roadmap_.doorFrontNode(door, side) >= 0) from.push_back(roadmap_.doorFrontNode(door, side));
+  return lowerBoundBetween(from, roadmap_.regionNodes(to_region), mode ? *mode : options_.cost_mode,
+                           all_door_edges_, 0.0);
 }
 
 Result<SearchOutcome> BeliefPrm::recost(const std::vector<int>& nodes, const belief::Belief& start, CostMode mode,

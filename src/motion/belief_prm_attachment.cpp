@@ -144,15 +144,25 @@ std::map<std::string, double> BeliefPrmAttachment::lowerBound(const task::Attach
   std::map<std::string, double> lb{{"external", 0.0}, {"bound", 0.0}};
   if (!prm_) return lb;
   auto tgt = target(query);
-  if (!tgt || tgt->second) return lb;  // doors: 0 (admissible)
+  if (!tgt) return lb;
   std::string from;
   for (const auto& t : query.triggers)
     if (t.value != 0.0 && t.args.size() >= 2) from = t.args.front();
-  if (from.empty() || prm_->world().findRegion(from) == nullptr) {
-    // From a door (or unknown): no bound beyond 0.
+  if (from.empty()) return lb;
+  const world::World& w = prm_->world();
+  Result<double> v = 0.0;
+  if (tgt->second) {
+    // goto_door (expanded ?r ?d): from the room to the door's front node on its side.
+    if (w.findRegion(from) == nullptr) return lb;
+    v = prm_->lowerBoundToDoor(from, tgt->first);
+  } else if (w.findRegion(from) != nullptr) {
+    v = prm_->lowerBound(from, tgt->first);
+  } else if (w.findDoor(from) != nullptr) {
+    // (triggered ?d ?to): the move starts at a front node of the opened door.
+    v = prm_->lowerBoundFromDoor(from, tgt->first);
+  } else {
     return lb;
   }
-  auto v = prm_->lowerBound(from, tgt->first);
   if (v && std::isfinite(*v)) lb["external"] = std::max(0.0, *v);
   return lb;
 }

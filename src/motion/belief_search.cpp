@@ -6,13 +6,14 @@
 #include <cmath>
 #include <functional>
 #include <queue>
+#include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace mptp {
 namespace motion {
 
 namespace {
-
 double planarDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a.head<2>() - b.head<2>()).norm();
 }
@@ -56,19 +57,91 @@ bool psdLessEqual(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 
 BeliefSearch::BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propagator,
                            NodeVisibility& visibility)
-    : roadmap_(roadmap), propagator_(propagator), visibility_(visibility) {}
+    : roadmap_(roadmap),
+      propagator_(propagator),
+      visibility_(visibility),
+      floor_(std::make_unique<TraceFloor>(roadmap, propagator)) {}
+
+/// Beliefs of path prefixes from the start of one query: entry 0 is the start;
+/// child(parent, node) propagates entry `parent` onto `node` once. A prefix's
+/// belief depends only on the prefix (the simulated observations are keyed by
+/// node), so sharing it is bit-identical to propagating it again.
+struct BeliefSearch::PrefixCache {
+  struct Entry {
+    belief::Belief b;
+    int node;
+  };
+  const BeliefSearch& search;
+  const SearchProblem& p;
+  std::vector<Entry> entries;
+  std::unordered_map<std::uint64_t, int> children;  ///< (parent, node) -> entry, -1 if it failed
+  PropagationCounters counters;
+
+  PrefixCache(const BeliefSearch& s, const SearchProblem& problem) : search(s), p(problem) {
+    entries.push_back({problem.start_belief, problem.start_node});
+    children.reserve(4096);
+  }
+  int child(int parent, int node) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(parent)) << 32) |
+                              static_cast<std::uint32_t>(node);
+    auto it = children.find(key);
+    if (it != children.end()) return it->second;
+    auto b = search.propagator_.propagateEdge(entries[static_cast<size_t>(parent)].b, search.roadmap_.node(node).pose,
+                                              node, search.visibility_.observable(node, p.open_doors), p.noise_seed,
+                                              &counters);
+    int id = -1;
+    if (b) {
+      id = static_cast<int>(entries.size());
+      entries.push_back({std::move(b).value(), node});
+    }
+    children.emplace(key, id);
+    return id;
+  }
+  const belief::Belief& belief(int id) const { return entries[static_cast<size_t>(id)].b; }
+};
+
+const CostToGo& BeliefSearch::costToGo(const std::vector<int>& goals, const std::vector<ExtraEdge>& extra,
+                                       CostMode mode, const CostWeights& w) const {
+  double wlen = 0, wsig = 0;
+  switch (mode) {
+    case CostMode::kMptp: wlen = w.mu; wsig = w.msigma; break;
+    case CostMode::kPetlon: wlen = w.mu; break;
+    case CostMode::kSigmaEuclidean: wsig = w.msigma; break;
+    case CostMode::kEuclidean: break;
+  }
+  std::string key;
+  auto put = [&key](const void* d, size_t n) { key.append(static_cast<const char*>(d), n); };
+  put(&wlen, sizeof wlen);
+  put(&wsig, sizeof wsig);
+  const std::uint64_t ng = goals.size();
+  put(&ng, sizeof ng);
+  put(goals.data(), goals.size() * sizeof(int));
+  for (const auto& x : extra) {
+    put(&x.a, sizeof x.a);
+    put(&x.b, sizeof x.b);
+    put(&x.length, sizeof x.length);
+  }
+  auto it = tables_.find(key);
+  if (it != tables_.end()) return *it->second;
+  auto t = std::make_unique<CostToGo>(CostToGo::build(roadmap_, *floor_, goals, extra, wlen, wsig));
+  return *tables_.emplace(std::move(key), std::move(t)).first->second;
+}
+
+void BeliefSearch::neighbours(const SearchProblem& p, int node, std::vector<Neighbour>* out) const {
+  out->clear();
+  for (const auto& e : roadmap_.edges(node)) out->push_back({e.to, e.length, -1});
+  for (size_t i = 0; i < p.extra_edges.size(); ++i) {
+    const auto& x = p.extra_edges[i];
+    if (x.a == node) out->push_back({x.b, x.length, static_cast<int>(i)});
+    else if (x.b == node) out->push_back({x.a, x.length, static_cast<int>(i)});
+  }
+}
 
 std::vector<BeliefSearch::Neighbour> BeliefSearch::neighbours(const SearchProblem& p, int node) const {
   std::vector<Neighbour> out;
-  for (const auto& e : roadmap_.edges(node)) out.push_back({e.to, e.length, -1});
-  for (size_t i = 0; i < p.extra_edges.size(); ++i) {
-    const auto& x = p.extra_edges[i];
-    if (x.a == node) out.push_back({x.b, x.length, static_cast<int>(i)});
-    else if (x.b == node) out.push_back({x.a, x.length, static_cast<int>(i)});
-  }
+  neighbours(p, node, &out);
   return out;
 }
-
 void BeliefSearch::finish(const SearchProblem& p, SearchOutcome* out) const {
   out->found = !out->path.empty();
   if (!out->found) {
@@ -134,113 +207,197 @@ Result<SearchOutcome> BeliefSearch::evaluate(const SearchProblem& p, const std::
   return out;
 }
 
-SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, PropagationCounters* counters) const {
+SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, PrefixCache* cache,
+                                         const CostToGo& table, double min_terminal, double ub) const {
   SearchOutcome out;
+  double len = 0, tr = 0;
   const auto& goal_pose = roadmap_.node(goal).pose;
   std::vector<char> visited(roadmap_.nodes().size(), 0);
-  std::vector<PathNode> path{{p.start_node, roadmap_.node(p.start_node).pose, p.start_belief}};
+  std::vector<int> path{0};  // prefix-cache entries
   std::vector<std::string> doors;
   visited[static_cast<size_t>(p.start_node)] = 1;
   const long max_steps = p.max_greedy_steps > 0 ? p.max_greedy_steps : static_cast<long>(roadmap_.nodes().size());
+  // Where the step cost does not depend on Σ only the chosen neighbour is propagated.
+  const bool trace_free = p.mode == CostMode::kPetlon || p.mode == CostMode::kEuclidean;
   bool reached = p.start_node == goal;
+  std::vector<Neighbour> nbs;
+  std::vector<std::pair<double, size_t>> order;
   for (long step = 0; step < max_steps && !reached; ++step) {
-    const int cur = path.back().node;
-    double best_c = std::numeric_limits<double>::infinity();
-    PathNode best;
-    int best_extra = -1;
-    for (const auto& nb : neighbours(p, cur)) {
-      if (visited[static_cast<size_t>(nb.to)]) continue;  // never revisit: take the next best
-      const auto& pose = roadmap_.node(nb.to).pose;
-      auto b = propagator_.propagateEdge(path.back().belief, pose, nb.to,
-                                         visibility_.observable(nb.to, p.open_doors), p.noise_seed, counters);
-      ++out.labels_generated;
-      if (!b) continue;
-      const double c = stepCost(p.mode, p.weights, nb.length, b->cov.trace()) +
-                       p.weights.mg * planarDistance(pose, goal_pose);
-      if (c < best_c) {
-        best_c = c;
-        best = {nb.to, pose, std::move(b).value()};
-        best_extra = nb.extra;
+    const int cur_id = path.back();
+    const int cur = cache->entries[static_cast<size_t>(cur_id)].node;
+    neighbours(p, cur, &nbs);
+    int best_id = -1, best_extra = -1;
+    if (trace_free) {
+      order.clear();
+      for (size_t k = 0; k < nbs.size(); ++k) {
+        if (visited[static_cast<size_t>(nbs[k].to)]) continue;
+        const auto& pose = roadmap_.node(nbs[k].to).pose;
+        order.push_back({stepCost(p.mode, p.weights, nbs[k].length, 0.0) + p.weights.mg * planarDistance(pose, goal_pose),
+                         k});
+      }
+      std::stable_sort(order.begin(), order.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& [c, k] : order) {
+        ++out.labels_generated;
+        const int id = cache->child(cur_id, nbs[k].to);
+        if (id < 0) continue;
+        best_id = id;
+        best_extra = nbs[k].extra;
+        break;
+      }
+    } else {
+      double best_c = std::numeric_limits<double>::infinity();
+      for (const auto& nb : nbs) {
+        if (visited[static_cast<size_t>(nb.to)]) continue;  // never revisit: take the next best
+        const auto& pose = roadmap_.node(nb.to).pose;
+        const int id = cache->child(cur_id, nb.to);
+        ++out.labels_generated;
+        if (id < 0) continue;
+        const double c = stepCost(p.mode, p.weights, nb.length, cache->belief(id).cov.trace()) +
+                         p.weights.mg * planarDistance(pose, goal_pose);
+        if (c < best_c) {
+          best_c = c;
+          best_id = id;
+          best_extra = nb.extra;
+        }
       }
     }
-    if (best.node < 0) {
+    if (best_id < 0) {
       out.reason = "greedy: dead end at node " + std::to_string(cur) + " toward goal node " + std::to_string(goal);
       return out;
     }
     ++out.labels_expanded;
-    visited[static_cast<size_t>(best.node)] = 1;
+    const int best_node = cache->entries[static_cast<size_t>(best_id)].node;
+    const belief::Belief& bb = cache->belief(best_id);
+    for (const auto& nb : nbs)
+      if (nb.to == best_node && nb.extra == best_extra) {
+        len += nb.length;
+        break;
+      }
+    tr += bb.cov.trace();
+    if (std::isfinite(ub) && !(additiveCost(p.mode, p.weights, len, tr) +
+                                   table.h(best_node, TraceFloor::labelFloor(bb.cov)) + min_terminal <
+                               ub)) {
+      out.reason = "greedy: run toward goal node " + std::to_string(goal) + " cannot beat the incumbent";
+      return out;
+    }
+    visited[static_cast<size_t>(best_node)] = 1;
     if (best_extra >= 0) doors.push_back(p.extra_edges[static_cast<size_t>(best_extra)].door);
-    reached = best.node == goal;
-    path.push_back(std::move(best));
+    reached = best_node == goal;
+    path.push_back(best_id);
   }
   if (!reached) {
     out.reason = "greedy: step limit reached toward goal node " + std::to_string(goal);
     return out;
   }
-  out.path = std::move(path);
+  for (int id : path) {
+    const auto& e = cache->entries[static_cast<size_t>(id)];
+    out.path.push_back({e.node, roadmap_.node(e.node).pose, e.b});
+  }
   out.doors_traversed = std::move(doors);
   finish(p, &out);
   return out;
 }
 
-SearchOutcome BeliefSearch::greedy(const SearchProblem& p) const {
+double BeliefSearch::minTerminal(const SearchProblem& p) const {
+  if (p.goal_nodes.empty()) return 0.0;
+  const auto& start_pose = roadmap_.node(p.start_node).pose;
+  double m = std::numeric_limits<double>::infinity();
+  for (int g : p.goal_nodes)
+    m = std::min(m, terminalCost(p.mode, p.weights, planarDistance(start_pose, roadmap_.node(g).pose)));
+  return m;
+}
+
+SearchOutcome BeliefSearch::greedyWith(const SearchProblem& p, PrefixCache* cache, double ub) const {
   SearchOutcome best;
   best.reason = p.goal_nodes.empty() ? "no goal nodes" : "greedy: no run reached a goal node";
-  PropagationCounters counters;
   long expanded = 0, generated = 0;
+  const CostToGo& table = costToGo(p.goal_nodes, p.extra_edges, p.mode, p.weights);
+  const double min_terminal = minTerminal(p);
   for (int g : p.goal_nodes) {
-    SearchOutcome o = greedyToward(p, g, &counters);
+    const double run_ub = best.found && best.feasible ? std::min(ub, best.cost) : ub;
+    SearchOutcome o = greedyToward(p, g, cache, table, min_terminal, run_ub);
     expanded += o.labels_expanded;
     generated += o.labels_generated;
     if (isBetter(o, best)) best = std::move(o);
   }
-  best.predicts = counters.predicts;
-  best.updates = counters.updates;
+  best.predicts = cache->counters.predicts;
+  best.updates = cache->counters.updates;
   best.labels_expanded = expanded;
   best.labels_generated = generated;
   return best;
 }
 
+SearchOutcome BeliefSearch::greedy(const SearchProblem& p) const {
+  PrefixCache cache(*this, p);
+  return greedyWith(p, &cache, std::numeric_limits<double>::infinity());
+}
+
+bool BeliefSearch::shortestPath(const SearchProblem& p, SearchOutcome* out) const {
+  const CostToGo& t = costToGo(p.goal_nodes, p.extra_edges, CostMode::kPetlon, p.weights);
+  *out = SearchOutcome();
+  if (!std::isfinite(t.dist[static_cast<size_t>(p.start_node)])) {
+    out->reason = "best_first: no path to a goal node";
+    return true;
+  }
+  PropagationCounters counters;
+  out->path.push_back({p.start_node, roadmap_.node(p.start_node).pose, p.start_belief});
+  int cur = p.start_node;
+  const size_t limit = roadmap_.nodes().size();
+  while (t.next[static_cast<size_t>(cur)] >= 0) {
+    const int nx = t.next[static_cast<size_t>(cur)];
+    const int xi = t.next_extra[static_cast<size_t>(cur)];
+    const auto& pose = roadmap_.node(nx).pose;
+    auto b = propagator_.propagateEdge(out->path.back().belief, pose, nx, visibility_.observable(nx, p.open_doors),
+                                       p.noise_seed, &counters);
+    if (!b || out->path.size() > limit) return false;  // let the label search handle it
+    if (xi >= 0) out->doors_traversed.push_back(p.extra_edges[static_cast<size_t>(xi)].door);
+    out->path.push_back({nx, pose, std::move(b).value()});
+    cur = nx;
+  }
+  out->predicts = counters.predicts;
+  out->updates = counters.updates;
+  out->labels_expanded = static_cast<long>(out->path.size());
+  out->labels_generated = static_cast<long>(out->path.size());
+  finish(p, out);
+  return true;
+}
+
 SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
-  SearchOutcome incumbent = greedy(p);
-  const long greedy_expanded = incumbent.labels_expanded, greedy_generated = incumbent.labels_generated;
-  const long greedy_predicts = incumbent.predicts, greedy_updates = incumbent.updates;
+  // Where neither the cost nor the feasibility depends on Σ (PETLON without η),
+  // the cost alone decides: the answer is the shortest roadmap path.
+  const bool sigma_matters =
+      p.enforce_eta || p.mode == CostMode::kMptp || p.mode == CostMode::kSigmaEuclidean;
+  if (!sigma_matters) {
+    SearchOutcome o;
+    if (shortestPath(p, &o)) return o;
+  }
+  PrefixCache cache(*this, p);
   const size_t n = roadmap_.nodes().size();
   std::vector<char> is_goal(n, 0);
   for (int g : p.goal_nodes) is_goal[static_cast<size_t>(g)] = 1;
   const auto& start_pose = roadmap_.node(p.start_node).pose;
 
-  // Heuristic: never overestimates the remaining cost.
-  std::vector<double> h(n, 0.0);
+  // Heuristic (cost_to_go.h): never overestimates the remaining cost.
   double min_terminal = std::numeric_limits<double>::infinity();
   for (int g : p.goal_nodes)
     min_terminal = std::min(min_terminal, terminalCost(p.mode, p.weights,
                                                        planarDistance(start_pose, roadmap_.node(g).pose)));
   if (p.goal_nodes.empty()) min_terminal = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (p.mode == CostMode::kMptp || p.mode == CostMode::kPetlon) {
-      double d = std::numeric_limits<double>::infinity();
-      for (int g : p.goal_nodes) d = std::min(d, planarDistance(roadmap_.node(static_cast<int>(i)).pose,
-                                                                roadmap_.node(g).pose));
-      h[i] = std::min(p.weights.mg, p.weights.mu) * (std::isfinite(d) ? d : 0.0);
-    } else {
-      h[i] = min_terminal;
-    }
-  }
+  const CostToGo& table = costToGo(p.goal_nodes, p.extra_edges, p.mode, p.weights);
+  const TraceFloor& floor = *floor_;
+  auto h = [&](int node, double label_floor) { return table.h(node, label_floor) + min_terminal; };
 
   struct Label {
     int node;
     int parent;
     int extra;  ///< extra edge used to arrive, -1 static
-    belief::Belief b;
+    int entry;  ///< prefix-cache entry with the belief
     double len, tr, g, f;
     bool terminal;
     bool dead;
+    bool opened;  ///< expanded once
   };
-  // Where neither the cost nor the feasibility depends on Σ (PETLON without η),
-  // the cost alone decides dominance: the search is A*.
-  const bool sigma_matters =
-      p.enforce_eta || p.mode == CostMode::kMptp || p.mode == CostMode::kSigmaEuclidean;
   /// Per-node copy of what dominance needs, contiguous for the scans.
   struct Summary {
     double g, tr;
@@ -251,17 +408,18 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
   const Eigen::Matrix3d eps_i = eps * Eigen::Matrix3d::Identity();
   const double eps_g = p.mode == CostMode::kPetlon ? 0.0 : p.weights.msigma * eps;
   std::vector<Label> labels;
+  labels.reserve(4096);
   std::vector<std::vector<Summary>> at(n);
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  const double ub = incumbent.found && incumbent.feasible ? incumbent.cost : std::numeric_limits<double>::infinity();
+  // No incumbent bound inside the search: greedy runs afterwards, pruned by the answer.
+  const double ub = std::numeric_limits<double>::infinity();
 
-  labels.push_back({p.start_node, -1, -1, p.start_belief, 0.0, 0.0, 0.0, h[static_cast<size_t>(p.start_node)],
-                    false, false});
+  labels.push_back({p.start_node, -1, -1, 0, 0.0, 0.0, 0.0,
+                    h(p.start_node, TraceFloor::labelFloor(p.start_belief.cov)), false, false, false});
   at[static_cast<size_t>(p.start_node)].push_back({0.0, p.start_belief.cov.trace(), p.start_belief.cov, 0});
   open.push({labels[0].f, 0});
 
-  PropagationCounters counters;
   SearchOutcome best;  // best terminal found by this search
   best.reason = "best_first: no path to a goal node";
   long expanded = 0;
@@ -275,23 +433,20 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     for (int k : chain) {
       const Label& l = labels[static_cast<size_t>(k)];
       if (l.terminal) continue;  // copy of its parent
-      o.path.push_back({l.node, roadmap_.node(l.node).pose, l.b});
+      o.path.push_back({l.node, roadmap_.node(l.node).pose, cache.belief(l.entry)});
       if (l.extra >= 0) o.doors_traversed.push_back(p.extra_edges[static_cast<size_t>(l.extra)].door);
     }
     finish(p, &o);
     return o;
   };
-  auto onPath = [&](int id, int node) {
-    for (int k = id; k >= 0; k = labels[static_cast<size_t>(k)].parent)
-      if (labels[static_cast<size_t>(k)].node == node) return true;
-    return false;
-  };
+  std::vector<char> on_path(n, 0);
+  std::vector<Neighbour> nbs;
 
   while (!open.empty() && !limit) {
     const auto [f, id] = open.top();
     open.pop();
     if (labels[static_cast<size_t>(id)].dead) continue;
-    if (!(f < ub)) break;  // the incumbent is at least as good as anything left
+    if (!(f < ub)) break;  // only unreachable labels are left
     if (labels[static_cast<size_t>(id)].terminal) {
       SearchOutcome o = build(id);
       if (o.feasible) {
@@ -301,9 +456,12 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
       if (isBetter(o, best)) best = std::move(o);
       continue;
     }
-    ++expanded;
     const Label cur = labels[static_cast<size_t>(id)];
-    if (is_goal[static_cast<size_t>(cur.node)]) {
+    if (!cur.opened) {
+      ++expanded;
+      labels[static_cast<size_t>(id)].opened = true;
+    }
+    if (!cur.opened && is_goal[static_cast<size_t>(cur.node)]) {
       Label t = cur;
       t.parent = id;
       t.extra = -1;
@@ -312,50 +470,64 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
       labels.push_back(t);
       open.push({t.f, static_cast<int>(labels.size() - 1)});
     }
-    for (const auto& nb : neighbours(p, cur.node)) {
-      if (onPath(id, nb.to)) continue;
-      const auto& pose = roadmap_.node(nb.to).pose;
-      auto b = propagator_.propagateEdge(cur.b, pose, nb.to, visibility_.observable(nb.to, p.open_doors),
-                                         p.noise_seed, &counters);
-      if (!b) continue;
-      Label l{nb.to, id, nb.extra, std::move(b).value(), cur.len + nb.length, 0.0, 0.0, 0.0, false, false};
-      l.tr = cur.tr + l.b.cov.trace();
+    for (int k = id; k >= 0; k = labels[static_cast<size_t>(k)].parent) on_path[static_cast<size_t>(labels[static_cast<size_t>(k)].node)] = 1;
+    const double cur_floor = TraceFloor::labelFloor(cache.belief(cur.entry).cov);
+    neighbours(p, cur.node, &nbs);
+    for (const auto& nb : nbs) {
+      if (on_path[static_cast<size_t>(nb.to)]) continue;
+      // f lower bound before propagating: a landmark-free child keeps at least the floor.
+      const bool clean = floor.clean(nb.to);
+      const double tr_lb = clean ? std::max(floor.nodeTrace(nb.to), cur_floor) : floor.nodeTrace(nb.to);
+      const double f_lb = additiveCost(p.mode, p.weights, cur.len + nb.length, cur.tr + tr_lb) +
+                          h(nb.to, clean ? cur_floor : 0.0);
+      if (!(f_lb < ub)) continue;
+      const int entry = cache.child(cur.entry, nb.to);
+      if (entry < 0) continue;
+      const belief::Belief& b = cache.belief(entry);
+      Label l{nb.to, id, nb.extra, entry, cur.len + nb.length, 0.0, 0.0, 0.0, false, false, false};
+      const double l_tr = b.cov.trace();
+      l.tr = cur.tr + l_tr;
       l.g = additiveCost(p.mode, p.weights, l.len, l.tr);
-      l.f = l.g + h[static_cast<size_t>(nb.to)];
+      l.f = l.g + h(nb.to, TraceFloor::labelFloor(b.cov));
       if (!(l.f < ub)) continue;
       auto& list = at[static_cast<size_t>(nb.to)];
-      const double l_tr = l.b.cov.trace();
       bool dominated = false;
       for (const Summary& o : list) {
-        if (labels[static_cast<size_t>(o.id)].dead) continue;
-        if (o.g <= l.g + eps_g && (!sigma_matters || (o.tr <= l_tr + 3 * eps && psdLessEqual(o.cov, l.b.cov + eps_i)))) {
+        if (o.g <= l.g + eps_g && (!sigma_matters || (o.tr <= l_tr + 3 * eps && psdLessEqual(o.cov, b.cov + eps_i)))) {
           dominated = true;
           break;
         }
       }
       if (dominated) continue;
+      bool any_dead = false;
       for (const Summary& o : list) {
-        Label& ol = labels[static_cast<size_t>(o.id)];
-        if (!ol.dead && l.g <= o.g && (!sigma_matters || (l_tr <= o.tr && psdLessEqual(l.b.cov, o.cov))))
-          ol.dead = true;
+        if (l.g <= o.g && (!sigma_matters || (l_tr <= o.tr && psdLessEqual(b.cov, o.cov)))) {
+          labels[static_cast<size_t>(o.id)].dead = true;
+          any_dead = true;
+        }
       }
-      list.erase(std::remove_if(list.begin(), list.end(),
-                                [&](const Summary& o) { return labels[static_cast<size_t>(o.id)].dead; }),
-                 list.end());
+      if (any_dead)
+        list.erase(std::remove_if(list.begin(), list.end(),
+                                  [&](const Summary& o) { return labels[static_cast<size_t>(o.id)].dead; }),
+                   list.end());
       if (static_cast<long>(labels.size()) >= p.max_labels) {
         limit = true;
         break;
       }
-      list.push_back({l.g, l_tr, l.b.cov, static_cast<int>(labels.size())});
-      labels.push_back(std::move(l));
-      const int nid = static_cast<int>(labels.size() - 1);
-      open.push({labels.back().f, nid});
+      list.push_back({l.g, l_tr, b.cov, static_cast<int>(labels.size())});
+      labels.push_back(l);
+      open.push({l.f, static_cast<int>(labels.size() - 1)});
     }
+    for (int k = id; k >= 0; k = labels[static_cast<size_t>(k)].parent) on_path[static_cast<size_t>(labels[static_cast<size_t>(k)].node)] = 0;
   }
 
+  // Greedy (the paper's Algorithm 2) as a floor on the answer's quality: a run
+  // that provably cannot beat the best-first answer is abandoned early.
+  SearchOutcome incumbent = greedyWith(p, &cache, best.found && best.feasible ? best.cost : std::numeric_limits<double>::infinity());
+  const long greedy_expanded = incumbent.labels_expanded, greedy_generated = incumbent.labels_generated;
   SearchOutcome result = isBetter(best, incumbent) ? std::move(best) : std::move(incumbent);
-  result.predicts = greedy_predicts + counters.predicts;
-  result.updates = greedy_updates + counters.updates;
+  result.predicts = cache.counters.predicts;
+  result.updates = cache.counters.updates;
   result.labels_expanded = greedy_expanded + expanded;
   result.labels_generated = greedy_generated + static_cast<long>(labels.size());
   result.limit_reached = limit;

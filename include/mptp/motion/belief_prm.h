@@ -119,18 +119,34 @@ class BeliefPrm {
                                 std::optional<CostMode> mode = std::nullopt);
 
   /**
-   * @brief A lower bound on query(ctx, q).cost that never overestimates:
-   *        Mu (kMptp, kPetlon), M_euc (kSigmaEuclidean) or 1 (kEuclidean) times
-   *        the straight-line distance from the start node to the nearest goal
-   *        node; the trace term is bounded by 0.
+   * @brief A lower bound on query(ctx, q).cost that never overestimates
+   *        (cost_to_go.h): kEuclidean the exact straight-line distance to the
+   *        nearest goal node; kPetlon Mu × the shortest roadmap path with the
+   *        context's open doors (exact); kMptp and kSigmaEuclidean the
+   *        trace-aware roadmap Dijkstra plus the context belief's trace floor
+   *        over the landmark-free nodes ahead (and M_euc × the least
+   *        straight-line distance for kSigmaEuclidean). +inf if no goal node is
+   *        reachable; 0 for a goto_door from neither side of the door.
    */
   Result<double> lowerBound(const MotionContext& ctx, const MotionQuery& q) const;
-  /// @brief As above from roadmap node `from_node` to a region.
+  /// @brief As above from roadmap node `from_node` to a region, any belief,
+  ///        any open doors (all automatic doors are taken as open).
   Result<double> lowerBound(int from_node, const std::string& to_region,
                             std::optional<CostMode> mode = std::nullopt) const;
-  /// @brief As above from any instantiation of `from_region` (min over pairs).
+  /// @brief As above from wherever the robot can be when it is in `from_region`
+  ///        (the region's nodes, the front nodes of its doors on its side, the
+  ///        start node if it lies in the region): min over those nodes.
   Result<double> lowerBound(const std::string& from_region, const std::string& to_region,
                             std::optional<CostMode> mode = std::nullopt) const;
+  /// @brief goto_door(door) from anywhere in `from_region` (any belief, any doors).
+  Result<double> lowerBoundToDoor(const std::string& from_region, const std::string& door,
+                                  std::optional<CostMode> mode = std::nullopt) const;
+  /// @brief goto_region(to_region) starting at either front node of `door`
+  ///        (the move through an opened door; any belief, any doors).
+  Result<double> lowerBoundFromDoor(const std::string& door, const std::string& to_region,
+                                    std::optional<CostMode> mode = std::nullopt) const;
+  /// @brief The roadmap nodes the robot can occupy while "in" `region` (see lowerBound).
+  std::vector<int> nodesOfRegion(const std::string& region) const;
 
   /**
    * @brief Evaluates a given node path (nodes[0] = start, with belief `start`)
@@ -163,6 +179,11 @@ class BeliefPrm {
   bool etaAtRegionGoals() const { return eta_at_goal_; }
 
   long memoHits() const { return memo_hits_; }
+  /// @brief EKF predictions and updates done by all (non-memoised) queries so far.
+  long ekfPredicts() const { return ekf_predicts_; }
+  long ekfUpdates() const { return ekf_updates_; }
+  /// @brief Queries answered (memo hits included).
+  long queries() const { return memo_hits_ + memo_misses_; }
   long memoMisses() const { return memo_misses_; }
   size_t memoSize() const { return memo_.size(); }
   void clearMemo() { memo_.clear(); }
@@ -181,10 +202,13 @@ class BeliefPrm {
   bool eta_at_goal_;
   std::map<std::string, MotionAnswer> memo_;
   long memo_hits_ = 0, memo_misses_ = 0;
+  long ekf_predicts_ = 0, ekf_updates_ = 0;
+  std::vector<ExtraEdge> all_door_edges_;  ///< every automatic door open (context-free bounds)
 
   Result<std::vector<int>> goalNodes(const MotionContext& ctx, const MotionQuery& q) const;
   Status checkContext(const MotionContext& ctx) const;
-  double lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode) const;
+  double lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode,
+                           const std::vector<ExtraEdge>& extra, double label_floor) const;
   MotionQuery resolve(const MotionQuery& q) const;
 };
 

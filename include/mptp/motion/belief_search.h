@@ -12,18 +12,27 @@
  *    unvisited neighbour the run ends in a dead end. The cheapest feasible of
  *    the runs is returned.
  *  - bestFirst(): a label-setting best-first search over (node, belief),
- *    ordered by f = g + h with h = min(MG, Mu)·(distance to the nearest goal
- *    node) for kMptp/kPetlon (never overestimates: the remaining path is at
- *    least that long and traces are >= 0) and the least terminal cost for
- *    kSigmaEuclidean. A label is pruned if another label at the same node has
+ *    ordered by f = g + h with the admissible h of cost_to_go.h: a reverse
+ *    Dijkstra over the roadmap (and the context's extra edges) with edge cost
+ *    Mu·length + MΣ·(prior-independent trace floor of the head node), plus
+ *    MΣ·(landmark-free nodes ahead)·(the label's own trace floor) — for
+ *    kSigmaEuclidean the same without the length term plus the least terminal
+ *    cost. Beliefs of path prefixes are cached
+ *    per query, so greedy's runs toward the goal instantiations and the labels
+ *    share their EKF steps (results are bit-identical to propagating each).
+ *    Where neither cost nor feasibility depends on Σ (PETLON, η unchecked) the
+ *    search is the shortest roadmap path (exact Dijkstra, no greedy run) and
+ *    only that path is propagated. A label is pruned if another label at the same node has
  *    no larger cost-so-far and a covariance no larger in the PSD order
  *    (Σ_other − Σ_this negative semidefinite; with dominance_epsilon ε > 0,
  *    Σ_other − Σ_this − ε·I and g_other − g_this − MΣ·ε — the shipped 0.01
  *    keeps office queries at tens of ms; ε = 0 is exact but intractable there).
  *    Where neither cost nor feasibility depends on Σ (PETLON, η unchecked)
- *    dominance is on g alone, i.e. plain A*. Greedy's answer is the initial
- *    incumbent (branch and bound), so on the same roadmap and observations
- *    best_first is never costlier than greedy. Labels never revisit a node of
+ *    dominance is on g alone, i.e. plain A*. Otherwise greedy runs after the
+ *    label search and the better answer is returned, so on the same roadmap and
+ *    observations best_first is never costlier than greedy; a greedy run that
+ *    provably cannot be strictly cheaper than the label search's answer
+ *    (prefix cost + h >= it) is abandoned, which leaves the minimum unchanged. Labels never revisit a node of
  *    their own path. Bounded by max_labels.
  * Feasibility (paper, Algorithm 1 and §IV-C): with enforce_eta a goal whose
  * trace exceeds η is infeasible; the cheapest feasible answer wins, and only if
@@ -35,6 +44,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -43,6 +54,7 @@
 #include "mptp/common/status.h"
 #include "mptp/motion/belief_propagation.h"
 #include "mptp/motion/cost.h"
+#include "mptp/motion/cost_to_go.h"
 #include "mptp/motion/roadmap.h"
 
 namespace mptp {
@@ -119,18 +131,39 @@ class BeliefSearch {
   ///        node is the goal. kInputError for a broken path.
   Result<SearchOutcome> evaluate(const SearchProblem& problem, const std::vector<int>& nodes) const;
 
+  /// @brief The prior-independent trace floors of the roadmap's nodes.
+  const TraceFloor& traceFloor() const { return *floor_; }
+  /**
+   * @brief The cost-to-go table toward `goals` with the extra edges `extra`
+   *        for `mode` (kMptp: Mu, MΣ; kPetlon: Mu, 0; kSigmaEuclidean: 0, MΣ;
+   *        kEuclidean: 0, 0), cached per arguments (not thread-safe).
+   */
+  const CostToGo& costToGo(const std::vector<int>& goals, const std::vector<ExtraEdge>& extra, CostMode mode,
+                           const CostWeights& weights) const;
+
  private:
   const Roadmap& roadmap_;
   const BeliefPropagator& propagator_;
   NodeVisibility& visibility_;
+  std::unique_ptr<TraceFloor> floor_;
+  mutable std::map<std::string, std::unique_ptr<CostToGo>> tables_;
 
   struct Neighbour {
     int to;
     double length;
     int extra;  ///< index into extra_edges, or -1 for a static edge
   };
+  struct PrefixCache;
   std::vector<Neighbour> neighbours(const SearchProblem& p, int node) const;
-  SearchOutcome greedyToward(const SearchProblem& p, int goal, PropagationCounters* counters) const;
+  void neighbours(const SearchProblem& p, int node, std::vector<Neighbour>* out) const;
+  /// One greedy run; abandoned (not found) once its cost provably reaches `ub`.
+  SearchOutcome greedyToward(const SearchProblem& p, int goal, PrefixCache* cache, const CostToGo& table,
+                             double min_terminal, double ub) const;
+  /// All greedy runs; a run that cannot be strictly cheaper than `ub` or than
+  /// the best feasible run so far is abandoned (the best run is unchanged).
+  SearchOutcome greedyWith(const SearchProblem& p, PrefixCache* cache, double ub) const;
+  double minTerminal(const SearchProblem& p) const;
+  bool shortestPath(const SearchProblem& p, SearchOutcome* out) const;
   void finish(const SearchProblem& p, SearchOutcome* out) const;
 };
 
