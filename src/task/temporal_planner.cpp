@@ -190,7 +190,7 @@ class TemporalPlanner::Impl {
   size_t words_ = 0;
   std::vector<int> indirect_vars_;             ///< var ids of indirect functions
   std::vector<std::string> indirect_names_;    ///< their function names
-  std::vector<char> metric_only_;              ///< var -> appears only in the metric (and commuting effects)
+  std::vector<char> metric_only_;              ///< var -> an accumulator: read only by the metric and its own increases
   std::vector<double> metric_coef_;            ///< var -> linear metric coefficient (minimisation sign)
   bool metric_linear_ = true;
   bool metric_uses_time_ = false;
@@ -288,10 +288,11 @@ Status TemporalPlanner::Impl::setup() {
       metric_coef_[static_cast<size_t>(v)] = sign * d1;
     }
   }
-  // Metric-only variables: read by the metric and by their own commuting
-  // increase/decrease effects, nowhere else.
-  metric_only_.assign(nv, 0);
-  for (int v : task_.metric.expression.variables()) metric_only_[static_cast<size_t>(v)] = 1;
+  // Accumulators: variables read by nothing but the metric and their own
+  // commuting increase/decrease effects (e.g. act-cost, goal-trace). They
+  // cannot change what is applicable later, so they stay out of the state
+  // key (the metric's part is in g) and their increases are not ordered.
+  metric_only_.assign(nv, 1);
   auto unmark_reads = [&](const NumericExpr& e) {
     for (int v : e.variables()) metric_only_[static_cast<size_t>(v)] = 0;
   };
