@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Starts Xvfb and rviz headless on the office planning launch, asks the plan
-# service for "collect from c3" (MPTP cost), and saves a screenshot.
+# service for "collect from c3 and c6" (MPTP cost), and saves a screenshot.
 # Usage: scripts/rviz_screenshot.sh [OUT.png] [GOAL_REGION ...]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
-"$MPTP_REPO/scripts/setup.sh" --with-rviz
+[ "${MPTP_SKIP_SETUP:-0}" = 1 ] || "$MPTP_REPO/scripts/setup.sh" --with-rviz
 mptp_source_devel
-OUT="${1:-$MPTP_REPO/docs/rviz_office_c3.png}"
+OUT="${1:-$MPTP_REPO/docs/rviz_office_c3_c6_mptp.png}"
 shift || true
 GOALS=("$@")
-[ ${#GOALS[@]} -eq 0 ] && GOALS=(c3)
+[ ${#GOALS[@]} -eq 0 ] && GOALS=(c3 c6)
 goal_list=$(printf '"%s", ' "${GOALS[@]}"); goal_list="[${goal_list%, }]"
 DISPLAY_NUM=:99
 Xvfb "$DISPLAY_NUM" -screen 0 1280x800x24 >/dev/null 2>&1 &
