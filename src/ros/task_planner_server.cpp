@@ -195,7 +195,7 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
     const task::PlanResult result = planner.solve();
     res.plan = toMessage(result, opt_.frame_id);
     res.status = result.exitCode();
-    res.message = std::string(task::planStatusName(result.status)) + ": " + result.message;
+    res.message = result.message;
     ROS_INFO("task_planner: %s, cost %.3f, %zu steps, %.3f s", task::planStatusName(result.status), result.cost,
              result.steps.size(), result.stats.total_seconds);
     if (result.hasPlan()) {
