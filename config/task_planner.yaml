@@ -36,6 +36,11 @@ feasibility: prune
 # seed: >= 0 overrides the attachment's seed (roadmap sampling and simulated
 #   observations); -1 keeps the configuration's. (int, default -1)
 seed: -1
+# defer_attachment_calls: call the motion module for a successor only when
+#   the search pops it (fewer calls); false evaluates all successors of a
+#   state in one batch (fewer round trips with the service transport).
+#   (bool, default true)
+defer_attachment_calls: true
 # density: > 0 overrides the attachment's roadmap density d [samples/m^2]
 #   (paper: 1, 1.5, 2); -1 keeps the configuration's. (double, default -1)
 density: -1

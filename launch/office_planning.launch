@@ -11,9 +11,8 @@
   <arg name="world_file" default="config/worlds/office.yaml"/>
 
   <node pkg="mptp" type="belief_prm_node" name="belief_prm" output="screen" required="true">
+    <rosparam command="load" file="$(find mptp)/config/belief_prm_node.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
-    <param name="attachment" value="belief_prm"/>
-    <param name="attachment_config" value="config/belief_prm.yaml"/>
     <param name="cost_mode" value="$(arg cost_mode)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="density" value="$(arg density)"/>

@@ -33,6 +33,7 @@ TaskPlannerOptions readTaskPlannerOptions(const ros::NodeHandle& pnh) {
   readParam(pnh, "feasibility", o.feasibility);
   readParam(pnh, "seed", o.seed);
   readParam(pnh, "density", o.density);
+  readParam(pnh, "defer_attachment_calls", o.defer_attachment_calls);
   return o;
 }
 
@@ -182,6 +183,7 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
     po.time_limit = req.time_limit > 0 ? req.time_limit : opt_.time_limit;
     po.memory_limit_mb = opt_.memory_limit_mb;
     po.epsilon = opt_.epsilon;
+    po.defer_attachment_calls = opt_.defer_attachment_calls;
     po.feasibility = opt_.feasibility == "check_final" ? task::FeasibilityPolicy::kCheckFinal
                                                        : task::FeasibilityPolicy::kPrune;
     po.initial_context = attachment->initialContext();

@@ -39,6 +39,7 @@ struct TaskPlannerOptions {
   std::string feasibility = "prune";
   int seed = -1;  ///< >= 0 overrides the attachment's seed
   double density = -1.0;  ///< > 0 overrides the attachment's roadmap density
+  bool defer_attachment_calls = true;  ///< see PlannerOptions::defer_attachment_calls
 };
 
 /// @brief Reads the options from the private node handle.
