@@ -1,0 +1,248 @@
+// table1_bench: the paper's Table 1 (§V "Scalability") on our office world:
+// c = 2, 4, 6 cubicles (pddl/office/problems/office_c{2,4,6}.pddl) x sample
+// density d = 1, 1.5, 2 x {MPTP cost, PETLON cost}, over N seeds (roadmap seed
+// = observation seed = seed), with the planner in its default optimal mode.
+// For every cell it prints medians of the overall time (attachment creation,
+// i.e. roadmap building, + planning) and of the planning time alone, the median
+// cost of the seeds with a plan, how many seeds found no feasible plan ("-" as
+// in the paper when that is most of them), roadmap size, EKF steps, attachment
+// calls, planner expansions, peak RSS, the paper's figure and the speed-up.
+// Writes one CSV row per run to bench/out/table1.csv (--out to change).
+// Run on purpose, not in CI.
+//
+//   table1_bench [--seeds N] [--c 2,4,6] [--d 1,1.5,2] [--modes mptp,petlon]
+//                [--time-limit S] [--out PATH] [--world PATH]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mptp/motion/belief_prm_attachment.h"
+#include "mptp/pddl/grounding.h"
+#include "mptp/pddl/parser.h"
+#include "mptp/task/attachment_config.h"
+#include "mptp/task/temporal_planner.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double peakRssMb() {
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_maxrss) / 1024.0;  // Linux: kB
+}
+
+/// The paper's Table 1: {time [s], cost} per (mode, d, c); NaN = "-".
+struct PaperCell {
+  double time, cost;
+};
+PaperCell paper(const std::string& mode, const std::string& d, int c) {
+  static const std::map<std::string, std::vector<PaperCell>> t = {
+      {"mptp/1", {{1.34, 83.84}, {2.24, 90.27}, {NAN, NAN}}},
+      {"mptp/1.5", {{3.41, 88.18}, {7.16, 101.01}, {14.04, 237.59}}},
+      {"mptp/2", {{9.11, 92.32}, {28.48, 126.96}, {46.15, 260.092}}},
+      {"petlon/1", {{0.47, 47.80}, {0.77, 84.88}, {1.77, 161.47}}},
+      {"petlon/1.5", {{3.17, 55.77}, {4.91, 95.74}, {7.10, 174.90}}},
+      {"petlon/2", {{6.08, 56.19}, {9.86, 95.77}, {15.14, 181.06}}},
+  };
+  auto it = t.find(mode + "/" + d);
+  const int k = c == 2 ? 0 : c == 4 ? 1 : c == 6 ? 2 : -1;
+  if (it == t.end() || k < 0) return {NAN, NAN};
+  return it->second[static_cast<size_t>(k)];
+}
+
+struct Run {
+  bool ok = false;        ///< ran (no input error)
+  bool plan = false;      ///< a feasible plan was found
+  bool timeout = false;   ///< hit the time limit
+  double create_s = 0, plan_s = 0, cost = NAN;
+  long nodes = 0, edges = 0, ekf = 0, calls = 0, expanded = 0, memo_hits = 0;
+  std::string status;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string root = MPTP_SOURCE_DIR;
+  int seeds = 25;
+  std::vector<std::string> cs{"2", "4", "6"}, ds{"1", "1.5", "2"}, modes{"mptp", "petlon"};
+  double time_limit = 60;
+  std::string out_path = root + "/bench/out/table1.csv";
+  std::string world = "config/worlds/office.yaml";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << a << " needs a value\n";
+        std::exit(3);
+      }
+      return argv[++i];
+    };
+    if (a == "--seeds") seeds = std::atoi(next().c_str());
+    else if (a == "--c") cs = split(next());
+    else if (a == "--d") ds = split(next());
+    else if (a == "--modes") modes = split(next());
+    else if (a == "--time-limit") time_limit = std::atof(next().c_str());
+    else if (a == "--out") out_path = next();
+    else if (a == "--world") world = next();
+    else {
+      std::cerr << "usage: table1_bench [--seeds N] [--c 2,4,6] [--d 1,1.5,2] [--modes mptp,petlon] "
+                   "[--time-limit S] [--out PATH] [--world PATH]\n";
+      return 3;
+    }
+  }
+  if (seeds < 1) {
+    std::cerr << "--seeds must be >= 1\n";
+    return 3;
+  }
+  std::filesystem::create_directories(std::filesystem::path(out_path).parent_path());
+  std::ofstream csv(out_path);
+  csv << "mode,d,c,seed,status,plan,timeout,create_s,plan_s,total_s,cost,nodes,edges,ekf_steps,attachment_calls,"
+         "memo_hits,expanded,peak_rss_mb\n";
+
+  auto domain = mptp::pddl::loadDomain(root + "/pddl/office/domain.pddl");
+  if (!domain) {
+    std::cerr << domain.status().toString() << "\n";
+    return 3;
+  }
+
+  std::printf("Table 1 on world %s, %d seed(s), time limit %.0f s per run (times: medians in s; "
+              "'total' includes building the roadmap, 'plan' does not)\n",
+              world.c_str(), seeds, time_limit);
+  std::printf("%-6s %-4s %-2s | %8s %8s %9s %7s | %8s %8s %8s | %3s %3s | %6s %6s %9s %6s %6s %7s\n", "mode", "d",
+              "c", "total", "plan", "cost", "no-plan", "paper_t", "paper_c", "speedup", "TO", "ok", "nodes",
+              "edges", "ekf", "calls", "expand", "rss_MB");
+  std::vector<std::string> timeouts;
+  for (const auto& mode : modes) {
+    for (const auto& d : ds) {
+      for (const auto& c : cs) {
+        auto problem = mptp::pddl::loadProblem(root + "/pddl/office/problems/office_c" + c + ".pddl", *domain);
+        if (!problem) {
+          std::cerr << problem.status().toString() << "\n";
+          return 3;
+        }
+        std::vector<Run> runs;
+        for (int seed = 1; seed <= seeds; ++seed) {
+          Run r;
+          const std::vector<std::string> sets{"world_file=" + world, "density=" + d, "seed=" + std::to_string(seed),
+                                              "observation_seed=" + std::to_string(seed), "cost_mode=" + mode};
+          const auto t0 = Clock::now();
+          auto made = mptp::task::makeAttachment("belief_prm", root + "/config/belief_prm.yaml", sets);
+          r.create_s = std::chrono::duration<double>(Clock::now() - t0).count();
+          if (!made) {
+            std::cerr << made.status().toString() << "\n";
+            return 3;
+          }
+          auto attachment = std::move(made).value();
+          mptp::pddl::GroundingOptions gopt;
+          gopt.indirect_functions = attachment->indirectFunctions();
+          gopt.trigger_functions = attachment->triggerFunctions();
+          mptp::task::PlannerOptions options;
+          options.time_limit = time_limit;
+          options.initial_context = attachment->initialContext();
+          const auto t1 = Clock::now();
+          auto task = mptp::pddl::ground(*domain, *problem, gopt);
+          if (!task) {
+            std::cerr << task.status().toString() << "\n";
+            return 3;
+          }
+          mptp::task::TemporalPlanner planner(*task, attachment.get(), options);
+          const mptp::task::PlanResult res = planner.solve();
+          r.plan_s = std::chrono::duration<double>(Clock::now() - t1).count();
+          r.ok = res.status != mptp::task::PlanStatus::kInputError;
+          r.plan = res.hasPlan();
+          r.timeout = res.status == mptp::task::PlanStatus::kTimeLimit ||
+                      (res.status == mptp::task::PlanStatus::kBestFound && r.plan_s >= time_limit);
+          r.status = mptp::task::planStatusName(res.status);
+          if (r.plan) r.cost = res.cost;
+          r.calls = res.stats.attachment_calls;
+          r.expanded = res.stats.expanded;
+          if (auto* bp = dynamic_cast<mptp::motion::BeliefPrmAttachment*>(attachment.get())) {
+            const auto& m = bp->module();
+            r.nodes = static_cast<long>(m.roadmap().nodes().size());
+            r.edges = static_cast<long>(m.roadmap().edgeCount());
+            r.ekf = m.ekfPredicts() + m.ekfUpdates();
+            r.memo_hits = m.memoHits();
+          }
+          if (!r.ok) std::cerr << "run " << mode << " d=" << d << " c=" << c << " seed " << seed << ": "
+                               << res.message << "\n";
+          csv << mode << "," << d << "," << c << "," << seed << "," << r.status << "," << (r.plan ? 1 : 0) << ","
+              << (r.timeout ? 1 : 0) << "," << r.create_s << "," << r.plan_s << "," << r.create_s + r.plan_s << ","
+              << r.cost << "," << r.nodes << "," << r.edges << "," << r.ekf << "," << r.calls << "," << r.memo_hits
+              << "," << r.expanded << "," << peakRssMb() << "\n";
+          csv.flush();
+          if (r.timeout) timeouts.push_back(mode + " d=" + d + " c=" + c + " seed " + std::to_string(seed));
+          runs.push_back(r);
+        }
+        std::vector<double> total, plan, cost, nodes, edges, ekf, calls, exp;
+        int no_plan = 0, to = 0, ok = 0;
+        for (const auto& r : runs) {
+          total.push_back(r.create_s + r.plan_s);
+          plan.push_back(r.plan_s);
+          if (r.plan) cost.push_back(r.cost);
+          else ++no_plan;
+          to += r.timeout ? 1 : 0;
+          ok += r.ok ? 1 : 0;
+          nodes.push_back(static_cast<double>(r.nodes));
+          edges.push_back(static_cast<double>(r.edges));
+          ekf.push_back(static_cast<double>(r.ekf));
+          calls.push_back(static_cast<double>(r.calls));
+          exp.push_back(static_cast<double>(r.expanded));
+        }
+        const PaperCell pc = paper(mode, d, std::atoi(c.c_str()));
+        const double mt = median(total);
+        char cost_s[32], paper_t[32], paper_c[32], speed[32];
+        if (2 * no_plan > static_cast<int>(runs.size()) || cost.empty()) std::snprintf(cost_s, sizeof cost_s, "-");
+        else std::snprintf(cost_s, sizeof cost_s, "%.2f", median(cost));
+        if (std::isnan(pc.time)) {
+          std::snprintf(paper_t, sizeof paper_t, "-");
+          std::snprintf(paper_c, sizeof paper_c, "-");
+          std::snprintf(speed, sizeof speed, "-");
+        } else {
+          std::snprintf(paper_t, sizeof paper_t, "%.2f", pc.time);
+          std::snprintf(paper_c, sizeof paper_c, "%.2f", pc.cost);
+          std::snprintf(speed, sizeof speed, "%.1fx", pc.time / mt);
+        }
+        std::printf("%-6s %-4s %-2s | %8.3f %8.3f %9s %4d/%-2zu | %8s %8s %8s | %3d %3d | %6.0f %6.0f %9.0f %6.0f %6.0f %7.1f\n",
+                    mode.c_str(), d.c_str(), c.c_str(), mt, median(plan), cost_s, no_plan, runs.size(), paper_t,
+                    paper_c, speed, to, ok, median(nodes), median(edges), median(ekf), median(calls), median(exp),
+                    peakRssMb());
+        std::fflush(stdout);
+      }
+    }
+  }
+  if (timeouts.empty()) {
+    std::printf("no run hit the %.0f s time limit\n", time_limit);
+  } else {
+    std::printf("runs that hit the %.0f s time limit:\n", time_limit);
+    for (const auto& t : timeouts) std::printf("  %s\n", t.c_str());
+  }
+  std::printf("CSV: %s\n", out_path.c_str());
+  return 0;
+}
