@@ -402,7 +402,7 @@ Result<double> BeliefPrm::lowerBoundToDoor(const std::string& from_region, const
   double best = kInf;
   for (const auto& [front, from] : by_front)
     best = std::min(best, lowerBoundBetween(from, {front}, mode ? *mode : options_.cost_mode, all_door_edges_, 0.0));
-  return std::isfinite(best) || !by_front.empty() ? best : 0.0;
+  return by_front.empty() ? 0.0 : best;
 }
 
 Result<double> BeliefPrm::lowerBoundFromDoor(const std::string& door, const std::string& to_region,
@@ -410,9 +410,17 @@ Result<double> BeliefPrm::lowerBoundFromDoor(const std::string& door, const std:
   const world::Door* d = world_.findDoor(door);
   if (!d) return Status::notFound("lowerBound: unknown door '" + door + "'");
   if (!world_.findRegion(to_region)) return Status::notFound("lowerBound: unknown region '" + to_region + "'");
+  // The move starts in the region on the door's other side (anywhere there:
+  // the robot may have left the front node since it opened the door).
   std::vector<int> from;
+  for (const std::string* side : {&d->from, &d->to}) {
+    if (*side == to_region) continue;
+    const std::vector<int> nodes = nodesOfRegion(*side);
+    from.insert(from.end(), nodes.begin(), nodes.end());
+  }
   for (int side : {-1, +1})
-    if (roadmap_.doorFrontNode(door, side) >= 0) from.push_back(roadmap_.doorFrontNode(door, side));
+    if (roadmap_.doorFrontNode(door, side) >= 0 && (side < 0 ? d->from : d->to) != to_region)
+      from.push_back(roadmap_.doorFrontNode(door, side));
   return lowerBoundBetween(from, roadmap_.regionNodes(to_region), mode ? *mode : options_.cost_mode,
                            all_door_edges_, 0.0);
 }

@@ -141,8 +141,9 @@ class BeliefPrm {
   /// @brief goto_door(door) from anywhere in `from_region` (any belief, any doors).
   Result<double> lowerBoundToDoor(const std::string& from_region, const std::string& door,
                                   std::optional<CostMode> mode = std::nullopt) const;
-  /// @brief goto_region(to_region) starting at either front node of `door`
-  ///        (the move through an opened door; any belief, any doors).
+  /// @brief goto_region(to_region) through an opened `door`: from anywhere in
+  ///        the region on the door's other side, or its front node there (any
+  ///        belief, any doors).
   Result<double> lowerBoundFromDoor(const std::string& door, const std::string& to_region,
                                     std::optional<CostMode> mode = std::nullopt) const;
   /// @brief The roadmap nodes the robot can occupy while "in" `region` (see lowerBound).
