@@ -5,7 +5,7 @@
 // For every cell it prints medians of the overall time (attachment creation,
 // i.e. roadmap building, + planning) and of the planning time alone, the median
 // cost of the seeds with a plan, how many seeds found no feasible plan ("-" as
-// in the paper when that is most of them), roadmap size, EKF steps, attachment
+// in the paper when that is most of them; "TO" when most hit the time limit), roadmap size, EKF steps, attachment
 // calls, planner expansions, peak RSS, the paper's figure and the speed-up.
 // Writes one CSV row per run to bench/out/table1.csv (--out to change).
 // Run on purpose, not in CI.
@@ -218,7 +218,8 @@ int main(int argc, char** argv) {
         const PaperCell pc = paper(mode, d, std::atoi(c.c_str()));
         const double mt = median(total);
         char cost_s[32], paper_t[32], paper_c[32], speed[32];
-        if (2 * no_plan > static_cast<int>(runs.size()) || cost.empty()) std::snprintf(cost_s, sizeof cost_s, "-");
+        if (2 * to > static_cast<int>(runs.size())) std::snprintf(cost_s, sizeof cost_s, "TO");
+        else if (2 * no_plan > static_cast<int>(runs.size()) || cost.empty()) std::snprintf(cost_s, sizeof cost_s, "-");
         else std::snprintf(cost_s, sizeof cost_s, "%.2f", median(cost));
         if (std::isnan(pc.time)) {
           std::snprintf(paper_t, sizeof paper_t, "-");
