@@ -60,3 +60,9 @@ segments:
   max_odom_jump: 1.0        # [m] a larger jump between two odometry messages is an
                             #     odometry reset (e.g. sim set_pose): belief kept (double, default 1.0)
   history: 5.0              # [s] odometry kept to interpolate at detection stamps (double, default 5.0)
+  # [m/s] a segment in which the odometry twist's |linear.x| never exceeds this
+  # is a turn on the spot: W and the Jacobians use u = (dtheta, 0, 0). (Its
+  # odometry shows centimetres of alpha4 translation noise, which
+  # rotate-translate-rotate would turn into two large arbitrary rotations and a
+  # W ~100x too large.) Needs the odometry twist filled in. (double, default 0.005)
+  turn_in_place_speed: 0.005

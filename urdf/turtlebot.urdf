@@ -9,6 +9,8 @@
      config/sim.yaml robot.height (the collision cylinder of sim::BulletWorld);
    - camera_link at config/camera.yaml `mount` (x 0, y 0, z 0.4, yaw 0,
      pitch 0); test/ros/sim_node_test.cpp checks the published TF against it.
+  No <inertial>: the simulated body is kinematic (mass only informative, see
+  config/sim.yaml), and KDL rejects an inertia on the root link.
   camera_optical_frame is the usual optical convention (z forward, x right,
   y down) and is the frame of camera/image. The wheels are drawn only: their
   joints are fixed because the simulator publishes no joint_states.
@@ -28,12 +30,6 @@
       <origin xyz="0 0 0.1" rpy="0 0 0"/>
       <geometry><cylinder radius="0.18" length="0.2"/></geometry>
     </collision>
-    <inertial>
-      <origin xyz="0 0 0.1" rpy="0 0 0"/>
-      <mass value="6.0"/>
-      <!-- solid cylinder: ixx = iyy = m (3 r^2 + h^2) / 12, izz = m r^2 / 2 -->
-      <inertia ixx="0.0686" ixy="0" ixz="0" iyy="0.0686" iyz="0" izz="0.0972"/>
-    </inertial>
   </link>
 
   <!-- Plates and the camera post, visual only. -->

@@ -31,7 +31,7 @@ OdometrySegmentEkf::OdometrySegmentEkf(const belief::Ekf& ekf, const SegmentOpti
 
 void OdometrySegmentEkf::reset(const belief::Belief& belief, double t, const Eigen::Vector3d& odom) {
   history_.clear();
-  history_.push_back(Sample{t, odom});
+  history_.push_back(Sample{t, odom, 0.0});
   latest_t_ = t;
   latest_odom_ = odom;
   have_odometry_ = true;
@@ -52,18 +52,26 @@ void OdometrySegmentEkf::startSegment(double t, const Eigen::Vector3d& odom,
   t0_ = t;
   path_length_ = 0.0;
   rotation_sum_ = 0.0;
+  max_speed_ = 0.0;
   ++segments_;
 }
 
 belief::Belief OdometrySegmentEkf::predictTo(const Eigen::Vector3d& odom) const {
-  return ekf_.predict(b0_, MotionModel::controlBetween(o0_, odom));
+  const Eigen::Vector3d u = MotionModel::controlBetween(o0_, odom);
+  if (max_speed_ > options_.turn_in_place_speed) return ekf_.predict(b0_, u);
+  // A turn on the spot: noise and Jacobians of u = (dtheta, 0, 0), mean from
+  // the odometry displacement (see the file comment).
+  belief::Belief b = ekf_.predict(b0_, Eigen::Vector3d(wrapAngle(odom(2) - o0_(2)), 0.0, 0.0));
+  b.mean = MotionModel::transition(b0_.mean, u);
+  return b;
 }
 
 belief::Belief OdometrySegmentEkf::current() const { return predictTo(latest_odom_); }
 
-void OdometrySegmentEkf::addOdometry(double t, const Eigen::Vector3d& odom) {
+void OdometrySegmentEkf::addOdometry(double t, const Eigen::Vector3d& odom, double v) {
+  const double speed = std::abs(v);
   if (!have_odometry_) {
-    history_.push_back(Sample{t, odom});
+    history_.push_back(Sample{t, odom, speed});
     latest_t_ = t;
     latest_odom_ = odom;
     have_odometry_ = true;
@@ -94,8 +102,9 @@ void OdometrySegmentEkf::addOdometry(double t, const Eigen::Vector3d& odom) {
       path_length_ = path;
       rotation_sum_ = rot;
     }
+    max_speed_ = std::max(max_speed_, speed);
   }
-  history_.push_back(Sample{t, odom});
+  history_.push_back(Sample{t, odom, speed});
   latest_t_ = t;
   latest_odom_ = odom;
   trimHistory();
@@ -155,6 +164,7 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
     if (s.t <= t) continue;
     path_length_ += (s.odom.head<2>() - last.head<2>()).norm();
     rotation_sum_ += std::abs(wrapAngle(s.odom(2) - last(2)));
+    max_speed_ = std::max(max_speed_, s.speed);
     last = s.odom;
   }
   return UpdateOutcome::kAccepted;
@@ -211,6 +221,7 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "segments/max_segment_length", o.segments.max_segment_length);
   readParam(nh, "segments/max_odom_jump", o.segments.max_odom_jump);
   readParam(nh, "segments/history", o.segments.history);
+  readParam(nh, "segments/turn_in_place_speed", o.segments.turn_in_place_speed);
   return o;
 }
 
@@ -284,7 +295,7 @@ void EkfLocalization::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
     filter_->reset(*initial_, t, odom);
     initial_.reset();
   } else {
-    filter_->addOdometry(t, odom);
+    filter_->addOdometry(t, odom, msg->twist.twist.linear.x);
   }
   processPending();
   if (filter_->initialised()) publish(msg->header.stamp);

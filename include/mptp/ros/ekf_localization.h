@@ -17,6 +17,13 @@
  *  - where the odometry path stops being rotate-translate-rotate, by the same
  *    rules as the simulator's wheel odometry (sim::OdometryOptions: path and
  *    rotation tolerances, maximal length), evaluated on the odometry poses.
+ * A segment in which the base never moved forward (odometry twist |v| at most
+ * turn_in_place_speed) is a turn on the spot: W and the Jacobians are taken
+ * for u = (dtheta, 0, 0). Its odometry still shows a few centimetres of
+ * translation (the alpha4 noise), and controlBetween would decompose such a
+ * tiny translation into two arbitrary rotations (drot1 = its direction) whose
+ * W is orders of magnitude too large. The mean always follows the odometry
+ * displacement exactly.
  * Detections are applied at their own stamp: the odometry pose at that time is
  * interpolated from a short history, and detections that arrive before the
  * odometry of their time wait for it.
@@ -52,6 +59,8 @@ struct SegmentOptions {
   double max_segment_length = 0.0;  ///< [m]; 0 = no limit
   double max_odom_jump = 1.0;       ///< [m] a larger step between two messages is an odometry reset
   double history = 5.0;             ///< [s] of odometry kept for interpolation
+  /// [m/s] a segment whose odometry |v| never exceeds this is a turn on the spot
+  double turn_in_place_speed = 0.005;
 };
 
 /// @brief The outcome of one measurement.
@@ -76,10 +85,10 @@ class OdometrySegmentEkf {
   void resetBelief(const belief::Belief& belief);
   bool initialised() const { return initialised_; }
 
-  /// @brief Adds an odometry sample (t must not decrease; a jump in time
-  ///        backwards or in space beyond max_odom_jump restarts the segment
-  ///        with the belief kept).
-  void addOdometry(double t, const Eigen::Vector3d& odom);
+  /// @brief Adds an odometry sample with the base's forward speed v [m/s]
+  ///        (t must not decrease; a jump in time backwards or in space beyond
+  ///        max_odom_jump restarts the segment with the belief kept).
+  void addOdometry(double t, const Eigen::Vector3d& odom, double v = 0.0);
 
   /// @brief The belief at the latest odometry sample.
   belief::Belief current() const;
@@ -103,6 +112,7 @@ class OdometrySegmentEkf {
   struct Sample {
     double t;
     Eigen::Vector3d odom;
+    double speed;  ///< |v| [m/s]
   };
   /// Odometry pose at time t by interpolation of the history (t within it).
   Eigen::Vector3d odometryAt(double t) const;
@@ -119,6 +129,7 @@ class OdometrySegmentEkf {
   double t0_ = 0.0;
   double path_length_ = 0.0;        ///< odometry path since the segment start [m]
   double rotation_sum_ = 0.0;       ///< summed |dtheta| since the segment start [rad]
+  double max_speed_ = 0.0;          ///< largest |v| since the segment start [m/s]
   double latest_t_ = 0.0;
   Eigen::Vector3d latest_odom_ = Eigen::Vector3d::Zero();
   std::deque<Sample> history_;
