@@ -290,15 +290,22 @@ TEST(EkfLocalization, GatesOutliersAndFusesPlausibleDetections) {
   EXPECT_LT(after_fused.cov.trace(), before.cov.trace());
   std::printf("gate test: tr(Sigma) %.6f -> %.6f after one fused detection\n",
               before.cov.trace(), after_fused.cov.trace());
-  window.data = 0.0;
-  drop.publish(window);
 }
 
+// With detections suppressed, initialpose replaces the belief exactly.
 TEST(EkfLocalization, InitialPoseResetsTheBelief) {
   Recorder rec;
   ros::NodeHandle nh;
   ros::Publisher pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/initialpose", 1, true);
-  ASSERT_TRUE(rec.waitFor([&] { return !rec.clock.isZero() && pub.getNumSubscribers() > 0; }, 20.0));
+  // No real detections (they would rightly pull the belief towards the truth).
+  ros::Publisher drop = nh.advertise<std_msgs::Float64>("/sim/drop_detections", 1, true);
+  ASSERT_TRUE(rec.waitFor([&] {
+    return !rec.clock.isZero() && pub.getNumSubscribers() > 0 && drop.getNumSubscribers() > 0;
+  }, 20.0));
+  std_msgs::Float64 window;
+  window.data = 30.0;
+  drop.publish(window);
+  ASSERT_TRUE(rec.drive(0.0, 0.0, 1.0));
   geometry_msgs::PoseWithCovarianceStamped msg;
   msg.header.frame_id = "map";
   msg.header.stamp = rec.clock;
