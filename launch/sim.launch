@@ -24,5 +24,12 @@
     <param name="world_file" value="config/worlds/$(arg world).yaml"/>
   </node>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find mptp)/config/mptp.rviz"/>
+  <!-- rviz (and the map it draws under the robot) only on request. -->
+  <group if="$(arg rviz)">
+    <node pkg="mptp" type="world_server_node" name="world_server">
+      <rosparam command="load" file="$(find mptp)/config/world_server.yaml"/>
+      <param name="world_file" value="config/worlds/$(arg world).yaml"/>
+    </node>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find mptp)/config/sim.rviz"/>
+  </group>
 </launch>
