@@ -113,7 +113,8 @@ void OdometrySegmentEkf::addOdometry(double t, const Eigen::Vector3d& odom, doub
 void OdometrySegmentEkf::trimHistory() {
   // Keep `history` seconds, but never the samples at or after the segment
   // start (path sums are recomputed from them) and at least two samples.
-  const double keep_from = std::min(latest_t_ - options_.history, t0_);
+  const double keep_from =
+      initialised_ ? std::min(latest_t_ - options_.history, t0_) : latest_t_ - options_.history;
   while (history_.size() > 2 && history_[1].t <= keep_from) history_.pop_front();
 }
 
@@ -331,7 +332,7 @@ void EkfLocalization::onInitialPose(const geometry_msgs::PoseWithCovarianceStamp
     return;
   }
   pending_.clear();
-  if (filter_->initialised() || filter_->latestTime() > 0.0) {
+  if (filter_->hasOdometry()) {
     filter_->resetBelief(b);
   } else {
     initial_ = b;

@@ -84,6 +84,8 @@ class OdometrySegmentEkf {
   /// @brief Resets the belief at the latest odometry sample (needs one).
   void resetBelief(const belief::Belief& belief);
   bool initialised() const { return initialised_; }
+  /// @brief Whether an odometry sample has been seen.
+  bool hasOdometry() const { return have_odometry_; }
 
   /// @brief Adds an odometry sample with the base's forward speed v [m/s]
   ///        (t must not decrease; a jump in time backwards or in space beyond
@@ -162,6 +164,8 @@ geometry_msgs::PoseWithCovariance beliefToPoseWithCovariance(const belief::Belie
 /// @brief The (x, y, yaw) belief of a PoseWithCovariance.
 belief::Belief beliefFromPoseWithCovariance(const geometry_msgs::PoseWithCovariance& msg);
 
+/// @brief The node: odometry + tag detections in, belief and TF map->odom out
+///        (see the file comment; parameters in config/ekf_localization.yaml).
 class EkfLocalization {
  public:
   EkfLocalization(ros::NodeHandle nh, ros::NodeHandle private_nh);

@@ -75,6 +75,8 @@ SimServerOptions readSimServerOptions(const ros::NodeHandle& private_nh);
 ///        0 for a non-positive rate, meaning "never").
 int stepsPerPublication(double rate, double time_step);
 
+/// @brief The sim node: owns the BulletWorld and the camera, steps them at the
+///        real-time factor and publishes their outputs (see the file comment).
 class SimServer {
  public:
   SimServer(ros::NodeHandle nh, ros::NodeHandle private_nh);
