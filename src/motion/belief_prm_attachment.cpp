@@ -80,7 +80,7 @@ Result<MotionContext> BeliefPrmAttachment::toMotion(const task::GeometricContext
   double bd = std::numeric_limits<double>::infinity();
   for (const auto& n : rm.nodes()) {
     const double d = (n.pose.head<2>() - p).norm();
-    if (d < bd && prm_->world().isSegmentFree(p, n.pose.head<2>(), 0.5 * prm_->world().robot().radius)) {
+    if (d < bd && prm_->world().isSegmentFree(p, n.pose.head<2>(), prm_->world().robot().radius)) {
       bd = d;
       best = n.id;
     }

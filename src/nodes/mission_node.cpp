@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
       goal, actionlib::SimpleActionClient<mptp::ExecutePlanAction>::SimpleDoneCallback(),
       actionlib::SimpleActionClient<mptp::ExecutePlanAction>::SimpleActiveCallback(),
       [&](const mptp::ExecutePlanFeedbackConstPtr& fb) {
-        if (fb->action != last_action) {
+        if (!fb->action.empty() && fb->action != last_action) {
           last_action = fb->action;
           ROS_INFO("mission: step %d %s (trace %.3f)", fb->step_index + 1, fb->action.c_str(), fb->belief_trace);
         }
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     return 4;
   }
   const auto r = client.getResult();
-  ROS_INFO("mission: %s — %d steps, %d replans, %d collisions, %.1f s", r->message.c_str(), r->steps_executed,
+  ROS_INFO("mission: %s - %d steps, %d replans, %d collisions, %.1f s", r->message.c_str(), r->steps_executed,
            r->replans, r->collisions, r->execution_time);
   for (const auto& f : r->achieved_facts) ROS_INFO("mission: achieved %s", f.c_str());
   return r->status;

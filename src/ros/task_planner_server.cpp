@@ -123,6 +123,25 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
       start_ctx.covariance = w.covariance;
       start_ctx.roadmap_node = -1;
       start_region = world_.regionAt(world::Vec2(w.x, w.y));
+      if (start_region.empty()) {
+        // Between regions (e.g. in a corridor the domain does not name): the
+        // nearest region stands for the robot's place in the task state; the
+        // motion module plans from the belief itself.
+        double best = 1e300;
+        const world::Vec2 p(w.x, w.y);
+        for (const auto& r : world_.regions()) {
+          for (size_t k = 0; k < r.polygon.size(); ++k) {
+            const world::Segment e{r.polygon[k], r.polygon[(k + 1) % r.polygon.size()]};
+            const double d = world::pointSegmentDistance(p, e);
+            if (d < best) {
+              best = d;
+              start_region = r.name;
+            }
+          }
+        }
+        ROS_INFO("task_planner: start belief is in no region; planning from the nearest, '%s' (%.2f m away)",
+                 start_region.c_str(), best);
+      }
       start_ctx.location = start_region;
       have_start = true;
       if (!world_.isPointFree(world::Vec2(w.x, w.y), 0.0)) {
