@@ -252,7 +252,7 @@ TEST(SimNode, DropDetectionsSuppressesThemForAWhile) {
   const mptp::world::Landmark* board = world->findLandmark("notice_board");
   ASSERT_TRUE(p.teleport(board->x - 2.0, board->y, 0.0));
   std_msgs::Float64 drop;
-  drop.data = 2.0;
+  drop.data = 4.0;  // long enough that a late delivery of the request still leaves a window
   p.drop_pub.publish(drop);
   ASSERT_TRUE(p.waitFor([&] { return p.drop_pub.getNumSubscribers() > 0; }));
   p.drop_pub.publish(drop);
@@ -262,18 +262,18 @@ TEST(SimNode, DropDetectionsSuppressesThemForAWhile) {
   ros::Time last;
   ASSERT_TRUE(p.waitFor([&] {
     if (p.detections && p.detections->header.stamp != last &&
-        p.detections->header.stamp > t0 + ros::Duration(0.3) &&
-        p.detections->header.stamp < t0 + ros::Duration(1.5)) {
+        p.detections->header.stamp > t0 + ros::Duration(1.0) &&
+        p.detections->header.stamp < t0 + ros::Duration(3.0)) {
       last = p.detections->header.stamp;
       ++frames;
       EXPECT_TRUE(p.detections->detections.empty()) << "detection during the drop window";
     }
-    return p.clock > t0 + ros::Duration(1.5);
+    return p.clock > t0 + ros::Duration(3.0);
   }));
   EXPECT_GE(frames, 2);
   // After it: seen again.
   ASSERT_TRUE(p.waitFor([&] {
-    return p.detections && p.detections->header.stamp > t0 + ros::Duration(2.5);
+    return p.detections && p.detections->header.stamp > t0 + ros::Duration(5.0);
   }));
   EXPECT_FALSE(p.detections->detections.empty());
 }
