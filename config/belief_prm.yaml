@@ -22,6 +22,11 @@ connection_radius: 3.0
 max_neighbours: 15
 # [m] distance of the two door-front nodes from each door's centre. Default 0.6.
 door_approach: 0.6
+# [m] clearance beyond the robot's radius (0.18 m) that samples and edges
+# keep from walls, so that paths followed on an uncertain estimate do not graze
+# them. Default 0 (as the paper); 0.05-0.1 removes edges the greedy search
+# (Algorithm 2) then misses, so it is not yet the default.
+clearance_margin: 0.0
 # [-] seed of the roadmap sampler. Default 1.
 seed: 1
 

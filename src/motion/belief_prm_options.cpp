@@ -57,6 +57,7 @@ Status setBeliefPrmOption(BeliefPrmOptions* o, const std::string& key, const std
   if (key == "free_density") return number(&o->roadmap.free_density, 0.0, false);
   if (key == "connection_radius") return number(&o->roadmap.connection_radius, 0.0, true);
   if (key == "door_approach") return number(&o->roadmap.door_approach, 0.0, true);
+  if (key == "clearance_margin") return number(&o->roadmap.clearance_margin, 0.0, false);
   if (key == "max_neighbours") {
     auto x = toInteger(key, v, 0);
     if (!x) return x.status();
@@ -118,7 +119,7 @@ Status setBeliefPrmOption(BeliefPrmOptions* o, const std::string& key, const std
   if (key == "weights.meuc") return number(&o->weights.meuc, 0.0, false);
   return Status::inputError(
       "unknown key '" + key +
-      "' (expected one of: density, free_density, connection_radius, max_neighbours, door_approach, seed, "
+      "' (expected one of: density, free_density, connection_radius, max_neighbours, door_approach, clearance_margin, seed, "
       "search, cost_mode, eta, eta_at_goal, observation_seed, max_labels, dominance_epsilon, max_greedy_steps, memoise, "
       "weights.mu, weights.mg, weights.msigma, weights.meuc)");
 }

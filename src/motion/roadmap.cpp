@@ -116,8 +116,9 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
   if (!(opt.connection_radius > 0)) return Status::inputError("roadmap: connection_radius must be > 0");
   Roadmap rm;
   rm.options_ = opt;
-  rm.robot_radius_ = w.robot().radius;
-  const double radius = w.robot().radius;
+  if (opt.clearance_margin < 0) return Status::inputError("roadmap: clearance_margin must be >= 0");
+  const double radius = w.robot().radius + opt.clearance_margin;
+  rm.robot_radius_ = radius;
   Space sp = makeSpace(w, radius);
   ompl::RNG rng(opt.seed);
   ob::State* state = sp.si->allocState();

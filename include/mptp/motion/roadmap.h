@@ -38,6 +38,10 @@ struct RoadmapOptions {
   double connection_radius = 3.0;  ///< [m] join nodes closer than this ...
   int max_neighbours = 15;         ///< ... at most this many nearest ones (0: no cap)
   double door_approach = 0.6;      ///< [m] distance of the door-front nodes from the door
+  /// [m] clearance beyond the robot's radius that samples and edges keep from
+  /// walls: the paths a robot follows on an uncertain estimate should not
+  /// graze them (the paper plans without collision probabilities).
+  double clearance_margin = 0.0;
   std::uint32_t seed = 1;
   int max_attempts_per_sample = 200;  ///< rejection-sampling attempts before giving up
 };
