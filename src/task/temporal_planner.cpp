@@ -1028,6 +1028,30 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
   double incumbent = bound;
   std::vector<std::unique_ptr<Node>> succ;
   long since_check = 0;
+  auto enqueue = [&](std::unique_ptr<Node> c) {
+    c->id = next_id++;
+    store.push_back(std::move(c));
+    Node* cn = store.back().get();
+    open.push({cn->g + weight * cn->h, cn->h, cn->id, cn});
+  };
+  // A fully evaluated successor: duplicate and dominance checks, heuristic,
+  // bound pruning, then the open list.
+  auto admit = [&](std::unique_ptr<Node> c) {
+    const std::string key = stateKey(*c, true);
+    auto bg = best_g.find(key);
+    if (bg != best_g.end() && bg->second <= c->g + 1e-12) {
+      ++stats_.duplicates;
+      return;
+    }
+    if (dominated(*c, dom)) {
+      ++stats_.dominated;
+      return;
+    }
+    c->h = admissibleH(*c);
+    if (!std::isfinite(c->h) || c->g + c->h >= incumbent - 1e-9) return;
+    best_g[key] = c->g;
+    enqueue(std::move(c));
+  };
   while (!open.empty()) {
     if (++since_check >= 64) {
       since_check = 0;
@@ -1039,25 +1063,7 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
     if (n->deferred) {
       // Evaluate the attachment now, and queue the real successor.
       if (n->g + n->h >= incumbent - 1e-9) continue;
-      std::unique_ptr<Node> c = evaluateDeferred(*n);
-      if (!c) continue;
-      const std::string key = stateKey(*c, true);
-      auto bg = best_g.find(key);
-      if (bg != best_g.end() && bg->second <= c->g + 1e-12) {
-        ++stats_.duplicates;
-        continue;
-      }
-      if (dominated(*c, dom)) {
-        ++stats_.dominated;
-        continue;
-      }
-      c->h = admissibleH(*c);
-      if (!std::isfinite(c->h) || c->g + c->h >= incumbent - 1e-9) continue;
-      best_g[key] = c->g;
-      c->id = next_id++;
-      store.push_back(std::move(c));
-      Node* cn = store.back().get();
-      open.push({cn->g + weight * cn->h, cn->h, cn->id, cn});
+      if (std::unique_ptr<Node> c = evaluateDeferred(*n)) admit(std::move(c));
       continue;
     }
     auto it = best_g.find(stateKey(*n, true));
@@ -1083,31 +1089,12 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
     successors(*n, &succ, opt_.defer_attachment_calls);
     for (auto& c : succ) {
       if (c->deferred) {
+        // Queued on its lower bound; evaluated (and admitted) when popped.
         if (c->g + c->h >= incumbent - 1e-9) continue;
-        c->id = next_id++;
-        store.push_back(std::move(c));
-        Node* cn = store.back().get();
-        open.push({cn->g + weight * cn->h, cn->h, cn->id, cn});
+        enqueue(std::move(c));
         continue;
       }
-      const std::string key = stateKey(*c, true);
-      auto bg = best_g.find(key);
-      if (bg != best_g.end() && bg->second <= c->g + 1e-12) {
-        ++stats_.duplicates;
-        continue;
-      }
-      if (dominated(*c, dom)) {
-        ++stats_.dominated;
-        continue;
-      }
-      c->h = admissibleH(*c);
-      if (!std::isfinite(c->h)) continue;
-      if (c->g + c->h >= incumbent - 1e-9) continue;
-      best_g[key] = c->g;
-      c->id = next_id++;
-      store.push_back(std::move(c));
-      Node* cn = store.back().get();
-      open.push({cn->g + weight * cn->h, cn->h, cn->id, cn});
+      admit(std::move(c));
     }
   }
   return goal;
