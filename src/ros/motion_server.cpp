@@ -53,14 +53,7 @@ Result<task::SemanticAttachment*> MotionServer::attachmentFor(const std::string&
   const std::string mode = cost_mode.empty() ? opt_.cost_mode : cost_mode;
   auto it = attachments_.find(mode);
   if (it != attachments_.end()) return it->second.get();
-  std::vector<std::string> overrides;
-  if (opt_.attachment != "table") {
-    if (!mode.empty()) overrides.push_back("cost_mode=" + mode);
-    if (opt_.seed >= 0) overrides.push_back("seed=" + std::to_string(opt_.seed));
-    if (opt_.seed >= 0) overrides.push_back("observation_seed=" + std::to_string(opt_.seed));
-    if (opt_.density > 0) overrides.push_back("density=" + std::to_string(opt_.density));
-    overrides.push_back("world_file=" + world_path_);
-  }
+  const auto overrides = attachmentOverrides(opt_.attachment, mode, opt_.seed, opt_.density, world_path_);
   auto made = task::makeAttachment(opt_.attachment, resolvePackagePath(opt_.attachment_config), overrides);
   if (!made) return made.status();
   task::SemanticAttachment* raw = made->get();

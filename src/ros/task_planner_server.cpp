@@ -65,12 +65,7 @@ Result<task::SemanticAttachment*> TaskPlannerServer::attachmentFor(const std::st
   const std::string mode = cost_mode.empty() ? opt_.cost_mode : cost_mode;
   auto it = attachments_.find(mode);
   if (it != attachments_.end()) return it->second.get();
-  std::vector<std::string> overrides;
-  if (!mode.empty()) overrides.push_back("cost_mode=" + mode);
-  if (opt_.seed >= 0) overrides.push_back("seed=" + std::to_string(opt_.seed));
-  if (opt_.seed >= 0) overrides.push_back("observation_seed=" + std::to_string(opt_.seed));
-  if (opt_.density > 0) overrides.push_back("density=" + std::to_string(opt_.density));
-  overrides.push_back("world_file=" + world_path_);
+  const auto overrides = attachmentOverrides(opt_.attachment, mode, opt_.seed, opt_.density, world_path_);
   std::unique_ptr<task::SemanticAttachment> att;
   if (opt_.attachment_transport == "service") {
     auto made = makeServiceAttachment(nh_, opt_.motion_service, opt_.attachment,
@@ -78,8 +73,6 @@ Result<task::SemanticAttachment*> TaskPlannerServer::attachmentFor(const std::st
     if (!made) return made.status();
     att = std::move(made).value();
   } else {
-    // The table attachment has no world_file or cost_mode key.
-    if (opt_.attachment == "table") overrides.clear();
     auto made = task::makeAttachment(opt_.attachment, resolvePackagePath(opt_.attachment_config), overrides);
     if (!made) return made.status();
     att = std::move(made).value();

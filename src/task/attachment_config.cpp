@@ -1,5 +1,7 @@
 #include "mptp/task/attachment_config.h"
 
+#include "mptp/common/yaml_file.h"
+
 #include <sstream>
 
 namespace mptp {
@@ -44,14 +46,9 @@ Status applyOverride(YAML::Node& root, const std::string& assignment) {
 Result<YAML::Node> loadAttachmentConfig(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node root(YAML::NodeType::Map);
   if (!path.empty()) {
-    try {
-      root = YAML::LoadFile(path);
-    } catch (const YAML::BadFile&) {
-      return Status::inputError(path + ": cannot open attachment configuration");
-    } catch (const YAML::Exception& e) {
-      return Status::inputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                                std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
-    }
+    auto loaded = loadYamlFile(path, "attachment configuration");
+    if (!loaded) return loaded.status();
+    root = *loaded;
   }
   for (const auto& o : overrides) {
     Status s = applyOverride(root, o);
@@ -60,16 +57,21 @@ Result<YAML::Node> loadAttachmentConfig(const std::string& path, const std::vect
   return root;
 }
 
-Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const std::string& config_path,
-                                                           const std::vector<std::string>& overrides) {
+Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const YAML::Node& config,
+                                                           const std::string& source) {
   auto created = AttachmentRegistry::instance().create(name);
   if (!created) return created.status();
-  auto config = loadAttachmentConfig(config_path, overrides);
-  if (!config) return config.status();
   std::unique_ptr<SemanticAttachment> a = std::move(created).value();
-  Status s = a->configure(*config, config_path.empty() ? std::string("<--set overrides>") : config_path);
+  Status s = a->configure(config, source);
   if (!s) return s;
   return a;
+}
+
+Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const std::string& config_path,
+                                                           const std::vector<std::string>& overrides) {
+  auto config = loadAttachmentConfig(config_path, overrides);
+  if (!config) return config.status();
+  return makeAttachment(name, *config, config_path.empty() ? std::string("<--set overrides>") : config_path);
 }
 
 }  // namespace task

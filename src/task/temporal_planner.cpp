@@ -439,7 +439,7 @@ Status TemporalPlanner::Impl::setup() {
         const double coef = metric_coef_[static_cast<size_t>(ne.var)];
         if (coef == 0.0) continue;
         if (ne.op != pddl::AssignOp::kIncrease && ne.op != pddl::AssignOp::kDecrease) continue;
-        const double v = ne.value.evaluate(lbvars, ga.duration.empty() ? 0.0 : 0.0);
+        const double v = ne.value.evaluate(lbvars, 0.0);
         if (!std::isfinite(v)) continue;
         c += (ne.op == pddl::AssignOp::kIncrease ? 1.0 : -1.0) * coef * v;
       }
@@ -536,7 +536,6 @@ bool TemporalPlanner::Impl::addStep(const Node& parent, Node* child, int action,
   step->metric_delta = metric_delta;
   step->parent = parent.last;
   const double eps = opt_.epsilon;
-  std::vector<char> dep(static_cast<size_t>(parent.num_points), 0);
   // Walk back over the plan's happenings, most recent first, and order the new
   // one after those it depends on.
   std::vector<int> open_pos = fp.need_pos, open_neg = fp.need_neg;
@@ -594,7 +593,6 @@ bool TemporalPlanner::Impl::addStep(const Node& parent, Node* child, int action,
       if (contains(sf.writes, v)) writes_done.push_back(v);
     }
     if (depends) step->edges.push_back(minDistance(s->point, step->point, eps));
-    (void)dep;
   }
   if (kind == SnapKind::kEnd) {
     step->edges.push_back(minDistance(start_point, step->point, dur_lb));

@@ -172,28 +172,26 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<mptp::task::SemanticAttachment> attachment;
   mptp::pddl::GroundingOptions gopt;
-  if (attachment_name == "belief_prm") {
-    // Convenience: the world of a shipped domain (office, corridor, willow),
-    // unless the configuration or --set names one.
-    auto probe = mptp::task::loadAttachmentConfig(attachment_config, overrides);
-    if (probe && !(*probe)["world_file"]) {
-      const std::string guess = std::string(MPTP_SOURCE_DIR) + "/config/worlds/" + domain->name + ".yaml";
-      if (std::ifstream(guess).good()) {
-        overrides.push_back("world_file=" + guess);
-        std::cout << "; world_file: " << guess << " (the domain's world; --set world_file=... to change)\n";
-      }
-    }
-  }
   if (!attachment_name.empty()) {
     auto config = mptp::task::loadAttachmentConfig(attachment_config, overrides);
     if (!config) return inputError(config.status().message());
+    if (attachment_name == "belief_prm" && !(*config)["world_file"]) {
+      // Convenience: the world of a shipped domain (office, corridor, willow),
+      // unless the configuration or --set names one.
+      const std::string guess = std::string(MPTP_SOURCE_DIR) + "/config/worlds/" + domain->name + ".yaml";
+      if (std::ifstream(guess).good()) {
+        (*config)["world_file"] = guess;
+        std::cout << "; world_file: " << guess << " (the domain's world; --set world_file=... to change)\n";
+      }
+    }
     if ((*config)["feasibility"]) {
       const std::string f = (*config)["feasibility"].as<std::string>("");
       if (f == "prune") options.feasibility = mptp::task::FeasibilityPolicy::kPrune;
       else if (f == "check_final") options.feasibility = mptp::task::FeasibilityPolicy::kCheckFinal;
       else return inputError("feasibility: expected prune or check_final, found '" + f + "'");
     }
-    auto made = mptp::task::makeAttachment(attachment_name, attachment_config, overrides);
+    auto made = mptp::task::makeAttachment(attachment_name, *config,
+                                           attachment_config.empty() ? "<--set overrides>" : attachment_config);
     if (!made) return inputError(made.status().message());
     attachment = std::move(made).value();
     gopt.indirect_functions = attachment->indirectFunctions();

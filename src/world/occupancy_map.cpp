@@ -1,5 +1,7 @@
 #include "mptp/world/occupancy_map.h"
 
+#include "mptp/common/yaml_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -13,10 +15,6 @@ namespace mptp {
 namespace world {
 
 namespace {
-std::string dirOf(const std::string& path) {
-  const auto pos = path.find_last_of('/');
-  return pos == std::string::npos ? std::string(".") : path.substr(0, pos);
-}
 std::mutex& clearanceMutex() {
   static std::mutex m;
   return m;
@@ -32,15 +30,9 @@ OccupancyMap::OccupancyMap(int width, int height, double resolution, const Vec2&
       data_(static_cast<size_t>(width) * height, fill) {}
 
 Result<OccupancyMap> OccupancyMap::load(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    return Status::inputError(yaml_path + ": cannot open map file");
-  } catch (const YAML::Exception& e) {
-    return Status::inputError(yaml_path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                              std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
-  }
+  auto loaded = loadYamlFile(yaml_path, "map file");
+  if (!loaded) return loaded.status();
+  const YAML::Node root = *loaded;
   auto need = [&](const char* key) -> Status {
     if (!root[key]) return Status::inputError(yaml_path + ": missing key '" + key + "'");
     return Status::ok();
@@ -71,7 +63,7 @@ Result<OccupancyMap> OccupancyMap::load(const std::string& yaml_path) {
     return Status::inputError(yaml_path + ": key 'resolution': must be > 0");
   if (m.origin_yaw_ != 0.0)
     return Status::inputError(yaml_path + ": key 'origin': rotated maps (yaw != 0) are not supported");
-  const std::string image_path = image.front() == '/' ? image : dirOf(yaml_path) + "/" + image;
+  const std::string image_path = resolveBeside(yaml_path, image);
   cv::Mat img = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
   if (img.empty())
     return Status::inputError(yaml_path + ": key 'image': cannot read image '" + image_path + "'");
@@ -103,7 +95,7 @@ Status OccupancyMap::save(const std::string& yaml_path, const std::string& image
       img.at<uint8_t>(height_ - 1 - r, c) = p;
     }
   }
-  const std::string image_path = dirOf(yaml_path) + "/" + image_name;
+  const std::string image_path = resolveBeside(yaml_path, image_name);
   if (!cv::imwrite(image_path, img))
     return Status::inputError("cannot write map image '" + image_path + "'");
   std::ofstream out(yaml_path);

@@ -1,5 +1,7 @@
 #include "mptp/world/world.h"
 
+#include "mptp/common/yaml_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -12,10 +14,6 @@ namespace world {
 
 namespace {
 
-std::string dirOf(const std::string& path) {
-  const auto pos = path.find_last_of('/');
-  return pos == std::string::npos ? std::string(".") : path.substr(0, pos);
-}
 
 /// Thrown inside the loader only; converted to a Status at its boundary.
 struct LoadError {
@@ -246,15 +244,9 @@ OccupancyMap World::generateMap() const {
 }
 
 Result<World> World::loadSpec(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    return Status::inputError(yaml_path + ": cannot open world file");
-  } catch (const YAML::Exception& e) {
-    return Status::inputError(yaml_path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                              std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
-  }
+  auto loaded = loadYamlFile(yaml_path, "world file");
+  if (!loaded) return loaded.status();
+  const YAML::Node root = *loaded;
   Reader rd(yaml_path);
   World w;
   w.source_path_ = yaml_path;
@@ -271,7 +263,7 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
     if (!(w.map_spec_.height > 0)) rd.fail(map["height"], "map.height", "must be > 0");
     if (!(w.map_spec_.resolution > 0)) rd.fail(map["resolution"], "map.resolution", "must be > 0");
     const std::string map_yaml = rd.string(map, "map", "yaml");
-    w.map_spec_.yaml_path = map_yaml.front() == '/' ? map_yaml : dirOf(yaml_path) + "/" + map_yaml;
+    w.map_spec_.yaml_path = resolveBeside(yaml_path, map_yaml);
 
     // robot
     YAML::Node robot = rd.child(root, "", "robot");

@@ -9,6 +9,7 @@
 #include <ros/node_handle.h>
 
 #include <string>
+#include <vector>
 
 namespace mptp {
 namespace ros_adapter {
@@ -23,6 +24,12 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, T& value) {
 /// @brief Resolves a path parameter: "$(find mptp)"-free relative paths are taken
 ///        relative to the package's source directory.
 std::string resolvePackagePath(const std::string& path);
+
+/// @brief The `--set` overrides a node applies to its attachment: cost mode,
+///        seed (roadmap and observations), density and world file. The
+///        `table` attachment has none of these keys and gets none.
+std::vector<std::string> attachmentOverrides(const std::string& attachment, const std::string& cost_mode, int seed,
+                                             double density, const std::string& world_path);
 
 }  // namespace ros_adapter
 }  // namespace mptp

@@ -26,6 +26,11 @@ Status applyOverride(YAML::Node& root, const std::string& assignment);
 /// @brief Loads `path` (empty: an empty map) and applies the overrides.
 Result<YAML::Node> loadAttachmentConfig(const std::string& path, const std::vector<std::string>& overrides);
 
+/// @brief Creates attachment `name` from the registry and configures it with
+///        an already loaded configuration; `source` names it in errors.
+Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const YAML::Node& config,
+                                                           const std::string& source);
+
 /// @brief Creates attachment `name` from the registry and configures it.
 Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const std::string& config_path,
                                                            const std::vector<std::string>& overrides);

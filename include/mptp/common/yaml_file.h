@@ -1,0 +1,26 @@
+/**
+ * @file yaml_file.h
+ * @brief Loading YAML files with errors that name the file, the position and
+ *        the reason, and resolving paths written inside them.
+ */
+#ifndef MPTP_COMMON_YAML_FILE_H
+#define MPTP_COMMON_YAML_FILE_H
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "mptp/common/status.h"
+
+namespace mptp {
+
+/// @brief Loads `path`; an unreadable file is "<path>: cannot open <what>",
+///        bad YAML is "<path>:<line>:<col>: invalid YAML: <reason>" (both kInputError).
+Result<YAML::Node> loadYamlFile(const std::string& path, const std::string& what);
+
+/// @brief `path` as written in `file`: absolute as is, else relative to the file's folder.
+std::string resolveBeside(const std::string& file, const std::string& path);
+
+}  // namespace mptp
+
+#endif  // MPTP_COMMON_YAML_FILE_H
