@@ -42,7 +42,11 @@ search: best_first
 # exact PSD dominance, which is intractable on the office roadmaps (tiny
 # covariance differences leave almost every label incomparable: 100k labels
 # were not enough for s->c3); 0.01 (0.1 m of standard deviation) answers in
-# tens of ms. The answer is still never costlier than greedy's. Default 0.01.
+# tens of ms. The answer is still never costlier than greedy's. The task
+# planner uses the same ε for its own state dominance (two states at the same
+# roadmap node with the same facts: the one with no larger cost and a
+# covariance within ε·I prunes the other), unless told otherwise
+# (mptp_plan --dominance-epsilon). Default 0.01.
 dominance_epsilon: 0.01
 # [labels] best-first label budget per query (the answer reports if reached;
 # the best answer found so far, at worst greedy's, is returned). Default 200000.
@@ -73,6 +77,14 @@ eta_at_goal: auto
 observation_seed: 1
 # Memoise answers on everything that determines them. Default true.
 memoise: true
+# Tell the planner that move costs compose (SemanticAttachment::movesCompose):
+# a region's search ranges over every roadmap path, including those through
+# any intermediate region, so a direct goto is never costlier than a detour
+# through a region where nothing is done, up to the simulated observation
+# noise, which each query draws afresh. The planner then skips moves into
+# such transit regions (task/transit_pruning.h), e.g. cubicles without a
+# document. false: every move is searched, as POPF does. Default true.
+moves_compose: true
 weights:
   # [1/m] Mu, weight of the control usage cu (path length). Default 1.0.
   mu: 1.0

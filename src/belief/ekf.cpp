@@ -15,10 +15,23 @@ Ekf::Ekf(const MotionModel& motion, const ObservationModel& observation)
     : motion_(motion), observation_(observation) {}
 
 Belief Ekf::predict(const Belief& belief, const Eigen::Vector3d& u) const {
-  const Eigen::Matrix3d f = MotionModel::stateJacobian(belief.mean, u);
+  // MotionModel::transition, stateJacobian and processNoise, with the one
+  // sin/cos of the heading they all need computed once (same arithmetic).
+  const Eigen::Vector3d& x = belief.mean;
+  const double heading = x(2) + u(0);
+  const double c = std::cos(heading);
+  const double s = std::sin(heading);
+  Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+  f(0, 2) = -u(1) * s;
+  f(1, 2) = u(1) * c;
+  Eigen::Matrix3d v;
+  v << -u(1) * s, c, 0.0,  //
+      u(1) * c, s, 0.0,    //
+      1.0, 0.0, 1.0;
+  const Eigen::Matrix3d q = v * motion_.controlNoise(u) * v.transpose();
   Belief out;
-  out.mean = MotionModel::transition(belief.mean, u);
-  out.cov = symmetrise(f * belief.cov * f.transpose() + motion_.processNoise(belief.mean, u));
+  out.mean = Eigen::Vector3d(x(0) + u(1) * c, x(1) + u(1) * s, wrapAngle(x(2) + u(0) + u(2)));
+  out.cov = symmetrise(f * belief.cov * f.transpose() + q);
   return out;
 }
 

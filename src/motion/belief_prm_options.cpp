@@ -106,10 +106,10 @@ Status setBeliefPrmOption(BeliefPrmOptions* o, const std::string& key, const std
     (key == "max_labels" ? o->max_labels : o->max_greedy_steps) = *x;
     return Status::ok();
   }
-  if (key == "memoise") {
+  if (key == "memoise" || key == "moves_compose") {
     auto b = toBool(key, v);
     if (!b) return b.status();
-    o->memoise = *b;
+    (key == "memoise" ? o->memoise : o->moves_compose) = *b;
     return Status::ok();
   }
   if (key == "dominance_epsilon") return number(&o->dominance_epsilon, 0.0, false);
@@ -120,7 +120,7 @@ Status setBeliefPrmOption(BeliefPrmOptions* o, const std::string& key, const std
   return Status::inputError(
       "unknown key '" + key +
       "' (expected one of: density, free_density, connection_radius, max_neighbours, door_approach, clearance_margin, seed, "
-      "search, cost_mode, eta, eta_at_goal, observation_seed, max_labels, dominance_epsilon, max_greedy_steps, memoise, "
+      "search, cost_mode, eta, eta_at_goal, observation_seed, max_labels, dominance_epsilon, max_greedy_steps, memoise, moves_compose, "
       "weights.mu, weights.mg, weights.msigma, weights.meuc)");
 }
 

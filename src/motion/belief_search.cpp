@@ -74,18 +74,49 @@ struct BeliefSearch::PrefixCache {
   const BeliefSearch& search;
   const SearchProblem& p;
   std::vector<Entry> entries;
-  std::unordered_map<std::uint64_t, int> children;  ///< (parent, node) -> entry, -1 if it failed
+  /// (parent, node) -> entry (-1 if it failed): open addressing, linear
+  /// probing, power-of-two capacity, at most half full.
+  std::vector<std::uint64_t> keys;
+  std::vector<int> values;
+  size_t used = 0;
   PropagationCounters counters;
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
 
   PrefixCache(const BeliefSearch& s, const SearchProblem& problem) : search(s), p(problem) {
+    entries.reserve(1024);
     entries.push_back({problem.start_belief, problem.start_node});
-    children.reserve(4096);
+    keys.assign(2048, kEmpty);
+    values.assign(2048, -1);
+  }
+  static size_t slot(std::uint64_t key, size_t mask) {
+    key ^= key >> 29;
+    key *= 0xbf58476d1ce4e5b9ULL;
+    key ^= key >> 32;
+    return static_cast<size_t>(key) & mask;
+  }
+  void grow() {
+    std::vector<std::uint64_t> old_keys(keys.size() * 2, kEmpty);
+    std::vector<int> old_values(values.size() * 2, -1);
+    old_keys.swap(keys);
+    old_values.swap(values);
+    const size_t mask = keys.size() - 1;
+    for (size_t i = 0; i < old_keys.size(); ++i) {
+      if (old_keys[i] == kEmpty) continue;
+      size_t j = slot(old_keys[i], mask);
+      while (keys[j] != kEmpty) j = (j + 1) & mask;
+      keys[j] = old_keys[i];
+      values[j] = old_values[i];
+    }
   }
   int child(int parent, int node) {
     const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(parent)) << 32) |
                               static_cast<std::uint32_t>(node);
-    auto it = children.find(key);
-    if (it != children.end()) return it->second;
+    size_t mask = keys.size() - 1;
+    size_t j = slot(key, mask);
+    while (keys[j] != kEmpty) {
+      if (keys[j] == key) return values[j];
+      j = (j + 1) & mask;
+    }
     auto b = search.propagator_.propagateEdge(entries[static_cast<size_t>(parent)].b, search.roadmap_.node(node).pose,
                                               node, search.visibility_.observable(node, p.open_doors), p.noise_seed,
                                               &counters);
@@ -94,7 +125,15 @@ struct BeliefSearch::PrefixCache {
       id = static_cast<int>(entries.size());
       entries.push_back({std::move(b).value(), node});
     }
-    children.emplace(key, id);
+    if (2 * (used + 1) > keys.size()) {
+      grow();
+      mask = keys.size() - 1;
+      j = slot(key, mask);
+      while (keys[j] != kEmpty) j = (j + 1) & mask;
+    }
+    keys[j] = key;
+    values[j] = id;
+    ++used;
     return id;
   }
   const belief::Belief& belief(int id) const { return entries[static_cast<size_t>(id)].b; }
@@ -246,17 +285,35 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
         break;
       }
     } else {
+      // The choice is the neighbour of least c (first in adjacency order on a
+      // tie). c >= c_lb = step cost at a trace floor + MG·cG with a floor that
+      // is exact algebra (labelFloor on landmark-free nodes, else 0), so
+      // neighbours are propagated in c_lb order and the scan stops once c_lb
+      // reaches the best c found: the same choice, far fewer EKF steps.
+      const double cur_floor = TraceFloor::labelFloor(cache->belief(cur_id).cov);
+      order.clear();
+      for (size_t k = 0; k < nbs.size(); ++k) {
+        if (visited[static_cast<size_t>(nbs[k].to)]) continue;  // never revisit: take the next best
+        const auto& pose = roadmap_.node(nbs[k].to).pose;
+        const double tr_lb = floor_->clean(nbs[k].to) ? cur_floor * (1.0 - 1e-9) : 0.0;  // rounding margin
+        order.push_back({stepCost(p.mode, p.weights, nbs[k].length, tr_lb) +
+                             p.weights.mg * planarDistance(pose, goal_pose),
+                         k});
+      }
+      std::sort(order.begin(), order.end());
       double best_c = std::numeric_limits<double>::infinity();
-      for (const auto& nb : nbs) {
-        if (visited[static_cast<size_t>(nb.to)]) continue;  // never revisit: take the next best
-        const auto& pose = roadmap_.node(nb.to).pose;
+      size_t best_k = nbs.size();
+      for (const auto& [c_lb, k] : order) {
+        if (c_lb > best_c) break;
+        const auto& nb = nbs[k];
         const int id = cache->child(cur_id, nb.to);
         ++out.labels_generated;
         if (id < 0) continue;
         const double c = stepCost(p.mode, p.weights, nb.length, cache->belief(id).cov.trace()) +
-                         p.weights.mg * planarDistance(pose, goal_pose);
-        if (c < best_c) {
+                         p.weights.mg * planarDistance(roadmap_.node(nb.to).pose, goal_pose);
+        if (c < best_c || (c == best_c && k < best_k)) {
           best_c = c;
+          best_k = k;
           best_id = id;
           best_extra = nb.extra;
         }
@@ -442,11 +499,63 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
   std::vector<char> on_path(n, 0);
   std::vector<Neighbour> nbs;
 
+  // A child is queued at its lower bound f_lb and propagated only when popped
+  // (lazy expansion): children that the search never reaches cost no EKF step.
+  struct Pending {
+    int parent;
+    int to;
+    double length;
+    int extra;
+  };
+  std::vector<Pending> pending;
+  pending.reserve(4096);
+  // Admits the propagated child of `parent` over `nb` (dominance, then the open list).
+  auto admitChild = [&](int parent_id, const Pending& nb) {
+    const Label& cur = labels[static_cast<size_t>(parent_id)];
+    const int entry = cache.child(cur.entry, nb.to);
+    if (entry < 0) return;
+    const belief::Belief& b = cache.belief(entry);
+    Label l{nb.to, parent_id, nb.extra, entry, cur.len + nb.length, 0.0, 0.0, 0.0, false, false, false};
+    const double l_tr = b.cov.trace();
+    l.tr = cur.tr + l_tr;
+    l.g = additiveCost(p.mode, p.weights, l.len, l.tr);
+    l.f = l.g + h(nb.to, TraceFloor::labelFloor(b.cov));
+    if (!(l.f < ub)) return;
+    auto& list = at[static_cast<size_t>(nb.to)];
+    for (const Summary& o : list)
+      if (o.g <= l.g + eps_g && (!sigma_matters || (o.tr <= l_tr + 3 * eps && psdLessEqual(o.cov, b.cov + eps_i))))
+        return;  // dominated
+    bool any_dead = false;
+    for (const Summary& o : list) {
+      if (l.g <= o.g && (!sigma_matters || (l_tr <= o.tr && psdLessEqual(b.cov, o.cov)))) {
+        labels[static_cast<size_t>(o.id)].dead = true;
+        any_dead = true;
+      }
+    }
+    if (any_dead)
+      list.erase(std::remove_if(list.begin(), list.end(),
+                                [&](const Summary& o) { return labels[static_cast<size_t>(o.id)].dead; }),
+                 list.end());
+    if (static_cast<long>(labels.size()) >= p.max_labels) {
+      limit = true;
+      return;
+    }
+    list.push_back({l.g, l_tr, b.cov, static_cast<int>(labels.size())});
+    labels.push_back(l);
+    open.push({l.f, static_cast<int>(labels.size() - 1)});
+  };
+
   while (!open.empty() && !limit) {
-    const auto [f, id] = open.top();
+    const auto [f, code] = open.top();
     open.pop();
-    if (labels[static_cast<size_t>(id)].dead) continue;
     if (!(f < ub)) break;  // only unreachable labels are left
+    if (code < 0) {  // a queued child: propagate it now (unless its parent was dominated meanwhile)
+      const Pending& pc = pending[static_cast<size_t>(-code - 1)];
+      if (!labels[static_cast<size_t>(pc.parent)].dead) admitChild(pc.parent, pc);
+      continue;
+    }
+    const int id = code;
+    if (labels[static_cast<size_t>(id)].dead) continue;
     if (labels[static_cast<size_t>(id)].terminal) {
       SearchOutcome o = build(id);
       if (o.feasible) {
@@ -481,42 +590,8 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
       const double f_lb = additiveCost(p.mode, p.weights, cur.len + nb.length, cur.tr + tr_lb) +
                           h(nb.to, clean ? cur_floor : 0.0);
       if (!(f_lb < ub)) continue;
-      const int entry = cache.child(cur.entry, nb.to);
-      if (entry < 0) continue;
-      const belief::Belief& b = cache.belief(entry);
-      Label l{nb.to, id, nb.extra, entry, cur.len + nb.length, 0.0, 0.0, 0.0, false, false, false};
-      const double l_tr = b.cov.trace();
-      l.tr = cur.tr + l_tr;
-      l.g = additiveCost(p.mode, p.weights, l.len, l.tr);
-      l.f = l.g + h(nb.to, TraceFloor::labelFloor(b.cov));
-      if (!(l.f < ub)) continue;
-      auto& list = at[static_cast<size_t>(nb.to)];
-      bool dominated = false;
-      for (const Summary& o : list) {
-        if (o.g <= l.g + eps_g && (!sigma_matters || (o.tr <= l_tr + 3 * eps && psdLessEqual(o.cov, b.cov + eps_i)))) {
-          dominated = true;
-          break;
-        }
-      }
-      if (dominated) continue;
-      bool any_dead = false;
-      for (const Summary& o : list) {
-        if (l.g <= o.g && (!sigma_matters || (l_tr <= o.tr && psdLessEqual(b.cov, o.cov)))) {
-          labels[static_cast<size_t>(o.id)].dead = true;
-          any_dead = true;
-        }
-      }
-      if (any_dead)
-        list.erase(std::remove_if(list.begin(), list.end(),
-                                  [&](const Summary& o) { return labels[static_cast<size_t>(o.id)].dead; }),
-                   list.end());
-      if (static_cast<long>(labels.size()) >= p.max_labels) {
-        limit = true;
-        break;
-      }
-      list.push_back({l.g, l_tr, b.cov, static_cast<int>(labels.size())});
-      labels.push_back(l);
-      open.push({l.f, static_cast<int>(labels.size() - 1)});
+      pending.push_back({id, nb.to, nb.length, nb.extra});
+      open.push({f_lb, -static_cast<int>(pending.size())});
     }
     for (int k = id; k >= 0; k = labels[static_cast<size_t>(k)].parent) on_path[static_cast<size_t>(labels[static_cast<size_t>(k)].node)] = 0;
   }

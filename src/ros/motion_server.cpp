@@ -114,6 +114,8 @@ bool MotionServer::describe(mptp::DescribeMotion::Request& req, mptp::DescribeMo
   for (const auto& f : (*att)->indirectFunctions()) res.indirect_functions.push_back(f);
   for (const auto& f : (*att)->triggerFunctions()) res.trigger_functions.push_back(f);
   res.initial_context = toMessage((*att)->initialContext());
+  res.moves_compose = (*att)->movesCompose();
+  res.dominance_epsilon = (*att)->beliefDominanceEpsilon();
   return true;
 }
 

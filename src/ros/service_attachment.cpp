@@ -31,6 +31,8 @@ class ServiceAttachment : public task::SemanticAttachment {
     indirect_.insert(d.response.indirect_functions.begin(), d.response.indirect_functions.end());
     triggers_.insert(d.response.trigger_functions.begin(), d.response.trigger_functions.end());
     initial_ = fromMessage(d.response.initial_context);
+    moves_compose_ = d.response.moves_compose;
+    dominance_epsilon_ = d.response.dominance_epsilon;
     return Status::ok();
   }
 
@@ -39,6 +41,8 @@ class ServiceAttachment : public task::SemanticAttachment {
   std::set<std::string> triggerFunctions() const override { return triggers_; }
   Status configure(const YAML::Node&, const std::string&) override { return Status::ok(); }
   task::GeometricContext initialContext() const override { return initial_; }
+  bool movesCompose() const override { return moves_compose_; }
+  double beliefDominanceEpsilon() const override { return dominance_epsilon_; }
 
   Result<task::AttachmentAnswer> evaluate(const task::AttachmentQuery& q, const task::GeometricContext& in) override {
     auto all = evaluateBatch({q}, in);
@@ -91,6 +95,8 @@ class ServiceAttachment : public task::SemanticAttachment {
   std::string service_, cost_mode_, name_;
   std::set<std::string> indirect_, triggers_;
   task::GeometricContext initial_;
+  bool moves_compose_ = false;
+  double dominance_epsilon_ = 0.0;
   mutable ros::ServiceClient client_;
 };
 

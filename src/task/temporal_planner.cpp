@@ -1,4 +1,5 @@
 #include "mptp/task/temporal_planner.h"
+#include "mptp/task/transit_pruning.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -190,6 +191,8 @@ class TemporalPlanner::Impl {
   size_t words_ = 0;
   std::vector<int> indirect_vars_;             ///< var ids of indirect functions
   std::vector<std::string> indirect_names_;    ///< their function names
+  double dominance_epsilon_ = 0.0;             ///< resolved PlannerOptions::dominance_epsilon
+  std::vector<char> disabled_;                 ///< action -> pruned (transit move)
   std::vector<char> metric_only_;              ///< var -> an accumulator: read only by the metric and its own increases
   std::vector<double> metric_coef_;            ///< var -> linear metric coefficient (minimisation sign)
   bool metric_linear_ = true;
@@ -344,6 +347,33 @@ Status TemporalPlanner::Impl::setup() {
         }
       }
   if (!metric_linear_) metric_monotone_ = false;
+
+  dominance_epsilon_ = opt_.dominance_epsilon >= 0 ? opt_.dominance_epsilon
+                       : attachment_ != nullptr ? std::max(0.0, attachment_->beliefDominanceEpsilon())
+                                                : 0.0;
+  // Moves into transit facts (transit_pruning.h), if the module's costs compose.
+  disabled_.assign(task_.actions.size(), 0);
+  if (opt_.prune_transit && attachment_ != nullptr && attachment_->movesCompose() && metric_monotone_) {
+    std::vector<char> ignorable(nv, 0), read(nv, 0);
+    auto mark = [&](const GroundCondition& c) {
+      for (const auto& nc : c.numeric)
+        for (const NumericExpr* e : {&nc.lhs, &nc.rhs})
+          for (int v : e->variables()) read[static_cast<size_t>(v)] = 1;
+    };
+    mark(task_.goal);
+    for (const auto& a : task_.actions) {
+      mark(a.at_start);
+      mark(a.over_all);
+      mark(a.at_end);
+      for (const auto& d : a.duration)
+        for (int v : d.value.variables()) read[static_cast<size_t>(v)] = 1;
+    }
+    for (size_t v = 0; v < nv; ++v)
+      ignorable[v] = metric_only_[v] ||
+                     (task_.variables[v].role == pddl::VariableRole::kTrigger && !read[v]) ? 1 : 0;
+    for (int a : transitMoves(task_, ignorable)) disabled_[static_cast<size_t>(a)] = 1;
+    stats_.transit_pruned = static_cast<long>(std::count(disabled_.begin(), disabled_.end(), 1));
+  }
 
   // Snap footprints for ordering.
   const size_t na = task_.actions.size();
@@ -791,6 +821,7 @@ void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_pt
   std::vector<AttachmentQuery> queries;
   std::vector<int> query_of;
   for (size_t a = 0; a < task_.actions.size(); ++a) {
+    if (disabled_[a]) continue;  // a move into a transit fact (transit_pruning.h)
     PreparedStart p;
     if (!prepareStart(n, static_cast<int>(a), &p)) continue;
     if (defer && task_.actions[a].uses_attachment && attachment_ != nullptr) {
@@ -915,7 +946,8 @@ bool TemporalPlanner::Impl::dominated(
   for (const auto& [g, c] : entries) {
     if (g > n.g + 1e-9) continue;
     Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> so(c.data());
-    const Eigen::Matrix3d d = sn - so;  // must be PSD: the other's covariance is no larger
+    // Must be PSD: the other's covariance is no larger (up to ε·I).
+    const Eigen::Matrix3d d = sn - so + dominance_epsilon_ * Eigen::Matrix3d::Identity();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (d + d.transpose()), Eigen::EigenvaluesOnly);
     if (es.eigenvalues().minCoeff() >= -1e-12) return true;
   }
@@ -1221,8 +1253,13 @@ PlanResult TemporalPlanner::Impl::solve() {
       result.message = out_of_time_ ? "time limit reached: best plan found so far" : "memory limit reached: best plan found so far";
     else if (!metric_monotone_)
       result.message = "best found: the metric is not monotone (negative or non-additive cost changes), so optimality is not claimed";
-    else
-      result.message = "optimal: cost-optimal for this attachment (search space exhausted with an admissible heuristic)";
+    else {
+      std::ostringstream m;
+      m << "optimal: cost-optimal for this attachment (search space exhausted with an admissible heuristic";
+      if (dominance_epsilon_ > 0)
+        m << "; states whose beliefs differ by less than " << dominance_epsilon_ << " m^2 + rad^2 are merged";
+      result.message = m.str() + ")";
+    }
     if (opt_.feasibility == FeasibilityPolicy::kCheckFinal) {
       for (size_t i = 0; i < result.steps.size(); ++i) {
         if (!result.steps[i].feasible) {

@@ -1,6 +1,7 @@
 // mptp_plan DOMAIN PROBLEM [--attachment NAME] [--attachment-config FILE]
 //           [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]
 //           [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]
+//           [--dominance-epsilon E] [--no-transit-pruning]
 //
 // Plans with the POPF-style temporal planner. Prints the plan in the common
 // temporal format (as mptp_validate and VAL read it), then "; cost", then the
@@ -30,6 +31,7 @@ int usage() {
   std::cerr << "usage: mptp_plan DOMAIN PROBLEM [--attachment NAME] [--attachment-config FILE]\n"
                "                 [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]\n"
                "                 [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]\n"
+               "                 [--dominance-epsilon E] [--no-transit-pruning]\n"
                "  --set feasibility=prune|check_final chooses the feasibility policy\n";
   return 3;
 }
@@ -59,7 +61,8 @@ void printStats(const PlanResult& r, std::ostream& os) {
   const auto& s = r.stats;
   os << std::fixed << std::setprecision(3);
   os << "; states expanded " << s.expanded << ", generated " << s.generated << ", duplicates " << s.duplicates
-     << ", dominated " << s.dominated << ", infeasible pruned " << s.infeasible_pruned << "\n";
+     << ", dominated " << s.dominated << ", infeasible pruned " << s.infeasible_pruned
+     << ", transit moves pruned " << s.transit_pruned << "\n";
   os << "; attachment calls " << s.attachment_calls << " (" << s.attachment_seconds << " s), heuristic evaluations "
      << s.heuristic_evaluations << "\n";
   os << "; first plan " << s.first_plan_seconds << " s, total time " << s.total_seconds << " s, peak memory "
@@ -98,7 +101,7 @@ void writeJson(const PlanResult& r, const std::string& path) {
     o << (i ? ", " : "") << "{\"time\": " << r.improvements[i].first << ", \"cost\": " << r.improvements[i].second << "}";
   o << "],\n  \"statistics\": {\"expanded\": " << st.expanded << ", \"generated\": " << st.generated
     << ", \"duplicates\": " << st.duplicates << ", \"dominated\": " << st.dominated
-    << ", \"infeasible_pruned\": " << st.infeasible_pruned << ", \"attachment_calls\": " << st.attachment_calls
+    << ", \"infeasible_pruned\": " << st.infeasible_pruned << ", \"transit_pruned\": " << st.transit_pruned << ", \"attachment_calls\": " << st.attachment_calls
     << ", \"attachment_seconds\": " << st.attachment_seconds << ", \"heuristic_evaluations\": "
     << st.heuristic_evaluations << ", \"first_plan_seconds\": " << st.first_plan_seconds
     << ", \"total_seconds\": " << st.total_seconds << ", \"peak_memory_mb\": " << st.peak_memory_mb << "}\n}\n";
@@ -149,6 +152,11 @@ int main(int argc, char** argv) {
       else if (v == "hmax") options.heuristic = mptp::task::HeuristicKind::kHmax;
       else if (v == "blind") options.heuristic = mptp::task::HeuristicKind::kBlind;
       else return inputError("--heuristic expects lmcut, hmax or blind, found '" + v + "'");
+    } else if (a == "--dominance-epsilon") {
+      if (!value(&v) || !parseNumber(v, &options.dominance_epsilon) || !(options.dominance_epsilon >= 0))
+        return inputError("--dominance-epsilon expects a number >= 0, found '" + v + "'");
+    } else if (a == "--no-transit-pruning") {
+      options.prune_transit = false;
     } else if (a == "--no-dominance") {
       options.dominance = false;
     } else if (a == "-h" || a == "--help") {

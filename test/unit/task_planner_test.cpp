@@ -18,6 +18,7 @@
 #include "mptp/task/plan_validator.h"
 #include "mptp/task/table_attachment.h"
 #include "mptp/task/temporal_planner.h"
+#include "mptp/task/transit_pruning.h"
 
 using namespace mptp;
 using task::PlannerOptions;
@@ -468,4 +469,89 @@ TEST(TemporalPlanner, CorridorWithDoorsValidates) {
     EXPECT_TRUE(s.validated) << s.validation;
     EXPECT_NEAR(s.validated_metric, s.result.cost, 1e-6);
   }
+}
+
+// ---------------------------------------------------------------------------
+// Transit pruning (transit_pruning.h)
+// ---------------------------------------------------------------------------
+
+namespace {
+
+/// The office table, claiming that its move costs compose.
+class ComposingTable : public task::TableAttachment {
+ public:
+  bool movesCompose() const override { return true; }
+};
+
+}  // namespace
+
+TEST(TransitPruning, PrunesExactlyTheMovesIntoCubiclesWithoutADocument) {
+  const std::vector<std::string> docs = {"c1", "c4", "c9"};
+  auto domain = pddl::parseDomain(readFile(kRoot + "/pddl/office/domain.pddl"), "domain.pddl");
+  ASSERT_TRUE(domain.isOk());
+  auto problem = pddl::parseProblem(officeProblem(docs), "problem.pddl", *domain);
+  ASSERT_TRUE(problem.isOk());
+  pddl::GroundingOptions gopt;
+  gopt.indirect_functions = {"external", "bound"};
+  gopt.trigger_functions = {"triggered"};
+  auto gt = pddl::ground(*domain, *problem, gopt);
+  ASSERT_TRUE(gt.isOk());
+  std::vector<char> ignorable(gt->variables.size(), 0);
+  for (size_t v = 0; v < gt->variables.size(); ++v) {
+    const std::string& f = gt->variables[v].function;
+    ignorable[v] = f == "triggered" || f == "act-cost" || f == "goal-trace";
+  }
+  std::set<std::string> pruned;
+  for (int a : task::transitMoves(*gt, ignorable)) pruned.insert(gt->actions[static_cast<size_t>(a)].toString());
+  // Expected: every goto_region into a cubicle with nothing to collect, except
+  // from the lift (its only way on, goto_lift back to the lift, has no bypass).
+  std::set<std::string> expected;
+  const std::vector<std::string> from = {"s", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"};
+  for (int i = 1; i <= 9; ++i) {
+    const std::string c = "c" + std::to_string(i);
+    if (std::count(docs.begin(), docs.end(), c)) continue;
+    for (const auto& x : from)
+      if (x != c) expected.insert("(goto_region r " + x + " " + c + ")");
+  }
+  EXPECT_EQ(pruned, expected);
+  // A fact that something needs to hold (collect's over-all robot_in) is no transit fact.
+  for (const auto& d : docs)
+    for (const auto& name : pruned) EXPECT_EQ(name.find(" " + d + ")"), std::string::npos) << name;
+}
+
+TEST(TransitPruning, ComposingCostsKeepThePlanOptimalWithFewerExpansions) {
+  ComposingTable table;
+  const std::string path = kRoot + "/pddl/office/tables/office.yaml";
+  ASSERT_TRUE(table.configure(YAML::LoadFile(path), path).isOk());
+  // The assumption the pruning rests on: the table obeys the triangle inequality.
+  const std::vector<std::string> regions = {"s", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8", "c9"};
+  for (const auto& a : regions)
+    for (const auto& b : regions)
+      for (const auto& c : regions) {
+        if (a == b || b == c || a == c) continue;
+        ASSERT_LE(*table.cost(a, c), *table.cost(a, b) + *table.cost(b, c) + 1e-9) << a << " " << b << " " << c;
+      }
+  const std::string domain = readFile(kRoot + "/pddl/office/domain.pddl");
+  for (const auto& cubicles : std::vector<std::vector<std::string>>{{"c1", "c9"}, {"c2", "c3", "c4", "c5", "c7"}}) {
+    const double expected = bruteForce(table, cubicles);
+    PlannerOptions with, without;
+    without.prune_transit = false;
+    Solved a = solve(domain, officeProblem(cubicles), &table, with);
+    Solved b = solve(domain, officeProblem(cubicles), &table, without);
+    ASSERT_EQ(a.result.status, PlanStatus::kOptimal) << a.result.message;
+    ASSERT_EQ(b.result.status, PlanStatus::kOptimal) << b.result.message;
+    EXPECT_GT(a.result.stats.transit_pruned, 0);
+    EXPECT_EQ(b.result.stats.transit_pruned, 0);
+    EXPECT_NEAR(a.result.cost, expected, 1e-6);
+    EXPECT_NEAR(b.result.cost, expected, 1e-6);
+    EXPECT_LT(a.result.stats.generated, b.result.stats.generated);
+    EXPECT_TRUE(a.validated) << a.validation;
+  }
+}
+
+TEST(TransitPruning, OffForAModuleThatDoesNotClaimComposition) {
+  auto table = officeTable();
+  Solved s = solve(readFile(kRoot + "/pddl/office/domain.pddl"), officeProblem({"c1", "c9"}), table.get());
+  ASSERT_EQ(s.result.status, PlanStatus::kOptimal) << s.result.message;
+  EXPECT_EQ(s.result.stats.transit_pruned, 0);
 }

@@ -18,6 +18,7 @@ constexpr double kTwoPi = 2.0 * kPi;
 
 /// @brief Wraps an angle to (-pi, pi]. Non-finite input is returned unchanged.
 inline double wrapAngle(double a) {
+  if (a > -kPi && a <= kPi) return a;  // already wrapped: remainder() would return it unchanged
   if (!std::isfinite(a)) return a;
   a = std::remainder(a, kTwoPi);  // [-pi, pi]
   if (a <= -kPi) a += kTwoPi;

@@ -43,6 +43,8 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
                                           const task::GeometricContext& in) override;
   std::map<std::string, double> lowerBound(const task::AttachmentQuery& query) const override;
   task::GeometricContext initialContext() const override;
+  bool movesCompose() const override { return prm_ && prm_->options().moves_compose; }
+  double beliefDominanceEpsilon() const override { return prm_ ? prm_->options().dominance_epsilon : 0.0; }
 
   /// @brief The module (configure() must have succeeded).
   BeliefPrm& module() { return *prm_; }

@@ -38,6 +38,7 @@ struct BeliefPrmOptions {
   double dominance_epsilon = 0.01;                    ///< [m² + rad²], see SearchProblem
   long max_greedy_steps = 0;                          ///< 0: the number of roadmap nodes
   bool memoise = true;
+  bool moves_compose = true;                          ///< SemanticAttachment::movesCompose (see belief_prm.yaml)
 };
 
 /**

@@ -115,6 +115,16 @@ class SemanticAttachment {
   /// @brief The context of the initial state (e.g. the robot's start node and
   ///        belief); empty by default.
   virtual GeometricContext initialContext() const { return GeometricContext(); }
+  /// @brief True if a direct move never costs more than a detour through an
+  ///        intermediate region and is feasible whenever the detour is (the
+  ///        triangle inequality of the module's move costs); the planner then
+  ///        skips moves into regions where nothing but leaving can happen
+  ///        (transit_pruning.h). False by default.
+  virtual bool movesCompose() const { return false; }
+  /// @brief Beliefs (covariances) that differ by less than this in the PSD
+  ///        order [m² + rad²] are alike for the module's costs; the planner's
+  ///        default state-dominance tolerance. 0 by default.
+  virtual double beliefDominanceEpsilon() const { return 0.0; }
   /// @brief Context-free lower bounds on the indirect values (for heuristics);
   ///        must never overestimate what evaluate() can return.
   virtual std::map<std::string, double> lowerBound(const AttachmentQuery& query) const = 0;

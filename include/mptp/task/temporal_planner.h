@@ -58,6 +58,17 @@ struct PlannerOptions {
   double epsilon = 0.01;          ///< [s] separation of dependent happenings
   FeasibilityPolicy feasibility = FeasibilityPolicy::kPrune;
   bool dominance = true;          ///< covariance dominance pruning
+  /// Dominance tolerance ε [m² + rad²]: a state is pruned by one with the same
+  /// facts, roadmap node and edits, no larger g and Σ_other ⪯ Σ + ε·I.
+  /// 0 = exact PSD dominance; ε > 0 merges states whose beliefs differ by less
+  /// than ε (the plan is then optimal up to the future cost of that
+  /// difference, and the status message says so). < 0: the attachment's
+  /// SemanticAttachment::beliefDominanceEpsilon (the belief-PRM's own
+  /// dominance_epsilon, so one ε means "alike" at both levels).
+  double dominance_epsilon = -1.0;
+  /// Skip ground moves into transit facts (transit_pruning.h) when the
+  /// attachment says its move costs compose (SemanticAttachment::movesCompose).
+  bool prune_transit = true;
   HeuristicKind heuristic = HeuristicKind::kLmCut;  ///< admissible heuristic of A* / the bound
   double anytime_weight = 2.0;    ///< weight of the anytime phase's weighted A*
   /// A*: call the attachment for a successor only when it is popped (its key
@@ -93,6 +104,7 @@ struct SearchStats {
   long duplicates = 0;
   long dominated = 0;
   long infeasible_pruned = 0;
+  long transit_pruned = 0;  ///< ground moves into transit facts skipped (transit_pruning.h)
   long stn_rejected = 0;
   long heuristic_evaluations = 0;
   long attachment_calls = 0;
