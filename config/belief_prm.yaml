@@ -24,9 +24,10 @@ max_neighbours: 15
 door_approach: 0.6
 # [m] clearance beyond the robot's radius (0.18 m) that samples and edges
 # keep from walls, so that paths followed on an uncertain estimate do not graze
-# them. Default 0 (as the paper); 0.05-0.1 removes edges the greedy search
-# (Algorithm 2) then misses, so it is not yet the default.
-clearance_margin: 0.0
+# them. With 0 (the paper's roadmap) half of the Monte Carlo runs graze a wall
+# whatever the cost mode; 0.1 still passes the 1 m corridor doors (0.56 m
+# needed) and the 2 m cubicle doorways. Default 0.1.
+clearance_margin: 0.1
 # [-] seed of the roadmap sampler. Default 1.
 seed: 1
 

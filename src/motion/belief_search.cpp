@@ -60,81 +60,99 @@ BeliefSearch::BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propa
     : roadmap_(roadmap),
       propagator_(propagator),
       visibility_(visibility),
-      floor_(std::make_unique<TraceFloor>(roadmap, propagator)) {}
+      floor_(std::make_unique<TraceFloor>(roadmap, propagator)),
+      storage_(std::make_unique<CacheStorage>()) {}
+
+BeliefSearch::~BeliefSearch() = default;
 
 /// Beliefs of path prefixes from the start of one query: entry 0 is the start;
 /// child(parent, node) propagates entry `parent` onto `node` once. A prefix's
 /// belief depends only on the prefix (the simulated observations are keyed by
 /// node), so sharing it is bit-identical to propagating it again.
-struct BeliefSearch::PrefixCache {
+namespace {
+/// A best-first label: a path prefix from the start, with its costs.
+struct SearchLabel {
+  int node;
+  int parent;
+  int extra;  ///< extra edge used to arrive, -1 static
+  int entry;  ///< prefix-cache entry with the belief
+  double len, tr, g, f;
+  bool terminal;
+  bool dead;
+  bool opened;  ///< expanded once
+};
+/// Per-node copy of what dominance needs, contiguous for the scans.
+struct LabelSummary {
+  double g, tr;
+  Eigen::Matrix3d cov;
+  int id;
+};
+/// A child queued at its lower bound, propagated when popped.
+struct PendingChild {
+  int parent;
+  int to;
+  double length;
+  int extra;
+};
+using OpenEntry = std::pair<double, int>;  ///< (key, label id >= 0 or -(pending index + 1))
+}  // namespace
+
+/// Storage of the searches, kept between queries so that a query does not
+/// allocate (and page-fault) its tables afresh.
+struct BeliefSearch::CacheStorage {
+  std::vector<SearchLabel> labels;
+  std::vector<PendingChild> pending;
+  std::vector<std::vector<LabelSummary>> at;  ///< per node; only `touched` ones are non-empty
+  std::vector<int> touched;
+  std::vector<OpenEntry> open;
+  std::vector<char> is_goal, on_path;
+  /// A prefix: its belief, last node, and its first child / next sibling in
+  /// the prefix tree (-1: none); `failed` marks a propagation that failed.
   struct Entry {
     belief::Belief b;
     int node;
+    int first_child = -1;
+    int next_sibling = -1;
+    bool failed = false;
   };
+  std::vector<Entry> entries;
+};
+
+/// Beliefs of path prefixes from the start of one query, as a tree: entry 0 is
+/// the start; child(parent, node) propagates entry `parent` onto `node` once
+/// (later calls find it among the parent's children). A prefix's belief
+/// depends only on the prefix (the simulated observations are keyed by node),
+/// so sharing it is bit-identical to propagating it again.
+struct BeliefSearch::PrefixCache {
+  using Entry = CacheStorage::Entry;
   const BeliefSearch& search;
   const SearchProblem& p;
-  std::vector<Entry> entries;
-  /// (parent, node) -> entry (-1 if it failed): open addressing, linear
-  /// probing, power-of-two capacity, at most half full.
-  std::vector<std::uint64_t> keys;
-  std::vector<int> values;
-  size_t used = 0;
+  std::vector<Entry>& entries;
   PropagationCounters counters;
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
 
-  PrefixCache(const BeliefSearch& s, const SearchProblem& problem) : search(s), p(problem) {
-    entries.reserve(1024);
+  PrefixCache(const BeliefSearch& s, const SearchProblem& problem)
+      : search(s), p(problem), entries(s.storage_->entries) {
+    entries.clear();
     entries.push_back({problem.start_belief, problem.start_node});
-    keys.assign(2048, kEmpty);
-    values.assign(2048, -1);
   }
-  static size_t slot(std::uint64_t key, size_t mask) {
-    key ^= key >> 29;
-    key *= 0xbf58476d1ce4e5b9ULL;
-    key ^= key >> 32;
-    return static_cast<size_t>(key) & mask;
-  }
-  void grow() {
-    std::vector<std::uint64_t> old_keys(keys.size() * 2, kEmpty);
-    std::vector<int> old_values(values.size() * 2, -1);
-    old_keys.swap(keys);
-    old_values.swap(values);
-    const size_t mask = keys.size() - 1;
-    for (size_t i = 0; i < old_keys.size(); ++i) {
-      if (old_keys[i] == kEmpty) continue;
-      size_t j = slot(old_keys[i], mask);
-      while (keys[j] != kEmpty) j = (j + 1) & mask;
-      keys[j] = old_keys[i];
-      values[j] = old_values[i];
-    }
-  }
+  /// The entry of `parent` extended by `node`, or -1 if the propagation fails.
   int child(int parent, int node) {
-    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(parent)) << 32) |
-                              static_cast<std::uint32_t>(node);
-    size_t mask = keys.size() - 1;
-    size_t j = slot(key, mask);
-    while (keys[j] != kEmpty) {
-      if (keys[j] == key) return values[j];
-      j = (j + 1) & mask;
-    }
+    for (int c = entries[static_cast<size_t>(parent)].first_child; c >= 0;
+         c = entries[static_cast<size_t>(c)].next_sibling)
+      if (entries[static_cast<size_t>(c)].node == node) return entries[static_cast<size_t>(c)].failed ? -1 : c;
     auto b = search.propagator_.propagateEdge(entries[static_cast<size_t>(parent)].b, search.roadmap_.node(node).pose,
                                               node, search.visibility_.observable(node, p.open_doors), p.noise_seed,
                                               &counters);
-    int id = -1;
-    if (b) {
-      id = static_cast<int>(entries.size());
-      entries.push_back({std::move(b).value(), node});
-    }
-    if (2 * (used + 1) > keys.size()) {
-      grow();
-      mask = keys.size() - 1;
-      j = slot(key, mask);
-      while (keys[j] != kEmpty) j = (j + 1) & mask;
-    }
-    keys[j] = key;
-    values[j] = id;
-    ++used;
-    return id;
+    const int id = static_cast<int>(entries.size());
+    Entry e;
+    e.node = node;
+    e.next_sibling = entries[static_cast<size_t>(parent)].first_child;
+    const bool ok = b.isOk();
+    if (ok) e.b = std::move(b).value();
+    e.failed = !ok;
+    entries.push_back(std::move(e));
+    entries[static_cast<size_t>(parent)].first_child = id;
+    return ok ? id : -1;
   }
   const belief::Belief& belief(int id) const { return entries[static_cast<size_t>(id)].b; }
 };
@@ -253,9 +271,12 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
   const auto& goal_pose = roadmap_.node(goal).pose;
   std::vector<char> visited(roadmap_.nodes().size(), 0);
   std::vector<int> path{0};  // prefix-cache entries
-  std::vector<std::string> doors;
+  std::vector<int> path_extra{-1};  // extra edge used to reach each path entry
+  std::vector<double> path_len{0.0};  // length of the edge to each path entry
   visited[static_cast<size_t>(p.start_node)] = 1;
-  const long max_steps = p.max_greedy_steps > 0 ? p.max_greedy_steps : static_cast<long>(roadmap_.nodes().size());
+  // Every node is entered at most once and left back at most once.
+  const long max_steps =
+      p.max_greedy_steps > 0 ? p.max_greedy_steps : 2 * static_cast<long>(roadmap_.nodes().size());
   // Where the step cost does not depend on Σ only the chosen neighbour is propagated.
   const bool trace_free = p.mode == CostMode::kPetlon || p.mode == CostMode::kEuclidean;
   bool reached = p.start_node == goal;
@@ -320,17 +341,30 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
       }
     }
     if (best_id < 0) {
-      out.reason = "greedy: dead end at node " + std::to_string(cur) + " toward goal node " + std::to_string(goal);
-      return out;
+      // Dead end (every neighbour visited): back up to the previous node,
+      // which then takes its next best unvisited neighbour (depth first).
+      if (path.size() <= 1) {
+        out.reason = "greedy: no path toward goal node " + std::to_string(goal) + " (every branch is a dead end)";
+        return out;
+      }
+      ++out.labels_expanded;
+      len -= path_len.back();
+      tr -= cache->belief(path.back()).cov.trace();
+      path.pop_back();
+      path_extra.pop_back();
+      path_len.pop_back();
+      continue;
     }
     ++out.labels_expanded;
     const int best_node = cache->entries[static_cast<size_t>(best_id)].node;
     const belief::Belief& bb = cache->belief(best_id);
+    double step_len = 0;
     for (const auto& nb : nbs)
       if (nb.to == best_node && nb.extra == best_extra) {
-        len += nb.length;
+        step_len = nb.length;
         break;
       }
+    len += step_len;
     tr += bb.cov.trace();
     if (std::isfinite(ub) && !(additiveCost(p.mode, p.weights, len, tr) +
                                    table.h(best_node, TraceFloor::labelFloor(bb.cov)) + min_terminal <
@@ -339,19 +373,20 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
       return out;
     }
     visited[static_cast<size_t>(best_node)] = 1;
-    if (best_extra >= 0) doors.push_back(p.extra_edges[static_cast<size_t>(best_extra)].door);
     reached = best_node == goal;
     path.push_back(best_id);
+    path_extra.push_back(best_extra);
+    path_len.push_back(step_len);
   }
   if (!reached) {
     out.reason = "greedy: step limit reached toward goal node " + std::to_string(goal);
     return out;
   }
-  for (int id : path) {
-    const auto& e = cache->entries[static_cast<size_t>(id)];
+  for (size_t i = 0; i < path.size(); ++i) {
+    const auto& e = cache->entries[static_cast<size_t>(path[i])];
     out.path.push_back({e.node, roadmap_.node(e.node).pose, e.b});
+    if (path_extra[i] >= 0) out.doors_traversed.push_back(p.extra_edges[static_cast<size_t>(path_extra[i])].door);
   }
-  out.doors_traversed = std::move(doors);
   finish(p, &out);
   return out;
 }
@@ -431,7 +466,9 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
   }
   PrefixCache cache(*this, p);
   const size_t n = roadmap_.nodes().size();
-  std::vector<char> is_goal(n, 0);
+  if (storage_->is_goal.size() != n) storage_->is_goal.assign(n, 0);
+  if (storage_->on_path.size() != n) storage_->on_path.assign(n, 0);
+  std::vector<char>& is_goal = storage_->is_goal;  // reset before returning
   for (int g : p.goal_nodes) is_goal[static_cast<size_t>(g)] = 1;
   const auto& start_pose = roadmap_.node(p.start_node).pose;
 
@@ -445,36 +482,47 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
   const TraceFloor& floor = *floor_;
   auto h = [&](int node, double label_floor) { return table.h(node, label_floor) + min_terminal; };
 
-  struct Label {
-    int node;
-    int parent;
-    int extra;  ///< extra edge used to arrive, -1 static
-    int entry;  ///< prefix-cache entry with the belief
-    double len, tr, g, f;
-    bool terminal;
-    bool dead;
-    bool opened;  ///< expanded once
-  };
-  /// Per-node copy of what dominance needs, contiguous for the scans.
-  struct Summary {
-    double g, tr;
-    Eigen::Matrix3d cov;
-    int id;
-  };
+  using Label = SearchLabel;
+  using Summary = LabelSummary;
+  using Pending = PendingChild;
   const double eps = std::max(0.0, p.dominance_epsilon);
   const Eigen::Matrix3d eps_i = eps * Eigen::Matrix3d::Identity();
   const double eps_g = p.mode == CostMode::kPetlon ? 0.0 : p.weights.msigma * eps;
-  std::vector<Label> labels;
-  labels.reserve(4096);
-  std::vector<std::vector<Summary>> at(n);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  // Buffers kept between queries (CacheStorage); cleared here, capacity kept.
+  CacheStorage& st = *storage_;
+  std::vector<Label>& labels = st.labels;
+  labels.clear();
+  if (st.at.size() != n) st.at.assign(n, {});
+  for (int v : st.touched) st.at[static_cast<size_t>(v)].clear();
+  st.touched.clear();
+  std::vector<std::vector<Summary>>& at = st.at;
+  auto atList = [&](int node) -> std::vector<Summary>& {
+    auto& l = at[static_cast<size_t>(node)];
+    if (l.empty()) st.touched.push_back(node);
+    return l;
+  };
+  using Entry = OpenEntry;
+  std::vector<Entry>& heap = st.open;
+  heap.clear();
+  struct Open {
+    std::vector<Entry>& h;
+    bool empty() const { return h.empty(); }
+    const Entry& top() const { return h.front(); }
+    void push(const Entry& e) {
+      h.push_back(e);
+      std::push_heap(h.begin(), h.end(), std::greater<Entry>());
+    }
+    void pop() {
+      std::pop_heap(h.begin(), h.end(), std::greater<Entry>());
+      h.pop_back();
+    }
+  } open{heap};
   // No incumbent bound inside the search: greedy runs afterwards, pruned by the answer.
   const double ub = std::numeric_limits<double>::infinity();
 
   labels.push_back({p.start_node, -1, -1, 0, 0.0, 0.0, 0.0,
                     h(p.start_node, TraceFloor::labelFloor(p.start_belief.cov)), false, false, false});
-  at[static_cast<size_t>(p.start_node)].push_back({0.0, p.start_belief.cov.trace(), p.start_belief.cov, 0});
+  atList(p.start_node).push_back({0.0, p.start_belief.cov.trace(), p.start_belief.cov, 0});
   open.push({labels[0].f, 0});
 
   SearchOutcome best;  // best terminal found by this search
@@ -496,19 +544,13 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     finish(p, &o);
     return o;
   };
-  std::vector<char> on_path(n, 0);
+  std::vector<char>& on_path = storage_->on_path;  // all 0 between expansions
   std::vector<Neighbour> nbs;
 
   // A child is queued at its lower bound f_lb and propagated only when popped
   // (lazy expansion): children that the search never reaches cost no EKF step.
-  struct Pending {
-    int parent;
-    int to;
-    double length;
-    int extra;
-  };
-  std::vector<Pending> pending;
-  pending.reserve(4096);
+  std::vector<Pending>& pending = st.pending;
+  pending.clear();
   // Admits the propagated child of `parent` over `nb` (dominance, then the open list).
   auto admitChild = [&](int parent_id, const Pending& nb) {
     const Label& cur = labels[static_cast<size_t>(parent_id)];
@@ -521,7 +563,7 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     l.g = additiveCost(p.mode, p.weights, l.len, l.tr);
     l.f = l.g + h(nb.to, TraceFloor::labelFloor(b.cov));
     if (!(l.f < ub)) return;
-    auto& list = at[static_cast<size_t>(nb.to)];
+    auto& list = atList(nb.to);
     for (const Summary& o : list)
       if (o.g <= l.g + eps_g && (!sigma_matters || (o.tr <= l_tr + 3 * eps && psdLessEqual(o.cov, b.cov + eps_i))))
         return;  // dominated
@@ -596,6 +638,7 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     for (int k = id; k >= 0; k = labels[static_cast<size_t>(k)].parent) on_path[static_cast<size_t>(labels[static_cast<size_t>(k)].node)] = 0;
   }
 
+  for (int g : p.goal_nodes) is_goal[static_cast<size_t>(g)] = 0;
   // Greedy (the paper's Algorithm 2) as a floor on the answer's quality: a run
   // that provably cannot beat the best-first answer is abandoned early.
   SearchOutcome incumbent = greedyWith(p, &cache, best.found && best.feasible ? best.cost : std::numeric_limits<double>::infinity());

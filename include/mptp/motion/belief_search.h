@@ -8,9 +8,11 @@
  *  - greedy(): the paper's Algorithm 2, run toward every goal instantiation as
  *    Algorithm 1 does: at each node all neighbours are propagated and the one
  *    with the least c = (mode's step cost) + MG·cG is taken; a neighbour already
- *    on the path is never taken (the next best is, paper §IV-C); with no
- *    unvisited neighbour the run ends in a dead end. The cheapest feasible of
- *    the runs is returned.
+ *    on the path is never taken (the next best is, paper §IV-C). Where every
+ *    neighbour has been visited (a dead end, where the paper's run fails) the
+ *    run backs up to the previous node and takes its next best unvisited
+ *    neighbour (depth first), so a run fails only if no path to its goal is
+ *    left. The cheapest feasible of the runs is returned.
  *  - bestFirst(): a label-setting best-first search over (node, belief),
  *    ordered by f = g + h with the admissible h of cost_to_go.h: a reverse
  *    Dijkstra over the roadmap (and the context's extra edges) with edge cost
@@ -30,9 +32,11 @@
  *    Where neither cost nor feasibility depends on Σ (PETLON, η unchecked)
  *    dominance is on g alone, i.e. plain A*. Otherwise greedy runs after the
  *    label search and the better answer is returned, so on the same roadmap and
- *    observations best_first is never costlier than greedy; a greedy run that
- *    provably cannot be strictly cheaper than the label search's answer
- *    (prefix cost + h >= it) is abandoned, which leaves the minimum unchanged. Labels never revisit a node of
+ *    observations best_first is never costlier than greedy; a greedy run whose
+ *    current prefix provably cannot be strictly cheaper than the label
+ *    search's answer (prefix cost + h >= it) is abandoned, which leaves the
+ *    minimum unchanged unless that run would have backed up past the prefix
+ *    (a dead end below it) and then found a cheaper path elsewhere. Labels never revisit a node of
  *    their own path. Bounded by max_labels.
  * Feasibility (paper, Algorithm 1 and §IV-C): with enforce_eta a goal whose
  * trace exceeds η is infeasible; the cheapest feasible answer wins, and only if
@@ -121,6 +125,7 @@ bool psdLessEqual(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 class BeliefSearch {
  public:
   BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propagator, NodeVisibility& visibility);
+  ~BeliefSearch();
 
   /// @brief Algorithm 2 toward every goal node; the best run.
   SearchOutcome greedy(const SearchProblem& problem) const;
@@ -154,6 +159,8 @@ class BeliefSearch {
     int extra;  ///< index into extra_edges, or -1 for a static edge
   };
   struct PrefixCache;
+  struct CacheStorage;
+  std::unique_ptr<CacheStorage> storage_;  ///< reused by every query (not thread-safe)
   std::vector<Neighbour> neighbours(const SearchProblem& p, int node) const;
   void neighbours(const SearchProblem& p, int node, std::vector<Neighbour>* out) const;
   /// One greedy run; abandoned (not found) once its cost provably reaches `ub`.
