@@ -132,8 +132,28 @@ int main(int argc, char** argv) {
     return 3;
   }
 
+  // Warm-up, untimed: the process's one-time costs (shared libraries' lazy
+  // binding, first page faults of the allocator's arenas, the map image's
+  // first read) would otherwise land on whichever cell runs first.
+  {
+    auto warm = mptp::task::makeAttachment("belief_prm", root + "/config/belief_prm.yaml",
+                                           {"world_file=" + world, "density=1", "cost_mode=mptp"});
+    auto problem = mptp::pddl::loadProblem(root + "/pddl/office/problems/office_c2.pddl", *domain);
+    if (warm && problem) {
+      mptp::pddl::GroundingOptions gopt;
+      gopt.indirect_functions = (*warm)->indirectFunctions();
+      gopt.trigger_functions = (*warm)->triggerFunctions();
+      if (auto task = mptp::pddl::ground(*domain, *problem, gopt)) {
+        mptp::task::PlannerOptions options;
+        options.initial_context = (*warm)->initialContext();
+        mptp::task::TemporalPlanner planner(*task, warm->get(), options);
+        (void)planner.solve();
+      }
+    }
+  }
+
   std::printf("Table 1 on world %s, %d seed(s), time limit %.0f s per run (times: medians in s; "
-              "'total' includes building the roadmap, 'plan' does not)\n",
+              "'total' includes building the roadmap, 'plan' does not; after one untimed warm-up run)\n",
               world.c_str(), seeds, time_limit);
   std::printf("%-6s %-4s %-2s | %8s %8s %9s %7s | %8s %8s %8s | %3s %3s | %6s %6s %9s %6s %6s %7s\n", "mode", "d",
               "c", "total", "plan", "cost", "no-plan", "paper_t", "paper_c", "speedup", "TO", "ok", "nodes",

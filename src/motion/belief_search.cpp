@@ -93,6 +93,8 @@ struct PendingChild {
   int to;
   double length;
   int extra;
+  double f_lb;  ///< its key
+  int last;     ///< index of the last child of the same expansion (children are sorted by f_lb)
 };
 using OpenEntry = std::pair<double, int>;  ///< (key, label id >= 0 or -(pending index + 1))
 }  // namespace
@@ -140,6 +142,11 @@ struct BeliefSearch::PrefixCache {
     for (int c = entries[static_cast<size_t>(parent)].first_child; c >= 0;
          c = entries[static_cast<size_t>(c)].next_sibling)
       if (entries[static_cast<size_t>(c)].node == node) return entries[static_cast<size_t>(c)].failed ? -1 : c;
+    return newChild(parent, node);
+  }
+  /// child() for a (parent, node) never asked before (the label search asks
+  /// each once): skips the lookup.
+  int newChild(int parent, int node) {
     auto b = search.propagator_.propagateEdge(entries[static_cast<size_t>(parent)].b, search.roadmap_.node(node).pose,
                                               node, search.visibility_.observable(node, p.open_doors), p.noise_seed,
                                               &counters);
@@ -554,7 +561,7 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
   // Admits the propagated child of `parent` over `nb` (dominance, then the open list).
   auto admitChild = [&](int parent_id, const Pending& nb) {
     const Label& cur = labels[static_cast<size_t>(parent_id)];
-    const int entry = cache.child(cur.entry, nb.to);
+    const int entry = cache.newChild(cur.entry, nb.to);  // each (label, neighbour) is queued once
     if (entry < 0) return;
     const belief::Belief& b = cache.belief(entry);
     Label l{nb.to, parent_id, nb.extra, entry, cur.len + nb.length, 0.0, 0.0, 0.0, false, false, false};
@@ -592,8 +599,11 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     open.pop();
     if (!(f < ub)) break;  // only unreachable labels are left
     if (code < 0) {  // a queued child: propagate it now (unless its parent was dominated meanwhile)
-      const Pending& pc = pending[static_cast<size_t>(-code - 1)];
-      if (!labels[static_cast<size_t>(pc.parent)].dead) admitChild(pc.parent, pc);
+      const int k = -code - 1;
+      const Pending pc = pending[static_cast<size_t>(k)];
+      if (labels[static_cast<size_t>(pc.parent)].dead) continue;  // and so are its later siblings
+      if (k < pc.last) open.push({pending[static_cast<size_t>(k) + 1].f_lb, -(k + 1) - 1});
+      admitChild(pc.parent, pc);
       continue;
     }
     const int id = code;
@@ -624,6 +634,10 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     for (int k = id; k >= 0; k = labels[static_cast<size_t>(k)].parent) on_path[static_cast<size_t>(labels[static_cast<size_t>(k)].node)] = 1;
     const double cur_floor = TraceFloor::labelFloor(cache.belief(cur.entry).cov);
     neighbours(p, cur.node, &nbs);
+    // The children, sorted by f_lb; only the first is queued, each popped
+    // child queues its next sibling (partial expansion: the open list holds
+    // one entry per expansion instead of one per child).
+    const size_t first = pending.size();
     for (const auto& nb : nbs) {
       if (on_path[static_cast<size_t>(nb.to)]) continue;
       // f lower bound before propagating: a landmark-free child keeps at least the floor.
@@ -632,8 +646,14 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
       const double f_lb = additiveCost(p.mode, p.weights, cur.len + nb.length, cur.tr + tr_lb) +
                           h(nb.to, clean ? cur_floor : 0.0);
       if (!(f_lb < ub)) continue;
-      pending.push_back({id, nb.to, nb.length, nb.extra});
-      open.push({f_lb, -static_cast<int>(pending.size())});
+      pending.push_back({id, nb.to, nb.length, nb.extra, f_lb, 0});
+    }
+    if (pending.size() > first) {
+      std::stable_sort(pending.begin() + static_cast<std::ptrdiff_t>(first), pending.end(),
+                       [](const Pending& a, const Pending& b) { return a.f_lb < b.f_lb; });
+      const int last = static_cast<int>(pending.size()) - 1;
+      for (size_t k = first; k < pending.size(); ++k) pending[k].last = last;
+      open.push({pending[first].f_lb, -static_cast<int>(first) - 1});
     }
     for (int k = id; k >= 0; k = labels[static_cast<size_t>(k)].parent) on_path[static_cast<size_t>(labels[static_cast<size_t>(k)].node)] = 0;
   }
