@@ -43,12 +43,13 @@ search: best_first
 # exact PSD dominance, which is intractable on the office roadmaps (tiny
 # covariance differences leave almost every label incomparable: 100k labels
 # were not enough for s->c3); 0.01 (0.1 m of standard deviation) answers in
-# tens of ms. The answer is still never costlier than greedy's. The task
+# tens of ms, 0.02 (0.14 m) needs a third fewer EKF steps for office c = 6
+# with plan costs within 1% either way. The answer is still never costlier than greedy's. The task
 # planner uses the same ε for its own state dominance (two states at the same
 # roadmap node with the same facts: the one with no larger cost and a
 # covariance within ε·I prunes the other), unless told otherwise
-# (mptp_plan --dominance-epsilon). Default 0.01.
-dominance_epsilon: 0.01
+# (mptp_plan --dominance-epsilon). Default 0.02.
+dominance_epsilon: 0.02
 # [labels] best-first label budget per query (the answer reports if reached;
 # the best answer found so far, at worst greedy's, is returned). Default 200000.
 max_labels: 200000

@@ -35,7 +35,7 @@ struct BeliefPrmOptions {
   EtaAtGoal eta_at_goal = EtaAtGoal::kAuto;
   std::uint64_t observation_seed = 1;                 ///< global seed of the simulated observations
   long max_labels = 200000;                           ///< best-first label budget per query
-  double dominance_epsilon = 0.01;                    ///< [m² + rad²], see SearchProblem
+  double dominance_epsilon = 0.02;                    ///< [m² + rad²], see SearchProblem
   long max_greedy_steps = 0;                          ///< 0: the number of roadmap nodes
   bool memoise = true;
   bool moves_compose = true;                          ///< SemanticAttachment::movesCompose (see belief_prm.yaml)

@@ -27,7 +27,7 @@
  *    only that path is propagated. A label is pruned if another label at the same node has
  *    no larger cost-so-far and a covariance no larger in the PSD order
  *    (Σ_other − Σ_this negative semidefinite; with dominance_epsilon ε > 0,
- *    Σ_other − Σ_this − ε·I and g_other − g_this − MΣ·ε — the shipped 0.01
+ *    Σ_other − Σ_this − ε·I and g_other − g_this − MΣ·ε — the shipped 0.02
  *    keeps office queries at tens of ms; ε = 0 is exact but intractable there).
  *    Where neither cost nor feasibility depends on Σ (PETLON, η unchecked)
  *    dominance is on g alone, i.e. plain A*. Otherwise greedy runs after the
