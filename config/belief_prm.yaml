@@ -25,9 +25,11 @@ door_approach: 0.6
 # [m] clearance beyond the robot's radius (0.18 m) that samples and edges
 # keep from walls, so that paths followed on an uncertain estimate do not graze
 # them. With 0 (the paper's roadmap) half of the Monte Carlo runs graze a wall
-# whatever the cost mode; 0.1 still passes the 1 m corridor doors (0.56 m
-# needed) and the 2 m cubicle doorways. Default 0.1.
-clearance_margin: 0.1
+# whatever the cost mode; with 0.2 the office s -> c3 runs collide 49/75
+# times with PETLON cost and 22/75 with MPTP cost (seeds 1-3), and the 1 m
+# corridor doors (0.76 m needed) and 2 m cubicle doorways stay passable.
+# Default 0.2.
+clearance_margin: 0.2
 # [-] seed of the roadmap sampler. Default 1.
 seed: 1
 

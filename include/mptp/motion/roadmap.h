@@ -41,7 +41,7 @@ struct RoadmapOptions {
   /// [m] clearance beyond the robot's radius that samples and edges keep from
   /// walls: the paths a robot follows on an uncertain estimate should not
   /// graze them (the paper plans without collision probabilities).
-  double clearance_margin = 0.1;
+  double clearance_margin = 0.2;
   std::uint32_t seed = 1;
   int max_attempts_per_sample = 200;  ///< rejection-sampling attempts before giving up
 };
