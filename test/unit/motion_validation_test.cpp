@@ -37,8 +37,7 @@ Planned plan(const std::string& mode, double time_limit) {
   auto problem = pddl::loadProblem(src("pddl/office/problems/office_c3_c4_c6_c9.pddl"), *domain);
   EXPECT_TRUE(problem) << problem.status().toString();
   auto att = task::makeAttachment("belief_prm", src("config/belief_prm.yaml"),
-                                  {"world_file=config/worlds/office.yaml", "cost_mode=" + mode, "density=1.0",
-                                   "free_density=0.5", "search=greedy"});
+                                  {"world_file=config/worlds/office.yaml", "cost_mode=" + mode, "search=greedy"});
   EXPECT_TRUE(att) << att.status().toString();
   p.attachment = std::move(att).value();
   pddl::GroundingOptions g;
@@ -101,12 +100,10 @@ std::string join(const std::vector<std::string>& v) {
 TEST(MotionValidation, EuclideanAndSigmaEuclideanPlansDifferAndTheEuclideanPlanCostsMore) {
   Planned euc = plan("euclidean", 0.0);
   ASSERT_TRUE(euc.result.hasPlan()) << euc.result.message;
-  // sigma-Euclidean on the shipped roadmap (d = 1.5, best-first belief
-  // search) currently takes more than 6 minutes to prove optimal (greedy
-  // search: ~3.5 min; anytime with 40 s: no plan yet) — the belief-PRM
-  // queries dominate and are being sped up elsewhere. So both modes plan,
-  // optimally and without time limit, on a sparser roadmap (d = 1.0, free
-  // 0.5) with the paper's greedy belief search (Algorithm 2): ~1 min.
+  // Both modes plan optimally on the shipped roadmap (d = 1.5) with the
+  // paper's greedy belief search (Algorithm 2), without a time limit. (With
+  // best-first search the orders differ too; the Euclidean plan then costs 3%
+  // more under sigma-Euclidean cost, with greedy search 28% more.)
   Planned sig = plan("sigma_euclidean", 0.0);
   ASSERT_TRUE(sig.result.hasPlan()) << sig.result.message;
   const auto eo = order(euc.result), so = order(sig.result);
@@ -127,3 +124,48 @@ TEST(MotionValidation, EuclideanAndSigmaEuclideanPlansDifferAndTheEuclideanPlanC
 }
 
 }  // namespace
+
+namespace {
+
+/// Plans `problem` (office) with the shipped belief_prm configuration.
+task::PlanResult planOffice(const std::string& problem, bool prune_transit, task::SemanticAttachment** out = nullptr) {
+  static std::unique_ptr<task::SemanticAttachment> att;
+  auto domain = pddl::loadDomain(src("pddl/office/domain.pddl"));
+  EXPECT_TRUE(domain) << domain.status().toString();
+  auto prob = pddl::loadProblem(src("pddl/office/problems/" + problem + ".pddl"), *domain);
+  EXPECT_TRUE(prob) << prob.status().toString();
+  auto made = task::makeAttachment("belief_prm", src("config/belief_prm.yaml"), {"world_file=config/worlds/office.yaml"});
+  EXPECT_TRUE(made) << made.status().toString();
+  att = std::move(made).value();
+  if (out) *out = att.get();
+  pddl::GroundingOptions g;
+  g.indirect_functions = att->indirectFunctions();
+  g.trigger_functions = att->triggerFunctions();
+  auto t = pddl::ground(*domain, *prob, g);
+  EXPECT_TRUE(t) << t.status().toString();
+  task::PlannerOptions o;
+  o.initial_context = att->initialContext();
+  o.prune_transit = prune_transit;
+  task::TemporalPlanner planner(*t, att.get(), o);
+  return planner.solve();
+}
+
+}  // namespace
+
+// The belief-PRM claims that its move costs compose (moves_compose: true), so
+// the planner skips moves into cubicles without a document; on the shipped
+// roadmap the optimum is the same as when every move is searched.
+TEST(MotionValidation, TransitPruningKeepsTheBeliefSpaceOptimum) {
+  task::SemanticAttachment* att = nullptr;
+  const task::PlanResult with = planOffice("office_c2", true, &att);
+  ASSERT_NE(att, nullptr);
+  EXPECT_TRUE(att->movesCompose());
+  const task::PlanResult without = planOffice("office_c2", false);
+  ASSERT_EQ(with.status, task::PlanStatus::kOptimal) << with.message;
+  ASSERT_EQ(without.status, task::PlanStatus::kOptimal) << without.message;
+  EXPECT_GT(with.stats.transit_pruned, 0);
+  EXPECT_EQ(without.stats.transit_pruned, 0);
+  EXPECT_NEAR(with.cost, without.cost, 1e-9 * without.cost);
+  EXPECT_EQ(order(with), order(without));
+  EXPECT_LT(with.stats.attachment_calls, without.stats.attachment_calls);
+}
