@@ -22,3 +22,7 @@ seed: -1
 # density: > 0 overrides the roadmap density d [samples/m^2]; -1 keeps the
 #   configuration's. (double, default -1)
 density: -1
+# attachment_set: extra KEY=VALUE overrides of the attachment's configuration,
+#   applied after the ones above (as mptp_plan --set), e.g.
+#   [clearance_margin=0.1] for the executed demos. (list of strings, default [])
+attachment_set: []

@@ -36,3 +36,12 @@ replan_time_limit: 60.0
 anytime: true
 # path_follower_config: the core path follower's YAML. (string)
 path_follower_config: config/path_follower.yaml
+# world_file: the world whose occupancy map tells wall points from other
+#   obstacles in the scan (each point placed in the map with the current
+#   estimate). Wall points only stop the robot before contact (the planned
+#   path already keeps clear of walls); the rest (other robots, closed doors)
+#   are avoided reactively. "" treats every point as an obstacle. (string, default "")
+world_file: ""
+# wall_tolerance: [m] a scan point this close to an occupied map cell is a
+#   wall point; covers the estimate's error. (double, default 0.3)
+wall_tolerance: 0.3

@@ -36,3 +36,14 @@ avoid_max_angle: 0.8           # [rad] largest deflection from the goal directio
                                #     closed door across the way is not circumvented (it stops
                                #     in front: blocked, or a human door opens); a robot is
 avoid_release_time: 1.0        # [s] clear time before the chosen side is forgotten
+
+# Wall points (the static map's, when the executor tells them apart from the
+# rest of the scan) never deflect the robot: they only slow and stop it when
+# its own footprint (robot_radius + wall_margin wide) is about to touch one.
+wall_margin: 0.03              # [m] lateral margin of the footprint swept ahead
+wall_stop_distance: 0.05       # [m] gap ahead to a wall point at which it stops
+wall_slowdown_distance: 0.3    # [m] gap ahead to a wall point at which it starts slowing
+# Held up by another robot or a closed door (an obstacle point, not a wall), it
+# waits for the way to clear instead of reporting "blocked" after
+# stuck_timeout; the executor's step time-out still ends the wait (replan).
+wait_for_obstacles: true

@@ -14,7 +14,12 @@ collision_margin: 0.005      # [m] Bullet margin, kept inside every shape
 contact_tolerance: 0.002     # [m] gaps up to this are reported as contact events
 penetration_tolerance: 0.0005  # [m] deepest accepted penetration of the robot
 max_substep_translation: 0.02  # [m] robot motion is collision-checked in chunks of this
-obstacle_clearance: 0.02     # [m] other robots pause rather than come closer to ours
+obstacle_clearance: 0.5      # [m] other robots pause rather than come closer to ours: they
+                             #     yield at a safety distance that leaves ours room to steer
+                             #     around them (at 0.02 a head-on meeting deadlocks: neither
+                             #     can pass)
+obstacle_turn_back: 3.0      # [s] an other robot that has waited this long for ours turns
+                             #     back along its path (<= 0: it waits forever)
 dynamic_obstacles: true      # simulate the world's `dynamic_obstacles`
 seed: 1                      # odometry noise seed (report it with results)
 

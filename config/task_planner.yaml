@@ -44,3 +44,7 @@ defer_attachment_calls: true
 # density: > 0 overrides the attachment's roadmap density d [samples/m^2]
 #   (paper: 1, 1.5, 2); -1 keeps the configuration's. (double, default -1)
 density: -1
+# attachment_set: extra KEY=VALUE overrides of the attachment's configuration,
+#   applied after the ones above (as mptp_plan --set), e.g.
+#   [clearance_margin=0.1] for the executed demos. (list of strings, default [])
+attachment_set: []

@@ -10,9 +10,16 @@
   <arg name="real_time_factor" default="0"/>   <!-- 0: as fast as possible -->
   <arg name="goal_regions" default="[r2, r3]"/>
   <arg name="plan_time_limit" default="30"/>
+  <!-- Roadmap clearance beyond the robot's radius for executed paths: the
+       robot steers on an uncertain estimate, so edges that graze walls at the
+       planner's default (0) make it stop at door edges and corners. -->
+  <arg name="clearance_margin" default="0.1"/>
+  <!-- false: no mission client (the rostests send the mission themselves) -->
+  <arg name="mission" default="true"/>
+  <arg name="world_file" default="config/worlds/corridor.yaml"/>
 
   <include file="$(find mptp)/launch/sim.launch">
-    <arg name="world" value="corridor"/>
+    <arg name="world_file" value="$(arg world_file)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="rviz" value="false"/>
   </include>
@@ -21,13 +28,16 @@
     <arg name="density" value="$(arg density)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="world_file" value="$(arg world_file)"/>
+    <arg name="attachment_set" value="[clearance_margin=$(arg clearance_margin)]"/>
   </include>
   <node pkg="mptp" type="executor_node" name="executor" output="screen" required="true">
     <rosparam command="load" file="$(find mptp)/config/executor.yaml"/>
     <param name="eta" value="0.75"/>
     <param name="replan_time_limit" value="$(arg plan_time_limit)"/>
+    <param name="world_file" value="$(arg world_file)"/>
   </node>
-  <node pkg="mptp" type="mission_node" name="mission" output="screen" required="true">
+  <node if="$(arg mission)" pkg="mptp" type="mission_node" name="mission" output="screen" required="true">
     <rosparam param="goal_regions" subst_value="true">$(arg goal_regions)</rosparam>
     <param name="cost_mode" value="$(arg cost_mode)"/>
   </node>

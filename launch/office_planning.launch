@@ -8,6 +8,8 @@
   <arg name="seed" default="1"/>           <!-- roadmap and simulated-observation seed -->
   <arg name="transport" default="in_process"/>  <!-- in_process | service -->
   <arg name="rviz" default="false"/>
+  <!-- extra KEY=VALUE overrides of config/belief_prm.yaml, e.g. [clearance_margin=0.1] -->
+  <arg name="attachment_set" default="[]"/>
   <arg name="world_file" default="config/worlds/office.yaml"/>
 
   <node pkg="mptp" type="belief_prm_node" name="belief_prm" output="screen" required="true">
@@ -16,6 +18,7 @@
     <param name="cost_mode" value="$(arg cost_mode)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="density" value="$(arg density)"/>
+    <rosparam param="attachment_set" subst_value="true">$(arg attachment_set)</rosparam>
   </node>
 
   <node pkg="mptp" type="task_planner_node" name="task_planner" output="screen" required="true">
@@ -25,6 +28,7 @@
     <param name="cost_mode" value="$(arg cost_mode)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="density" value="$(arg density)"/>
+    <rosparam param="attachment_set" subst_value="true">$(arg attachment_set)</rosparam>
     <param name="attachment_transport" value="$(arg transport)"/>
   </node>
 

@@ -3,6 +3,7 @@
        robot_state_publisher and the EKF localisation, all on sim time.
        roslaunch mptp sim.launch world:=office real_time_factor:=1.0 rviz:=false -->
   <arg name="world" default="office"/>             <!-- office | corridor -->
+  <arg name="world_file" default="config/worlds/$(arg world).yaml"/>
   <arg name="real_time_factor" default="1.0"/>     <!-- <= 0: as fast as possible -->
   <arg name="rviz" default="false"/>
 
@@ -11,7 +12,7 @@
 
   <node pkg="mptp" type="sim_node" name="sim" output="screen" required="true">
     <rosparam command="load" file="$(find mptp)/config/sim_node.yaml"/>
-    <param name="world_file" value="config/worlds/$(arg world).yaml"/>
+    <param name="world_file" value="$(arg world_file)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
   </node>
 
@@ -21,14 +22,14 @@
 
   <node pkg="mptp" type="ekf_localization_node" name="ekf_localization" output="screen">
     <rosparam command="load" file="$(find mptp)/config/ekf_localization.yaml"/>
-    <param name="world_file" value="config/worlds/$(arg world).yaml"/>
+    <param name="world_file" value="$(arg world_file)"/>
   </node>
 
   <!-- rviz (and the map it draws under the robot) only on request. -->
   <group if="$(arg rviz)">
     <node pkg="mptp" type="world_server_node" name="world_server">
       <rosparam command="load" file="$(find mptp)/config/world_server.yaml"/>
-      <param name="world_file" value="config/worlds/$(arg world).yaml"/>
+      <param name="world_file" value="$(arg world_file)"/>
     </node>
     <node pkg="rviz" type="rviz" name="rviz" args="-d $(find mptp)/config/sim.rviz"/>
   </group>

@@ -35,7 +35,7 @@ Status validatePathFollowerOptions(const PathFollowerOptions& o) {
       {"yaw_tolerance", o.yaw_tolerance}, {"stuck_timeout", o.stuck_timeout},
       {"robot_radius", o.robot_radius}, {"slowdown_distance", o.slowdown_distance},
       {"avoid_influence", o.avoid_influence}, {"avoid_angle_step", o.avoid_angle_step},
-      {"avoid_max_angle", o.avoid_max_angle}};
+      {"avoid_max_angle", o.avoid_max_angle}, {"wall_slowdown_distance", o.wall_slowdown_distance}};
   for (const auto& kv : positive)
     if (!(kv.second > 0.0)) return Status::inputError(std::string(kv.first) + " must be > 0");
   const std::pair<const char*, double> non_negative[] = {
@@ -43,7 +43,8 @@ Status validatePathFollowerOptions(const PathFollowerOptions& o) {
       {"drive_threshold", o.drive_threshold}, {"lookahead", o.lookahead},
       {"progress_distance", o.progress_distance}, {"progress_angle", o.progress_angle},
       {"avoid_margin", o.avoid_margin}, {"stop_distance", o.stop_distance},
-      {"avoid_release_time", o.avoid_release_time}};
+      {"avoid_release_time", o.avoid_release_time}, {"wall_margin", o.wall_margin},
+      {"wall_stop_distance", o.wall_stop_distance}};
   for (const auto& kv : non_negative)
     if (!(kv.second >= 0.0)) return Status::inputError(std::string(kv.first) + " must be >= 0");
   if (o.min_linear_speed > o.max_linear_speed)
@@ -54,6 +55,8 @@ Status validatePathFollowerOptions(const PathFollowerOptions& o) {
     return Status::inputError("drive_threshold must be < turn_in_place_threshold (hysteresis)");
   if (o.stop_distance >= o.slowdown_distance)
     return Status::inputError("stop_distance must be < slowdown_distance");
+  if (o.wall_stop_distance >= o.wall_slowdown_distance)
+    return Status::inputError("wall_stop_distance must be < wall_slowdown_distance");
   return Status::ok();
 }
 
@@ -82,13 +85,19 @@ Result<PathFollowerOptions> parsePathFollowerOptions(const std::string& text,
       {"stop_distance", &o.stop_distance}, {"slowdown_distance", &o.slowdown_distance},
       {"avoid_influence", &o.avoid_influence}, {"avoid_angle_step", &o.avoid_angle_step},
       {"avoid_max_angle", &o.avoid_max_angle},
-      {"avoid_release_time", &o.avoid_release_time}};
+      {"avoid_release_time", &o.avoid_release_time}, {"wall_margin", &o.wall_margin},
+      {"wall_stop_distance", &o.wall_stop_distance},
+      {"wall_slowdown_distance", &o.wall_slowdown_distance}};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     const std::string at = source + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
     try {
       if (key == "align_final_heading") {
         o.align_final_heading = kv.second.as<bool>();
+        continue;
+      }
+      if (key == "wait_for_obstacles") {
+        o.wait_for_obstacles = kv.second.as<bool>();
         continue;
       }
       auto it = numbers.find(key);
@@ -131,6 +140,7 @@ Status PathFollower::setPath(const std::vector<Eigen::Vector3d>& waypoints,
   last_v_ = 0.0;
   avoid_side_ = 0;
   clear_since_ = now;
+  blocker_.clear();
   resetProgress(now);
   return Status::ok();
 }
@@ -155,9 +165,23 @@ FollowCommand PathFollower::stop(FollowStatus s, const std::string& why) {
 }
 
 double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double goal_error,
-                               double* speed_factor) {
+                               double* speed_factor, const std::vector<Eigen::Vector2d>* walls) {
   const PathFollowerOptions& o = options_;
   const double half = o.robot_radius + o.avoid_margin;
+  // Free gap [m] in direction phi of the footprint (radius + wall_margin) among the wall points.
+  auto wall_gap = [&](double phi, double depth) {
+    if (!walls) return depth;
+    const Eigen::Vector2d dir(std::cos(phi), std::sin(phi));
+    const double wh = o.robot_radius + o.wall_margin;
+    double g = depth;
+    for (const auto& p : *walls) {
+      if (!p.allFinite()) continue;
+      const double along = p.dot(dir);
+      const double lateral = std::abs(dir.x() * p.y() - dir.y() * p.x());
+      if (along > 0.0 && lateral < wh) g = std::min(g, along - o.robot_radius);
+    }
+    return g;
+  };
   // Free gap [m] of the robot-wide corridor in direction phi (robot frame), up to `depth`.
   auto gap = [&](double phi, double depth) {
     const Eigen::Vector2d dir(std::cos(phi), std::sin(phi));
@@ -207,7 +231,7 @@ double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double g
     for (int k = 1; k <= steps; ++k) {
       const double phi = goal_error + side * k * o.avoid_angle_step;
       if (std::abs(phi) > 0.5 * belief::kPi + 1e-9) break;
-      if (gap(phi, needed) >= needed) {
+      if (gap(phi, needed) >= needed && wall_gap(phi, o.avoid_influence) >= o.avoid_influence) {
         avoid_side_ = side;
         return phi;
       }
@@ -220,8 +244,23 @@ double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double g
   return goal_error;
 }
 
+double PathFollower::wallSpeedFactor(const std::vector<Eigen::Vector2d>& pts) const {
+  const PathFollowerOptions& o = options_;
+  const double half = o.robot_radius + o.wall_margin;
+  double g = std::numeric_limits<double>::infinity();
+  for (const auto& p : pts) {
+    if (!p.allFinite() || p.x() <= 0.0 || std::abs(p.y()) >= half) continue;
+    // Gap along x between the footprint's front (a disc) and the point.
+    const double r2 = o.robot_radius * o.robot_radius;
+    const double front = std::sqrt(std::max(0.0, r2 - std::min(p.y() * p.y(), r2)));
+    g = std::min(g, p.x() - front);
+  }
+  return std::clamp((g - o.wall_stop_distance) / (o.wall_slowdown_distance - o.wall_stop_distance), 0.0, 1.0);
+}
+
 FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
-                                   const std::vector<Eigen::Vector2d>* obstacles) {
+                                   const std::vector<Eigen::Vector2d>* obstacles,
+                                   const std::vector<Eigen::Vector2d>* static_points) {
   if (status_ != FollowStatus::kRunning) return FollowCommand{0.0, 0.0, status_};
   if (!est.allFinite()) return stop(FollowStatus::kBlocked, "pose estimate is not finite");
   const PathFollowerOptions& o = options_;
@@ -263,6 +302,7 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
   };
 
   double v = 0.0, w = 0.0, err = 0.0;
+  bool held_by_obstacle = false;
   if (aligning_) {
     err = wrapAngle(wp(2) - th);
     if (std::abs(err) <= o.yaw_tolerance) {
@@ -283,7 +323,33 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
     const Eigen::Vector2d to = carrot - pos;
     err = to.norm() > 1e-9 ? wrapAngle(std::atan2(to.y(), to.x()) - th) : 0.0;
     double factor = 1.0;
-    if (obstacles) err = avoidance(*obstacles, err, &factor);
+    if (obstacles) err = avoidance(*obstacles, err, &factor, static_points);
+    const double obstacle_factor = factor;
+    if (static_points) factor = std::min(factor, wallSpeedFactor(*static_points));
+    // What holds the robot back, for the blocked message.
+    blocker_.clear();
+    auto nearest = [](const std::vector<Eigen::Vector2d>& pts) {
+      Eigen::Vector2d best(std::numeric_limits<double>::infinity(), 0.0);
+      for (const auto& p : pts)
+        if (p.allFinite() && p.norm() < best.norm()) best = p;
+      return best;
+    };
+    std::ostringstream why;
+    why.setf(std::ios::fixed);
+    why.precision(2);
+    if (obstacles && obstacle_factor < 1.0 && !obstacles->empty()) {
+      const Eigen::Vector2d p = nearest(*obstacles);
+      why << "; obstacle ahead (nearest point " << p.x() << ", " << p.y() << " in the robot frame)";
+    }
+    if (static_points && factor < obstacle_factor && !static_points->empty()) {
+      const Eigen::Vector2d p = nearest(*static_points);
+      why << "; wall ahead (nearest point " << p.x() << ", " << p.y() << " in the robot frame)";
+    }
+    blocker_ = why.str();
+    // Held up by another robot (or a closed door), not by a wall: wait for it
+    // to clear rather than give up after stuck_timeout (the executor's step
+    // time-out still applies).
+    held_by_obstacle = o.wait_for_obstacles && obstacles && obstacle_factor <= 0.0;
     if (turning_ && std::abs(err) < o.drive_threshold) turning_ = false;
     if (!turning_ && std::abs(err) > o.turn_in_place_threshold) turning_ = true;
     if (turning_) {
@@ -317,10 +383,15 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
     best_heading_error_ = std::abs(err);
     progress = true;
   }
-  if (progress) progress_time_ = now;
-  if (now - progress_time_ > o.stuck_timeout)
-    return stop(FollowStatus::kBlocked, "no progress towards waypoint " + std::to_string(index_) +
-                                            " for " + std::to_string(o.stuck_timeout) + " s");
+  if (progress || held_by_obstacle) progress_time_ = now;
+  if (now - progress_time_ > o.stuck_timeout) {
+    std::ostringstream os;
+    os.setf(std::ios::fixed);
+    os.precision(2);
+    os << "no progress towards waypoint " << index_ << " (" << wp.x() << ", " << wp.y() << ") for "
+       << o.stuck_timeout << " s at estimate (" << pos.x() << ", " << pos.y() << ", " << th << ")" << blocker_;
+    return stop(FollowStatus::kBlocked, os.str());
+  }
   return FollowCommand{v, w, FollowStatus::kRunning};
 }
 

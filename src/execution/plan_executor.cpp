@@ -96,7 +96,8 @@ double PlanExecutor::progress() const {
 }
 
 ExecutorTick PlanExecutor::tick(const Eigen::Vector3d& estimate, double trace, double now, bool collided,
-                                const std::vector<Eigen::Vector2d>* obstacles) {
+                                const std::vector<Eigen::Vector2d>* obstacles,
+                                const std::vector<Eigen::Vector2d>* static_points) {
   ExecutorTick t;
   if (index_ >= steps_.size()) {
     t.status = ExecutorTick::Status::kDone;
@@ -133,7 +134,7 @@ ExecutorTick PlanExecutor::tick(const Eigen::Vector3d& estimate, double trace, d
   } else {
     eta_since_ = -1.0;
   }
-  const FollowCommand c = follower_.update(estimate, now, obstacles);
+  const FollowCommand c = follower_.update(estimate, now, obstacles, static_points);
   t.v = c.v;
   t.w = c.w;
   if (c.status == FollowStatus::kBlocked) return fail("path blocked during " + s.toString() + ": " + follower_.statusMessage());

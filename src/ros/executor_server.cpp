@@ -41,6 +41,8 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "replan_time_limit", opt_.replan_time_limit);
   readParam(pnh_, "anytime", opt_.anytime);
   readParam(pnh_, "path_follower_config", opt_.path_follower_config);
+  readParam(pnh_, "world_file", opt_.world_file);
+  readParam(pnh_, "wall_tolerance", opt_.wall_tolerance);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -52,6 +54,12 @@ Status ExecutorServer::start() {
   auto fo = execution::loadPathFollowerOptions(resolvePackagePath(opt_.path_follower_config));
   if (!fo) return fo.status();
   exec_opt_.follower = *fo;
+  if (!(opt_.wall_tolerance >= 0)) return Status::inputError("~wall_tolerance must be >= 0 m");
+  if (!opt_.world_file.empty()) {
+    auto w = world::World::load(resolvePackagePath(opt_.world_file));
+    if (!w) return Status(w.status().code(), "~world_file: " + w.status().message());
+    world_ = std::make_unique<world::World>(std::move(w).value());
+  }
   exec_opt_.eta = opt_.eta > 0 ? opt_.eta * opt_.eta_factor : 0.0;
   readParam(pnh_, "trace_factor", exec_opt_.trace_factor);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
@@ -185,7 +193,20 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       obstacles = obstacles_;
     }
     const Eigen::Vector3d est = estimate(&trace);
-    const auto tick = ex.tick(est, trace, ros::Time::now().toSec(), collided > 0, opt_.use_scan ? &obstacles : nullptr);
+    // Scan points on the map's walls (placed with the estimate) only stop the
+    // robot before contact; the rest (other robots, closed doors) are avoided.
+    std::vector<Eigen::Vector2d> walls;
+    if (world_) {
+      std::vector<Eigen::Vector2d> others;
+      const double c = std::cos(est.z()), sn = std::sin(est.z());
+      for (const auto& p : obstacles) {
+        const world::Vec2 m(est.x() + c * p.x() - sn * p.y(), est.y() + sn * p.x() + c * p.y());
+        (world_->map().clearance(m) <= opt_.wall_tolerance ? walls : others).push_back(p);
+      }
+      obstacles.swap(others);
+    }
+    const auto tick = ex.tick(est, trace, ros::Time::now().toSec(), collided > 0, opt_.use_scan ? &obstacles : nullptr,
+                              opt_.use_scan && world_ ? &walls : nullptr);
     geometry_msgs::Twist cmd;
     cmd.linear.x = tick.v;
     cmd.angular.z = tick.w;

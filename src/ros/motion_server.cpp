@@ -23,6 +23,7 @@ MotionServer::MotionServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   readParam(pnh_, "plan_topic", opt_.plan_topic);
   readParam(pnh_, "seed", opt_.seed);
   readParam(pnh_, "density", opt_.density);
+  readParam(pnh_, "attachment_set", opt_.attachment_set);
 }
 
 Status MotionServer::start() {
@@ -53,7 +54,8 @@ Result<task::SemanticAttachment*> MotionServer::attachmentFor(const std::string&
   const std::string mode = cost_mode.empty() ? opt_.cost_mode : cost_mode;
   auto it = attachments_.find(mode);
   if (it != attachments_.end()) return it->second.get();
-  const auto overrides = attachmentOverrides(opt_.attachment, mode, opt_.seed, opt_.density, world_path_);
+  auto overrides = attachmentOverrides(opt_.attachment, mode, opt_.seed, opt_.density, world_path_);
+  overrides.insert(overrides.end(), opt_.attachment_set.begin(), opt_.attachment_set.end());
   auto made = task::makeAttachment(opt_.attachment, resolvePackagePath(opt_.attachment_config), overrides);
   if (!made) return made.status();
   task::SemanticAttachment* raw = made->get();

@@ -4,6 +4,7 @@
 #include <nav_msgs/Path.h>
 
 #include <exception>
+#include <set>
 
 #include "mptp/pddl/grounding.h"
 #include "mptp/pddl/parser.h"
@@ -33,6 +34,7 @@ TaskPlannerOptions readTaskPlannerOptions(const ros::NodeHandle& pnh) {
   readParam(pnh, "feasibility", o.feasibility);
   readParam(pnh, "seed", o.seed);
   readParam(pnh, "density", o.density);
+  readParam(pnh, "attachment_set", o.attachment_set);
   readParam(pnh, "defer_attachment_calls", o.defer_attachment_calls);
   return o;
 }
@@ -65,7 +67,8 @@ Result<task::SemanticAttachment*> TaskPlannerServer::attachmentFor(const std::st
   const std::string mode = cost_mode.empty() ? opt_.cost_mode : cost_mode;
   auto it = attachments_.find(mode);
   if (it != attachments_.end()) return it->second.get();
-  const auto overrides = attachmentOverrides(opt_.attachment, mode, opt_.seed, opt_.density, world_path_);
+  auto overrides = attachmentOverrides(opt_.attachment, mode, opt_.seed, opt_.density, world_path_);
+  overrides.insert(overrides.end(), opt_.attachment_set.begin(), opt_.attachment_set.end());
   std::unique_ptr<task::SemanticAttachment> att;
   if (opt_.attachment_transport == "service") {
     auto made = makeServiceAttachment(nh_, opt_.motion_service, opt_.attachment,
@@ -120,9 +123,28 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
         // Between regions (e.g. in a corridor the domain does not name): the
         // nearest region stands for the robot's place in the task state; the
         // motion module plans from the belief itself.
+        // A region still to be achieved (a goal cubicle or room not yet
+        // collected/visited, or a lift) never stands for it: the plan would
+        // then "achieve" it right here, outside it, or could not go there at
+        // all (moves require from != to). The plan's first motion starts from
+        // the belief whichever region is named.
+        std::set<std::string> excluded;
+        for (const auto& r : world_.regions())
+          if (r.kind == "lift") excluded.insert(r.name);
+        for (const auto& g : req.goal_regions) {
+          bool done = false;
+          for (const auto& f : req.achieved_facts) {
+            const size_t sp = f.find_last_of(" (");
+            const std::string last = f.substr(sp == std::string::npos ? 0 : sp + 1);
+            if (last == g + ")") done = true;
+          }
+          if (!done) excluded.insert(g);
+        }
+        if (excluded.size() >= world_.regions().size()) excluded.clear();
         double best = 1e300;
         const world::Vec2 p(w.x, w.y);
         for (const auto& r : world_.regions()) {
+          if (excluded.count(r.name)) continue;
           for (size_t k = 0; k < r.polygon.size(); ++k) {
             const world::Segment e{r.polygon[k], r.polygon[(k + 1) % r.polygon.size()]};
             const double d = world::pointSegmentDistance(p, e);

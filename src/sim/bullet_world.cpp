@@ -150,6 +150,9 @@ struct BulletWorld::Impl {
     std::vector<double> cumulative;  // arc length at each path vertex, closing the loop
     double s = 0.0;
     bool waiting = false;
+    double direction = 1.0;     // +1 along the path, -1 back
+    double waited = 0.0;        // [s] waiting for our robot in a row
+    double parked_left = 0.0;   // [s] still parked at path[0]
   };
   std::vector<ObstacleRt> obstacles;
 
@@ -310,6 +313,7 @@ Status BulletWorld::addObstacle(const world::DynamicObstacle& o) {
   rt.body->setCollisionFlags(rt.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
   rt.body->setActivationState(DISABLE_DEACTIVATION);
   rt.body->setUserPointer(im.addInfo(BodyKind::kObstacle, o.name));
+  rt.parked_left = o.park_duration;
   const Eigen::Vector2d p = Impl::positionAt(rt, 0.0);
   rt.body->setWorldTransform(planarTransform(p.x(), p.y(), 0.5 * options_.obstacle_height, 0));
   im.shapes.push_back(std::move(cyl));
@@ -389,13 +393,26 @@ void BulletWorld::step(double dt) {
 void BulletWorld::moveObstacles(double dt) {
   const Eigen::Vector2d robot = pose_.head<2>();
   for (auto& o : impl_->obstacles) {
+    if (o.parked_left > 0.0) {
+      o.parked_left -= dt;
+      continue;
+    }
     const Eigen::Vector2d now = Impl::positionAt(o, o.s);
-    const double s_next = o.s + o.spec.speed * dt;
+    const double s_next = o.s + o.direction * o.spec.speed * dt;
     const Eigen::Vector2d next = Impl::positionAt(o, s_next);
     const double keep = o.spec.radius + world_.robot().radius + options_.obstacle_clearance;
     const double d_next = (next - robot).norm();
     o.waiting = d_next < keep && d_next < (now - robot).norm();
-    if (o.waiting) continue;
+    if (o.waiting) {
+      // Yield; after obstacle_turn_back seconds give way by turning back.
+      o.waited += dt;
+      if (options_.obstacle_turn_back > 0.0 && o.waited >= options_.obstacle_turn_back) {
+        o.direction = -o.direction;
+        o.waited = 0.0;
+      }
+      continue;
+    }
+    o.waited = 0.0;
     o.s = s_next;
     o.body->setWorldTransform(planarTransform(next.x(), next.y(), 0.5 * options_.obstacle_height, 0));
     impl_->dynamics.updateSingleAabb(o.body.get());

@@ -144,6 +144,7 @@ Result<SimOptions> parseSimOptions(const std::string& yaml_text, const std::stri
       {"penetration_tolerance", number(&o.penetration_tolerance)},
       {"max_substep_translation", number(&o.max_substep_translation)},
       {"obstacle_clearance", number(&o.obstacle_clearance)},
+      {"obstacle_turn_back", number(&o.obstacle_turn_back)},
       {"dynamic_obstacles", boolean(&o.dynamic_obstacles)},
       {"seed", unsignedInt(&o.seed)},
       {"robot", section("robot", source, {{"height", number(&o.robot.height)},

@@ -430,6 +430,8 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
         o.radius = rd.number(dyn[i], key, "radius");
         o.speed = rd.number(dyn[i], key, "speed");
         o.path = rd.points(rd.child(dyn[i], key, "path"), key + ".path", 2);
+        o.park_duration = rd.number(dyn[i], key, "park_duration", 0.0);
+        if (!(o.park_duration >= 0)) rd.fail(dyn[i]["park_duration"], key + ".park_duration", "must be >= 0");
         if (!(o.radius > 0)) rd.fail(dyn[i]["radius"], key + ".radius", "must be > 0");
         if (!(o.speed >= 0)) rd.fail(dyn[i]["speed"], key + ".speed", "must be >= 0");
         for (const auto& p : o.path)

@@ -55,6 +55,16 @@ struct PathFollowerOptions {
   /// front: blocked, or a human door opens), a robot-sized obstacle is.
   double avoid_max_angle = 0.8;
   double avoid_release_time = 1.0;      ///< obstacle-free time before the side choice is dropped [s]
+  // Static (map) obstacle points, when given separately: the planned path
+  // already keeps clear of the walls, so they never deflect the robot; they
+  // only stop it when its own footprint (radius + wall_margin) is about to
+  // touch one (then it is blocked after stuck_timeout and the executor replans).
+  double wall_margin = 0.03;            ///< lateral margin of the footprint swept ahead [m]
+  double wall_stop_distance = 0.05;     ///< gap to a wall point ahead at which it stops [m]
+  double wall_slowdown_distance = 0.3;  ///< gap to a wall point ahead at which it slows [m]
+  /// Held up by an obstacle point (another robot, a closed door; not a wall)
+  /// it waits instead of reporting kBlocked after stuck_timeout.
+  bool wait_for_obstacles = true;
 };
 
 /// @brief Checks ranges; kInputError on the first bad value.
@@ -104,9 +114,14 @@ class PathFollower {
    * @param now time [s] (monotonic; sim time in simulation)
    * @param obstacles optional obstacle points in the robot frame (x ahead,
    *        y left) [m], e.g. a range scan; nullptr disables avoidance
+   * @param static_points optional points of the static map (walls) in the
+   *        robot frame, kept apart from `obstacles`: they never start an
+   *        avoidance manoeuvre, they only stop the robot before its footprint
+   *        touches them (wall_margin, wall_stop_distance)
    */
   FollowCommand update(const Eigen::Vector3d& estimate, double now,
-                       const std::vector<Eigen::Vector2d>* obstacles = nullptr);
+                       const std::vector<Eigen::Vector2d>* obstacles = nullptr,
+                       const std::vector<Eigen::Vector2d>* static_points = nullptr);
 
   FollowStatus status() const { return status_; }
   /// @brief Index of the waypoint being approached (== size() when done).
@@ -118,7 +133,11 @@ class PathFollower {
  private:
   FollowCommand stop(FollowStatus s, const std::string& why);
   /// Heading error to steer by (VFH-lite) and the speed factor from the gap ahead.
-  double avoidance(const std::vector<Eigen::Vector2d>& pts, double goal_error, double* speed_factor);
+  /// Detour directions must also keep the footprint clear of `walls` (if given).
+  double avoidance(const std::vector<Eigen::Vector2d>& pts, double goal_error, double* speed_factor,
+                   const std::vector<Eigen::Vector2d>* walls);
+  /// Speed factor in [0, 1] from the static points in the footprint swept straight ahead.
+  double wallSpeedFactor(const std::vector<Eigen::Vector2d>& pts) const;
   void resetProgress(double now);
 
   PathFollowerOptions options_;
@@ -138,6 +157,7 @@ class PathFollower {
   // avoidance state
   int avoid_side_ = 0;  ///< +1 steer left, -1 right, 0 none chosen
   double clear_since_ = 0.0;
+  std::string blocker_;  ///< what slowed the last command, for statusMessage()
 };
 
 }  // namespace execution

@@ -75,9 +75,12 @@ class PlanExecutor {
    * @param now         time [s]
    * @param collided    a contact was reported since the last tick
    * @param obstacles   optional obstacle points in the robot frame
+   * @param static_points optional static-map (wall) points in the robot frame
+   *                    (PathFollower::update)
    */
   ExecutorTick tick(const Eigen::Vector3d& estimate, double trace, double now, bool collided,
-                    const std::vector<Eigen::Vector2d>* obstacles = nullptr);
+                    const std::vector<Eigen::Vector2d>* obstacles = nullptr,
+                    const std::vector<Eigen::Vector2d>* static_points = nullptr);
 
   /// @brief Facts achieved so far, as the planner's request takes them:
   ///        "(collected c3)" after collect_document/collect_object, "(visited r2)"

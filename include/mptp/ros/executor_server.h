@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "mptp/execution/plan_executor.h"
+#include "mptp/world/world.h"
 
 namespace mptp {
 namespace ros_adapter {
@@ -37,6 +38,12 @@ struct ExecutorNodeOptions {
   double replan_time_limit = 60.0;  ///< [s]
   bool anytime = true;              ///< plan requests use the anytime mode (best plan within the limit)
   std::string path_follower_config = "config/path_follower.yaml";
+  /// The world whose map tells wall points from other obstacles in the scan;
+  /// "" treats every scan point as an obstacle to avoid.
+  std::string world_file;
+  /// A scan point (placed in the map with the current estimate) this close to
+  /// an occupied map cell is a wall point [m]: covers the estimate's error.
+  double wall_tolerance = 0.3;
 };
 
 class ExecutorServer {
@@ -63,7 +70,8 @@ class ExecutorServer {
   bool have_belief_ = false;
   geometry_msgs::PoseWithCovarianceStamped belief_;
   int collisions_since_tick_ = 0;
-  std::vector<Eigen::Vector2d> obstacles_;
+  std::vector<Eigen::Vector2d> obstacles_;  ///< latest scan points (robot frame)
+  std::unique_ptr<world::World> world_;     ///< for telling walls from obstacles, if loaded
 };
 
 }  // namespace ros_adapter

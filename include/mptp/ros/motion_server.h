@@ -18,6 +18,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "mptp/common/status.h"
 #include "mptp/task/semantic_attachment.h"
@@ -35,6 +36,9 @@ struct MotionServerOptions {
   std::string plan_topic = "/task_planner/last_plan";
   int seed = -1;
   double density = -1.0;
+  /// Extra KEY=VALUE overrides of the attachment's configuration, applied
+  /// last (e.g. clearance_margin=0.1 for execution on the robot).
+  std::vector<std::string> attachment_set;
 };
 
 class MotionServer {

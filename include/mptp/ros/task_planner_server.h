@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "mptp/common/status.h"
 #include "mptp/task/semantic_attachment.h"
@@ -39,6 +40,9 @@ struct TaskPlannerOptions {
   std::string feasibility = "prune";
   int seed = -1;  ///< >= 0 overrides the attachment's seed
   double density = -1.0;  ///< > 0 overrides the attachment's roadmap density
+  /// Extra KEY=VALUE overrides of the attachment's configuration, applied
+  /// last (e.g. clearance_margin=0.1 for execution on the robot).
+  std::vector<std::string> attachment_set;
   bool defer_attachment_calls = true;  ///< see PlannerOptions::defer_attachment_calls
 };
 

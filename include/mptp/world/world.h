@@ -64,6 +64,9 @@ struct DynamicObstacle {
   double radius = 0.18;     ///< [m]
   double speed = 0.3;       ///< [m/s]
   std::vector<Vec2> path;   ///< looped: last point joins the first
+  /// Stands parked at path[0] for this long from the start [s of sim time]
+  /// before it sets off along its path (world YAML `park_duration`, default 0).
+  double park_duration = 0.0;
 };
 
 /// @brief The robot's body and start belief.
