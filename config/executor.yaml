@@ -45,3 +45,20 @@ world_file: ""
 # wall_tolerance: [m] a scan point this close to an occupied map cell is a
 #   wall point; covers the estimate's error. (double, default 0.3)
 wall_tolerance: 0.3
+# Localisation integrity (needs world_file): while a motion step runs, if fewer
+# than map_match_min of the scan's points (with at least map_check_min_points
+# points) fall on the map's walls for map_check_time seconds — within
+# max(wall_tolerance, map_check_sigmas x sqrt(var_xy + range^2 var_theta)), the
+# belief's own error at that range — the estimate disagrees with the map by
+# more than the belief admits (an overconfident filter, e.g. a 2 m error after
+# a long landmark-free stretch). The executor then widens the belief around
+# its mean (publishes `initialpose`: position sigma >= lost_position_sigma,
+# heading sigma >= lost_heading_sigma; keep 2 sigma^2 below eta x eta_factor)
+# and replans from it; the uncertainty cost steers the new plan by landmarks.
+map_check: true               # (bool, default true)
+map_match_min: 0.5            # [-] (double, default 0.5)
+map_check_min_points: 40      # [-] (int, default 40)
+map_check_time: 3.0           # [s] (double, default 3)
+map_check_sigmas: 3.0         # [-] (double, default 3)
+lost_position_sigma: 1.0      # [m] (double, default 1.0)
+lost_heading_sigma: 0.2       # [rad] (double, default 0.2)

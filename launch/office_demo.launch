@@ -16,6 +16,10 @@
   <arg name="clearance_margin" default="0.1"/>
   <!-- false: no mission client (the rostests send the mission themselves) -->
   <arg name="mission" default="true"/>
+  <!-- executor: replan when tr(Sigma) > eta * eta_factor (config/executor.yaml) -->
+  <arg name="eta_factor" default="1.5"/>
+  <!-- executor: ... or when it exceeds trace_factor x the plan's own trace there -->
+  <arg name="trace_factor" default="2.0"/>
   <arg name="world_file" default="config/worlds/office.yaml"/>
 
   <include file="$(find mptp)/launch/sim.launch">
@@ -35,6 +39,8 @@
     <rosparam command="load" file="$(find mptp)/config/executor.yaml"/>
     <param name="eta" value="3.0"/>
     <param name="replan_time_limit" value="$(arg plan_time_limit)"/>
+    <param name="eta_factor" value="$(arg eta_factor)"/>
+    <param name="trace_factor" value="$(arg trace_factor)"/>
     <param name="world_file" value="$(arg world_file)"/>
   </node>
   <node if="$(arg mission)" pkg="mptp" type="mission_node" name="mission" output="screen" required="true">

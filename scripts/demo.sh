@@ -3,7 +3,10 @@
 # renders and summarises the office world, then plans the paper's office
 # mission (collect from c3, c4, c6, c9, deliver through the lift) with fixed
 # table costs and with the belief-space PRM (MPTP cost), and validates both
-# plans independently.
+# plans independently; then executes the mission end to end, headless, in the
+# simulator (roslaunch mptp office_demo.launch: Bullet TurtleBot, AprilTag
+# camera, EKF, executor with replanning), printing each step as it runs.
+# MPTP_DEMO_EXECUTE=0 skips the execution; MPTP_DEMO_RVIZ=1 shows it in rviz.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 "$MPTP_REPO/scripts/setup.sh"
@@ -31,6 +34,21 @@ if [ "$status" -eq 0 ]; then
   grep -v '^; plan found' "$OUT/office_mptp.plan" | awk '/^; status/{p=1} p' > "$OUT/office_mptp_final.plan"
   "$B/mptp_validate" "$DOMAIN" "$PROBLEM" "$OUT/office_mptp_final.plan" \
     --attachment belief_prm --attachment-config config/belief_prm.yaml --set world_file=config/worlds/office.yaml
+fi
+if [ "${MPTP_DEMO_EXECUTE:-1}" != 0 ]; then
+  echo
+  echo "== Office mission executed in the simulator (roslaunch mptp office_demo.launch)"
+  rviz=false
+  [ "${MPTP_DEMO_RVIZ:-0}" = 1 ] && rviz=true
+  # roslaunch exits 0 whatever the mission's outcome: the mission client's
+  # last lines say it.
+  roslaunch mptp office_demo.launch rviz:="$rviz" 2>&1 | tee "$OUT/office_execution.log" | grep -a --line-buffered "mission: \|executor: " || true
+  if grep -aq "mission: mission complete" "$OUT/office_execution.log"; then
+    echo "office mission executed: complete (log: $OUT/office_execution.log)"
+  else
+    echo "office mission executed: NOT complete (log: $OUT/office_execution.log)"
+    [ "$status" -eq 0 ] && status=1
+  fi
 fi
 echo
 echo "demo outputs in $OUT"

@@ -82,6 +82,15 @@ ExecutorTick PlanExecutor::fail(const std::string& why) {
   return t;
 }
 
+ExecutorTick PlanExecutor::abortStep(const std::string& why) {
+  if (index_ >= steps_.size()) {
+    ExecutorTick t;
+    t.status = ExecutorTick::Status::kDone;
+    return t;
+  }
+  return fail(why + " during " + steps_[index_].toString());
+}
+
 void PlanExecutor::noteReplan(const std::string& why) {
   ++replans_;
   record("replanned: " + why);

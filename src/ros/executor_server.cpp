@@ -43,6 +43,13 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "path_follower_config", opt_.path_follower_config);
   readParam(pnh_, "world_file", opt_.world_file);
   readParam(pnh_, "wall_tolerance", opt_.wall_tolerance);
+  readParam(pnh_, "map_check", opt_.map_check);
+  readParam(pnh_, "map_match_min", opt_.map_match_min);
+  readParam(pnh_, "map_check_min_points", opt_.map_check_min_points);
+  readParam(pnh_, "map_check_time", opt_.map_check_time);
+  readParam(pnh_, "map_check_sigmas", opt_.map_check_sigmas);
+  readParam(pnh_, "lost_position_sigma", opt_.lost_position_sigma);
+  readParam(pnh_, "lost_heading_sigma", opt_.lost_heading_sigma);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -62,7 +69,13 @@ Status ExecutorServer::start() {
   }
   exec_opt_.eta = opt_.eta > 0 ? opt_.eta * opt_.eta_factor : 0.0;
   readParam(pnh_, "trace_factor", exec_opt_.trace_factor);
+  if (!(opt_.map_match_min >= 0 && opt_.map_match_min <= 1)) return Status::inputError("~map_match_min must be in [0, 1]");
+  if (!(opt_.map_check_time > 0)) return Status::inputError("~map_check_time must be > 0 s");
+  if (!(opt_.map_check_sigmas > 0)) return Status::inputError("~map_check_sigmas must be > 0");
+  if (!(opt_.lost_position_sigma > 0) || !(opt_.lost_heading_sigma > 0))
+    return Status::inputError("~lost_position_sigma and ~lost_heading_sigma must be > 0");
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  initial_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 2);
   belief_sub_ = nh_.subscribe("belief", 10, &ExecutorServer::onBelief, this);
   collision_sub_ = nh_.subscribe("collisions", 100, &ExecutorServer::onCollision, this);
   if (opt_.use_scan) scan_sub_ = nh_.subscribe("scan", 5, &ExecutorServer::onScan, this);
@@ -86,15 +99,17 @@ void ExecutorServer::onCollision(const mptp::Collision::ConstPtr& m) {
 }
 
 void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
-  std::vector<Eigen::Vector2d> pts;
+  std::vector<Eigen::Vector2d> pts, all;
   for (size_t i = 0; i < m->ranges.size(); ++i) {
     const double r = m->ranges[i];
-    if (!std::isfinite(r) || r < m->range_min || r > std::min<double>(m->range_max, opt_.scan_range)) continue;
+    if (!std::isfinite(r) || r < m->range_min || r > m->range_max) continue;
     const double a = m->angle_min + static_cast<double>(i) * m->angle_increment;
-    pts.emplace_back(r * std::cos(a), r * std::sin(a));
+    all.emplace_back(r * std::cos(a), r * std::sin(a));
+    if (r <= opt_.scan_range) pts.push_back(all.back());
   }
   std::lock_guard<std::mutex> lock(mutex_);
   obstacles_.swap(pts);
+  scan_all_.swap(all);
 }
 
 void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
@@ -182,15 +197,17 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   if (!s) return finish(3, s.message(), ex, t0);
   ros::Rate rate(opt_.rate);
   size_t last_step = static_cast<size_t>(-1);
+  double mismatch_since = -1.0;  // sim time since the scan disagrees with the map
   while (ros::ok()) {
     if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
     int collided = 0;
-    std::vector<Eigen::Vector2d> obstacles;
+    std::vector<Eigen::Vector2d> obstacles, scan_all;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       collided = collisions_since_tick_;
       collisions_since_tick_ = 0;
       obstacles = obstacles_;
+      scan_all = scan_all_;
     }
     const Eigen::Vector3d est = estimate(&trace);
     // Scan points on the map's walls (placed with the estimate) only stop the
@@ -205,8 +222,75 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       }
       obstacles.swap(others);
     }
-    const auto tick = ex.tick(est, trace, ros::Time::now().toSec(), collided > 0, opt_.use_scan ? &obstacles : nullptr,
-                              opt_.use_scan && world_ ? &walls : nullptr);
+    const double now = ros::Time::now().toSec();
+    // Localisation integrity: do the scan's points fall on the map's walls?
+    bool lost = false;
+    std::string lost_why;
+    const bool moving = ex.currentStep() != nullptr && execution::isMotionAction(ex.currentStep()->action);
+    if (world_ && opt_.map_check && moving && static_cast<int>(scan_all.size()) >= opt_.map_check_min_points) {
+      const double c = std::cos(est.z()), sn = std::sin(est.z());
+      double var_pos = 0.0, var_th = 0.0;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        var_pos = std::max(belief_.pose.covariance[0], belief_.pose.covariance[7]);
+        var_th = belief_.pose.covariance[35];
+      }
+      // A point is consistent with the map if it lies on a wall within the
+      // belief's own map_check_sigmas-sigma error of a point at that range:
+      // only an error beyond what the belief admits counts.
+      int on_walls = 0;
+      for (const auto& p : scan_all) {
+        const world::Vec2 m(est.x() + c * p.x() - sn * p.y(), est.y() + sn * p.x() + c * p.y());
+        const double sigma = std::sqrt(std::max(0.0, var_pos) + p.squaredNorm() * std::max(0.0, var_th));
+        if (world_->map().clearance(m) <= std::max(opt_.wall_tolerance, opt_.map_check_sigmas * sigma)) ++on_walls;
+      }
+      const double match = static_cast<double>(on_walls) / static_cast<double>(scan_all.size());
+      if (match < opt_.map_match_min) {
+        if (mismatch_since < 0) mismatch_since = now;
+        if (now - mismatch_since >= opt_.map_check_time) {
+          std::ostringstream os;
+          os.precision(2);
+          os << "localisation disagrees with the map (" << 100.0 * match << " % of " << scan_all.size()
+             << " scan points on walls)";
+          lost = true;
+          lost_why = os.str();
+        }
+      } else {
+        mismatch_since = -1.0;
+      }
+    } else {
+      mismatch_since = -1.0;
+    }
+    const auto tick = lost ? ex.abortStep(lost_why)
+                           : ex.tick(est, trace, now, collided > 0, opt_.use_scan ? &obstacles : nullptr,
+                                     opt_.use_scan && world_ ? &walls : nullptr);
+    if (lost && tick.status == execution::ExecutorTick::Status::kNeedReplan) {
+      // Widen the belief around the same mean, so that the replan starts from
+      // an honest uncertainty (and re-localises at landmarks).
+      stopRobot();
+      geometry_msgs::PoseWithCovarianceStamped reset;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        reset = belief_;
+      }
+      const int ix[3] = {0, 7, 35};
+      const double floor[3] = {opt_.lost_position_sigma * opt_.lost_position_sigma,
+                               opt_.lost_position_sigma * opt_.lost_position_sigma,
+                               opt_.lost_heading_sigma * opt_.lost_heading_sigma};
+      for (int k = 0; k < 3; ++k) reset.pose.covariance[ix[k]] = std::max(reset.pose.covariance[ix[k]], floor[k]);
+      reset.header.stamp = ros::Time::now();
+      const ros::Time before = belief_.header.stamp;
+      initial_pose_pub_.publish(reset);
+      ROS_WARN("executor: %s; widening the belief (initialpose) before replanning", lost_why.c_str());
+      for (int i = 0; i < 100 && ros::ok(); ++i) {  // wait for the widened belief
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (belief_.header.stamp > before && belief_.pose.covariance[0] >= 0.99 * floor[0]) break;
+        }
+        ros::WallDuration(0.02).sleep();
+      }
+      mismatch_since = -1.0;
+    }
     geometry_msgs::Twist cmd;
     cmd.linear.x = tick.v;
     cmd.angular.z = tick.w;

@@ -95,6 +95,10 @@ class PlanExecutor {
   int replans() const { return replans_; }
   int stepsExecuted() const { return executed_; }
   int collisions() const { return collisions_; }
+  /// @brief Fails the current step from outside (e.g. the localisation was
+  ///        found inconsistent with the map): stops, records `why`, and asks
+  ///        for a replan (or gives up after max_replans), as tick() does.
+  ExecutorTick abortStep(const std::string& why);
   /// @brief Records that a replan was answered (counts towards max_replans).
   void noteReplan(const std::string& why);
   const std::string& lastFailure() const { return last_failure_; }

@@ -44,6 +44,22 @@ struct ExecutorNodeOptions {
   /// A scan point (placed in the map with the current estimate) this close to
   /// an occupied map cell is a wall point [m]: covers the estimate's error.
   double wall_tolerance = 0.3;
+  /// Localisation integrity (needs world_file): while a motion step runs, if
+  /// fewer than map_match_min of the scan's points (at least
+  /// map_check_min_points of them) fall on the map's walls, within
+  /// max(wall_tolerance, map_check_sigmas x the belief's sigma at the point's
+  /// range), for map_check_time s, the estimate disagrees with the map by more
+  /// than the belief admits (an overconfident filter): the executor
+  /// widens the belief (initialpose: the same mean, position sigma at least
+  /// lost_position_sigma, heading sigma at least lost_heading_sigma) and
+  /// replans from it, so that the new plan re-localises at landmarks.
+  bool map_check = true;
+  double map_match_min = 0.5;        ///< [-]
+  int map_check_min_points = 40;     ///< [-]
+  double map_check_time = 3.0;       ///< [s]
+  double map_check_sigmas = 3.0;     ///< [-]
+  double lost_position_sigma = 1.0;  ///< [m]
+  double lost_heading_sigma = 0.2;   ///< [rad]
 };
 
 class ExecutorServer {
@@ -65,12 +81,13 @@ class ExecutorServer {
   execution::PlanExecutorOptions exec_opt_;
   std::unique_ptr<actionlib::SimpleActionServer<mptp::ExecutePlanAction>> server_;
   ros::Subscriber belief_sub_, collision_sub_, scan_sub_;
-  ros::Publisher cmd_pub_;
+  ros::Publisher cmd_pub_, initial_pose_pub_;
   std::mutex mutex_;
   bool have_belief_ = false;
   geometry_msgs::PoseWithCovarianceStamped belief_;
   int collisions_since_tick_ = 0;
-  std::vector<Eigen::Vector2d> obstacles_;  ///< latest scan points (robot frame)
+  std::vector<Eigen::Vector2d> obstacles_;  ///< latest scan points within scan_range (robot frame)
+  std::vector<Eigen::Vector2d> scan_all_;   ///< latest scan points at any range (robot frame)
   std::unique_ptr<world::World> world_;     ///< for telling walls from obstacles, if loaded
 };
 

@@ -1,0 +1,40 @@
+// rostest: the corridor mission end to end (corridor_mission.test): every
+// room visited, no contact with anything, a consistent EKF (average NEES
+// inside its 95 % bound, see mission_run.h).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ros/ros.h>
+
+#include "mission_run.h"
+
+namespace {
+std::vector<std::string> g_goals;
+double g_max_sim_time = 2000.0;
+}  // namespace
+
+TEST(CorridorMission, CompletesWithoutCollisionWithAConsistentFilter) {
+  ASSERT_FALSE(g_goals.empty()) << "~goal_regions is empty";
+  // Never destroyed: the spinner's threads may still deliver its callbacks.
+  mptp_test::MissionRun& run = *new mptp_test::MissionRun;
+  ASSERT_TRUE(run.run(g_goals, "", g_max_sim_time));
+  run.printSummary("corridor");
+  std::vector<std::string> visited;
+  for (const auto& g : g_goals) visited.push_back("(visited " + g + ")");
+  mptp_test::expectCompletedWithoutCollision(run, {}, visited);
+  mptp_test::expectConsistentFilter(run);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "corridor_mission_test");
+  ros::NodeHandle pnh("~");
+  pnh.getParam("goal_regions", g_goals);
+  pnh.param("max_sim_time", g_max_sim_time, g_max_sim_time);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int ret = RUN_ALL_TESTS();
+  std::fflush(stdout);
+  std::_Exit(ret);  // skip destructors racing the spinner's threads
+}

@@ -1,0 +1,85 @@
+// rostest: tag detections dropped for a while during a mission
+// (detection_dropout.test). Once a motion step is under way and the belief's
+// trace has reached ~drop_at_trace, the test tells sim_node to drop every
+// detection for ~drop_duration s of sim time.
+// Asserted: during the dropout the belief's trace grows past eta (the filter
+// runs on odometry alone); the executor reacts with a replan (a "replanned:"
+// event naming the uncertainty, and replans > 0 in the result); the mission
+// still completes with every room visited and no contact.
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ros/ros.h>
+#include <std_msgs/Float64.h>
+
+#include <atomic>
+
+#include "mission_run.h"
+
+namespace {
+std::vector<std::string> g_goals;
+double g_eta = 0.75, g_drop = 20.0, g_at_trace = 0.4, g_max_sim_time = 2000.0;
+}  // namespace
+
+TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
+  ASSERT_FALSE(g_goals.empty());
+  ros::NodeHandle nh;
+  // Static: the spinner's threads may still run these callbacks at the end.
+  static ros::Publisher drop = nh.advertise<std_msgs::Float64>("/sim/drop_detections", 1, true);
+  static std::atomic<bool> dropped{false};
+  static std::mutex m;
+  static ros::Time drop_start, drop_end;
+  static double max_trace_in_window = 0.0;
+  static ros::Subscriber fb = nh.subscribe<mptp::ExecutePlanActionFeedback>(
+      "/execute_plan/feedback", 50, [&](const mptp::ExecutePlanActionFeedback::ConstPtr& f) {
+        if (dropped || f->feedback.action.rfind("(goto", 0) != 0 || f->feedback.belief_trace < g_at_trace) return;
+        std_msgs::Float64 d;
+        d.data = g_drop;
+        drop.publish(d);
+        std::lock_guard<std::mutex> lock(m);
+        drop_start = f->header.stamp;
+        drop_end = drop_start + ros::Duration(g_drop);
+        dropped = true;
+      });
+  static ros::Subscriber belief = nh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "/belief", 100, [&](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& b) {
+        std::lock_guard<std::mutex> lock(m);
+        if (!dropped || b->header.stamp < drop_start || b->header.stamp > drop_end + ros::Duration(5.0)) return;
+        const double tr = b->pose.covariance[0] + b->pose.covariance[7] + b->pose.covariance[35];
+        max_trace_in_window = std::max(max_trace_in_window, tr);
+      });
+  // Never destroyed: the spinner's threads may still deliver its callbacks.
+  mptp_test::MissionRun& run = *new mptp_test::MissionRun;
+  ASSERT_TRUE(run.run(g_goals, "", g_max_sim_time));
+  run.printSummary("detection_dropout");
+  ASSERT_TRUE(dropped) << "the mission never got under way";
+  {
+    std::lock_guard<std::mutex> lock(m);
+    std::printf("detection_dropout: dropped from t = %.1f s for %.1f s; max trace in the window %.3f (eta %.3f)\n",
+                drop_start.toSec(), g_drop, max_trace_in_window, g_eta);
+    EXPECT_GT(max_trace_in_window, g_eta) << "the trace never grew past eta without detections";
+  }
+  EXPECT_GT(run.result().replans, 0);
+  EXPECT_TRUE(run.hasEvent("replanned: uncertainty above eta")) << "no replan for the uncertainty";
+  std::vector<std::string> visited;
+  for (const auto& g : g_goals) visited.push_back("(visited " + g + ")");
+  mptp_test::expectCompletedWithoutCollision(run, {}, visited);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "detection_dropout_test");
+  ros::NodeHandle pnh("~");
+  pnh.getParam("goal_regions", g_goals);
+  pnh.param("eta", g_eta, g_eta);
+  pnh.param("drop_duration", g_drop, g_drop);
+  pnh.param("drop_at_trace", g_at_trace, g_at_trace);
+  pnh.param("max_sim_time", g_max_sim_time, g_max_sim_time);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int ret = RUN_ALL_TESTS();
+  std::fflush(stdout);
+  std::_Exit(ret);  // skip destructors racing the spinner's threads
+}

@@ -1,0 +1,40 @@
+// rostest: the office mission end to end (office_mission.test). Every goal is
+// achieved (each cubicle's document collected, the lift reached), the robot
+// never touches anything (no message on `collisions`), and the EKF is
+// consistent over the run: the average NEES of the pose lies inside its 95 %
+// bound for the average (mission_run.h documents the formula).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <ros/ros.h>
+
+#include "mission_run.h"
+
+namespace {
+std::vector<std::string> g_goals;
+double g_max_sim_time = 3000.0;
+}  // namespace
+
+TEST(OfficeMission, CompletesWithoutCollisionWithAConsistentFilter) {
+  ASSERT_FALSE(g_goals.empty()) << "~goal_regions is empty";
+  // Never destroyed: the spinner's threads may still deliver its callbacks.
+  mptp_test::MissionRun& run = *new mptp_test::MissionRun;
+  ASSERT_TRUE(run.run(g_goals, "", g_max_sim_time));
+  run.printSummary("office");
+  mptp_test::expectCompletedWithoutCollision(run, g_goals, {"(reached l)"});
+  mptp_test::expectConsistentFilter(run);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "office_mission_test");
+  ros::NodeHandle pnh("~");
+  pnh.getParam("goal_regions", g_goals);
+  pnh.param("max_sim_time", g_max_sim_time, g_max_sim_time);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int ret = RUN_ALL_TESTS();
+  std::fflush(stdout);
+  std::_Exit(ret);  // skip destructors racing the spinner's threads
+}
