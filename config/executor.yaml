@@ -62,3 +62,13 @@ map_check_time: 3.0           # [s] (double, default 3)
 map_check_sigmas: 3.0         # [-] (double, default 3)
 lost_position_sigma: 1.0      # [m] (double, default 1.0)
 lost_heading_sigma: 0.2       # [rad] (double, default 0.2)
+# Recovery by scan matching (needs world_file): when the follower has been held
+# up by obstacle points for scan_match_after seconds (typically a wall where
+# the estimate puts a doorway), the scan is matched against the map within the
+# belief's own 3-sigma window (execution::matchScan, correlative brute force);
+# an accepted match (most points on walls, clearly more than at the estimate)
+# re-initialises the belief (`initialpose`, with the spread of the near-best
+# poses as covariance) and the executor replans from it.
+scan_match_recovery: true     # (bool, default true)
+scan_match_after: 5.0         # [s] (double, default 5)
+scan_match_retry: 15.0        # [s] after a rejected match (double, default 15)

@@ -141,12 +141,14 @@ Status PathFollower::setPath(const std::vector<Eigen::Vector3d>& waypoints,
   avoid_side_ = 0;
   clear_since_ = now;
   blocker_.clear();
+  held_since_ = -1.0;
   resetProgress(now);
   return Status::ok();
 }
 
 void PathFollower::cancel() {
   waypoints_.clear();
+  held_since_ = -1.0;
   status_ = FollowStatus::kIdle;
   message_ = "cancelled";
 }
@@ -384,6 +386,8 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
     progress = true;
   }
   if (progress || held_by_obstacle) progress_time_ = now;
+  if (!held_by_obstacle) held_since_ = -1.0;
+  else if (held_since_ < 0.0) held_since_ = now;
   if (now - progress_time_ > o.stuck_timeout) {
     std::ostringstream os;
     os.setf(std::ios::fixed);

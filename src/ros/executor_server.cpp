@@ -50,6 +50,9 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "map_check_sigmas", opt_.map_check_sigmas);
   readParam(pnh_, "lost_position_sigma", opt_.lost_position_sigma);
   readParam(pnh_, "lost_heading_sigma", opt_.lost_heading_sigma);
+  readParam(pnh_, "scan_match_recovery", opt_.scan_match_recovery);
+  readParam(pnh_, "scan_match_after", opt_.scan_match_after);
+  readParam(pnh_, "scan_match_retry", opt_.scan_match_retry);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -113,6 +116,34 @@ void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
 }
 
 void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
+
+void ExecutorServer::resetBelief(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
+  geometry_msgs::PoseWithCovarianceStamped reset;
+  ros::Time before;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    reset = belief_;
+    before = belief_.header.stamp;
+  }
+  task::Waypoint w;
+  w.x = mean.x();
+  w.y = mean.y();
+  w.theta = mean.z();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) w.covariance[static_cast<size_t>(3 * r + c)] = cov(r, c);
+  reset.pose = toPoseWithCovariance(w);
+  reset.header.stamp = ros::Time::now();
+  initial_pose_pub_.publish(reset);
+  for (int i = 0; i < 100 && ros::ok(); ++i) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (belief_.header.stamp > before && std::abs(belief_.pose.pose.position.x - mean.x()) < 1e-6 &&
+          std::abs(belief_.pose.pose.position.y - mean.y()) < 1e-6)
+        break;
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+}
 
 bool ExecutorServer::requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
                                  std::vector<execution::ExecutionStep>* steps, std::string* why) {
@@ -198,6 +229,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   ros::Rate rate(opt_.rate);
   size_t last_step = static_cast<size_t>(-1);
   double mismatch_since = -1.0;  // sim time since the scan disagrees with the map
+  double scan_match_next = 0.0;  // no scan-match recovery before this sim time
   while (ros::ok()) {
     if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
     int collided = 0;
@@ -223,11 +255,44 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       obstacles.swap(others);
     }
     const double now = ros::Time::now().toSec();
-    // Localisation integrity: do the scan's points fall on the map's walls?
-    bool lost = false;
+    bool lost = false, relocalised = false;
     std::string lost_why;
+    // Recovery: held up for a while in front of what the estimate says is
+    // open space? Match the scan against the map within the belief's window.
+    const double held = ex.follower().heldSince();
+    if (world_ && opt_.scan_match_recovery && held >= 0.0 && now - held >= opt_.scan_match_after &&
+        now >= scan_match_next) {
+      stopRobot();
+      Eigen::Matrix3d cov;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const int idx[3] = {0, 1, 5};
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
+      }
+      auto match = execution::matchScan(world_->map(), scan_all, est, cov);
+      scan_match_next = now + opt_.scan_match_retry;
+      if (match && match->accepted) {
+        const Eigen::Vector3d d = match->pose - est;
+        std::ostringstream os;
+        os.setf(std::ios::fixed);
+        os.precision(2);
+        os << "re-localised by scan matching: (" << est.x() << ", " << est.y() << ", " << est.z() << ") -> ("
+           << match->pose.x() << ", " << match->pose.y() << ", " << match->pose.z() << "), " << match->hits << "/"
+           << match->points << " scan points on walls (" << match->hits_at_mean << " before)";
+        ROS_WARN("executor: %s", os.str().c_str());
+        (void)d;
+        resetBelief(match->pose, match->covariance);
+        relocalised = true;
+        lost_why = os.str();
+      } else if (match) {
+        ROS_INFO("executor: held up for %.1f s; scan match rejected (%d/%d points on walls, %d at the estimate)",
+                 now - held, match->hits, match->points, match->hits_at_mean);
+      }
+    }
+    // Localisation integrity: do the scan's points fall on the map's walls?
     const bool moving = ex.currentStep() != nullptr && execution::isMotionAction(ex.currentStep()->action);
-    if (world_ && opt_.map_check && moving && static_cast<int>(scan_all.size()) >= opt_.map_check_min_points) {
+    if (!relocalised && world_ && opt_.map_check && moving && static_cast<int>(scan_all.size()) >= opt_.map_check_min_points) {
       const double c = std::cos(est.z()), sn = std::sin(est.z());
       double var_pos = 0.0, var_th = 0.0;
       {
@@ -261,34 +326,29 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     } else {
       mismatch_since = -1.0;
     }
-    const auto tick = lost ? ex.abortStep(lost_why)
+    const auto tick = lost || relocalised ? ex.abortStep(lost_why)
                            : ex.tick(est, trace, now, collided > 0, opt_.use_scan ? &obstacles : nullptr,
                                      opt_.use_scan && world_ ? &walls : nullptr);
     if (lost && tick.status == execution::ExecutorTick::Status::kNeedReplan) {
       // Widen the belief around the same mean, so that the replan starts from
       // an honest uncertainty (and re-localises at landmarks).
       stopRobot();
-      geometry_msgs::PoseWithCovarianceStamped reset;
+      double trace_now = 0.0;
+      const Eigen::Vector3d mean = estimate(&trace_now);
+      Eigen::Matrix3d cov;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        reset = belief_;
+        const int idx[3] = {0, 1, 5};
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
       }
-      const int ix[3] = {0, 7, 35};
-      const double floor[3] = {opt_.lost_position_sigma * opt_.lost_position_sigma,
-                               opt_.lost_position_sigma * opt_.lost_position_sigma,
-                               opt_.lost_heading_sigma * opt_.lost_heading_sigma};
-      for (int k = 0; k < 3; ++k) reset.pose.covariance[ix[k]] = std::max(reset.pose.covariance[ix[k]], floor[k]);
-      reset.header.stamp = ros::Time::now();
-      const ros::Time before = belief_.header.stamp;
-      initial_pose_pub_.publish(reset);
+      const double vp = opt_.lost_position_sigma * opt_.lost_position_sigma;
+      const double vh = opt_.lost_heading_sigma * opt_.lost_heading_sigma;
+      cov(0, 0) = std::max(cov(0, 0), vp);
+      cov(1, 1) = std::max(cov(1, 1), vp);
+      cov(2, 2) = std::max(cov(2, 2), vh);
       ROS_WARN("executor: %s; widening the belief (initialpose) before replanning", lost_why.c_str());
-      for (int i = 0; i < 100 && ros::ok(); ++i) {  // wait for the widened belief
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (belief_.header.stamp > before && belief_.pose.covariance[0] >= 0.99 * floor[0]) break;
-        }
-        ros::WallDuration(0.02).sleep();
-      }
+      resetBelief(mean, cov);
       mismatch_since = -1.0;
     }
     geometry_msgs::Twist cmd;

@@ -124,9 +124,19 @@ TEST(PathFollower, WithAvoidanceStopsBeforeAClosedDoorWithoutTouchingIt) {
   ASSERT_TRUE(sim.isOk());
   ASSERT_TRUE((*sim)->setRobotPose(Eigen::Vector3d(3.0, 2.5, 0.0)).isOk());
   ASSERT_TRUE((*sim)->setDoorOverride("d1", sim::DoorOverride::kForceClosed).isOk());
+  // The shipped options wait for an obstacle (a door leaf is one) to clear:
+  // still running after 60 s, standing still, untouched.
   PathFollower f(shippedOptions());
   const RunResult r = runClosedLoop(**sim, f, {{6.0, 2.5, 0.0}}, 60.0, /*avoid=*/true);
-  EXPECT_EQ(r.status, FollowStatus::kBlocked);
+  EXPECT_EQ(r.status, FollowStatus::kRunning);
+  EXPECT_EQ((*sim)->contactCount(), 0);
+  // Without waiting it reports blocked after stuck_timeout, untouched.
+  PathFollowerOptions o = shippedOptions();
+  o.wait_for_obstacles = false;
+  ASSERT_TRUE((*sim)->setRobotPose(Eigen::Vector3d(3.0, 2.5, 0.0)).isOk());
+  PathFollower g(o);
+  const RunResult r2 = runClosedLoop(**sim, g, {{6.0, 2.5, 0.0}}, (*sim)->time() + 60.0, /*avoid=*/true);
+  EXPECT_EQ(r2.status, FollowStatus::kBlocked);
   EXPECT_EQ((*sim)->contactCount(), 0);
 }
 

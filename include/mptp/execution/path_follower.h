@@ -126,6 +126,9 @@ class PathFollower {
   FollowStatus status() const { return status_; }
   /// @brief Index of the waypoint being approached (== size() when done).
   size_t currentWaypoint() const { return index_; }
+  /// @brief Since when [s] an obstacle point (not a wall) has held the robot
+  ///        up without a break (wait_for_obstacles), or < 0 if it is not held.
+  double heldSince() const { return held_since_; }
   /// @brief Why it is blocked / what it does, for logs.
   const std::string& statusMessage() const { return message_; }
   const PathFollowerOptions& options() const { return options_; }
@@ -158,6 +161,7 @@ class PathFollower {
   int avoid_side_ = 0;  ///< +1 steer left, -1 right, 0 none chosen
   double clear_since_ = 0.0;
   std::string blocker_;  ///< what slowed the last command, for statusMessage()
+  double held_since_ = -1.0;
 };
 
 }  // namespace execution

@@ -102,6 +102,8 @@ class PlanExecutor {
   /// @brief Records that a replan was answered (counts towards max_replans).
   void noteReplan(const std::string& why);
   const std::string& lastFailure() const { return last_failure_; }
+  /// @brief The path follower of the motion steps (e.g. for heldSince()).
+  const PathFollower& follower() const { return follower_; }
 
  private:
   void startStep(const Eigen::Vector3d& estimate, double now);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "mptp/execution/plan_executor.h"
+#include "mptp/execution/scan_matcher.h"
 #include "mptp/world/world.h"
 
 namespace mptp {
@@ -60,6 +61,14 @@ struct ExecutorNodeOptions {
   double map_check_sigmas = 3.0;     ///< [-]
   double lost_position_sigma = 1.0;  ///< [m]
   double lost_heading_sigma = 0.2;   ///< [rad]
+  /// Recovery by scan matching (needs world_file): when the follower has been
+  /// held up by "obstacle" points for scan_match_after s (typically a wall
+  /// where the estimate puts a doorway), the scan is matched against the map
+  /// within the belief's error window (execution::matchScan); an accepted
+  /// match re-initialises the belief (initialpose) and the executor replans.
+  bool scan_match_recovery = true;
+  double scan_match_after = 5.0;     ///< [s]
+  double scan_match_retry = 15.0;    ///< [s] before another attempt after a rejected match
 };
 
 class ExecutorServer {
@@ -75,6 +84,9 @@ class ExecutorServer {
   bool requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
                    std::vector<execution::ExecutionStep>* steps, std::string* why);
   void stopRobot();
+  /// Publishes `initialpose` (mean, x/y/yaw covariance) and waits until the
+  /// belief reflects it (or ~2 s of wall time).
+  void resetBelief(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov);
 
   ros::NodeHandle nh_, pnh_;
   ExecutorNodeOptions opt_;

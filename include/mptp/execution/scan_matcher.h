@@ -1,0 +1,71 @@
+/**
+ * @file scan_matcher.h
+ * @brief Correlative scan-to-map matching (in the manner of Olson's
+ *        correlative matcher, brute force): the pose, within the belief's own
+ *        error window, at which the most points of a planar range scan fall on
+ *        the occupancy map's walls. The executor uses it as a recovery when
+ *        the robot is held up in front of what its estimate says is open
+ *        space (e.g. a doorway missed after a long landmark-free stretch):
+ *        the matched pose, with a covariance from the spread of the
+ *        near-best poses, re-initialises the belief.
+ *
+ * ROS-free; deterministic (no sampling).
+ */
+#ifndef MPTP_EXECUTION_SCAN_MATCHER_H
+#define MPTP_EXECUTION_SCAN_MATCHER_H
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "mptp/common/status.h"
+#include "mptp/world/occupancy_map.h"
+
+namespace mptp {
+namespace execution {
+
+struct ScanMatchOptions {
+  double window_sigmas = 3.0;   ///< search +- this many belief sigmas around the mean [-]
+  double max_xy_window = 3.0;   ///< cap of the position half-window [m]
+  double max_yaw_window = 0.4;  ///< cap of the heading half-window [rad]
+  double min_xy_window = 0.3;   ///< floor of the position half-window [m]
+  double min_yaw_window = 0.05; ///< floor of the heading half-window [rad]
+  double xy_step = 0.05;        ///< grid resolution [m]
+  double yaw_step = 0.01;       ///< grid resolution [rad]
+  double hit_distance = 0.08;   ///< a point within this of a wall is a hit [m]
+  int min_points = 30;          ///< fewer scan points: no match
+  double min_hit_fraction = 0.75;  ///< accept only if this share of points hits
+  double min_gain = 0.2;        ///< ... and this share more than at the mean
+  /// Near-best poses (hits >= best - near_best_fraction x points) make up the
+  /// covariance of the match (their spread: the ambiguity along a corridor).
+  double near_best_fraction = 0.03;
+  double min_xy_sigma = 0.05;   ///< floors of the match's covariance [m]
+  double min_yaw_sigma = 0.02;  ///< [rad]
+};
+
+/// @brief Checks ranges; kInputError on the first bad value.
+Status validateScanMatchOptions(const ScanMatchOptions& o);
+
+struct ScanMatch {
+  bool accepted = false;        ///< enough hits and a clear gain over the mean
+  Eigen::Vector3d pose = Eigen::Vector3d::Zero();      ///< best pose (x, y, theta), map frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  int points = 0;               ///< scan points used
+  int hits = 0;                 ///< at the best pose
+  int hits_at_mean = 0;         ///< at the belief's mean
+  int near_best = 0;            ///< poses in the covariance
+};
+
+/**
+ * @brief Matches `points` (robot frame, x ahead, y left [m]) against `map`
+ *        around the belief (mean, covariance: x, y, theta).
+ * @return kInputError for bad options or a non-finite belief; otherwise the
+ *         best pose (accepted or not).
+ */
+Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Eigen::Vector2d>& points,
+                            const Eigen::Vector3d& mean, const Eigen::Matrix3d& covariance,
+                            const ScanMatchOptions& options = ScanMatchOptions{});
+
+}  // namespace execution
+}  // namespace mptp
+
+#endif  // MPTP_EXECUTION_SCAN_MATCHER_H

@@ -1,0 +1,78 @@
+// execution::matchScan on scans rendered by the Bullet simulator: the office
+// case the executor recovers from (a 1 m / 0.15 rad error in front of cubicle
+// c3's doorway, the robot facing the wall beside it), a well-localised scan
+// (no gain: not accepted), too few points, and bad options.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mptp/belief/angles.h"
+#include "mptp/execution/scan_matcher.h"
+#include "mptp/sim/bullet_world.h"
+#include "mptp/world/world.h"
+
+namespace mptp {
+namespace execution {
+namespace {
+
+world::World office() {
+  auto w = world::World::load(std::string(MPTP_SOURCE_DIR) + "/config/worlds/office.yaml");
+  EXPECT_TRUE(w.isOk()) << w.status().message();
+  return std::move(w).value();
+}
+
+std::vector<Eigen::Vector2d> scanAt(const world::World& w, const Eigen::Vector3d& pose) {
+  sim::SimOptions so;
+  so.dynamic_obstacles = false;
+  auto sim = sim::BulletWorld::create(w, so);
+  EXPECT_TRUE(sim.isOk());
+  EXPECT_TRUE((*sim)->setRobotPose(pose).isOk());
+  return (*sim)->scan(181, belief::kPi, 4.0, 0.3);
+}
+
+TEST(ScanMatcher, RecoversTheMissedDoorwayPose) {
+  const world::World w = office();
+  const Eigen::Vector3d truth(20.56, 18.88, 1.32);
+  const Eigen::Vector3d mean(19.55, 18.52, 1.47);
+  const Eigen::Matrix3d cov = Eigen::Vector3d(0.67, 0.69, 0.0137).asDiagonal();
+  const auto pts = scanAt(w, truth);
+  auto m = matchScan(w.map(), pts, mean, cov);
+  ASSERT_TRUE(m.isOk());
+  EXPECT_TRUE(m->accepted) << m->hits << "/" << m->points << " hits, " << m->hits_at_mean << " at the mean";
+  EXPECT_LT((m->pose.head<2>() - truth.head<2>()).norm(), 0.25);  // from 1.07 m
+  EXPECT_LT(std::abs(belief::wrapAngle(m->pose.z() - truth.z())), 0.05);
+  // The covariance covers the remaining error (3 sigma) and is positive definite.
+  const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(), belief::wrapAngle(m->pose.z() - truth.z()));
+  EXPECT_LT(e.dot(m->covariance.ldlt().solve(e)), 14.16);  // chi^2(3), 99.7 %
+  EXPECT_GT(m->covariance.determinant(), 0.0);
+}
+
+TEST(ScanMatcher, AWellLocalisedScanGainsNothing) {
+  const world::World w = office();
+  const Eigen::Vector3d truth(20.56, 18.88, 1.32);
+  const Eigen::Matrix3d cov = Eigen::Vector3d(0.04, 0.04, 0.003).asDiagonal();
+  auto m = matchScan(w.map(), scanAt(w, truth), truth, cov);
+  ASSERT_TRUE(m.isOk());
+  EXPECT_FALSE(m->accepted);
+  EXPECT_LT((m->pose.head<2>() - truth.head<2>()).norm(), 0.15);
+}
+
+TEST(ScanMatcher, TooFewPointsAndBadInput) {
+  const world::World w = office();
+  const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 0.1;
+  auto m = matchScan(w.map(), {Eigen::Vector2d(1, 0)}, Eigen::Vector3d(5, 5, 0), cov);
+  ASSERT_TRUE(m.isOk());
+  EXPECT_FALSE(m->accepted);
+  ScanMatchOptions bad;
+  bad.xy_step = 0.0;
+  EXPECT_FALSE(matchScan(w.map(), {}, Eigen::Vector3d(5, 5, 0), cov, bad).isOk());
+  EXPECT_FALSE(matchScan(w.map(), {}, Eigen::Vector3d(NAN, 5, 0), cov).isOk());
+}
+
+}  // namespace
+}  // namespace execution
+}  // namespace mptp
