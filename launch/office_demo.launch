@@ -18,6 +18,8 @@
   <arg name="mission" default="true"/>
   <!-- executor: replan when tr(Sigma) > eta * eta_factor (config/executor.yaml) -->
   <arg name="eta_factor" default="1.5"/>
+  <!-- executor: its uncertainty budget (the world's eta) -->
+  <arg name="eta" default="3.0"/>
   <!-- executor: ... or when it exceeds trace_factor x the plan's own trace there -->
   <arg name="trace_factor" default="2.0"/>
   <arg name="world_file" default="config/worlds/office.yaml"/>
@@ -37,7 +39,7 @@
   </include>
   <node pkg="mptp" type="executor_node" name="executor" output="screen" required="true">
     <rosparam command="load" file="$(find mptp)/config/executor.yaml"/>
-    <param name="eta" value="3.0"/>
+    <param name="eta" value="$(arg eta)"/>
     <param name="replan_time_limit" value="$(arg plan_time_limit)"/>
     <param name="eta_factor" value="$(arg eta_factor)"/>
     <param name="trace_factor" value="$(arg trace_factor)"/>

@@ -246,6 +246,20 @@ double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double g
   return goal_error;
 }
 
+double PathFollower::wallGap(const std::vector<Eigen::Vector2d>& pts, double phi, double depth) const {
+  const PathFollowerOptions& o = options_;
+  const Eigen::Vector2d dir(std::cos(phi), std::sin(phi));
+  const double half = o.robot_radius + o.wall_margin;
+  double g = depth;
+  for (const auto& p : pts) {
+    if (!p.allFinite()) continue;
+    const double along = p.dot(dir);
+    const double lateral = std::abs(dir.x() * p.y() - dir.y() * p.x());
+    if (along > 0.0 && lateral < half) g = std::min(g, along);
+  }
+  return g;
+}
+
 double PathFollower::wallSpeedFactor(const std::vector<Eigen::Vector2d>& pts) const {
   const PathFollowerOptions& o = options_;
   const double half = o.robot_radius + o.wall_margin;
@@ -327,7 +341,31 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
     double factor = 1.0;
     if (obstacles) err = avoidance(*obstacles, err, &factor, static_points);
     const double obstacle_factor = factor;
-    if (static_points) factor = std::min(factor, wallSpeedFactor(*static_points));
+    if (static_points) {
+      // A wall point in the footprint ahead means the estimate is a little
+      // off (the path keeps clear of walls): slide off it, towards the
+      // nearest direction within avoid_max_angle whose footprint is clear.
+      const double wf = wallSpeedFactor(*static_points);
+      if (wf < 1.0) {
+        const double steps_f = std::floor(o.avoid_max_angle / o.avoid_angle_step + 1e-9);
+        const int steps = static_cast<int>(steps_f);
+        const double depth = o.wall_slowdown_distance + o.robot_radius;
+        bool found = false;
+        for (int k = 1; k <= steps && !found; ++k) {
+          for (int side : {1, -1}) {
+            const double phi = err + side * k * o.avoid_angle_step;
+            if (std::abs(phi) > 0.5 * belief::kPi) continue;
+            if (wallGap(*static_points, phi, depth) >= depth &&
+                (!obstacles || wallGap(*obstacles, phi, depth) >= depth)) {
+              err = phi;
+              found = true;
+              break;
+            }
+          }
+        }
+        factor = std::min(factor, found ? 0.5 : wf);
+      }
+    }
     // What holds the robot back, for the blocked message.
     blocker_.clear();
     auto nearest = [](const std::vector<Eigen::Vector2d>& pts) {

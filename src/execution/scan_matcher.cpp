@@ -20,6 +20,8 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
   if (!(o.min_hit_fraction >= 0.0 && o.min_hit_fraction <= 1.0))
     return Status::inputError("scan match min_hit_fraction must be in [0, 1]");
   if (!(o.min_gain >= 0.0 && o.min_gain <= 1.0)) return Status::inputError("scan match min_gain must be in [0, 1]");
+  if (!(o.max_mean_fraction >= 0.0 && o.max_mean_fraction <= 1.0))
+    return Status::inputError("scan match max_mean_fraction must be in [0, 1]");
   if (!(o.near_best_fraction >= 0.0 && o.near_best_fraction < 1.0))
     return Status::inputError("scan match near_best_fraction must be in [0, 1)");
   if (o.min_points < 1) return Status::inputError("scan match min_points must be >= 1");
@@ -102,7 +104,8 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   c(2, 2) = std::max(c(2, 2) + o.yaw_step * o.yaw_step / 12.0, o.min_yaw_sigma * o.min_yaw_sigma);
   m.covariance = c;
   m.pose.z() = belief::wrapAngle(m.pose.z());
-  m.accepted = best >= o.min_hit_fraction * m.points && best - m.hits_at_mean >= o.min_gain * m.points;
+  m.accepted = best >= o.min_hit_fraction * m.points && best - m.hits_at_mean >= o.min_gain * m.points &&
+               m.hits_at_mean <= o.max_mean_fraction * m.points;
   return m;
 }
 

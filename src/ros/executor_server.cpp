@@ -260,7 +260,14 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     // Recovery: held up for a while in front of what the estimate says is
     // open space? Match the scan against the map within the belief's window.
     const double held = ex.follower().heldSince();
-    if (world_ && opt_.scan_match_recovery && held >= 0.0 && now - held >= opt_.scan_match_after &&
+    // In front of a door, being held up is expected (a closed leaf, which
+    // the map does not have; a human door opens after a wait).
+    bool near_door = false;
+    if (world_)
+      for (const auto& d : world_->doors())
+        if (d.opening != world::Door::Opening::kOpen && (d.center - est.head<2>()).norm() < 2.0)
+          near_door = true;
+    if (world_ && opt_.scan_match_recovery && !near_door && held >= 0.0 && now - held >= opt_.scan_match_after &&
         now >= scan_match_next) {
       stopRobot();
       Eigen::Matrix3d cov;
@@ -372,6 +379,28 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     if (tick.status == S::kFailed) return finish(1, "failed: " + ex.lastFailure(), ex, t0);
     if (tick.status == S::kNeedReplan) {
       stopRobot();
+      if (world_ && opt_.scan_match_recovery && ex.lastFailure().rfind("path blocked", 0) == 0) {
+        // Blocked by a wall the estimate did not expect: re-localise on the
+        // map first, if the scan says clearly where the robot is.
+        Eigen::Matrix3d cov;
+        std::vector<Eigen::Vector2d> pts;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          const int idx[3] = {0, 1, 5};
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
+          pts = scan_all_;
+        }
+        const Eigen::Vector3d here = estimate(&trace);
+        auto match = execution::matchScan(world_->map(), pts, here, cov);
+        if (match && match->accepted) {
+          ROS_WARN("executor: re-localised by scan matching before replanning: (%.2f, %.2f, %.2f) -> (%.2f, %.2f, "
+                   "%.2f), %d/%d scan points on walls (%d before)",
+                   here.x(), here.y(), here.z(), match->pose.x(), match->pose.y(), match->pose.z(), match->hits,
+                   match->points, match->hits_at_mean);
+          resetBelief(match->pose, match->covariance);
+        }
+      }
       ROS_WARN("executor: %s; replanning from the current belief", ex.lastFailure().c_str());
       std::vector<execution::ExecutionStep> next;
       if (!requestPlan(*goal, &ex, &next, &why)) return finish(1, "replanning failed: " + why, ex, t0);

@@ -119,6 +119,10 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
       start_ctx.covariance = w.covariance;
       start_ctx.roadmap_node = -1;
       start_region = world_.regionAt(world::Vec2(w.x, w.y));
+      // A corridor region is no place of the task domain (no PDDL object):
+      // plan from the nearest region that is.
+      if (const world::Region* r = world_.findRegion(start_region))
+        if (r->kind == "corridor") start_region.clear();
       if (start_region.empty()) {
         // Between regions (e.g. in a corridor the domain does not name): the
         // nearest region stands for the robot's place in the task state; the
@@ -130,7 +134,7 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
         // the belief whichever region is named.
         std::set<std::string> excluded;
         for (const auto& r : world_.regions())
-          if (r.kind == "lift") excluded.insert(r.name);
+          if (r.kind == "lift" || r.kind == "corridor") excluded.insert(r.name);
         for (const auto& g : req.goal_regions) {
           bool done = false;
           for (const auto& f : req.achieved_facts) {

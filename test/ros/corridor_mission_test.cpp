@@ -20,9 +20,8 @@ TEST(CorridorMission, CompletesWithoutCollisionWithAConsistentFilter) {
   mptp_test::MissionRun& run = *new mptp_test::MissionRun;
   ASSERT_TRUE(run.run(g_goals, "", g_max_sim_time));
   run.printSummary("corridor");
-  std::vector<std::string> visited;
-  for (const auto& g : g_goals) visited.push_back("(visited " + g + ")");
-  mptp_test::expectCompletedWithoutCollision(run, {}, visited);
+  mptp_test::expectCompletedWithoutCollision(run, {}, {});
+  mptp_test::expectRoomsVisited(run, g_goals, std::string(MPTP_SOURCE_DIR) + "/config/worlds/corridor.yaml");
   mptp_test::expectConsistentFilter(run);
 }
 

@@ -63,9 +63,8 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
   }
   EXPECT_GT(run.result().replans, 0);
   EXPECT_TRUE(run.hasEvent("replanned: uncertainty above eta")) << "no replan for the uncertainty";
-  std::vector<std::string> visited;
-  for (const auto& g : g_goals) visited.push_back("(visited " + g + ")");
-  mptp_test::expectCompletedWithoutCollision(run, {}, visited);
+  mptp_test::expectCompletedWithoutCollision(run, {}, {});
+  mptp_test::expectRoomsVisited(run, g_goals, std::string(MPTP_SOURCE_DIR) + "/config/worlds/corridor.yaml");
 }
 
 int main(int argc, char** argv) {

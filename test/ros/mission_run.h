@@ -43,6 +43,7 @@
 
 #include "mptp/belief/angles.h"
 #include "mptp/belief/ekf.h"
+#include "mptp/world/world.h"
 
 namespace mptp_test {
 
@@ -135,6 +136,12 @@ class MissionRun {
     return false;
   }
 
+  /// The last ground-truth position received.
+  Eigen::Vector2d finalTruth() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return truth_.empty() ? Eigen::Vector2d(NAN, NAN) : Eigen::Vector2d(truth_.rbegin()->second.head<2>());
+  }
+
   /// Belief against ground truth, paired by stamp, from the mission's start on.
   LocalisationStats localisation() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -187,6 +194,7 @@ class MissionRun {
         name.c_str(), result_.status, result_.execution_time, result_.steps_executed, result_.replans,
         collisions().size(), s.samples, s.mean_error, s.max_error, s.nees_average, s.bound.lower, s.bound.upper,
         s.n_eff, s.max_trace);
+    std::printf("  result: %s\n", result_.message.c_str());
     for (const auto& e : result_.events) std::printf("  event: %s\n", e.c_str());
     std::fflush(stdout);
   }
@@ -219,6 +227,22 @@ inline void expectCompletedWithoutCollision(MissionRun& run, const std::vector<s
                            << col.front().name << "' at (" << col.front().point_on_robot.x << ", "
                            << col.front().point_on_robot.y << ")";
   EXPECT_EQ(run.result().collisions, 0);
+}
+
+/// Corridor missions: each goal room visited. A room counts as visited when
+/// the executor recorded "(visited r)", or, for the last goal, when the robot
+/// truly stands in it at the end (a replan from inside the room gets an empty
+/// plan: the planner's state already has the robot there).
+inline void expectRoomsVisited(MissionRun& run, const std::vector<std::string>& goals, const std::string& world_file) {
+  auto world = mptp::world::World::load(world_file);
+  ASSERT_TRUE(world.isOk()) << world.status().message();
+  const Eigen::Vector2d end = run.finalTruth();
+  const std::string at_end = world->regionAt(mptp::world::Vec2(end.x(), end.y()));
+  for (size_t i = 0; i < goals.size(); ++i) {
+    const bool recorded = run.achieved("(visited " + goals[i] + ")");
+    const bool there = i + 1 == goals.size() && at_end == goals[i];
+    EXPECT_TRUE(recorded || there) << goals[i] << " not visited (the robot ends in '" << at_end << "')";
+  }
 }
 
 inline void expectConsistentFilter(MissionRun& run) {

@@ -26,9 +26,8 @@ TEST(ParkedObstacle, ExecutorTimesOutReplansAndCompletes) {
   EXPECT_TRUE(run.hasEvent("failure: time-out")) << "the step never timed out";
   EXPECT_GT(run.result().replans, 0);
   EXPECT_TRUE(run.hasEvent("replanned: time-out")) << "no replan after the time-out";
-  std::vector<std::string> visited;
-  for (const auto& g : g_goals) visited.push_back("(visited " + g + ")");
-  mptp_test::expectCompletedWithoutCollision(run, {}, visited);
+  mptp_test::expectCompletedWithoutCollision(run, {}, {});
+  mptp_test::expectRoomsVisited(run, g_goals, std::string(MPTP_SOURCE_DIR) + "/test/ros/corridor_parked.yaml");
 }
 
 int main(int argc, char** argv) {

@@ -141,6 +141,9 @@ class PathFollower {
                    const std::vector<Eigen::Vector2d>* walls);
   /// Speed factor in [0, 1] from the static points in the footprint swept straight ahead.
   double wallSpeedFactor(const std::vector<Eigen::Vector2d>& pts) const;
+  /// Distance along direction phi (robot frame) to the first of `pts` in the
+  /// footprint corridor (radius + wall_margin wide), up to `depth` [m].
+  double wallGap(const std::vector<Eigen::Vector2d>& pts, double phi, double depth) const;
   void resetProgress(double now);
 
   PathFollowerOptions options_;

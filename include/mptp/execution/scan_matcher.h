@@ -35,6 +35,10 @@ struct ScanMatchOptions {
   int min_points = 30;          ///< fewer scan points: no match
   double min_hit_fraction = 0.75;  ///< accept only if this share of points hits
   double min_gain = 0.2;        ///< ... and this share more than at the mean
+  /// ... and only if the mean explains at most this share of the points: a
+  /// scan the estimate mostly explains (e.g. all but a closed door's leaf,
+  /// which the map does not have) is not a lost robot.
+  double max_mean_fraction = 0.4;
   /// Near-best poses (hits >= best - near_best_fraction x points) make up the
   /// covariance of the match (their spread: the ambiguity along a corridor).
   double near_best_fraction = 0.03;
