@@ -19,7 +19,7 @@ obstacle_clearance: 0.5      # [m] other robots pause rather than come closer to
                              #     around them (at 0.02 a head-on meeting deadlocks: neither
                              #     can pass)
 obstacle_turn_back: 3.0      # [s] an other robot that has waited this long for ours turns
-                             #     back along its path (<= 0: it waits forever)
+                             #     back along its path (<= 0, the default: it waits forever)
 dynamic_obstacles: true      # simulate the world's `dynamic_obstacles`
 seed: 1                      # odometry noise seed (report it with results)
 
@@ -49,5 +49,11 @@ doors:
 odometry:                    # segment-exact noise, see include/mptp/sim/odometry.h
   path_tolerance: 0.1        # [m] cut a segment when path length - straight distance exceeds this
   rotation_tolerance: 0.3    # [rad] cut when sum|dtheta| - (|drot1|+|drot2|) exceeds this
-  max_segment_length: 0.0    # [m] cut longer straight segments; 0 = never
+  max_segment_length: 3.0    # [m] cut longer straight segments; 0 = never (see below)
+                             # 3 m, the roadmap's connection radius: the planner
+                             # predicts per roadmap edge (<= 3 m), and the EKF cuts its
+                             # segments at every detection; with no cap a gently
+                             # curving 20 m drive is one segment whose heading error
+                             # (sigma ~ alpha2^0.5 x length) grows far faster than either
+                             # model predicts (office runs reached 3 sigma, 4 m errors)
   noise_scale: 1.0           # [-] multiplies alpha1..alpha4 of config/belief.yaml

@@ -48,8 +48,9 @@ struct SimOptions {
   double max_substep_translation = 0.02; ///< robot motion is checked in chunks of at most this [m]
   double obstacle_clearance = 0.02;      ///< other robots wait rather than come closer [m]
   /// An other robot that has waited this long for ours turns back along its
-  /// path (so that a meeting never deadlocks); <= 0: it waits forever [s].
-  double obstacle_turn_back = 3.0;
+  /// path (so that a meeting never deadlocks); <= 0: it waits forever [s]
+  /// (config/sim.yaml sets 3).
+  double obstacle_turn_back = 0.0;
   bool dynamic_obstacles = true;         ///< simulate the world's other robots
   std::uint64_t seed = 1;                ///< odometry noise seed
   RobotBodyOptions robot;
