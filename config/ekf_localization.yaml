@@ -56,7 +56,7 @@ transform_tolerance: 0.0
 segments:
   path_tolerance: 0.1       # [m] path length - straight distance (double, default 0.1)
   rotation_tolerance: 0.3   # [rad] sum|dtheta| - (|drot1| + |drot2|) (double, default 0.3)
-  max_segment_length: 3.0   # [m] 0 = no limit (double, default 0.0); as config/sim.yaml
+  max_segment_length: 0.0   # [m] 0 = no limit (double, default 0.0)
   max_odom_jump: 1.0        # [m] a larger jump between two odometry messages is an
                             #     odometry reset (e.g. sim set_pose): belief kept (double, default 1.0)
   history: 5.0              # [s] odometry kept to interpolate at detection stamps (double, default 5.0)

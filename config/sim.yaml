@@ -49,11 +49,5 @@ doors:
 odometry:                    # segment-exact noise, see include/mptp/sim/odometry.h
   path_tolerance: 0.1        # [m] cut a segment when path length - straight distance exceeds this
   rotation_tolerance: 0.3    # [rad] cut when sum|dtheta| - (|drot1|+|drot2|) exceeds this
-  max_segment_length: 3.0    # [m] cut longer straight segments; 0 = never (see below)
-                             # 3 m, the roadmap's connection radius: the planner
-                             # predicts per roadmap edge (<= 3 m), and the EKF cuts its
-                             # segments at every detection; with no cap a gently
-                             # curving 20 m drive is one segment whose heading error
-                             # (sigma ~ alpha2^0.5 x length) grows far faster than either
-                             # model predicts (office runs reached 3 sigma, 4 m errors)
+  max_segment_length: 0.0    # [m] cut longer straight segments; 0 = never
   noise_scale: 1.0           # [-] multiplies alpha1..alpha4 of config/belief.yaml

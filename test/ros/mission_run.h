@@ -231,17 +231,29 @@ inline void expectCompletedWithoutCollision(MissionRun& run, const std::vector<s
 
 /// Corridor missions: each goal room visited. A room counts as visited when
 /// the executor recorded "(visited r)", or, for the last goal, when the robot
-/// truly stands in it at the end (a replan from inside the room gets an empty
-/// plan: the planner's state already has the robot there).
-inline void expectRoomsVisited(MissionRun& run, const std::vector<std::string>& goals, const std::string& world_file) {
+/// truly stands in it at the end, or within `tolerance` of it (a replan from
+/// a belief inside the room gets an empty plan: the planner's state already
+/// has the robot there; the truth may then be a few decimetres off, in the
+/// doorway).
+inline void expectRoomsVisited(MissionRun& run, const std::vector<std::string>& goals, const std::string& world_file,
+                               double tolerance = 0.5) {
   auto world = mptp::world::World::load(world_file);
   ASSERT_TRUE(world.isOk()) << world.status().message();
   const Eigen::Vector2d end = run.finalTruth();
   const std::string at_end = world->regionAt(mptp::world::Vec2(end.x(), end.y()));
   for (size_t i = 0; i < goals.size(); ++i) {
     const bool recorded = run.achieved("(visited " + goals[i] + ")");
-    const bool there = i + 1 == goals.size() && at_end == goals[i];
-    EXPECT_TRUE(recorded || there) << goals[i] << " not visited (the robot ends in '" << at_end << "')";
+    bool there = false;
+    if (i + 1 == goals.size()) {
+      there = at_end == goals[i];
+      if (const mptp::world::Region* r = world->findRegion(goals[i]))
+        for (size_t k = 0; k < r->polygon.size() && !there; ++k)
+          there = mptp::world::pointSegmentDistance(
+                      mptp::world::Vec2(end.x(), end.y()),
+                      mptp::world::Segment{r->polygon[k], r->polygon[(k + 1) % r->polygon.size()]}) <= tolerance;
+    }
+    EXPECT_TRUE(recorded || there) << goals[i] << " not visited (the robot ends at (" << end.x() << ", " << end.y()
+                                   << "), in '" << at_end << "')";
   }
 }
 

@@ -28,6 +28,7 @@ TEST(ParkedObstacle, ExecutorTimesOutReplansAndCompletes) {
   EXPECT_TRUE(run.hasEvent("replanned: time-out")) << "no replan after the time-out";
   mptp_test::expectCompletedWithoutCollision(run, {}, {});
   mptp_test::expectRoomsVisited(run, g_goals, std::string(MPTP_SOURCE_DIR) + "/test/ros/corridor_parked.yaml");
+  mptp_test::expectConsistentFilter(run);
 }
 
 int main(int argc, char** argv) {
