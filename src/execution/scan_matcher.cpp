@@ -25,6 +25,7 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
   if (!(o.near_best_fraction >= 0.0 && o.near_best_fraction < 1.0))
     return Status::inputError("scan match near_best_fraction must be in [0, 1)");
   if (o.min_points < 1) return Status::inputError("scan match min_points must be >= 1");
+  if (!(o.max_match_sigma > 0.0)) return Status::inputError("scan match max_match_sigma must be > 0");
   return Status::ok();
 }
 
@@ -104,8 +105,9 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   c(2, 2) = std::max(c(2, 2) + o.yaw_step * o.yaw_step / 12.0, o.min_yaw_sigma * o.min_yaw_sigma);
   m.covariance = c;
   m.pose.z() = belief::wrapAngle(m.pose.z());
+  const double spread = std::sqrt(std::max(c(0, 0), c(1, 1)));
   m.accepted = best >= o.min_hit_fraction * m.points && best - m.hits_at_mean >= o.min_gain * m.points &&
-               m.hits_at_mean <= o.max_mean_fraction * m.points;
+               m.hits_at_mean <= o.max_mean_fraction * m.points && spread <= o.max_match_sigma;
   return m;
 }
 

@@ -39,6 +39,10 @@ struct ScanMatchOptions {
   /// scan the estimate mostly explains (e.g. all but a closed door's leaf,
   /// which the map does not have) is not a lost robot.
   double max_mean_fraction = 0.4;
+  /// ... and only if the match is unambiguous: the near-best poses' position
+  /// spread (sigma, larger axis) at most this [m] (a corridor's walls fix the
+  /// lateral position, not the position along it).
+  double max_match_sigma = 0.5;
   /// Near-best poses (hits >= best - near_best_fraction x points) make up the
   /// covariance of the match (their spread: the ambiguity along a corridor).
   double near_best_fraction = 0.03;
