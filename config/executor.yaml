@@ -36,3 +36,39 @@ replan_time_limit: 60.0
 anytime: true
 # path_follower_config: the core path follower's YAML. (string)
 path_follower_config: config/path_follower.yaml
+# world_file: the world whose occupancy map tells wall points from other
+#   obstacles in the scan (each point placed in the map with the current
+#   estimate). Wall points only stop the robot before contact (the planned
+#   path already keeps clear of walls); the rest (other robots, closed doors)
+#   are avoided reactively. "" treats every point as an obstacle. (string, default "")
+world_file: ""
+# wall_tolerance: [m] a scan point this close to an occupied map cell is a
+#   wall point; covers the estimate's error. (double, default 0.3)
+wall_tolerance: 0.3
+# Localisation integrity (needs world_file): while a motion step runs, if fewer
+# than map_match_min of the scan's points (with at least map_check_min_points
+# points) fall on the map's walls for map_check_time seconds — within
+# max(wall_tolerance, map_check_sigmas x sqrt(var_xy + range^2 var_theta)), the
+# belief's own error at that range — the estimate disagrees with the map by
+# more than the belief admits (an overconfident filter, e.g. a 2 m error after
+# a long landmark-free stretch). The executor then widens the belief around
+# its mean (publishes `initialpose`: position sigma >= lost_position_sigma,
+# heading sigma >= lost_heading_sigma; keep 2 sigma^2 below eta x eta_factor)
+# and replans from it; the uncertainty cost steers the new plan by landmarks.
+map_check: true               # (bool, default true)
+map_match_min: 0.5            # [-] (double, default 0.5)
+map_check_min_points: 40      # [-] (int, default 40)
+map_check_time: 3.0           # [s] (double, default 3)
+map_check_sigmas: 3.0         # [-] (double, default 3)
+lost_position_sigma: 1.0      # [m] (double, default 1.0)
+lost_heading_sigma: 0.2       # [rad] (double, default 0.2)
+# Recovery by scan matching (needs world_file): when the follower has been held
+# up by obstacle points for scan_match_after seconds (typically a wall where
+# the estimate puts a doorway), the scan is matched against the map within the
+# belief's own 3-sigma window (execution::matchScan, correlative brute force);
+# an accepted match (most points on walls, clearly more than at the estimate)
+# re-initialises the belief (`initialpose`, with the spread of the near-best
+# poses as covariance) and the executor replans from it.
+scan_match_recovery: true     # (bool, default true)
+scan_match_after: 5.0         # [s] (double, default 5)
+scan_match_retry: 15.0        # [s] after a rejected match (double, default 15)

@@ -41,6 +41,18 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "replan_time_limit", opt_.replan_time_limit);
   readParam(pnh_, "anytime", opt_.anytime);
   readParam(pnh_, "path_follower_config", opt_.path_follower_config);
+  readParam(pnh_, "world_file", opt_.world_file);
+  readParam(pnh_, "wall_tolerance", opt_.wall_tolerance);
+  readParam(pnh_, "map_check", opt_.map_check);
+  readParam(pnh_, "map_match_min", opt_.map_match_min);
+  readParam(pnh_, "map_check_min_points", opt_.map_check_min_points);
+  readParam(pnh_, "map_check_time", opt_.map_check_time);
+  readParam(pnh_, "map_check_sigmas", opt_.map_check_sigmas);
+  readParam(pnh_, "lost_position_sigma", opt_.lost_position_sigma);
+  readParam(pnh_, "lost_heading_sigma", opt_.lost_heading_sigma);
+  readParam(pnh_, "scan_match_recovery", opt_.scan_match_recovery);
+  readParam(pnh_, "scan_match_after", opt_.scan_match_after);
+  readParam(pnh_, "scan_match_retry", opt_.scan_match_retry);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -52,9 +64,21 @@ Status ExecutorServer::start() {
   auto fo = execution::loadPathFollowerOptions(resolvePackagePath(opt_.path_follower_config));
   if (!fo) return fo.status();
   exec_opt_.follower = *fo;
+  if (!(opt_.wall_tolerance >= 0)) return Status::inputError("~wall_tolerance must be >= 0 m");
+  if (!opt_.world_file.empty()) {
+    auto w = world::World::load(resolvePackagePath(opt_.world_file));
+    if (!w) return Status(w.status().code(), "~world_file: " + w.status().message());
+    world_ = std::make_unique<world::World>(std::move(w).value());
+  }
   exec_opt_.eta = opt_.eta > 0 ? opt_.eta * opt_.eta_factor : 0.0;
   readParam(pnh_, "trace_factor", exec_opt_.trace_factor);
+  if (!(opt_.map_match_min >= 0 && opt_.map_match_min <= 1)) return Status::inputError("~map_match_min must be in [0, 1]");
+  if (!(opt_.map_check_time > 0)) return Status::inputError("~map_check_time must be > 0 s");
+  if (!(opt_.map_check_sigmas > 0)) return Status::inputError("~map_check_sigmas must be > 0");
+  if (!(opt_.lost_position_sigma > 0) || !(opt_.lost_heading_sigma > 0))
+    return Status::inputError("~lost_position_sigma and ~lost_heading_sigma must be > 0");
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  initial_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 2);
   belief_sub_ = nh_.subscribe("belief", 10, &ExecutorServer::onBelief, this);
   collision_sub_ = nh_.subscribe("collisions", 100, &ExecutorServer::onCollision, this);
   if (opt_.use_scan) scan_sub_ = nh_.subscribe("scan", 5, &ExecutorServer::onScan, this);
@@ -78,18 +102,48 @@ void ExecutorServer::onCollision(const mptp::Collision::ConstPtr& m) {
 }
 
 void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
-  std::vector<Eigen::Vector2d> pts;
+  std::vector<Eigen::Vector2d> pts, all;
   for (size_t i = 0; i < m->ranges.size(); ++i) {
     const double r = m->ranges[i];
-    if (!std::isfinite(r) || r < m->range_min || r > std::min<double>(m->range_max, opt_.scan_range)) continue;
+    if (!std::isfinite(r) || r < m->range_min || r > m->range_max) continue;
     const double a = m->angle_min + static_cast<double>(i) * m->angle_increment;
-    pts.emplace_back(r * std::cos(a), r * std::sin(a));
+    all.emplace_back(r * std::cos(a), r * std::sin(a));
+    if (r <= opt_.scan_range) pts.push_back(all.back());
   }
   std::lock_guard<std::mutex> lock(mutex_);
   obstacles_.swap(pts);
+  scan_all_.swap(all);
 }
 
 void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
+
+void ExecutorServer::resetBelief(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
+  geometry_msgs::PoseWithCovarianceStamped reset;
+  ros::Time before;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    reset = belief_;
+    before = belief_.header.stamp;
+  }
+  task::Waypoint w;
+  w.x = mean.x();
+  w.y = mean.y();
+  w.theta = mean.z();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) w.covariance[static_cast<size_t>(3 * r + c)] = cov(r, c);
+  reset.pose = toPoseWithCovariance(w);
+  reset.header.stamp = ros::Time::now();
+  initial_pose_pub_.publish(reset);
+  for (int i = 0; i < 100 && ros::ok(); ++i) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (belief_.header.stamp > before && std::abs(belief_.pose.pose.position.x - mean.x()) < 1e-6 &&
+          std::abs(belief_.pose.pose.position.y - mean.y()) < 1e-6)
+        break;
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+}
 
 bool ExecutorServer::requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
                                  std::vector<execution::ExecutionStep>* steps, std::string* why) {
@@ -174,18 +228,136 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   if (!s) return finish(3, s.message(), ex, t0);
   ros::Rate rate(opt_.rate);
   size_t last_step = static_cast<size_t>(-1);
+  double mismatch_since = -1.0;  // sim time since the scan disagrees with the map
+  double scan_match_next = 0.0;  // no scan-match recovery before this sim time
   while (ros::ok()) {
     if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
     int collided = 0;
-    std::vector<Eigen::Vector2d> obstacles;
+    std::vector<Eigen::Vector2d> obstacles, scan_all;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       collided = collisions_since_tick_;
       collisions_since_tick_ = 0;
       obstacles = obstacles_;
+      scan_all = scan_all_;
     }
     const Eigen::Vector3d est = estimate(&trace);
-    const auto tick = ex.tick(est, trace, ros::Time::now().toSec(), collided > 0, opt_.use_scan ? &obstacles : nullptr);
+    // Scan points on the map's walls (placed with the estimate) only stop the
+    // robot before contact; the rest (other robots, closed doors) are avoided.
+    std::vector<Eigen::Vector2d> walls;
+    if (world_) {
+      std::vector<Eigen::Vector2d> others;
+      const double c = std::cos(est.z()), sn = std::sin(est.z());
+      for (const auto& p : obstacles) {
+        const world::Vec2 m(est.x() + c * p.x() - sn * p.y(), est.y() + sn * p.x() + c * p.y());
+        (world_->map().clearance(m) <= opt_.wall_tolerance ? walls : others).push_back(p);
+      }
+      obstacles.swap(others);
+    }
+    const double now = ros::Time::now().toSec();
+    bool lost = false, relocalised = false;
+    std::string lost_why;
+    // Recovery: held up for a while in front of what the estimate says is
+    // open space? Match the scan against the map within the belief's window.
+    const double held = ex.follower().heldSince();
+    // In front of a door, being held up is expected (a closed leaf, which
+    // the map does not have; a human door opens after a wait).
+    bool near_door = false;
+    if (world_)
+      for (const auto& d : world_->doors())
+        if (d.opening != world::Door::Opening::kOpen && (d.center - est.head<2>()).norm() < 2.0)
+          near_door = true;
+    if (world_ && opt_.scan_match_recovery && !near_door && held >= 0.0 && now - held >= opt_.scan_match_after &&
+        now >= scan_match_next) {
+      stopRobot();
+      Eigen::Matrix3d cov;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const int idx[3] = {0, 1, 5};
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
+      }
+      auto match = execution::matchScan(world_->map(), scan_all, est, cov);
+      scan_match_next = now + opt_.scan_match_retry;
+      if (match && match->accepted) {
+        const Eigen::Vector3d d = match->pose - est;
+        std::ostringstream os;
+        os.setf(std::ios::fixed);
+        os.precision(2);
+        os << "re-localised by scan matching: (" << est.x() << ", " << est.y() << ", " << est.z() << ") -> ("
+           << match->pose.x() << ", " << match->pose.y() << ", " << match->pose.z() << "), " << match->hits << "/"
+           << match->points << " scan points on walls (" << match->hits_at_mean << " before)";
+        ROS_WARN("executor: %s", os.str().c_str());
+        (void)d;
+        resetBelief(match->pose, match->covariance);
+        relocalised = true;
+        lost_why = os.str();
+      } else if (match) {
+        ROS_INFO("executor: held up for %.1f s; scan match rejected (%d/%d points on walls, %d at the estimate)",
+                 now - held, match->hits, match->points, match->hits_at_mean);
+      }
+    }
+    // Localisation integrity: do the scan's points fall on the map's walls?
+    const bool moving = ex.currentStep() != nullptr && execution::isMotionAction(ex.currentStep()->action);
+    if (!relocalised && world_ && opt_.map_check && moving && static_cast<int>(scan_all.size()) >= opt_.map_check_min_points) {
+      const double c = std::cos(est.z()), sn = std::sin(est.z());
+      double var_pos = 0.0, var_th = 0.0;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        var_pos = std::max(belief_.pose.covariance[0], belief_.pose.covariance[7]);
+        var_th = belief_.pose.covariance[35];
+      }
+      // A point is consistent with the map if it lies on a wall within the
+      // belief's own map_check_sigmas-sigma error of a point at that range:
+      // only an error beyond what the belief admits counts.
+      int on_walls = 0;
+      for (const auto& p : scan_all) {
+        const world::Vec2 m(est.x() + c * p.x() - sn * p.y(), est.y() + sn * p.x() + c * p.y());
+        const double sigma = std::sqrt(std::max(0.0, var_pos) + p.squaredNorm() * std::max(0.0, var_th));
+        if (world_->map().clearance(m) <= std::max(opt_.wall_tolerance, opt_.map_check_sigmas * sigma)) ++on_walls;
+      }
+      const double match = static_cast<double>(on_walls) / static_cast<double>(scan_all.size());
+      if (match < opt_.map_match_min) {
+        if (mismatch_since < 0) mismatch_since = now;
+        if (now - mismatch_since >= opt_.map_check_time) {
+          std::ostringstream os;
+          os.precision(2);
+          os << "localisation disagrees with the map (" << 100.0 * match << " % of " << scan_all.size()
+             << " scan points on walls)";
+          lost = true;
+          lost_why = os.str();
+        }
+      } else {
+        mismatch_since = -1.0;
+      }
+    } else {
+      mismatch_since = -1.0;
+    }
+    const auto tick = lost || relocalised ? ex.abortStep(lost_why)
+                           : ex.tick(est, trace, now, collided > 0, opt_.use_scan ? &obstacles : nullptr,
+                                     opt_.use_scan && world_ ? &walls : nullptr);
+    if (lost && tick.status == execution::ExecutorTick::Status::kNeedReplan) {
+      // Widen the belief around the same mean, so that the replan starts from
+      // an honest uncertainty (and re-localises at landmarks).
+      stopRobot();
+      double trace_now = 0.0;
+      const Eigen::Vector3d mean = estimate(&trace_now);
+      Eigen::Matrix3d cov;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const int idx[3] = {0, 1, 5};
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
+      }
+      const double vp = opt_.lost_position_sigma * opt_.lost_position_sigma;
+      const double vh = opt_.lost_heading_sigma * opt_.lost_heading_sigma;
+      cov(0, 0) = std::max(cov(0, 0), vp);
+      cov(1, 1) = std::max(cov(1, 1), vp);
+      cov(2, 2) = std::max(cov(2, 2), vh);
+      ROS_WARN("executor: %s; widening the belief (initialpose) before replanning", lost_why.c_str());
+      resetBelief(mean, cov);
+      mismatch_since = -1.0;
+    }
     geometry_msgs::Twist cmd;
     cmd.linear.x = tick.v;
     cmd.angular.z = tick.w;
@@ -207,6 +379,28 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     if (tick.status == S::kFailed) return finish(1, "failed: " + ex.lastFailure(), ex, t0);
     if (tick.status == S::kNeedReplan) {
       stopRobot();
+      if (world_ && opt_.scan_match_recovery && ex.lastFailure().rfind("path blocked", 0) == 0) {
+        // Blocked by a wall the estimate did not expect: re-localise on the
+        // map first, if the scan says clearly where the robot is.
+        Eigen::Matrix3d cov;
+        std::vector<Eigen::Vector2d> pts;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          const int idx[3] = {0, 1, 5};
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
+          pts = scan_all_;
+        }
+        const Eigen::Vector3d here = estimate(&trace);
+        auto match = execution::matchScan(world_->map(), pts, here, cov);
+        if (match && match->accepted) {
+          ROS_WARN("executor: re-localised by scan matching before replanning: (%.2f, %.2f, %.2f) -> (%.2f, %.2f, "
+                   "%.2f), %d/%d scan points on walls (%d before)",
+                   here.x(), here.y(), here.z(), match->pose.x(), match->pose.y(), match->pose.z(), match->hits,
+                   match->points, match->hits_at_mean);
+          resetBelief(match->pose, match->covariance);
+        }
+      }
       ROS_WARN("executor: %s; replanning from the current belief", ex.lastFailure().c_str());
       std::vector<execution::ExecutionStep> next;
       if (!requestPlan(*goal, &ex, &next, &why)) return finish(1, "replanning failed: " + why, ex, t0);

@@ -75,9 +75,12 @@ class PlanExecutor {
    * @param now         time [s]
    * @param collided    a contact was reported since the last tick
    * @param obstacles   optional obstacle points in the robot frame
+   * @param static_points optional static-map (wall) points in the robot frame
+   *                    (PathFollower::update)
    */
   ExecutorTick tick(const Eigen::Vector3d& estimate, double trace, double now, bool collided,
-                    const std::vector<Eigen::Vector2d>* obstacles = nullptr);
+                    const std::vector<Eigen::Vector2d>* obstacles = nullptr,
+                    const std::vector<Eigen::Vector2d>* static_points = nullptr);
 
   /// @brief Facts achieved so far, as the planner's request takes them:
   ///        "(collected c3)" after collect_document/collect_object, "(visited r2)"
@@ -92,9 +95,15 @@ class PlanExecutor {
   int replans() const { return replans_; }
   int stepsExecuted() const { return executed_; }
   int collisions() const { return collisions_; }
+  /// @brief Fails the current step from outside (e.g. the localisation was
+  ///        found inconsistent with the map): stops, records `why`, and asks
+  ///        for a replan (or gives up after max_replans), as tick() does.
+  ExecutorTick abortStep(const std::string& why);
   /// @brief Records that a replan was answered (counts towards max_replans).
   void noteReplan(const std::string& why);
   const std::string& lastFailure() const { return last_failure_; }
+  /// @brief The path follower of the motion steps (e.g. for heldSince()).
+  const PathFollower& follower() const { return follower_; }
 
  private:
   void startStep(const Eigen::Vector3d& estimate, double now);

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "mptp/execution/plan_executor.h"
+#include "mptp/execution/scan_matcher.h"
+#include "mptp/world/world.h"
 
 namespace mptp {
 namespace ros_adapter {
@@ -37,6 +39,36 @@ struct ExecutorNodeOptions {
   double replan_time_limit = 60.0;  ///< [s]
   bool anytime = true;              ///< plan requests use the anytime mode (best plan within the limit)
   std::string path_follower_config = "config/path_follower.yaml";
+  /// The world whose map tells wall points from other obstacles in the scan;
+  /// "" treats every scan point as an obstacle to avoid.
+  std::string world_file;
+  /// A scan point (placed in the map with the current estimate) this close to
+  /// an occupied map cell is a wall point [m]: covers the estimate's error.
+  double wall_tolerance = 0.3;
+  /// Localisation integrity (needs world_file): while a motion step runs, if
+  /// fewer than map_match_min of the scan's points (at least
+  /// map_check_min_points of them) fall on the map's walls, within
+  /// max(wall_tolerance, map_check_sigmas x the belief's sigma at the point's
+  /// range), for map_check_time s, the estimate disagrees with the map by more
+  /// than the belief admits (an overconfident filter): the executor
+  /// widens the belief (initialpose: the same mean, position sigma at least
+  /// lost_position_sigma, heading sigma at least lost_heading_sigma) and
+  /// replans from it, so that the new plan re-localises at landmarks.
+  bool map_check = true;
+  double map_match_min = 0.5;        ///< [-]
+  int map_check_min_points = 40;     ///< [-]
+  double map_check_time = 3.0;       ///< [s]
+  double map_check_sigmas = 3.0;     ///< [-]
+  double lost_position_sigma = 1.0;  ///< [m]
+  double lost_heading_sigma = 0.2;   ///< [rad]
+  /// Recovery by scan matching (needs world_file): when the follower has been
+  /// held up by "obstacle" points for scan_match_after s (typically a wall
+  /// where the estimate puts a doorway), the scan is matched against the map
+  /// within the belief's error window (execution::matchScan); an accepted
+  /// match re-initialises the belief (initialpose) and the executor replans.
+  bool scan_match_recovery = true;
+  double scan_match_after = 5.0;     ///< [s]
+  double scan_match_retry = 15.0;    ///< [s] before another attempt after a rejected match
 };
 
 class ExecutorServer {
@@ -52,18 +84,23 @@ class ExecutorServer {
   bool requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
                    std::vector<execution::ExecutionStep>* steps, std::string* why);
   void stopRobot();
+  /// Publishes `initialpose` (mean, x/y/yaw covariance) and waits until the
+  /// belief reflects it (or ~2 s of wall time).
+  void resetBelief(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov);
 
   ros::NodeHandle nh_, pnh_;
   ExecutorNodeOptions opt_;
   execution::PlanExecutorOptions exec_opt_;
   std::unique_ptr<actionlib::SimpleActionServer<mptp::ExecutePlanAction>> server_;
   ros::Subscriber belief_sub_, collision_sub_, scan_sub_;
-  ros::Publisher cmd_pub_;
+  ros::Publisher cmd_pub_, initial_pose_pub_;
   std::mutex mutex_;
   bool have_belief_ = false;
   geometry_msgs::PoseWithCovarianceStamped belief_;
   int collisions_since_tick_ = 0;
-  std::vector<Eigen::Vector2d> obstacles_;
+  std::vector<Eigen::Vector2d> obstacles_;  ///< latest scan points within scan_range (robot frame)
+  std::vector<Eigen::Vector2d> scan_all_;   ///< latest scan points at any range (robot frame)
+  std::unique_ptr<world::World> world_;     ///< for telling walls from obstacles, if loaded
 };
 
 }  // namespace ros_adapter
