@@ -77,6 +77,22 @@ PaperCell paper(const std::string& mode, const std::string& d, int c) {
   return it->second[static_cast<size_t>(k)];
 }
 
+/// Grounds `problem` for `attachment` and plans it (A*, optimal) within
+/// `time_limit` [s]; an input error if grounding fails.
+mptp::Result<mptp::task::PlanResult> planWith(const mptp::pddl::Domain& domain, const mptp::pddl::Problem& problem,
+                                              mptp::task::SemanticAttachment* attachment, double time_limit) {
+  mptp::pddl::GroundingOptions gopt;
+  gopt.indirect_functions = attachment->indirectFunctions();
+  gopt.trigger_functions = attachment->triggerFunctions();
+  auto task = mptp::pddl::ground(domain, problem, gopt);
+  if (!task) return task.status();
+  mptp::task::PlannerOptions options;
+  options.time_limit = time_limit;
+  options.initial_context = attachment->initialContext();
+  mptp::task::TemporalPlanner planner(*task, attachment, options);
+  return planner.solve();
+}
+
 struct Run {
   bool ok = false;        ///< ran (no input error)
   bool plan = false;      ///< a feasible plan was found
@@ -139,17 +155,7 @@ int main(int argc, char** argv) {
     auto warm = mptp::task::makeAttachment("belief_prm", root + "/config/belief_prm.yaml",
                                            {"world_file=" + world, "density=1", "cost_mode=mptp"});
     auto problem = mptp::pddl::loadProblem(root + "/pddl/office/problems/office_c2.pddl", *domain);
-    if (warm && problem) {
-      mptp::pddl::GroundingOptions gopt;
-      gopt.indirect_functions = (*warm)->indirectFunctions();
-      gopt.trigger_functions = (*warm)->triggerFunctions();
-      if (auto task = mptp::pddl::ground(*domain, *problem, gopt)) {
-        mptp::task::PlannerOptions options;
-        options.initial_context = (*warm)->initialContext();
-        mptp::task::TemporalPlanner planner(*task, warm->get(), options);
-        (void)planner.solve();
-      }
-    }
+    if (warm && problem) (void)planWith(*domain, *problem, warm->get(), 0.0);
   }
 
   std::printf("Table 1 on world %s, %d seed(s), time limit %.0f s per run (times: medians in s; "
@@ -180,20 +186,13 @@ int main(int argc, char** argv) {
             return 3;
           }
           auto attachment = std::move(made).value();
-          mptp::pddl::GroundingOptions gopt;
-          gopt.indirect_functions = attachment->indirectFunctions();
-          gopt.trigger_functions = attachment->triggerFunctions();
-          mptp::task::PlannerOptions options;
-          options.time_limit = time_limit;
-          options.initial_context = attachment->initialContext();
           const auto t1 = Clock::now();
-          auto task = mptp::pddl::ground(*domain, *problem, gopt);
-          if (!task) {
-            std::cerr << task.status().toString() << "\n";
+          auto planned = planWith(*domain, *problem, attachment.get(), time_limit);
+          if (!planned) {
+            std::cerr << planned.status().toString() << "\n";
             return 3;
           }
-          mptp::task::TemporalPlanner planner(*task, attachment.get(), options);
-          const mptp::task::PlanResult res = planner.solve();
+          const mptp::task::PlanResult& res = *planned;
           r.plan_s = std::chrono::duration<double>(Clock::now() - t1).count();
           r.ok = res.status != mptp::task::PlanStatus::kInputError;
           r.plan = res.hasPlan();

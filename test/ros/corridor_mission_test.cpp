@@ -3,8 +3,6 @@
 // inside its 95 % bound, see mission_run.h).
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <ros/ros.h>
 
 #include "mission_run.h"
@@ -26,14 +24,5 @@ TEST(CorridorMission, CompletesWithoutCollisionWithAConsistentFilter) {
 }
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "corridor_mission_test");
-  ros::NodeHandle pnh("~");
-  pnh.getParam("goal_regions", g_goals);
-  pnh.param("max_sim_time", g_max_sim_time, g_max_sim_time);
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int ret = RUN_ALL_TESTS();
-  std::fflush(stdout);
-  std::_Exit(ret);  // skip destructors racing the spinner's threads
+  return mptp_test::runMissionTests(argc, argv, "corridor_mission_test", &g_goals, &g_max_sim_time);
 }

@@ -68,17 +68,10 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
 }
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "detection_dropout_test");
-  ros::NodeHandle pnh("~");
-  pnh.getParam("goal_regions", g_goals);
-  pnh.param("eta", g_eta, g_eta);
-  pnh.param("drop_duration", g_drop, g_drop);
-  pnh.param("drop_at_trace", g_at_trace, g_at_trace);
-  pnh.param("max_sim_time", g_max_sim_time, g_max_sim_time);
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int ret = RUN_ALL_TESTS();
-  std::fflush(stdout);
-  std::_Exit(ret);  // skip destructors racing the spinner's threads
+  return mptp_test::runMissionTests(argc, argv, "detection_dropout_test", &g_goals, &g_max_sim_time,
+                                    [](ros::NodeHandle& p) {
+                                      p.param("eta", g_eta, g_eta);
+                                      p.param("drop_duration", g_drop, g_drop);
+                                      p.param("drop_at_trace", g_at_trace, g_at_trace);
+                                    });
 }

@@ -25,6 +25,7 @@
 #define MPTP_TEST_ROS_MISSION_RUN_H
 
 #include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <mptp/Collision.h>
 #include <mptp/ExecutePlanAction.h>
@@ -36,6 +37,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -271,6 +274,26 @@ inline void expectConsistentFilter(MissionRun& run) {
   if (s.nees_average < s.bound.lower)
     std::printf("note: NEES average %.3f below the 95 %% bound's lower end %.3f: the filter is pessimistic\n",
                 s.nees_average, s.bound.lower);
+}
+
+/// main() of a mission rostest: gtest and ROS initialisation, the private
+/// parameters ~goal_regions into `goals` and ~max_sim_time into
+/// `max_sim_time`, then `read_more` for a test's own parameters, an async
+/// spinner, and the tests. Exits without running destructors: the spinner's
+/// threads may still be delivering callbacks.
+inline int runMissionTests(int argc, char** argv, const char* node, std::vector<std::string>* goals,
+                           double* max_sim_time, const std::function<void(ros::NodeHandle&)>& read_more = {}) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, node);
+  ros::NodeHandle pnh("~");
+  pnh.getParam("goal_regions", *goals);
+  pnh.param("max_sim_time", *max_sim_time, *max_sim_time);
+  if (read_more) read_more(pnh);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int ret = RUN_ALL_TESTS();
+  std::fflush(stdout);
+  std::_Exit(ret);
 }
 
 }  // namespace mptp_test

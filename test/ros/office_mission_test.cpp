@@ -7,8 +7,6 @@
 // repeated runs); the corridor tests assert the bound.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <ros/ros.h>
 
 #include "mission_run.h"
@@ -28,14 +26,5 @@ TEST(OfficeMission, CompletesWithoutCollision) {
 }
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "office_mission_test");
-  ros::NodeHandle pnh("~");
-  pnh.getParam("goal_regions", g_goals);
-  pnh.param("max_sim_time", g_max_sim_time, g_max_sim_time);
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int ret = RUN_ALL_TESTS();
-  std::fflush(stdout);
-  std::_Exit(ret);  // skip destructors racing the spinner's threads
+  return mptp_test::runMissionTests(argc, argv, "office_mission_test", &g_goals, &g_max_sim_time);
 }

@@ -6,8 +6,6 @@
 // the parked robot included.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <ros/ros.h>
 
 #include "mission_run.h"
@@ -32,14 +30,5 @@ TEST(ParkedObstacle, ExecutorTimesOutReplansAndCompletes) {
 }
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "parked_obstacle_test");
-  ros::NodeHandle pnh("~");
-  pnh.getParam("goal_regions", g_goals);
-  pnh.param("max_sim_time", g_max_sim_time, g_max_sim_time);
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int ret = RUN_ALL_TESTS();
-  std::fflush(stdout);
-  std::_Exit(ret);  // skip destructors racing the spinner's threads
+  return mptp_test::runMissionTests(argc, argv, "parked_obstacle_test", &g_goals, &g_max_sim_time);
 }

@@ -28,29 +28,27 @@ struct Planned {
   task::PlanResult result;
 };
 
-/// Plans office c3,c4,c6,c9 with the belief_prm attachment under `mode`.
-/// `time_limit` > 0 selects the anytime mode with that limit (fallback).
-Planned plan(const std::string& mode, double time_limit) {
+/// Plans office `problem` with the belief_prm attachment: the shipped
+/// configuration plus `overrides`.
+Planned plan(const std::string& problem, const std::vector<std::string>& overrides, bool prune_transit = true) {
   Planned p;
   auto domain = pddl::loadDomain(src("pddl/office/domain.pddl"));
   EXPECT_TRUE(domain) << domain.status().toString();
-  auto problem = pddl::loadProblem(src("pddl/office/problems/office_c3_c4_c6_c9.pddl"), *domain);
-  EXPECT_TRUE(problem) << problem.status().toString();
-  auto att = task::makeAttachment("belief_prm", src("config/belief_prm.yaml"),
-                                  {"world_file=config/worlds/office.yaml", "cost_mode=" + mode, "search=greedy"});
+  auto prob = pddl::loadProblem(src("pddl/office/problems/" + problem + ".pddl"), *domain);
+  EXPECT_TRUE(prob) << prob.status().toString();
+  std::vector<std::string> sets{"world_file=config/worlds/office.yaml"};
+  sets.insert(sets.end(), overrides.begin(), overrides.end());
+  auto att = task::makeAttachment("belief_prm", src("config/belief_prm.yaml"), sets);
   EXPECT_TRUE(att) << att.status().toString();
   p.attachment = std::move(att).value();
   pddl::GroundingOptions g;
   g.indirect_functions = p.attachment->indirectFunctions();
   g.trigger_functions = p.attachment->triggerFunctions();
-  auto t = pddl::ground(*domain, *problem, g);
+  auto t = pddl::ground(*domain, *prob, g);
   EXPECT_TRUE(t) << t.status().toString();
   task::PlannerOptions o;
   o.initial_context = p.attachment->initialContext();
-  if (time_limit > 0) {
-    o.mode = task::SearchMode::kAnytime;
-    o.time_limit = time_limit;
-  }
+  o.prune_transit = prune_transit;
   task::TemporalPlanner planner(*t, p.attachment.get(), o);
   p.result = planner.solve();
   return p;
@@ -98,13 +96,13 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 TEST(MotionValidation, EuclideanAndSigmaEuclideanPlansDifferAndTheEuclideanPlanCostsMore) {
-  Planned euc = plan("euclidean", 0.0);
+  Planned euc = plan("office_c3_c4_c6_c9", {"cost_mode=euclidean", "search=greedy"});
   ASSERT_TRUE(euc.result.hasPlan()) << euc.result.message;
   // Both modes plan optimally on the shipped roadmap (d = 1.5) with the
   // paper's greedy belief search (Algorithm 2), without a time limit. (With
   // best-first search the orders differ too; the Euclidean plan then costs 3%
   // more under sigma-Euclidean cost, with greedy search 28% more.)
-  Planned sig = plan("sigma_euclidean", 0.0);
+  Planned sig = plan("office_c3_c4_c6_c9", {"cost_mode=sigma_euclidean", "search=greedy"});
   ASSERT_TRUE(sig.result.hasPlan()) << sig.result.message;
   const auto eo = order(euc.result), so = order(sig.result);
   std::cout << "[ validation ] Euclidean plan:       " << join(eo) << "  (cost " << euc.result.cost << ")\n";
@@ -125,42 +123,16 @@ TEST(MotionValidation, EuclideanAndSigmaEuclideanPlansDifferAndTheEuclideanPlanC
 
 }  // namespace
 
-namespace {
-
-/// Plans `problem` (office) with the shipped belief_prm configuration.
-task::PlanResult planOffice(const std::string& problem, bool prune_transit, task::SemanticAttachment** out = nullptr) {
-  static std::unique_ptr<task::SemanticAttachment> att;
-  auto domain = pddl::loadDomain(src("pddl/office/domain.pddl"));
-  EXPECT_TRUE(domain) << domain.status().toString();
-  auto prob = pddl::loadProblem(src("pddl/office/problems/" + problem + ".pddl"), *domain);
-  EXPECT_TRUE(prob) << prob.status().toString();
-  auto made = task::makeAttachment("belief_prm", src("config/belief_prm.yaml"), {"world_file=config/worlds/office.yaml"});
-  EXPECT_TRUE(made) << made.status().toString();
-  att = std::move(made).value();
-  if (out) *out = att.get();
-  pddl::GroundingOptions g;
-  g.indirect_functions = att->indirectFunctions();
-  g.trigger_functions = att->triggerFunctions();
-  auto t = pddl::ground(*domain, *prob, g);
-  EXPECT_TRUE(t) << t.status().toString();
-  task::PlannerOptions o;
-  o.initial_context = att->initialContext();
-  o.prune_transit = prune_transit;
-  task::TemporalPlanner planner(*t, att.get(), o);
-  return planner.solve();
-}
-
-}  // namespace
 
 // The belief-PRM claims that its move costs compose (moves_compose: true), so
 // the planner skips moves into cubicles without a document; on the shipped
 // roadmap the optimum is the same as when every move is searched.
 TEST(MotionValidation, TransitPruningKeepsTheBeliefSpaceOptimum) {
-  task::SemanticAttachment* att = nullptr;
-  const task::PlanResult with = planOffice("office_c2", true, &att);
-  ASSERT_NE(att, nullptr);
-  EXPECT_TRUE(att->movesCompose());
-  const task::PlanResult without = planOffice("office_c2", false);
+  const Planned w = plan("office_c2", {}, true);
+  const Planned wo = plan("office_c2", {}, false);
+  const task::PlanResult& with = w.result;
+  const task::PlanResult& without = wo.result;
+  EXPECT_TRUE(w.attachment->movesCompose());
   ASSERT_EQ(with.status, task::PlanStatus::kOptimal) << with.message;
   ASSERT_EQ(without.status, task::PlanStatus::kOptimal) << without.message;
   EXPECT_GT(with.stats.transit_pruned, 0);
