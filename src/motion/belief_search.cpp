@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <queue>
 #include <string>
-#include <unordered_map>
 #include <utility>
 
 namespace mptp {
