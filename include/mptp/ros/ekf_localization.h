@@ -5,28 +5,13 @@
  *        range-bearing detections, publishing the belief as
  *        geometry_msgs/PoseWithCovarianceStamped and TF map->odom.
  *
- * Odometry is turned into controls the way the paper defines them: one
- * straight-line control u = (drot1, dtrans, drot2) per *segment* of motion,
- * with W evaluated for the whole segment, never per odometry message. W grows
- * with the square of the control (W = diag(alpha1 drot1^2 + ...)), so splitting
- * a metre into fifty 2 cm increments and adding their W's would shrink the
- * predicted variance fifty-fold; instead the filter keeps the belief at the
- * segment start and predicts from it with u = controlBetween(odom_start,
- * odom_now) for every message (OdometrySegmentEkf). A segment ends
- *  - at each accepted measurement update (the belief changes there), and
- *  - where the odometry path stops being rotate-translate-rotate, by the same
- *    rules as the simulator's wheel odometry (sim::OdometryOptions: path and
- *    rotation tolerances, maximal length), evaluated on the odometry poses.
- * A segment in which the base never moved forward (odometry twist |v| at most
- * turn_in_place_speed) is a turn on the spot: W and the Jacobians are taken
- * for u = (dtheta, 0, 0). Its odometry still shows a few centimetres of
- * translation (the alpha4 noise), and controlBetween would decompose such a
- * tiny translation into two arbitrary rotations (drot1 = its direction) whose
- * W is orders of magnitude too large. The mean always follows the odometry
- * displacement exactly.
- * Detections are applied at their own stamp: the odometry pose at that time is
- * interpolated from a short history, and detections that arrive before the
- * odometry of their time wait for it.
+ * The filter is belief::OdometrySegmentEkf (mptp/belief/segment_ekf.h): one
+ * straight-line control per odometry segment, W for the whole segment, and
+ * the segment's noise draw estimated along with the pose, so measurements
+ * inside a segment do not restart the odometry error (the simulator's and the
+ * planner's model). Detections are applied at their own stamp (the odometry
+ * pose of that time is interpolated); those that arrive before the odometry
+ * of their time wait for it.
  */
 #ifndef MPTP_ROS_EKF_LOCALIZATION_H
 #define MPTP_ROS_EKF_LOCALIZATION_H
@@ -46,97 +31,17 @@
 #include <vector>
 
 #include "mptp/belief/ekf.h"
+#include "mptp/belief/segment_ekf.h"
 #include "mptp/common/status.h"
 #include "mptp/world/world.h"
 
 namespace mptp {
 namespace ros_adapter {
 
-/// @brief When an odometry segment is closed (mirrors sim::OdometryOptions).
-struct SegmentOptions {
-  double path_tolerance = 0.1;      ///< [m] path length - straight distance
-  double rotation_tolerance = 0.3;  ///< [rad] sum|dtheta| - (|drot1| + |drot2|)
-  double max_segment_length = 0.0;  ///< [m]; 0 = no limit
-  double max_odom_jump = 1.0;       ///< [m] a larger step between two messages is an odometry reset
-  double history = 5.0;             ///< [s] of odometry kept for interpolation
-  /// [m/s] a segment whose odometry |v| never exceeds this is a turn on the spot
-  double turn_in_place_speed = 0.005;
-};
-
-/// @brief The outcome of one measurement.
-enum class UpdateOutcome {
-  kAccepted,
-  kGated,     ///< rejected by the Mahalanobis gate
-  kStale,     ///< older than the current segment start / the odometry history
-  kFailed,    ///< the EKF refused it (degenerate geometry, not finite)
-};
-
-/**
- * @brief The ROS-independent part of the node: belief bookkeeping over
- *        odometry segments (see the file comment). Times are seconds.
- */
-class OdometrySegmentEkf {
- public:
-  OdometrySegmentEkf(const belief::Ekf& ekf, const SegmentOptions& options);
-
-  /// @brief Sets the belief at the odometry pose `odom` of time t.
-  void reset(const belief::Belief& belief, double t, const Eigen::Vector3d& odom);
-  /// @brief Resets the belief at the latest odometry sample (needs one).
-  void resetBelief(const belief::Belief& belief);
-  bool initialised() const { return initialised_; }
-  /// @brief Whether an odometry sample has been seen.
-  bool hasOdometry() const { return have_odometry_; }
-
-  /// @brief Adds an odometry sample with the base's forward speed v [m/s]
-  ///        (t must not decrease; a jump in time backwards or in space beyond
-  ///        max_odom_jump restarts the segment with the belief kept).
-  void addOdometry(double t, const Eigen::Vector3d& odom, double v = 0.0);
-
-  /// @brief The belief at the latest odometry sample.
-  belief::Belief current() const;
-  /// @brief Time and odometry pose of the latest sample.
-  double latestTime() const { return latest_t_; }
-  const Eigen::Vector3d& latestOdometry() const { return latest_odom_; }
-
-  /**
-   * @brief A range-bearing measurement z of `landmark` taken at time t
-   *        (segment start <= t <= latestTime()). `gate` is the largest accepted
-   *        squared Mahalanobis distance of the innovation (<= 0: no gate);
-   *        `mahalanobis2` receives it.
-   */
-  UpdateOutcome update(double t, const Eigen::Vector2d& z, const Eigen::Vector2d& landmark,
-                       double gate, double* mahalanobis2 = nullptr);
-
-  int segmentCount() const { return segments_; }
-  double segmentStartTime() const { return t0_; }
-
- private:
-  struct Sample {
-    double t;
-    Eigen::Vector3d odom;
-    double speed;  ///< |v| [m/s]
-  };
-  /// Odometry pose at time t by interpolation of the history (t within it).
-  Eigen::Vector3d odometryAt(double t) const;
-  belief::Belief predictTo(const Eigen::Vector3d& odom) const;
-  void startSegment(double t, const Eigen::Vector3d& odom, const belief::Belief& belief);
-  void trimHistory();
-
-  belief::Ekf ekf_;
-  SegmentOptions options_;
-  bool initialised_ = false;
-  bool have_odometry_ = false;
-  belief::Belief b0_;               ///< belief at the segment start
-  Eigen::Vector3d o0_ = Eigen::Vector3d::Zero();  ///< odometry pose at the segment start
-  double t0_ = 0.0;
-  double path_length_ = 0.0;        ///< odometry path since the segment start [m]
-  double rotation_sum_ = 0.0;       ///< summed |dtheta| since the segment start [rad]
-  double max_speed_ = 0.0;          ///< largest |v| since the segment start [m/s]
-  double latest_t_ = 0.0;
-  Eigen::Vector3d latest_odom_ = Eigen::Vector3d::Zero();
-  std::deque<Sample> history_;
-  int segments_ = 0;
-};
+// The filter itself is ROS-free (mptp/belief/segment_ekf.h).
+using belief::OdometrySegmentEkf;
+using belief::SegmentOptions;
+using belief::UpdateOutcome;
 
 /// @brief Parameters of the node (config/ekf_localization.yaml documents each).
 struct EkfLocalizationOptions {

@@ -1,0 +1,150 @@
+/**
+ * @file segment_ekf.h
+ * @brief OdometrySegmentEkf: the paper's EKF (eq:predict, eq:update) run on a
+ *        stream of wheel-odometry poses and range-bearing measurements, with
+ *        the odometry error modelled the way the planner and the simulator
+ *        model it (used by ekf_localization_node).
+ *
+ * Motion model. The paper's odometry noise is one straight-line control
+ * u = (drot1, dtrans, drot2) per *segment* of motion with
+ * W = diag(alpha1 drot1^2 + ...), i.e. standard deviations that grow linearly
+ * with the motion: a scale error that is the same all along the segment, not
+ * a random walk. The simulator's wheel odometry (sim::WheelOdometry) draws it
+ * exactly so: three standard normals z per segment, and
+ *   odom(t) = f(odom_start, u_true(t) + s(u_true(t)) .* z),  s = sqrt(diag W).
+ * Splitting a segment into independent predictions would shrink its noise
+ * (fifty 2 cm steps have 1/50 of the variance of one metre), and so would
+ * restarting the noise at every measurement: the error drawn at the segment
+ * start goes on growing after the update, and a filter that forgot it
+ * becomes overconfident (mostly in heading) wherever tags are seen often.
+ *
+ * The filter therefore estimates, within a segment, the 6-vector
+ *   y = (x0, z): the pose at the segment start and the segment's noise draw,
+ * with prior N((mu0, 0), blockdiag(Sigma0, I)). The pose at any time of the
+ * segment is a function of y and of the odometry since the segment start,
+ *   x(t) = f(x0, u(t) - s(u(t)) .* z),  u(t) = controlBetween(odom0, odom(t)),
+ * so a measurement at any time of the segment (also one that arrives late) is
+ * a measurement of y, and the EKF update is done on y with the Jacobian
+ * H [df/dx0, -df/du diag(s)]. The belief at time t is y pushed through x(t)
+ * (mean) and its Jacobian (covariance). At the segment's end y is
+ * marginalised into that belief, and the next segment starts with a fresh z.
+ * With no measurement in a segment this is exactly eq:predict with the
+ * segment's control.
+ *
+ * A segment ends where the odometry path stops being rotate-translate-rotate,
+ * by the same rules as the simulator's (sim::OdometryOptions: path and
+ * rotation tolerances, maximal length), evaluated on the odometry poses; and
+ * at a belief reset. A segment in which the base never moved forward
+ * (odometry |v| at most turn_in_place_speed) is a turn on the spot: W and the
+ * Jacobians are taken for u = (dtheta, 0, 0) (its odometry still shows a few
+ * centimetres of alpha4 translation noise, which controlBetween would turn
+ * into two large arbitrary rotations with a W orders of magnitude too large);
+ * its mean follows the odometry displacement.
+ *
+ * Measurements are applied at their own stamp: the odometry pose at that time
+ * is interpolated from a short history. Times are seconds.
+ */
+#ifndef MPTP_BELIEF_SEGMENT_EKF_H
+#define MPTP_BELIEF_SEGMENT_EKF_H
+
+#include <Eigen/Core>
+#include <deque>
+
+#include "mptp/belief/ekf.h"
+
+namespace mptp {
+namespace belief {
+
+/// @brief When an odometry segment is closed (mirrors sim::OdometryOptions).
+struct SegmentOptions {
+  double path_tolerance = 0.1;      ///< [m] path length - straight distance
+  double rotation_tolerance = 0.3;  ///< [rad] sum|dtheta| - (|drot1| + |drot2|)
+  double max_segment_length = 0.0;  ///< [m]; 0 = no limit
+  double max_odom_jump = 1.0;       ///< [m] a larger step between two samples is an odometry reset
+  double history = 5.0;             ///< [s] of odometry kept for interpolation
+  /// [m/s] a segment whose odometry |v| never exceeds this is a turn on the spot
+  double turn_in_place_speed = 0.005;
+};
+
+/// @brief The outcome of one measurement.
+enum class UpdateOutcome {
+  kAccepted,
+  kGated,     ///< rejected by the Mahalanobis gate
+  kStale,     ///< older than the current segment start / the odometry history
+  kFailed,    ///< the EKF refused it (degenerate geometry, not finite)
+};
+
+/// @brief The EKF over odometry segments (see the file comment).
+class OdometrySegmentEkf {
+ public:
+  OdometrySegmentEkf(const Ekf& ekf, const SegmentOptions& options);
+
+  /// @brief Sets the belief at the odometry pose `odom` of time t.
+  void reset(const Belief& belief, double t, const Eigen::Vector3d& odom);
+  /// @brief Resets the belief at the latest odometry sample (needs one).
+  void resetBelief(const Belief& belief);
+  bool initialised() const { return initialised_; }
+  /// @brief Whether an odometry sample has been seen.
+  bool hasOdometry() const { return have_odometry_; }
+
+  /// @brief Adds an odometry sample with the base's forward speed v [m/s]
+  ///        (t must not decrease; a jump in time backwards or in space beyond
+  ///        max_odom_jump restarts the segment with the belief kept).
+  void addOdometry(double t, const Eigen::Vector3d& odom, double v = 0.0);
+
+  /// @brief The belief at the latest odometry sample.
+  Belief current() const;
+  /// @brief Time and odometry pose of the latest sample.
+  double latestTime() const { return latest_t_; }
+  const Eigen::Vector3d& latestOdometry() const { return latest_odom_; }
+
+  /**
+   * @brief A range-bearing measurement z of `landmark` taken at time t
+   *        (segment start <= t <= latestTime()). `gate` is the largest accepted
+   *        squared Mahalanobis distance of the innovation (<= 0: no gate);
+   *        `mahalanobis2` receives it.
+   */
+  UpdateOutcome update(double t, const Eigen::Vector2d& z, const Eigen::Vector2d& landmark,
+                       double gate, double* mahalanobis2 = nullptr);
+
+  int segmentCount() const { return segments_; }
+  double segmentStartTime() const { return t0_; }
+
+ private:
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  using Jacobian = Eigen::Matrix<double, 3, 6>;
+  struct Sample {
+    double t;
+    Eigen::Vector3d odom;
+    double speed;  ///< |v| [m/s]
+  };
+  /// Odometry pose at time t by interpolation of the history (t within it).
+  Eigen::Vector3d odometryAt(double t) const;
+  /// The pose's mean at odometry pose `odom` of the segment, and its Jacobian in y.
+  Eigen::Vector3d poseAt(const Eigen::Vector3d& odom, Jacobian* jacobian) const;
+  Belief predictTo(const Eigen::Vector3d& odom) const;
+  void startSegment(double t, const Eigen::Vector3d& odom, const Belief& belief);
+  void trimHistory();
+
+  Ekf ekf_;
+  SegmentOptions options_;
+  bool initialised_ = false;
+  bool have_odometry_ = false;
+  Vector6d y_mean_ = Vector6d::Zero();  ///< (pose at the segment start, noise draw z)
+  Matrix6d y_cov_ = Matrix6d::Zero();
+  Eigen::Vector3d o0_ = Eigen::Vector3d::Zero();  ///< odometry pose at the segment start
+  double t0_ = 0.0;
+  double path_length_ = 0.0;        ///< odometry path since the segment start [m]
+  double rotation_sum_ = 0.0;       ///< summed |dtheta| since the segment start [rad]
+  double max_speed_ = 0.0;          ///< largest |v| since the segment start [m/s]
+  double latest_t_ = 0.0;
+  Eigen::Vector3d latest_odom_ = Eigen::Vector3d::Zero();
+  std::deque<Sample> history_;
+  int segments_ = 0;
+};
+
+}  // namespace belief
+}  // namespace mptp
+
+#endif  // MPTP_BELIEF_SEGMENT_EKF_H

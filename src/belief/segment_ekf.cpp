@@ -1,0 +1,191 @@
+#include "mptp/belief/segment_ekf.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "mptp/belief/angles.h"
+#include "mptp/belief/motion_model.h"
+#include "mptp/belief/observation_model.h"
+
+namespace mptp {
+namespace belief {
+
+OdometrySegmentEkf::OdometrySegmentEkf(const Ekf& ekf, const SegmentOptions& options)
+    : ekf_(ekf), options_(options) {}
+
+void OdometrySegmentEkf::reset(const Belief& belief, double t, const Eigen::Vector3d& odom) {
+  history_.clear();
+  history_.push_back(Sample{t, odom, 0.0});
+  latest_t_ = t;
+  latest_odom_ = odom;
+  have_odometry_ = true;
+  startSegment(t, odom, belief);
+  initialised_ = true;
+}
+
+void OdometrySegmentEkf::resetBelief(const Belief& belief) {
+  if (!have_odometry_) return;
+  startSegment(latest_t_, latest_odom_, belief);
+  initialised_ = true;
+}
+
+void OdometrySegmentEkf::startSegment(double t, const Eigen::Vector3d& odom, const Belief& belief) {
+  y_mean_.head<3>() = belief.mean;
+  y_mean_.tail<3>().setZero();
+  y_cov_.setZero();
+  y_cov_.topLeftCorner<3, 3>() = symmetrise(belief.cov);
+  y_cov_.bottomRightCorner<3, 3>().setIdentity();
+  o0_ = odom;
+  t0_ = t;
+  path_length_ = 0.0;
+  rotation_sum_ = 0.0;
+  max_speed_ = 0.0;
+  ++segments_;
+}
+
+Eigen::Vector3d OdometrySegmentEkf::poseAt(const Eigen::Vector3d& odom, Jacobian* jacobian) const {
+  const Eigen::Vector3d x0 = y_mean_.head<3>();
+  const Eigen::Vector3d z = y_mean_.tail<3>();
+  const Eigen::Vector3d u = MotionModel::controlBetween(o0_, odom);
+  const bool turn_on_spot = max_speed_ <= options_.turn_in_place_speed;
+  // The control whose noise (and Jacobians) the segment has (see the file comment).
+  const Eigen::Vector3d u_noise =
+      turn_on_spot ? Eigen::Vector3d(wrapAngle(odom(2) - o0_(2)), 0.0, 0.0) : u;
+  const Eigen::Vector3d s = ekf_.motionModel().controlNoise(u_noise).diagonal().cwiseMax(0.0).cwiseSqrt();
+  Eigen::Vector3d mean;
+  Eigen::Matrix3d fx, fu;
+  if (turn_on_spot) {
+    // Mean from the odometry displacement, noise terms linear in z.
+    fx = MotionModel::stateJacobian(x0, u_noise);
+    fu = MotionModel::controlJacobian(x0, u_noise);
+    mean = MotionModel::transition(x0, u) - fu * s.cwiseProduct(z);
+  } else {
+    const Eigen::Vector3d u_true = u - s.cwiseProduct(z);
+    fx = MotionModel::stateJacobian(x0, u_true);
+    fu = MotionModel::controlJacobian(x0, u_true);
+    mean = MotionModel::transition(x0, u_true);
+  }
+  mean(2) = wrapAngle(mean(2));
+  if (jacobian) {
+    jacobian->leftCols<3>() = fx;
+    jacobian->rightCols<3>() = -fu * s.asDiagonal();
+  }
+  return mean;
+}
+
+Belief OdometrySegmentEkf::predictTo(const Eigen::Vector3d& odom) const {
+  Jacobian g;
+  Belief b;
+  b.mean = poseAt(odom, &g);
+  b.cov = symmetrise(g * y_cov_ * g.transpose());
+  return b;
+}
+
+Belief OdometrySegmentEkf::current() const { return predictTo(latest_odom_); }
+
+void OdometrySegmentEkf::addOdometry(double t, const Eigen::Vector3d& odom, double v) {
+  const double speed = std::abs(v);
+  if (!have_odometry_) {
+    history_.push_back(Sample{t, odom, speed});
+    latest_t_ = t;
+    latest_odom_ = odom;
+    have_odometry_ = true;
+    return;
+  }
+  const Eigen::Vector2d step = odom.head<2>() - latest_odom_.head<2>();
+  const double step_rot = std::abs(wrapAngle(odom(2) - latest_odom_(2)));
+  if (t < latest_t_ || step.norm() > options_.max_odom_jump) {
+    // Odometry (or time) was reset: keep the belief, restart everything at the new sample.
+    const Belief kept = current();
+    reset(kept, t, odom);
+    return;
+  }
+  if (initialised_) {
+    const Eigen::Vector3d u = MotionModel::controlBetween(o0_, odom);
+    const double path = path_length_ + step.norm();
+    const double rot = rotation_sum_ + step_rot;
+    const bool cut =
+        path - u(1) > options_.path_tolerance ||
+        std::abs(rot - (std::abs(u(0)) + std::abs(u(2)))) > options_.rotation_tolerance ||
+        (options_.max_segment_length > 0.0 && u(1) > options_.max_segment_length);
+    if (cut && (path_length_ > 0.0 || rotation_sum_ > 0.0)) {
+      // Close the segment at the previous sample; this step opens the next one.
+      startSegment(latest_t_, latest_odom_, current());
+      path_length_ = step.norm();
+      rotation_sum_ = step_rot;
+    } else {
+      path_length_ = path;
+      rotation_sum_ = rot;
+    }
+    max_speed_ = std::max(max_speed_, speed);
+  }
+  history_.push_back(Sample{t, odom, speed});
+  latest_t_ = t;
+  latest_odom_ = odom;
+  trimHistory();
+}
+
+void OdometrySegmentEkf::trimHistory() {
+  // Keep `history` seconds (at least two samples); measurements older than the
+  // segment start are stale anyway.
+  const double keep_from = latest_t_ - options_.history;
+  while (history_.size() > 2 && history_[1].t <= keep_from) history_.pop_front();
+}
+
+Eigen::Vector3d OdometrySegmentEkf::odometryAt(double t) const {
+  if (history_.empty()) return latest_odom_;
+  if (t <= history_.front().t) return history_.front().odom;
+  for (size_t i = 1; i < history_.size(); ++i) {
+    const Sample& b = history_[i];
+    if (t > b.t) continue;
+    const Sample& a = history_[i - 1];
+    const double span = b.t - a.t;
+    const double s = span > 0.0 ? (t - a.t) / span : 1.0;
+    Eigen::Vector3d p = a.odom + s * (b.odom - a.odom);
+    p(2) = wrapAngle(a.odom(2) + s * wrapAngle(b.odom(2) - a.odom(2)));
+    return p;
+  }
+  return latest_odom_;
+}
+
+UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
+                                         const Eigen::Vector2d& landmark, double gate,
+                                         double* mahalanobis2) {
+  if (!initialised_ || t < t0_ || history_.empty() || t < history_.front().t)
+    return UpdateOutcome::kStale;
+  if (!z.allFinite()) return UpdateOutcome::kFailed;
+  t = std::min(t, latest_t_);
+  Jacobian g;
+  const Eigen::Vector3d x = poseAt(odometryAt(t), &g);
+  if (ObservationModel::isDegenerate(x, landmark)) return UpdateOutcome::kFailed;
+  const Eigen::Vector2d h = ObservationModel::observe(x, landmark);
+  Eigen::Vector2d nu = z - h;
+  nu(1) = wrapAngle(nu(1));
+  const Eigen::Matrix<double, 2, 6> hy = ObservationModel::jacobian(x, landmark) * g;
+  const Eigen::Matrix2d q = ekf_.observationModel().noiseCovariance(h(0));
+  const Eigen::Matrix<double, 2, 6> hy_c = hy * y_cov_;
+  Eigen::Matrix2d s = hy_c * hy.transpose() + q;
+  s = 0.5 * (s + s.transpose());
+  const Eigen::LLT<Eigen::Matrix2d> llt(s);
+  if (llt.info() != Eigen::Success) return UpdateOutcome::kFailed;
+  const double d2 = nu.dot(llt.solve(nu));
+  if (mahalanobis2) *mahalanobis2 = d2;
+  if (!std::isfinite(d2)) return UpdateOutcome::kFailed;
+  if (gate > 0.0 && d2 > gate) return UpdateOutcome::kGated;
+
+  // K = C Hy^T S^-1; Joseph form keeps C symmetric positive definite.
+  const Eigen::Matrix<double, 6, 2> k = llt.solve(hy_c).transpose();
+  Vector6d mean = y_mean_ + k * nu;
+  mean(2) = wrapAngle(mean(2));
+  const Matrix6d i_kh = Matrix6d::Identity() - k * hy;
+  Matrix6d cov = i_kh * y_cov_ * i_kh.transpose() + k * q * k.transpose();
+  cov = 0.5 * (cov + cov.transpose());
+  if (!mean.allFinite() || !cov.allFinite()) return UpdateOutcome::kFailed;
+  y_mean_ = mean;
+  y_cov_ = cov;
+  return UpdateOutcome::kAccepted;
+}
+
+}  // namespace belief
+}  // namespace mptp

@@ -1,0 +1,140 @@
+// Tests of belief::OdometrySegmentEkf (the localisation EKF of
+// ekf_localization_node): exactness against eq:predict without measurements,
+// late measurements, and consistency (NEES) against the simulator's wheel
+// odometry (sim::WheelOdometry) with measurements inside long segments.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "mptp/belief/angles.h"
+#include "mptp/belief/ekf.h"
+#include "mptp/belief/observation_model.h"
+#include "mptp/belief/random.h"
+#include "mptp/belief/segment_ekf.h"
+#include "mptp/sim/odometry.h"
+
+namespace mptp {
+namespace belief {
+namespace {
+
+// config/belief.yaml's values.
+const MotionNoise kMotion{0.0001, 0.0001, 0.0025, 0.0005};
+const ObservationNoise kObservation{0.02, 0.02, 0.0175};
+
+Belief startBelief() {
+  Belief b;
+  b.mean = Eigen::Vector3d(1.0, 1.0, 0.0);
+  b.cov = Eigen::Vector3d(0.01, 0.01, 0.005).asDiagonal();
+  return b;
+}
+
+TEST(OdometrySegmentEkf, WithoutMeasurementsASegmentIsOnePrediction) {
+  const Ekf ekf{MotionModel(kMotion), ObservationModel(kObservation)};
+  OdometrySegmentEkf filter(ekf, SegmentOptions{});
+  const Belief b0 = startBelief();
+  const Eigen::Vector3d o0(5.0, -2.0, 0.3);
+  filter.reset(b0, 0.0, o0);
+  // A straight drive of 3 m along the odometry heading, in 150 samples.
+  for (int i = 1; i <= 150; ++i) {
+    const double d = 0.02 * i;
+    filter.addOdometry(0.1 * i, o0 + Eigen::Vector3d(d * std::cos(0.3), d * std::sin(0.3), 0.0), 0.2);
+  }
+  EXPECT_EQ(filter.segmentCount(), 1);
+  const Belief expected = ekf.predict(b0, MotionModel::controlBetween(o0, filter.latestOdometry()));
+  const Belief got = filter.current();
+  EXPECT_TRUE(got.mean.isApprox(expected.mean, 1e-9)) << got.mean.transpose();
+  EXPECT_TRUE(got.cov.isApprox(expected.cov, 1e-9)) << got.cov;
+}
+
+TEST(OdometrySegmentEkf, AMeasurementKeepsTheSegmentAndItsNoiseGrowing) {
+  const Ekf ekf{MotionModel(kMotion), ObservationModel(kObservation)};
+  OdometrySegmentEkf filter(ekf, SegmentOptions{});
+  filter.reset(startBelief(), 0.0, Eigen::Vector3d::Zero());
+  const Eigen::Vector2d landmark(3.0, 2.0);
+  double trace_after_update = 0.0;
+  for (int i = 1; i <= 300; ++i) {
+    filter.addOdometry(0.1 * i, Eigen::Vector3d(0.02 * i, 0.0, 0.0), 0.2);
+    if (i == 50) {
+      const Eigen::Vector2d z = ObservationModel::observe(filter.current().mean, landmark);
+      // Taken 0.5 s ago: applied at its own time.
+      ASSERT_EQ(filter.update(4.5, z, landmark, 13.82), UpdateOutcome::kAccepted);
+      trace_after_update = filter.current().trace();
+    }
+  }
+  EXPECT_EQ(filter.segmentCount(), 1);
+  // 5 m more of the same segment: the heading error drawn at its start keeps
+  // growing the covariance (a restart at the update would not remember it).
+  EXPECT_GT(filter.current().trace(), trace_after_update);
+  // A measurement from before the segment's start (the last reset) is stale.
+  filter.resetBelief(filter.current());
+  EXPECT_EQ(filter.update(20.0, Eigen::Vector2d(1.0, 0.0), landmark, 0.0), UpdateOutcome::kStale);
+}
+
+// Monte Carlo consistency against the simulator's odometry model: a 6 m
+// straight past five landmarks (measured every 0.2 s within 3.5 m and the
+// field of view), a turn on the spot, and a landmark-free 4 m straight. The
+// runs are independent, so the average NEES over them at a fixed time must lie
+// in the two-sided 95 % chi^2 interval (Bar-Shalom et al. 2001, Sec. 5.4). A
+// filter that restarted the odometry noise at each measurement (the earlier
+// ekf_localization_node) averages 10.9 after the landmarks and 4.5 at the end
+// here (interval [2.89, 3.11]).
+TEST(OdometrySegmentEkf, AverageNeesOverMonteCarloRunsIsConsistent) {
+  const Ekf ekf{MotionModel(kMotion), ObservationModel(kObservation)};
+  const std::vector<Eigen::Vector2d> landmarks = {{2.5, 2.5}, {3.5, -0.5}, {5.0, 2.0}, {6.5, -0.5}, {8.0, 2.0}};
+  const int kRuns = 2000;
+  double nees_mid_sum = 0.0, nees_end_sum = 0.0;
+  int accepted = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    Random rng(1000 + run);
+    Belief b0 = startBelief();
+    // The true start is drawn from the start belief.
+    Eigen::Vector3d truth = b0.mean + Eigen::Vector3d(0.1 * rng.normal(), 0.1 * rng.normal(),
+                                                      std::sqrt(0.005) * rng.normal());
+    sim::WheelOdometry odometry(kMotion, sim::OdometryOptions{}, 7 + run);
+    odometry.reset(truth);
+    OdometrySegmentEkf filter(ekf, SegmentOptions{});
+    filter.reset(b0, 0.0, odometry.pose());
+    double t = 0.0;
+    int step = 0;
+    const double dt = 0.02;
+    auto advance = [&](double v, double w) {
+      t += dt;
+      ++step;
+      truth(0) += v * dt * std::cos(truth(2));
+      truth(1) += v * dt * std::sin(truth(2));
+      truth(2) = wrapAngle(truth(2) + w * dt);
+      filter.addOdometry(t, odometry.update(truth), v);
+      if (step % 10 != 0) return;  // 5 Hz camera
+      for (const Eigen::Vector2d& l : landmarks) {
+        const Eigen::Vector2d h = ObservationModel::observe(truth, l);
+        if (h(0) > 3.5 || std::abs(h(1)) > 0.55) continue;
+        const double sr = kObservation.sigmaRange(h(0));
+        const Eigen::Vector2d z(h(0) + sr * rng.normal(), wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()));
+        if (filter.update(t, z, l, 0.0) == UpdateOutcome::kAccepted) ++accepted;
+      }
+    };
+    for (int i = 0; i < 334; ++i) advance(0.3, 0.0);  // 6 m
+    const double nees_mid = nees(truth, filter.current()).value();
+    for (int i = 0; i < 79; ++i) advance(0.0, 1.0);  // ~pi/2 on the spot
+    for (int i = 0; i < 667; ++i) advance(0.3, 0.0);  // 4 m without landmarks
+    const Belief end = filter.current();
+    nees_mid_sum += nees_mid;
+    nees_end_sum += nees(truth, end).value();
+  }
+  const ChiSquareBounds bound = averageNees95(3, kRuns);
+  EXPECT_GT(accepted, kRuns * 20) << "the route must see the landmarks";
+  EXPECT_GE(nees_mid_sum / kRuns, bound.lower);
+  EXPECT_LE(nees_mid_sum / kRuns, bound.upper);
+  EXPECT_GE(nees_end_sum / kRuns, bound.lower);
+  EXPECT_LE(nees_end_sum / kRuns, bound.upper);
+  std::printf("average NEES over %d runs: %.2f after the landmarks, %.2f at the end "
+              "(95%% interval [%.2f, %.2f])\n",
+              kRuns, nees_mid_sum / kRuns, nees_end_sum / kRuns, bound.lower, bound.upper);
+}
+
+}  // namespace
+}  // namespace belief
+}  // namespace mptp
