@@ -5,7 +5,8 @@
        roslaunch mptp corridor_demo.launch [cost_mode:=mptp] [rviz:=true] [real_time_factor:=0] -->
   <arg name="cost_mode" default="mptp"/>
   <arg name="density" default="1.5"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1"/>         <!-- roadmap sampling and simulated observations -->
+  <arg name="sim_seed" default="1"/>     <!-- the simulator's odometry and camera noise -->
   <arg name="rviz" default="false"/>
   <arg name="real_time_factor" default="0"/>   <!-- 0: as fast as possible -->
   <arg name="goal_regions" default="[r2, r3]"/>
@@ -27,6 +28,7 @@
   <include file="$(find mptp)/launch/sim.launch">
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="sim_seed" value="$(arg sim_seed)"/>
     <arg name="rviz" value="false"/>
   </include>
   <include file="$(find mptp)/launch/corridor_planning.launch">

@@ -6,6 +6,7 @@
   <arg name="world_file" default="config/worlds/$(arg world).yaml"/>
   <arg name="real_time_factor" default="1.0"/>     <!-- <= 0: as fast as possible -->
   <arg name="rviz" default="false"/>
+  <arg name="sim_seed" default="1"/>               <!-- odometry and camera pixel noise -->
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find mptp)/urdf/turtlebot.urdf"/>
@@ -14,6 +15,8 @@
     <rosparam command="load" file="$(find mptp)/config/sim_node.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="seed" value="$(arg sim_seed)"/>
+    <param name="camera_seed" value="$(arg sim_seed)"/>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

@@ -44,9 +44,10 @@ void OdometrySegmentEkf::startSegment(double t, const Eigen::Vector3d& odom, con
   ++segments_;
 }
 
-Eigen::Vector3d OdometrySegmentEkf::poseAt(const Eigen::Vector3d& odom, Jacobian* jacobian) const {
-  const Eigen::Vector3d x0 = y_mean_.head<3>();
-  const Eigen::Vector3d z = y_mean_.tail<3>();
+Eigen::Vector3d OdometrySegmentEkf::poseAt(const Vector6d& y, const Eigen::Vector3d& odom,
+                                           Jacobian* jacobian) const {
+  const Eigen::Vector3d x0 = y.head<3>();
+  const Eigen::Vector3d z = y.tail<3>();
   const Eigen::Vector3d u = MotionModel::controlBetween(o0_, odom);
   const bool turn_on_spot = max_speed_ <= options_.turn_in_place_speed;
   // The control whose noise (and Jacobians) the segment has (see the file comment).
@@ -77,7 +78,7 @@ Eigen::Vector3d OdometrySegmentEkf::poseAt(const Eigen::Vector3d& odom, Jacobian
 Belief OdometrySegmentEkf::predictTo(const Eigen::Vector3d& odom) const {
   Jacobian g;
   Belief b;
-  b.mean = poseAt(odom, &g);
+  b.mean = poseAt(y_mean_, odom, &g);
   b.cov = symmetrise(g * y_cov_ * g.transpose());
   return b;
 }
@@ -156,33 +157,56 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
     return UpdateOutcome::kStale;
   if (!z.allFinite()) return UpdateOutcome::kFailed;
   t = std::min(t, latest_t_);
+  const Eigen::Vector3d odom_t = odometryAt(t);
+  // Iterated EKF (Gauss-Newton on the MAP estimate of y): relinearise h(x(y))
+  // at the updated mean until it settles. After a long landmark-poor stretch
+  // the prior mean can be a metre off, and one linearisation at it turns a
+  // bearing into a wrong heading correction with a covariance that claims it
+  // was right; iterating removes most of that. The gate and Q use the prior.
+  const Vector6d y0 = y_mean_;
+  Vector6d yi = y0;
   Jacobian g;
-  const Eigen::Vector3d x = poseAt(odometryAt(t), &g);
+  Eigen::Vector3d x = poseAt(yi, odom_t, &g);
   if (ObservationModel::isDegenerate(x, landmark)) return UpdateOutcome::kFailed;
-  const Eigen::Vector2d h = ObservationModel::observe(x, landmark);
-  Eigen::Vector2d nu = z - h;
-  nu(1) = wrapAngle(nu(1));
-  const Eigen::Matrix<double, 2, 6> hy = ObservationModel::jacobian(x, landmark) * g;
-  const Eigen::Matrix2d q = ekf_.observationModel().noiseCovariance(h(0));
-  const Eigen::Matrix<double, 2, 6> hy_c = hy * y_cov_;
-  Eigen::Matrix2d s = hy_c * hy.transpose() + q;
-  s = 0.5 * (s + s.transpose());
-  const Eigen::LLT<Eigen::Matrix2d> llt(s);
-  if (llt.info() != Eigen::Success) return UpdateOutcome::kFailed;
-  const double d2 = nu.dot(llt.solve(nu));
-  if (mahalanobis2) *mahalanobis2 = d2;
-  if (!std::isfinite(d2)) return UpdateOutcome::kFailed;
-  if (gate > 0.0 && d2 > gate) return UpdateOutcome::kGated;
-
-  // K = C Hy^T S^-1; Joseph form keeps C symmetric positive definite.
-  const Eigen::Matrix<double, 6, 2> k = llt.solve(hy_c).transpose();
-  Vector6d mean = y_mean_ + k * nu;
-  mean(2) = wrapAngle(mean(2));
+  const Eigen::Matrix2d q = ekf_.observationModel().noiseCovariance(ObservationModel::observe(x, landmark)(0));
+  Eigen::Matrix<double, 6, 2> k;
+  Eigen::Matrix<double, 2, 6> hy;
+  for (int iter = 0; iter < kMaxIterations; ++iter) {
+    const Eigen::Vector2d h = ObservationModel::observe(x, landmark);
+    hy = ObservationModel::jacobian(x, landmark) * g;
+    const Eigen::Matrix<double, 2, 6> hy_c = hy * y_cov_;
+    Eigen::Matrix2d s = hy_c * hy.transpose() + q;
+    s = 0.5 * (s + s.transpose());
+    const Eigen::LLT<Eigen::Matrix2d> llt(s);
+    if (llt.info() != Eigen::Success) return UpdateOutcome::kFailed;
+    Eigen::Vector2d nu = z - h;
+    nu(1) = wrapAngle(nu(1));
+    if (iter == 0) {
+      const double d2 = nu.dot(llt.solve(nu));
+      if (mahalanobis2) *mahalanobis2 = d2;
+      if (!std::isfinite(d2)) return UpdateOutcome::kFailed;
+      if (gate > 0.0 && d2 > gate) return UpdateOutcome::kGated;
+    }
+    // K = C Hy^T S^-1;  y_{i+1} = y0 + K (z - h(y_i) - Hy (y0 - y_i)).
+    k = llt.solve(hy_c).transpose();
+    Vector6d dy0 = y0 - yi;
+    dy0(2) = wrapAngle(dy0(2));
+    Vector6d next = y0 + k * (nu - hy * dy0);
+    next(2) = wrapAngle(next(2));
+    Vector6d step = next - yi;
+    step(2) = wrapAngle(step(2));
+    yi = next;
+    if (!yi.allFinite()) return UpdateOutcome::kFailed;
+    x = poseAt(yi, odom_t, &g);
+    if (ObservationModel::isDegenerate(x, landmark)) return UpdateOutcome::kFailed;
+    if (step.head<2>().norm() < 1e-4 && std::abs(step(2)) < 1e-5 && step.tail<3>().norm() < 1e-4) break;
+  }
+  // Joseph form with the last linearisation keeps C symmetric positive definite.
   const Matrix6d i_kh = Matrix6d::Identity() - k * hy;
   Matrix6d cov = i_kh * y_cov_ * i_kh.transpose() + k * q * k.transpose();
   cov = 0.5 * (cov + cov.transpose());
-  if (!mean.allFinite() || !cov.allFinite()) return UpdateOutcome::kFailed;
-  y_mean_ = mean;
+  if (!cov.allFinite()) return UpdateOutcome::kFailed;
+  y_mean_ = yi;
   y_cov_ = cov;
   return UpdateOutcome::kAccepted;
 }

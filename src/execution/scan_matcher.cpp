@@ -12,7 +12,7 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
   const std::pair<const char*, double> positive[] = {
       {"window_sigmas", o.window_sigmas}, {"max_xy_window", o.max_xy_window},
       {"max_yaw_window", o.max_yaw_window}, {"xy_step", o.xy_step}, {"yaw_step", o.yaw_step},
-      {"hit_distance", o.hit_distance}, {"min_xy_sigma", o.min_xy_sigma}, {"min_yaw_sigma", o.min_yaw_sigma}};
+      {"hit_distance", o.hit_distance}, {"through_distance", o.through_distance}, {"min_xy_sigma", o.min_xy_sigma}, {"min_yaw_sigma", o.min_yaw_sigma}};
   for (const auto& kv : positive)
     if (!(kv.second > 0.0)) return Status::inputError(std::string("scan match ") + kv.first + " must be > 0");
   if (!(o.min_xy_window >= 0.0) || !(o.min_yaw_window >= 0.0))
@@ -24,6 +24,7 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
     return Status::inputError("scan match max_mean_fraction must be in [0, 1]");
   if (!(o.near_best_fraction >= 0.0 && o.near_best_fraction < 1.0))
     return Status::inputError("scan match near_best_fraction must be in [0, 1)");
+  if (!(o.min_pose_clearance >= 0.0)) return Status::inputError("scan match min_pose_clearance must be >= 0");
   if (o.min_points < 1) return Status::inputError("scan match min_points must be >= 1");
   if (!(o.max_match_sigma > 0.0)) return Status::inputError("scan match max_match_sigma must be > 0");
   return Status::ok();
@@ -49,6 +50,16 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
       if (map.clearance(world::Vec2(x + c * p.x() - sn * p.y(), y + sn * p.x() + c * p.y())) <= o.hit_distance) ++n;
     return n;
   };
+  // Rays that cross a wall on the way to their point (midpoint test).
+  auto through = [&](double x, double y, double th) {
+    const double c = std::cos(th), sn = std::sin(th);
+    int n = 0;
+    for (const auto& p : pts) {
+      const Eigen::Vector2d h = 0.5 * p;
+      if (map.clearance(world::Vec2(x + c * h.x() - sn * h.y(), y + sn * h.x() + c * h.y())) <= o.through_distance) ++n;
+    }
+    return n;
+  };
   m.hits_at_mean = hits(mean.x(), mean.y(), mean.z());
   const double sxy = std::sqrt(std::max({0.0, cov(0, 0), cov(1, 1)}));
   const double sth = std::sqrt(std::max(0.0, cov(2, 2)));
@@ -59,23 +70,30 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
 
   struct Cand {
     Eigen::Vector3d pose;
-    int hits;
+    int hits;     ///< score: points on walls less rays through walls
+    int on_wall;  ///< points on walls
+    int through;
   };
   std::vector<Cand> cands;
   cands.reserve(static_cast<size_t>((2 * nxy + 1) * (2 * nxy + 1) * (2 * nth + 1)));
   int best = -1;
+  const int near_margin = static_cast<int>(std::ceil(o.near_best_fraction * m.points));
   for (int k = -nth; k <= nth; ++k) {
     const double th = mean.z() + k * o.yaw_step;
     for (int i = -nxy; i <= nxy; ++i)
       for (int j = -nxy; j <= nxy; ++j) {
         const double x = mean.x() + i * o.xy_step, y = mean.y() + j * o.xy_step;
-        const int h = hits(x, y, th);
-        cands.push_back(Cand{Eigen::Vector3d(x, y, th), h});
+        if (map.clearance(world::Vec2(x, y)) < o.min_pose_clearance) continue;
+        const int on = hits(x, y, th);
+        if (on < best - near_margin) continue;  // cannot be near the best score
+        const int tr = through(x, y, th);
+        const int h = on - tr;
+        cands.push_back(Cand{Eigen::Vector3d(x, y, th), h, on, tr});
         best = std::max(best, h);
       }
   }
   // Among the best, the one closest to the mean; the near-best set gives the spread.
-  const int near = best - static_cast<int>(std::ceil(o.near_best_fraction * m.points));
+  const int near = best - near_margin;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double closest = 1e300;
   std::vector<Eigen::Vector3d> set;
@@ -90,9 +108,11 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
       if (dist < closest) {
         closest = dist;
         m.pose = c.pose;
+        m.through = c.through;
       }
     }
   }
+  if (set.empty()) return m;  // no candidate in free space
   m.hits = best;
   m.near_best = static_cast<int>(set.size());
   const Eigen::Vector3d avg = sum / static_cast<double>(set.size());

@@ -3,6 +3,8 @@
 #include <mptp/TaskMotionPlan.h>
 #include <nav_msgs/Path.h>
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <set>
 
@@ -114,7 +116,36 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
     bool have_start = false;
     std::string start_region;
     if (req.use_start_belief) {
-      const task::Waypoint w = fromPoseWithCovariance(req.start_belief);
+      task::Waypoint w = fromPoseWithCovariance(req.start_belief);
+      if (!world_.isPointFree(world::Vec2(w.x, w.y), 0.0)) {
+        // The robot stands in free space: a mean inside a wall or a desk (an
+        // estimate that drifted) is moved to the nearest point where the
+        // robot fits, if the belief admits it (within 3 sigma, at most 2 m).
+        const double sigma = std::sqrt(std::max(w.covariance[0], w.covariance[4]));
+        const double reach = std::min(2.0, 3.0 * sigma);
+        const double step = world_.map().resolution();
+        double best = 1e300;
+        world::Vec2 moved(w.x, w.y);
+        const int n = static_cast<int>(std::ceil(reach / step));
+        for (int i = -n; i <= n; ++i)
+          for (int j = -n; j <= n; ++j) {
+            const world::Vec2 q(w.x + i * step, w.y + j * step);
+            const double d = (q - world::Vec2(w.x, w.y)).norm();
+            if (d > reach || d >= best || !world_.isPointFree(q, world_.robot().radius)) continue;
+            best = d;
+            moved = q;
+          }
+        if (best > reach) {
+          fail(res, 3, "start_belief (" + std::to_string(w.x) + ", " + std::to_string(w.y) +
+                           ") is not in free space, and no free pose lies within 3 sigma (" + std::to_string(reach) +
+                           " m) of it");
+          return true;
+        }
+        ROS_WARN("task_planner: start belief (%.2f, %.2f) is not in free space; planning from the nearest free "
+                 "pose (%.2f, %.2f), %.2f m away (within 3 sigma)", w.x, w.y, moved.x(), moved.y(), best);
+        w.x = moved.x();
+        w.y = moved.y();
+      }
       start_ctx.mean = {w.x, w.y, w.theta};
       start_ctx.covariance = w.covariance;
       start_ctx.roadmap_node = -1;
@@ -163,10 +194,6 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
       }
       start_ctx.location = start_region;
       have_start = true;
-      if (!world_.isPointFree(world::Vec2(w.x, w.y), 0.0)) {
-        fail(res, 3, "start_belief (" + std::to_string(w.x) + ", " + std::to_string(w.y) + ") is not in free space");
-        return true;
-      }
     }
     // The problem.
     Result<pddl::Problem> problem = Status::inputError("no problem");

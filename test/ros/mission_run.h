@@ -200,6 +200,28 @@ class MissionRun {
     std::printf("  result: %s\n", result_.message.c_str());
     for (const auto& e : result_.events) std::printf("  event: %s\n", e.c_str());
     std::fflush(stdout);
+    if (const char* path = std::getenv("MPTP_MISSION_TRACE")) writeTrace(path);
+  }
+
+  /// Belief against ground truth as CSV (t, truth x y theta, mean x y theta,
+  /// covariance xx xy yy theta-theta, NEES), for a look at a run
+  /// (MPTP_MISSION_TRACE=file, see bench/office_execution_bench.sh).
+  void writeTrace(const std::string& path) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    FILE* f = std::fopen(path.c_str(), "w");
+    if (!f) return;
+    std::fprintf(f, "t,x,y,theta,mx,my,mtheta,cxx,cxy,cyy,ctt,nees\n");
+    for (const auto& kv : beliefs_) {
+      if (kv.first < start_) continue;
+      auto t = truth_.find(kv.first);
+      if (t == truth_.end()) continue;
+      auto n = mptp::belief::nees(t->second, kv.second);
+      const auto& c = kv.second.cov;
+      std::fprintf(f, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.6f,%.3f\n", (kv.first - start_).toSec(),
+                   t->second(0), t->second(1), t->second(2), kv.second.mean(0), kv.second.mean(1), kv.second.mean(2),
+                   c(0, 0), c(0, 1), c(1, 1), c(2, 2), n.isOk() ? *n : -1.0);
+    }
+    std::fclose(f);
   }
 
  private:

@@ -144,6 +144,35 @@ TEST(PlanningServices, PlanStartsFromTheGivenBeliefAndFacts) {
     }
 }
 
+// A drifted estimate can put the mean inside a wall (here the wall x = 16
+// between c2 and c3): the robot is in free space, so the planner starts from
+// the nearest free pose if the belief admits it (3 sigma), and refuses the
+// request, saying why, if it does not.
+TEST(PlanningServices, AStartBeliefInAWallStartsFromTheNearestFreePoseWithinThreeSigma) {
+  mptp::PlanTask::Request req;
+  req.goal_regions = {"c6"};
+  req.use_start_belief = true;
+  req.start_belief.pose.position.x = 16.0;
+  req.start_belief.pose.position.y = 22.0;
+  req.start_belief.pose.orientation.w = 1.0;
+  req.start_belief.covariance[0] = 0.05;  // sigma 0.22 m
+  req.start_belief.covariance[7] = 0.05;
+  req.start_belief.covariance[35] = 0.01;
+  auto res = call("/task_planner/plan", req);
+  ASSERT_EQ(res.status, 0) << res.message;
+  ASSERT_FALSE(res.plan.steps.empty());
+  ASSERT_FALSE(res.plan.steps.front().path.empty());
+  const auto& p0 = res.plan.steps.front().path.front().pose.position;
+  EXPECT_LE(std::hypot(p0.x - 16.0, p0.y - 22.0), 3.0 * std::sqrt(0.05) + 1e-6);
+  EXPECT_GT(std::abs(p0.x - 16.0), 0.075) << "the path starts in the wall";
+
+  req.start_belief.covariance[0] = 1e-4;  // sigma 0.01 m: the wall is 0.15 m thick
+  req.start_belief.covariance[7] = 1e-4;
+  res = call("/task_planner/plan", req);
+  EXPECT_EQ(res.status, 3);
+  EXPECT_NE(res.message.find("not in free space"), std::string::npos) << res.message;
+}
+
 TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {
   const std::string srv = "/task_planner/plan";
   {

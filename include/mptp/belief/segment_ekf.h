@@ -25,7 +25,9 @@
  *   x(t) = f(x0, u(t) - s(u(t)) .* z),  u(t) = controlBetween(odom0, odom(t)),
  * so a measurement at any time of the segment (also one that arrives late) is
  * a measurement of y, and the EKF update is done on y with the Jacobian
- * H [df/dx0, -df/du diag(s)]. The belief at time t is y pushed through x(t)
+ * H [df/dx0, -df/du diag(s)], iterated (IEKF: relinearised at the updated
+ * mean, at most kMaxIterations times) so that a prior mean that is far off
+ * after a landmark-poor stretch does not turn into a confident wrong heading. The belief at time t is y pushed through x(t)
  * (mean) and its Jacobian (covariance). At the segment's end y is
  * marginalised into that belief, and the next segment starts with a fresh z.
  * With no measurement in a segment this is exactly eq:predict with the
@@ -121,8 +123,9 @@ class OdometrySegmentEkf {
   };
   /// Odometry pose at time t by interpolation of the history (t within it).
   Eigen::Vector3d odometryAt(double t) const;
-  /// The pose's mean at odometry pose `odom` of the segment, and its Jacobian in y.
-  Eigen::Vector3d poseAt(const Eigen::Vector3d& odom, Jacobian* jacobian) const;
+  /// The pose at odometry pose `odom` of the segment for segment state y, and its Jacobian in y.
+  Eigen::Vector3d poseAt(const Vector6d& y, const Eigen::Vector3d& odom, Jacobian* jacobian) const;
+  static constexpr int kMaxIterations = 5;  ///< iterated-EKF relinearisations per measurement
   Belief predictTo(const Eigen::Vector3d& odom) const;
   void startSegment(double t, const Eigen::Vector3d& odom, const Belief& belief);
   void trimHistory();

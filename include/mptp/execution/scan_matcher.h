@@ -3,7 +3,8 @@
  * @brief Correlative scan-to-map matching (in the manner of Olson's
  *        correlative matcher, brute force): the pose, within the belief's own
  *        error window, at which the most points of a planar range scan fall on
- *        the occupancy map's walls. The executor uses it as a recovery when
+ *        the occupancy map's walls, less the rays that would have passed
+ *        through a wall to reach their point; only poses in free space count. The executor uses it as a recovery when
  *        the robot is held up in front of what its estimate says is open
  *        space (e.g. a doorway missed after a long landmark-free stretch):
  *        the matched pose, with a covariance from the spread of the
@@ -46,6 +47,12 @@ struct ScanMatchOptions {
   /// Near-best poses (hits >= best - near_best_fraction x points) make up the
   /// covariance of the match (their spread: the ambiguity along a corridor).
   double near_best_fraction = 0.03;
+  /// A candidate pose must be this far from every occupied cell (the robot
+  /// cannot stand in a wall or a desk) [m].
+  double min_pose_clearance = 0.1;
+  /// A scan point whose ray's midpoint lies within this of an occupied cell
+  /// saw through a wall from the candidate pose: it counts against it [m].
+  double through_distance = 0.02;
   double min_xy_sigma = 0.05;   ///< floors of the match's covariance [m]
   double min_yaw_sigma = 0.02;  ///< [rad]
 };
@@ -59,6 +66,7 @@ struct ScanMatch {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   int points = 0;               ///< scan points used
   int hits = 0;                 ///< at the best pose
+  int through = 0;              ///< rays through walls at the best pose (score = hits - through)
   int hits_at_mean = 0;         ///< at the belief's mean
   int near_best = 0;            ///< poses in the covariance
 };
