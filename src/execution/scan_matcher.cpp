@@ -27,6 +27,9 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
   if (!(o.min_pose_clearance >= 0.0)) return Status::inputError("scan match min_pose_clearance must be >= 0");
   if (o.min_points < 1) return Status::inputError("scan match min_points must be >= 1");
   if (!(o.max_match_sigma > 0.0)) return Status::inputError("scan match max_match_sigma must be > 0");
+  if (!(o.max_lost_match_sigma > 0.0)) return Status::inputError("scan match max_lost_match_sigma must be > 0");
+  if (!(o.lost_mean_fraction >= 0.0 && o.lost_mean_fraction <= 1.0))
+    return Status::inputError("scan match lost_mean_fraction must be in [0, 1]");
   return Status::ok();
 }
 
@@ -127,7 +130,9 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   m.pose.z() = belief::wrapAngle(m.pose.z());
   const double spread = std::sqrt(std::max(c(0, 0), c(1, 1)));
   m.accepted = best >= o.min_hit_fraction * m.points && best - m.hits_at_mean >= o.min_gain * m.points &&
-               m.hits_at_mean <= o.max_mean_fraction * m.points && spread <= o.max_match_sigma;
+               m.hits_at_mean <= o.max_mean_fraction * m.points &&
+               (spread <= o.max_match_sigma ||
+                (m.hits_at_mean <= o.lost_mean_fraction * m.points && spread <= o.max_lost_match_sigma));
   return m;
 }
 

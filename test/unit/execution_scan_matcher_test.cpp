@@ -53,11 +53,13 @@ TEST(ScanMatcher, RecoversTheMissedDoorwayPose) {
   EXPECT_GT(m->covariance.determinant(), 0.0);
 }
 
-// A run (office, sim seed 2) where the robot stood at c4's desk side, 1.05 m
-// and 0.21 rad from its estimate: the best wall overlap was at a pose inside
-// the furniture, reached by rays through walls. Only free-space poses whose
-// rays reach their points count, so a match, if accepted, is the truth's.
-TEST(ScanMatcher, NeverMatchesAPoseInAWallOrOneThatSeesThroughWalls) {
+// A run (office, sim seed 2) where the robot stood south-east of the island,
+// 1.05 m and 0.21 rad from its estimate, which explained none of the scan: the
+// best wall overlap used to be at a pose inside the island, reached by rays
+// through walls. Only free-space poses whose rays reach their points count;
+// the match is ambiguous (0.5 m along the wall) but, the estimate being
+// plainly wrong, accepted with that spread.
+TEST(ScanMatcher, MatchesOnlyFreeSpacePosesWhoseRaysReachTheirPoints) {
   const world::World w = office();
   const Eigen::Vector3d truth(28.31, 14.24, 2.92);
   const Eigen::Vector3d mean(29.10, 14.92, 3.13);
@@ -65,9 +67,10 @@ TEST(ScanMatcher, NeverMatchesAPoseInAWallOrOneThatSeesThroughWalls) {
   auto m = matchScan(w.map(), scanAt(w, truth), mean, cov);
   ASSERT_TRUE(m.isOk());
   EXPECT_GE(w.map().clearance(world::Vec2(m->pose.x(), m->pose.y())), ScanMatchOptions{}.min_pose_clearance);
-  if (m->accepted) {
-    EXPECT_LT((m->pose.head<2>() - truth.head<2>()).norm(), 0.3) << m->pose.transpose();
-  }
+  EXPECT_TRUE(m->accepted);
+  EXPECT_LT((m->pose.head<2>() - truth.head<2>()).norm(), 0.3) << m->pose.transpose();
+  const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(), belief::wrapAngle(m->pose.z() - truth.z()));
+  EXPECT_LT(e.dot(m->covariance.ldlt().solve(e)), 14.16);  // chi^2(3), 99.7 %
   std::printf("match %s at (%.2f, %.2f, %.2f): %d/%d on walls less %d through, %d at the mean, %d near-best, "
               "sigma %.2f m\n",
               m->accepted ? "accepted" : "rejected", m->pose.x(), m->pose.y(), m->pose.z(), m->hits, m->points,

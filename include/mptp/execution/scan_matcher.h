@@ -39,11 +39,18 @@ struct ScanMatchOptions {
   /// ... and only if the mean explains at most this share of the points: a
   /// scan the estimate mostly explains (e.g. all but a closed door's leaf,
   /// which the map does not have) is not a lost robot.
-  double max_mean_fraction = 0.4;
+  double max_mean_fraction = 0.65;
   /// ... and only if the match is unambiguous: the near-best poses' position
   /// spread (sigma, larger axis) at most this [m] (a corridor's walls fix the
   /// lateral position, not the position along it).
   double max_match_sigma = 0.5;
+  /// ... unless the mean explains at most lost_mean_fraction of the points (the
+  /// estimate is plainly wrong: e.g. 1 of 148 points on a wall): then an
+  /// ambiguous match with a spread up to max_lost_match_sigma is accepted,
+  /// with that spread as its covariance — far better than the belief it
+  /// replaces, and honest about the ambiguity along a corridor.
+  double lost_mean_fraction = 0.1;
+  double max_lost_match_sigma = 1.5;
   /// Near-best poses (hits >= best - near_best_fraction x points) make up the
   /// covariance of the match (their spread: the ambiguity along a corridor).
   double near_best_fraction = 0.03;
