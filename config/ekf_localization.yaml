@@ -47,11 +47,14 @@ publish_tf: true
 # (double, default 0.0)
 transform_tolerance: 0.0
 
-# Odometry segments: W is evaluated per straight-line control, so the filter
-# predicts from the belief at the start of a segment with the control from the
-# segment's first to its latest odometry pose. A segment ends at every
-# accepted detection and where the motion is no longer rotate-translate-rotate
-# — the same rules, with the same values, as the simulator's wheel odometry
+# Odometry segments (belief::OdometrySegmentEkf, include/mptp/belief/segment_ekf.h):
+# W is evaluated per straight-line control, so the filter keeps the belief at
+# the start of a segment and the segment's odometry noise draw as one state,
+# and predicts from it with the control from the segment's first to its latest
+# odometry pose; detections update that state (iterated EKF) without ending
+# the segment, as the simulator's odometry error does not restart either. A
+# segment ends where the motion is no longer rotate-translate-rotate — the
+# same rules, with the same values, as the simulator's wheel odometry
 # (config/sim.yaml `odometry`), evaluated on the odometry poses.
 segments:
   path_tolerance: 0.1       # [m] path length - straight distance (double, default 0.1)
@@ -66,3 +69,11 @@ segments:
   # rotate-translate-rotate would turn into two large arbitrary rotations and a
   # W ~100x too large.) Needs the odometry twist filled in. (double, default 0.005)
   turn_in_place_speed: 0.005
+  # iterated-EKF relinearisations per detection (1 = the plain EKF update):
+  # after a landmark-poor stretch the prior mean can be a metre off, and one
+  # linearisation there turns a bearing into a confidently wrong heading. (int, default 5)
+  update_iterations: 5
+  # add the second-order term of the range-bearing function over the prior's
+  # position covariance to Q (second-order EKF): a wide prior's single
+  # linearisation otherwise claims more than the curved h gives. (bool, default true)
+  second_order: true

@@ -72,3 +72,8 @@ lost_heading_sigma: 0.2       # [rad] (double, default 0.2)
 scan_match_recovery: true     # (bool, default true)
 scan_match_after: 5.0         # [s] (double, default 5)
 scan_match_retry: 15.0        # [s] after a rejected match (double, default 15)
+# After a rejected (ambiguous) match, turn on the spot by look_around_turn
+# (alternating sides) for another view of the walls and match again at once:
+# a view along a corridor fixes the position along it. 0 disables.
+look_around_turn: 1.2         # [rad] (double, default 1.2)
+look_around_speed: 0.6        # [rad/s] (double, default 0.6)

@@ -168,10 +168,31 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
   Jacobian g;
   Eigen::Vector3d x = poseAt(yi, odom_t, &g);
   if (ObservationModel::isDegenerate(x, landmark)) return UpdateOutcome::kFailed;
-  const Eigen::Matrix2d q = ekf_.observationModel().noiseCovariance(ObservationModel::observe(x, landmark)(0));
+  Eigen::Matrix2d q = ekf_.observationModel().noiseCovariance(ObservationModel::observe(x, landmark)(0));
+  if (options_.second_order) {
+    // Second-order EKF term (Bar-Shalom et al. 2001, Sec. 10.3): the spread of
+    // h over the prior's position uncertainty beyond its linearisation,
+    // 1/2 tr(A_i P A_j P) with A_i the Hessians of range and bearing in (x, y)
+    // (h is linear in theta) and P the prior's position covariance. Negligible
+    // for a tight prior; for a wide one (after a landmark-poor stretch) it
+    // keeps one linearisation from claiming what only the true, curved h has.
+    Jacobian g0;
+    poseAt(y_mean_, odom_t, &g0);
+    const Eigen::Matrix2d p = (g0 * y_cov_ * g0.transpose()).topLeftCorner<2, 2>();
+    const double dx = landmark.x() - x.x(), dy = landmark.y() - x.y();
+    const double r2 = dx * dx + dy * dy, r = std::sqrt(r2);
+    Eigen::Matrix2d a_range, a_bearing;
+    a_range << dy * dy, -dx * dy, -dx * dy, dx * dx;
+    a_range /= r2 * r;
+    a_bearing << 2.0 * dx * dy, dy * dy - dx * dx, dy * dy - dx * dx, -2.0 * dx * dy;
+    a_bearing /= r2 * r2;
+    const Eigen::Matrix2d ap[2] = {a_range * p, a_bearing * p};
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) q(i, j) += 0.5 * (ap[i] * ap[j]).trace();
+  }
   Eigen::Matrix<double, 6, 2> k;
   Eigen::Matrix<double, 2, 6> hy;
-  for (int iter = 0; iter < kMaxIterations; ++iter) {
+  for (int iter = 0; iter < std::max(1, options_.update_iterations); ++iter) {
     const Eigen::Vector2d h = ObservationModel::observe(x, landmark);
     hy = ObservationModel::jacobian(x, landmark) * g;
     const Eigen::Matrix<double, 2, 6> hy_c = hy * y_cov_;

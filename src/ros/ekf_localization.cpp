@@ -74,6 +74,8 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "segments/max_odom_jump", o.segments.max_odom_jump);
   readParam(nh, "segments/history", o.segments.history);
   readParam(nh, "segments/turn_in_place_speed", o.segments.turn_in_place_speed);
+  readParam(nh, "segments/update_iterations", o.segments.update_iterations);
+  readParam(nh, "segments/second_order", o.segments.second_order);
   return o;
 }
 

@@ -53,6 +53,8 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "scan_match_recovery", opt_.scan_match_recovery);
   readParam(pnh_, "scan_match_after", opt_.scan_match_after);
   readParam(pnh_, "scan_match_retry", opt_.scan_match_retry);
+  readParam(pnh_, "look_around_turn", opt_.look_around_turn);
+  readParam(pnh_, "look_around_speed", opt_.look_around_speed);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -61,6 +63,8 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
 
 Status ExecutorServer::start() {
   if (!(opt_.rate > 0)) return Status::inputError("~rate must be > 0 Hz");
+  if (opt_.look_around_turn > 0.0 && !(opt_.look_around_speed > 0.0))
+    return Status::inputError("~look_around_speed must be > 0 rad/s when ~look_around_turn is > 0");
   auto fo = execution::loadPathFollowerOptions(resolvePackagePath(opt_.path_follower_config));
   if (!fo) return fo.status();
   exec_opt_.follower = *fo;
@@ -230,6 +234,9 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   size_t last_step = static_cast<size_t>(-1);
   double mismatch_since = -1.0;  // sim time since the scan disagrees with the map
   double scan_match_next = 0.0;  // no scan-match recovery before this sim time
+  double look_until = -1.0;       // turning on the spot for another view until this sim time
+  bool look_match_pending = false;
+  double look_sign = 1.0;
   while (ros::ok()) {
     if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
     int collided = 0;
@@ -267,9 +274,11 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       for (const auto& d : world_->doors())
         if (d.opening != world::Door::Opening::kOpen && (d.center - est.head<2>()).norm() < 2.0)
           near_door = true;
-    if (world_ && opt_.scan_match_recovery && !near_door && held >= 0.0 && now - held >= opt_.scan_match_after &&
-        now >= scan_match_next) {
+    const bool held_long = held >= 0.0 && now - held >= opt_.scan_match_after && now >= scan_match_next;
+    const bool look_done = look_match_pending && now >= look_until;
+    if (world_ && opt_.scan_match_recovery && !near_door && (held_long || look_done)) {
       stopRobot();
+      look_match_pending = false;
       Eigen::Matrix3d cov;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -280,7 +289,6 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       auto match = execution::matchScan(world_->map(), scan_all, est, cov);
       scan_match_next = now + opt_.scan_match_retry;
       if (match && match->accepted) {
-        const Eigen::Vector3d d = match->pose - est;
         std::ostringstream os;
         os.setf(std::ios::fixed);
         os.precision(2);
@@ -288,13 +296,22 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
            << match->pose.x() << ", " << match->pose.y() << ", " << match->pose.z() << "), " << match->hits << "/"
            << match->points << " scan points on walls (" << match->hits_at_mean << " before)";
         ROS_WARN("executor: %s", os.str().c_str());
-        (void)d;
         resetBelief(match->pose, match->covariance);
         relocalised = true;
         lost_why = os.str();
       } else if (match) {
-        ROS_INFO("executor: held up for %.1f s; scan match rejected (%d/%d points on walls, %d at the estimate)",
-                 now - held, match->hits, match->points, match->hits_at_mean);
+        const bool look = opt_.look_around_turn > 0.0 && !look_done;
+        ROS_INFO("executor: held up for %.1f s; scan match rejected (%d/%d points on walls, %d at the estimate)%s",
+                 held >= 0.0 ? now - held : 0.0, match->hits, match->points, match->hits_at_mean,
+                 look ? "; turning on the spot for another view" : "");
+        if (look) {
+          // Another view of the walls (e.g. along a corridor, which fixes the
+          // position along it) often settles an ambiguous match: turn on the
+          // spot, alternating sides, and match again at once.
+          look_sign = -look_sign;
+          look_until = now + opt_.look_around_turn / opt_.look_around_speed;
+          look_match_pending = true;
+        }
       }
     }
     // Localisation integrity: do the scan's points fall on the map's walls?
@@ -361,6 +378,10 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     geometry_msgs::Twist cmd;
     cmd.linear.x = tick.v;
     cmd.angular.z = tick.w;
+    if (now < look_until && tick.status == execution::ExecutorTick::Status::kRunning) {
+      cmd.linear.x = 0.0;  // a turn on the spot is free of contact for the round base
+      cmd.angular.z = look_sign * opt_.look_around_speed;
+    }
     cmd_pub_.publish(cmd);
     if (!tick.event.empty()) ROS_INFO("executor: %s", tick.event.c_str());
     if (ex.stepIndex() != last_step && ex.currentStep() != nullptr) {

@@ -1,10 +1,10 @@
-// rostest: the office mission end to end (office_mission.test). Every goal is
-// achieved (each cubicle's document collected, the lift reached) and the robot
-// never touches anything (no message on `collisions`). The run's localisation
-// statistics (errors, average NEES against its 95 % bound, mission_run.h) are
-// printed, not asserted: on the office's long landmark-free stretches the EKF
-// is at times overconfident (average NEES 3-6.4 against an upper end of ~5 in
-// repeated runs); the corridor tests assert the bound.
+// rostest: the office mission end to end (office_mission.test; by default the
+// demo's, c3, c4, c6 and c9, then the lift). Every goal is achieved (each
+// cubicle's document collected, the lift reached), the robot never touches
+// anything (no message on `collisions`), and the filter is not overconfident:
+// the run-average NEES stays below its 95 % bound's upper end
+// (mission_run.h, expectConsistentFilter). The statistics are printed as one
+// line for bench/office_execution_bench.sh.
 #include <gtest/gtest.h>
 
 #include <ros/ros.h>
@@ -23,6 +23,7 @@ TEST(OfficeMission, CompletesWithoutCollision) {
   ASSERT_TRUE(run.run(g_goals, "", g_max_sim_time));
   run.printSummary("office");
   mptp_test::expectCompletedWithoutCollision(run, g_goals, {"(reached l)"});
+  mptp_test::expectConsistentFilter(run);
 }
 
 int main(int argc, char** argv) {

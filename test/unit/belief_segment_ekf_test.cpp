@@ -135,6 +135,68 @@ TEST(OdometrySegmentEkf, AverageNeesOverMonteCarloRunsIsConsistent) {
               kRuns, nees_mid_sum / kRuns, nees_end_sum / kRuns, bound.lower, bound.upper);
 }
 
+// After a long landmark-poor stretch the prior is wide (0.7 m, 0.15 rad) and
+// its mean far off; a tag then comes into view 3-4 m ahead and is measured 20
+// times while the robot drives 1.2 m towards it. 1000 independent runs.
+// Driving straight at a single landmark leaves one direction unobservable (the
+// whole trajectory turned about the landmark gives the same measurements);
+// linearised at a different estimate each time, the EKF gains information in
+// it that the measurements do not hold, and ends overconfident (the known
+// EKF-SLAM inconsistency; plain EKF average NEES 8.6 against [2.85, 3.15]).
+// The second-order term and the iterated update take it down to about 5.8,
+// not into the bound: asserted is the improvement, and that with a tight prior
+// the same scenario is consistent.
+double averageNeesAfterAWidePrior(double sigma_xy, double sigma_theta, int iterations, bool second_order,
+                                  int runs) {
+  const Ekf ekf{MotionModel(kMotion), ObservationModel(kObservation)};
+  SegmentOptions options;
+  options.update_iterations = iterations;
+  options.second_order = second_order;
+  const Eigen::Vector2d landmark(4.0, 0.6);
+  double sum = 0.0;
+  for (int run = 0; run < runs; ++run) {
+    Random rng(500 + run);
+    Belief b0;
+    b0.mean = Eigen::Vector3d(0.0, 0.0, 0.0);
+    b0.cov = Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_theta * sigma_theta).asDiagonal();
+    const Eigen::Vector3d truth0 =
+        b0.mean + Eigen::Vector3d(sigma_xy * rng.normal(), sigma_xy * rng.normal(), sigma_theta * rng.normal());
+    Eigen::Vector3d truth = truth0;
+    sim::WheelOdometry odometry(kMotion, sim::OdometryOptions{}, 90 + run);
+    odometry.reset(truth);
+    OdometrySegmentEkf filter(ekf, options);
+    filter.reset(b0, 0.0, odometry.pose());
+    double t = 0.0;
+    for (int step = 1; step <= 200; ++step) {  // 1.2 m ahead in 4 s, a detection every 0.2 s
+      t += 0.02;
+      truth(0) += 0.3 * 0.02 * std::cos(truth(2));
+      truth(1) += 0.3 * 0.02 * std::sin(truth(2));
+      filter.addOdometry(t, odometry.update(truth), 0.3);
+      if (step % 10 != 0) continue;
+      const Eigen::Vector2d h = ObservationModel::observe(truth, landmark);
+      const Eigen::Vector2d z(h(0) + kObservation.sigmaRange(h(0)) * rng.normal(),
+                              wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()));
+      filter.update(t, z, landmark, 0.0);
+    }
+    sum += nees(truth, filter.current()).value();
+  }
+  return sum / runs;
+}
+
+TEST(OdometrySegmentEkf, SecondOrderIteratedUpdatesAreLessOverconfidentAfterAWidePrior) {
+  const int kRuns = 1000;
+  const ChiSquareBounds bound = averageNees95(3, kRuns);
+  const double plain = averageNeesAfterAWidePrior(0.7, 0.15, 1, false, kRuns);
+  const double improved = averageNeesAfterAWidePrior(0.7, 0.15, 5, true, kRuns);
+  const double tight = averageNeesAfterAWidePrior(0.2, 0.05, 5, true, kRuns);
+  std::printf("average NEES after a wide prior: plain EKF %.2f, second-order iterated %.2f; after a tight prior %.2f "
+              "(95%% interval [%.2f, %.2f])\n",
+              plain, improved, tight, bound.lower, bound.upper);
+  EXPECT_LT(improved, 0.75 * plain);
+  EXPECT_GE(tight, bound.lower);
+  EXPECT_LE(tight, bound.upper);
+}
+
 }  // namespace
 }  // namespace belief
 }  // namespace mptp

@@ -26,7 +26,7 @@
  * so a measurement at any time of the segment (also one that arrives late) is
  * a measurement of y, and the EKF update is done on y with the Jacobian
  * H [df/dx0, -df/du diag(s)], iterated (IEKF: relinearised at the updated
- * mean, at most kMaxIterations times) so that a prior mean that is far off
+ * mean, at most SegmentOptions::update_iterations times) so that a prior mean that is far off
  * after a landmark-poor stretch does not turn into a confident wrong heading. The belief at time t is y pushed through x(t)
  * (mean) and its Jacobian (covariance). At the segment's end y is
  * marginalised into that belief, and the next segment starts with a fresh z.
@@ -66,6 +66,11 @@ struct SegmentOptions {
   double history = 5.0;             ///< [s] of odometry kept for interpolation
   /// [m/s] a segment whose odometry |v| never exceeds this is a turn on the spot
   double turn_in_place_speed = 0.005;
+  /// Iterated-EKF relinearisations per measurement (1 = the plain EKF update).
+  int update_iterations = 5;
+  /// Add the second-order term of h over the prior (second-order EKF) to the
+  /// measurement noise: keeps updates after a wide prior consistent.
+  bool second_order = true;
 };
 
 /// @brief The outcome of one measurement.
@@ -125,7 +130,6 @@ class OdometrySegmentEkf {
   Eigen::Vector3d odometryAt(double t) const;
   /// The pose at odometry pose `odom` of the segment for segment state y, and its Jacobian in y.
   Eigen::Vector3d poseAt(const Vector6d& y, const Eigen::Vector3d& odom, Jacobian* jacobian) const;
-  static constexpr int kMaxIterations = 5;  ///< iterated-EKF relinearisations per measurement
   Belief predictTo(const Eigen::Vector3d& odom) const;
   void startSegment(double t, const Eigen::Vector3d& odom, const Belief& belief);
   void trimHistory();

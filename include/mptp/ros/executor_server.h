@@ -69,6 +69,10 @@ struct ExecutorNodeOptions {
   bool scan_match_recovery = true;
   double scan_match_after = 5.0;     ///< [s]
   double scan_match_retry = 15.0;    ///< [s] before another attempt after a rejected match
+  /// After a rejected match, turn on the spot by this much (alternating
+  /// sides) and match again with the new view [rad]; 0 disables.
+  double look_around_turn = 1.2;
+  double look_around_speed = 0.6;    ///< [rad/s]
 };
 
 class ExecutorServer {
