@@ -17,7 +17,8 @@ eta_factor: 1.5
 trace_factor: 2.0
 # eta_grace: [s] how long the trace may exceed the limit. (double, default 2)
 eta_grace: 2.0
-# max_replans: give up after this many replans. (int, default 5)
+# max_replans: give up after this many replans in a row without completing a
+#   step (a long mission may recover many times). (int, default 5)
 max_replans: 5
 # wait_scale: a non-motion step (collect_document, ...) waits its PDDL
 #   duration times this [s]. (double, default 0.25)

@@ -64,6 +64,7 @@ void PlanExecutor::finishStep(const std::string& how) {
   const ExecutionStep& s = steps_[index_];
   record("done " + s.toString() + (how.empty() ? "" : " (" + how + ")"));
   ++executed_;
+  replans_in_a_row_ = 0;
   if ((s.action == "collect_document" || s.action == "collect_object") && !s.args.empty())
     achieved_.push_back("(collected " + s.args.back() + ")");
   if (s.action.rfind("goto_room", 0) == 0 && s.args.size() >= 2) achieved_.push_back("(visited " + s.args[1] + ")");
@@ -77,8 +78,9 @@ ExecutorTick PlanExecutor::fail(const std::string& why) {
   record("failure: " + why);
   ExecutorTick t;
   t.event = why;
-  t.status = replans_ >= opt_.max_replans ? ExecutorTick::Status::kFailed : ExecutorTick::Status::kNeedReplan;
-  if (t.status == ExecutorTick::Status::kFailed) record("giving up after " + std::to_string(replans_) + " replans");
+  t.status = replans_in_a_row_ >= opt_.max_replans ? ExecutorTick::Status::kFailed : ExecutorTick::Status::kNeedReplan;
+  if (t.status == ExecutorTick::Status::kFailed)
+    record("giving up after " + std::to_string(replans_in_a_row_) + " replans without completing a step");
   return t;
 }
 
@@ -93,6 +95,7 @@ ExecutorTick PlanExecutor::abortStep(const std::string& why) {
 
 void PlanExecutor::noteReplan(const std::string& why) {
   ++replans_;
+  ++replans_in_a_row_;
   record("replanned: " + why);
 }
 

@@ -62,6 +62,30 @@ TEST(PlanExecutor, RunsAnOfficeMissionInTheSimulator) {
   EXPECT_EQ((*prm)->world().regionAt((*sim)->groundTruth().head<2>()), "l");
 }
 
+// max_replans bounds the replans in a row: a long mission recovers many
+// times, and gives up only when replanning stops making progress.
+TEST(PlanExecutor, ACompletedStepRenewsTheReplanBudget) {
+  execution::PlanExecutorOptions eo;
+  eo.max_replans = 1;
+  eo.wait_scale = 1.0;
+  PlanExecutor ex(eo);
+  const ExecutionStep wait{"collect_document", {"r", "c1"}, 1.0, {}, {}};
+  const ExecutionStep move{"goto_region", {"r", "c1", "c2"}, 100, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5, 0, 0)}, {}};
+  ASSERT_TRUE(ex.setPlan({move}, Eigen::Vector3d(0, 0, 0), 0.0).isOk());
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 0.1, 0.1, true).status, ExecutorTick::Status::kNeedReplan);
+  ex.noteReplan("collision");
+  // The new plan's first step completes: the budget is renewed.
+  ASSERT_TRUE(ex.setPlan({wait, move}, Eigen::Vector3d(0, 0, 0), 1.0).isOk());
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 0.1, 1.5, false).status, ExecutorTick::Status::kRunning);
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 0.1, 2.1, false).status, ExecutorTick::Status::kRunning);
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 0.1, 2.2, true).status, ExecutorTick::Status::kNeedReplan);
+  ex.noteReplan("collision");
+  EXPECT_EQ(ex.replans(), 2);
+  // Without progress since: the next failure gives up.
+  ASSERT_TRUE(ex.setPlan({move}, Eigen::Vector3d(0, 0, 0), 3.0).isOk());
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 0.1, 3.1, true).status, ExecutorTick::Status::kFailed);
+}
+
 TEST(PlanExecutor, FailuresAskForAReplanAndAreRecorded) {
   std::vector<ExecutionStep> steps(1);
   steps[0] = {"goto_region", {"r", "s", "c1"}, 100, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5, 0, 0)}, {}};

@@ -45,7 +45,7 @@ struct PlanExecutorOptions {
   double step_timeout_base = 60.0;   ///< a motion step fails after base + factor * path length / speed [s]
   double step_timeout_factor = 3.0;
   double nominal_speed = 0.3;        ///< [m/s] for the time-out
-  int max_replans = 5;
+  int max_replans = 5;               ///< give up after this many replans in a row without a step completed
   PathFollowerOptions follower;
 };
 
@@ -125,6 +125,7 @@ class PlanExecutor {
   std::vector<std::string> events_;
   std::string last_failure_;
   int replans_ = 0, executed_ = 0, collisions_ = 0;
+  int replans_in_a_row_ = 0;  ///< since the last completed step
 };
 
 /// @brief True for the actions that move the robot (goto_*).
