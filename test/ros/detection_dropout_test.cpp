@@ -1,7 +1,7 @@
 // rostest: tag detections dropped for a while during a mission
-// (detection_dropout.test). Once the mission's first motion step has covered
-// drop_at_progress of its path, the test tells sim_node to drop every
-// detection for drop_duration s of sim time.
+// (detection_dropout.test). Once a motion step is under way and the belief's
+// trace has reached ~drop_at_trace, the test tells sim_node to drop every
+// detection for ~drop_duration s of sim time.
 // Asserted: during the dropout the belief's trace grows past eta (the filter
 // runs on odometry alone); the executor reacts with a replan (a "replanned:"
 // event naming the uncertainty, and replans > 0 in the result); the mission
@@ -20,7 +20,7 @@
 
 namespace {
 std::vector<std::string> g_goals;
-double g_eta = 0.75, g_drop = 20.0, g_at_progress = 0.2, g_max_sim_time = 2000.0;
+double g_eta = 0.75, g_drop = 20.0, g_at_trace = 0.4, g_max_sim_time = 2000.0;
 }  // namespace
 
 TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
@@ -34,7 +34,7 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
   static double max_trace_in_window = 0.0;
   static ros::Subscriber fb = nh.subscribe<mptp::ExecutePlanActionFeedback>(
       "/execute_plan/feedback", 50, [&](const mptp::ExecutePlanActionFeedback::ConstPtr& f) {
-        if (dropped || f->feedback.action.rfind("(goto", 0) != 0 || f->feedback.progress < g_at_progress) return;
+        if (dropped || f->feedback.action.rfind("(goto", 0) != 0 || f->feedback.belief_trace < g_at_trace) return;
         std_msgs::Float64 d;
         d.data = g_drop;
         drop.publish(d);
@@ -72,6 +72,6 @@ int main(int argc, char** argv) {
                                     [](ros::NodeHandle& p) {
                                       p.param("eta", g_eta, g_eta);
                                       p.param("drop_duration", g_drop, g_drop);
-                                      p.param("drop_at_progress", g_at_progress, g_at_progress);
+                                      p.param("drop_at_trace", g_at_trace, g_at_trace);
                                     });
 }
