@@ -39,7 +39,7 @@ for m in $MISSIONS; do
     RUNS[$m]=$(( ${RUNS[$m]:-0} + 1 ))
     MPTP_MISSION_TRACE="$OUT/office_execution_${m}_s$s.csv" \
       rostest --text mptp office_mission.test goal_regions:="${GOALS[$m]}" sim_seed:="$s" > "$log" 2>&1
-    line=$(grep -a '^mission_summary' "$log" | tail -1)
+    line=$(grep -ao 'mission_summary .*' "$log" | tail -1)
     if [ -z "$line" ]; then
       printf "%-7s %-4s %s\n" "$m" "$s" "no result (see $log)"
       echo "$m,$s,none,,,,,,,,,,," >> "$CSV"

@@ -74,16 +74,23 @@ Result<MotionContext> BeliefPrmAttachment::toMotion(const task::GeometricContext
     c.node = g.roadmap_node;
     return c;
   }
-  // From a pose: the nearest node reachable in a straight line.
+  // From a pose: the nearest node reachable in a straight line. An estimate
+  // can sit closer to a wall than the robot's radius (the robot stopped at a
+  // wall it did not expect): then the straight line is checked with a smaller
+  // radius (half, then none), since the robot is physically there.
   const world::Vec2 p(g.mean[0], g.mean[1]);
   int best = -1;
-  double bd = std::numeric_limits<double>::infinity();
-  for (const auto& n : rm.nodes()) {
-    const double d = (n.pose.head<2>() - p).norm();
-    if (d < bd && prm_->world().isSegmentFree(p, n.pose.head<2>(), prm_->world().robot().radius)) {
-      bd = d;
-      best = n.id;
+  const double radius = prm_->world().robot().radius;
+  for (const double r : {radius, 0.5 * radius, 0.0}) {
+    double bd = std::numeric_limits<double>::infinity();
+    for (const auto& n : rm.nodes()) {
+      const double d = (n.pose.head<2>() - p).norm();
+      if (d < bd && prm_->world().isSegmentFree(p, n.pose.head<2>(), r)) {
+        bd = d;
+        best = n.id;
+      }
     }
+    if (best >= 0) break;
   }
   if (best < 0) return Status(StatusCode::kInfeasible, "no roadmap node is reachable from the start belief's mean");
   c.node = best;

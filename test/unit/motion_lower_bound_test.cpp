@@ -168,6 +168,27 @@ TEST(MotionLowerBound, AttachmentBoundsNeverExceedEvaluate) {
   }
 }
 
+// A replan can start from an estimate closer to a wall than the robot's
+// radius (the robot stopped at a wall it did not expect): the query still
+// starts on the roadmap, from a node in straight-line reach.
+TEST(MotionLowerBound, AStartPoseCloserToAWallThanTheRadiusStillReachesTheRoadmap) {
+  auto made = mptp::task::makeAttachment("belief_prm", kRoot + "/config/belief_prm.yaml",
+                                         {"world_file=config/worlds/office.yaml", "density=1"});
+  ASSERT_TRUE(made.isOk()) << made.status().message();
+  auto& att = dynamic_cast<mptp::motion::BeliefPrmAttachment&>(**made);
+  mptp::task::GeometricContext ctx = att.initialContext();
+  ctx.roadmap_node = -1;
+  ctx.mean = {16.175, 22.0, 0.0};  // 0.1 m from the wall x = 16 (0.15 thick) in c3; radius 0.18
+  ctx.location = "c3";
+  mptp::task::AttachmentQuery q;
+  q.action = "goto_region";
+  q.args = {"r", "c3", "c4"};
+  q.triggers.push_back({"triggered", {"c3", "c4"}, 1.0});
+  auto ans = att.evaluate(q, ctx);
+  ASSERT_TRUE(ans.isOk()) << ans.status().message();
+  EXPECT_TRUE(ans->feasible) << ans->reason;
+}
+
 TEST(MotionLowerBound, CorridorDoorBoundsThroughTheAttachment) {
   auto made = mptp::task::makeAttachment("belief_prm", kRoot + "/config/belief_prm.yaml",
                                          {"world_file=config/worlds/corridor.yaml", "density=1.5"});
