@@ -27,6 +27,7 @@ Status PlanExecutor::setPlan(const std::vector<ExecutionStep>& steps, const Eige
   steps_ = steps;
   index_ = 0;
   eta_since_ = -1.0;
+  plan_start_trace_ = -1.0;  // taken at the plan's first tick
   std::ostringstream os;
   os << "plan with " << steps.size() << " steps";
   record(os.str());
@@ -131,7 +132,12 @@ ExecutorTick PlanExecutor::tick(const Eigen::Vector3d& estimate, double trace, d
     return t;
   }
   // Motion: the belief must stay within the budget, or near what the plan expected.
+  if (plan_start_trace_ < 0.0) plan_start_trace_ = trace;
   double limit = opt_.eta;
+  // A plan made from an uncertain belief (e.g. after a replan for the
+  // uncertainty) starts above the budget: its first step is what brings the
+  // trace down, and fails only if the trace grows well beyond where it began.
+  if (index_ == 0) limit = std::max(limit, opt_.trace_factor * plan_start_trace_);
   if (!s.planned_trace.empty()) {
     const size_t k = std::min(s.planned_trace.size() - 1, follower_.currentWaypoint() + path_offset_);
     limit = std::max(limit, opt_.trace_factor * s.planned_trace[k]);

@@ -86,6 +86,23 @@ TEST(PlanExecutor, ACompletedStepRenewsTheReplanBudget) {
   EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 0.1, 3.1, true).status, ExecutorTick::Status::kFailed);
 }
 
+// A plan made from an uncertain belief starts above eta: its first step may
+// bring the trace down, and fails only when the trace grows to trace_factor
+// times where it began (no replan loop on the same belief).
+TEST(PlanExecutor, APlanFromAnUncertainBeliefIsNotFailedForItsStartingTrace) {
+  execution::PlanExecutorOptions eo;
+  eo.eta = 1.0;
+  eo.eta_grace = 1.0;
+  eo.trace_factor = 2.0;
+  PlanExecutor ex(eo);
+  const ExecutionStep move{"goto_region", {"r", "c1", "c2"}, 100, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5, 0, 0)}, {}};
+  ASSERT_TRUE(ex.setPlan({move, move}, Eigen::Vector3d(0, 0, 0), 0.0).isOk());
+  for (double t = 0.0; t < 5.0; t += 0.5)
+    ASSERT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 5.0, t, false).status, ExecutorTick::Status::kRunning) << t;
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 10.5, 5.0, false).status, ExecutorTick::Status::kRunning);
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 10.5, 6.1, false).status, ExecutorTick::Status::kNeedReplan);
+}
+
 TEST(PlanExecutor, FailuresAskForAReplanAndAreRecorded) {
   std::vector<ExecutionStep> steps(1);
   steps[0] = {"goto_region", {"r", "s", "c1"}, 100, {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5, 0, 0)}, {}};
@@ -95,8 +112,9 @@ TEST(PlanExecutor, FailuresAskForAReplanAndAreRecorded) {
   eo.max_replans = 1;
   PlanExecutor ex(eo);
   ASSERT_TRUE(ex.setPlan(steps, Eigen::Vector3d(0, 0, 0), 0.0).isOk());
-  // Trace above eta for longer than the grace period.
-  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 2.0, 0.0, false).status, ExecutorTick::Status::kRunning);
+  // The trace grows above eta (the plan started at 0.5), for longer than the grace period.
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 0.5, 0.0, false).status, ExecutorTick::Status::kRunning);
+  EXPECT_EQ(ex.tick(Eigen::Vector3d(0, 0, 0), 2.0, 0.2, false).status, ExecutorTick::Status::kRunning);
   auto t = ex.tick(Eigen::Vector3d(0, 0, 0), 2.0, 1.5, false);
   EXPECT_EQ(t.status, ExecutorTick::Status::kNeedReplan);
   EXPECT_NE(t.event.find("trace"), std::string::npos) << t.event;

@@ -37,7 +37,10 @@ struct ExecutionStep {
 struct PlanExecutorOptions {
   /// Execution fails when the belief's trace exceeds max(eta, trace_factor x
   /// the plan's trace at the current waypoint) for eta_grace seconds: the
-  /// robot is then much less certain than the plan assumed. <= 0 disables.
+  /// robot is then much less certain than the plan assumed. During a plan's
+  /// first step the limit is at least trace_factor x the trace the plan
+  /// started from (a plan from an uncertain belief starts above eta). <= 0
+  /// disables.
   double eta = 3.0;                  ///< [m² + rad²]
   double trace_factor = 2.0;
   double eta_grace = 2.0;            ///< the trace must stay above eta this long to fail [s]
@@ -126,6 +129,7 @@ class PlanExecutor {
   std::string last_failure_;
   int replans_ = 0, executed_ = 0, collisions_ = 0;
   int replans_in_a_row_ = 0;  ///< since the last completed step
+  double plan_start_trace_ = -1.0;  ///< the trace at the current plan's first tick
 };
 
 /// @brief True for the actions that move the robot (goto_*).
