@@ -72,3 +72,19 @@ lost_heading_sigma: 0.2       # [rad] (double, default 0.2)
 scan_match_recovery: true     # (bool, default true)
 scan_match_after: 5.0         # [s] (double, default 5)
 scan_match_retry: 15.0        # [s] after a rejected match (double, default 15)
+# Replanning around a parked obstacle (needs world_file): when a motion step
+# times out (or is reported blocked) while the follower is held up by scan
+# points that are not walls (another robot parked in a doorway), the executor
+# records a blocked disc at them: the points within obstacle_cluster of the
+# nearest one, placed in the map frame with the current belief mean; centre =
+# their centroid, radius = their largest distance from it + obstacle_margin.
+# The replan request carries it (and every disc recorded less than
+# obstacle_memory seconds of sim time ago) as roadmap_edits "blocked:X,Y,R";
+# the planner keeps its paths R + robot radius + the roadmap's clearance margin
+# from the centre. The event reads "replanned: time-out of (...), around
+# obstacle at (x, y) r R m". If no plan avoids the discs, the executor forgets
+# them and replans without them (waits for the way to clear, an event says so).
+avoid_obstacles: true         # (bool, default true)
+obstacle_cluster: 0.6         # [m] (double, default 0.6)
+obstacle_margin: 0.15         # [m] covers the far side of the obstacle and the estimate's error (double, default 0.15)
+obstacle_memory: 300.0        # [s, sim time] a disc is forgotten this long after it was recorded (double, default 300)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <utility>
 
@@ -142,8 +143,24 @@ Status BeliefPrm::checkContext(const MotionContext& ctx) const {
                               std::to_string(roadmap_.nodes().size()) + " nodes)");
   if (!ctx.belief.mean.allFinite() || !belief::isSymmetricPositiveDefinite(ctx.belief.cov))
     return Status::inputError("context: belief covariance is not symmetric positive definite");
+  for (const auto& b : ctx.blocked)
+    if (!std::isfinite(b.x) || !std::isfinite(b.y) || !(b.radius > 0) || !std::isfinite(b.radius))
+      return Status::inputError("context: blocked disc " + formatBlockedEdit(b) +
+                                " needs a finite centre and a finite radius > 0 m");
   auto e = extraEdges(ctx.open_doors);
   return e ? Status::ok() : e.status();
+}
+
+std::vector<KeepOut> BeliefPrm::keepOut(const std::set<BlockedDisc>& blocked) const {
+  std::vector<KeepOut> out;
+  const double inflate = world_.robot().radius + roadmap_.options().clearance_margin;
+  for (const auto& b : blocked) {
+    KeepOut k;
+    k.centre = Eigen::Vector2d(b.x, b.y);
+    k.radius = b.radius + inflate;
+    out.push_back(k);
+  }
+  return out;
 }
 
 MotionQuery BeliefPrm::resolve(const MotionQuery& q) const {
@@ -204,6 +221,8 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   key.i64(static_cast<int>(q.kind)).str(q.target).i64(static_cast<int>(mode)).i64(static_cast<int>(*q.search));
   key.i64(*q.enforce_eta ? 1 : 0).i64(ctx.node).belief(ctx.belief).i64(static_cast<std::int64_t>(ctx.open_doors.size()));
   for (const auto& d : ctx.open_doors) key.str(d);
+  key.i64(static_cast<std::int64_t>(ctx.blocked.size()));
+  for (const auto& b : ctx.blocked) key.f64(b.x).f64(b.y).f64(b.radius);
   if (options_.memoise) {
     auto it = memo_.find(key.key());
     if (it != memo_.end()) {
@@ -216,6 +235,28 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   ++memo_misses_;
 
   auto goals = goalNodes(ctx, q);
+  const std::vector<KeepOut> keep_out = keepOut(ctx.blocked);
+  if (goals && !keep_out.empty()) {
+    // No goal inside a blocked area (the robot's own node excepted: it is there).
+    std::vector<int> kept;
+    std::string inside;
+    for (int g : *goals) {
+      const Eigen::Vector2d gp = roadmap_.node(g).pose.head<2>();
+      bool blocked = false;
+      for (size_t i = 0; i < keep_out.size() && !blocked; ++i)
+        if (g != ctx.node && (gp - keep_out[i].centre).norm() < keep_out[i].radius) {
+          blocked = true;
+          if (inside.empty()) inside = formatBlockedEdit(*std::next(ctx.blocked.begin(), static_cast<long>(i)));
+        }
+      if (!blocked) kept.push_back(g);
+    }
+    if (kept.empty())
+      goals = Status(StatusCode::kInfeasible, std::string(actionKindName(q.kind)) + " '" + q.target + "': every goal node (" +
+                                                  std::to_string(goals->size()) + ") lies in a blocked area (" +
+                                                  inside + ", kept clear by robot radius + clearance margin)");
+    else
+      goals = std::move(kept);
+  }
   if (!goals) {
     if (goals.status().code() != StatusCode::kInfeasible) return goals.status();
     MotionAnswer a;  // e.g. goto_door from the wrong side: an infeasible answer
@@ -235,6 +276,7 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   p.goal_nodes = *goals;
   p.extra_edges = *extra;
   p.open_doors = ctx.open_doors;
+  p.keep_out = keep_out;
   p.mode = mode;
   p.weights = options_.weights;
   p.eta = eta_;
@@ -246,6 +288,10 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   h.i64(static_cast<int>(q.kind)).i64(ctx.node).matrix(ctx.belief.mean).matrix(ctx.belief.cov).str(q.target);
   h.i64(static_cast<int>(mode)).u64(ctx.open_doors.size());
   for (const auto& d : ctx.open_doors) h.str(d);
+  if (!ctx.blocked.empty()) {  // only when present: unblocked queries keep their seeds
+    h.str(kBlockedEditPrefix).u64(ctx.blocked.size());
+    for (const auto& b : ctx.blocked) h.f64(b.x).f64(b.y).f64(b.radius);
+  }
   h.u64(options_.observation_seed);
   p.noise_seed = h.value();
 

@@ -56,7 +56,7 @@ task::GeometricContext BeliefPrmAttachment::toGeometric(const MotionContext& c) 
   for (int i = 0; i < 3; ++i) g.mean[static_cast<size_t>(i)] = c.belief.mean(i);
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) g.covariance[static_cast<size_t>(r * 3 + k)] = c.belief.cov(r, k);
-  g.roadmap_edits = c.open_doors;
+  g.roadmap_edits = joinRoadmapEdits(c.open_doors, c.blocked);
   return g;
 }
 
@@ -65,7 +65,8 @@ Result<MotionContext> BeliefPrmAttachment::toMotion(const task::GeometricContext
   for (int i = 0; i < 3; ++i) c.belief.mean(i) = g.mean[static_cast<size_t>(i)];
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) c.belief.cov(r, k) = g.covariance[static_cast<size_t>(r * 3 + k)];
-  c.open_doors = g.roadmap_edits;
+  Status edits = splitRoadmapEdits(g.roadmap_edits, &c.open_doors, &c.blocked);
+  if (!edits) return Status::inputError("context: " + edits.message());
   const Roadmap& rm = prm_->roadmap();
   if (g.roadmap_node >= 0) {
     if (g.roadmap_node >= static_cast<int>(rm.nodes().size()))

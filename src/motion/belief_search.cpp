@@ -163,7 +163,8 @@ struct BeliefSearch::PrefixCache {
 };
 
 const CostToGo& BeliefSearch::costToGo(const std::vector<int>& goals, const std::vector<ExtraEdge>& extra,
-                                       CostMode mode, const CostWeights& w) const {
+                                       CostMode mode, const CostWeights& w,
+                                       const std::vector<KeepOut>& keep_out) const {
   double wlen = 0, wsig = 0;
   switch (mode) {
     case CostMode::kMptp: wlen = w.mu; wsig = w.msigma; break;
@@ -183,9 +184,16 @@ const CostToGo& BeliefSearch::costToGo(const std::vector<int>& goals, const std:
     put(&x.b, sizeof x.b);
     put(&x.length, sizeof x.length);
   }
+  if (!keep_out.empty()) {
+    key += "keep_out";
+    for (const auto& k : keep_out) {
+      put(k.centre.data(), 2 * sizeof(double));
+      put(&k.radius, sizeof k.radius);
+    }
+  }
   auto it = tables_.find(key);
   if (it != tables_.end()) return *it->second;
-  auto t = std::make_unique<CostToGo>(CostToGo::build(roadmap_, *floor_, goals, extra, wlen, wsig));
+  auto t = std::make_unique<CostToGo>(CostToGo::build(roadmap_, *floor_, goals, extra, wlen, wsig, keep_out));
   return *tables_.emplace(std::move(key), std::move(t)).first->second;
 }
 
@@ -196,6 +204,14 @@ void BeliefSearch::neighbours(const SearchProblem& p, int node, std::vector<Neig
     const auto& x = p.extra_edges[i];
     if (x.a == node) out->push_back({x.b, x.length, static_cast<int>(i)});
     else if (x.b == node) out->push_back({x.a, x.length, static_cast<int>(i)});
+  }
+  if (!p.keep_out.empty()) {
+    const Eigen::Vector2d from = roadmap_.node(node).pose.head<2>();
+    out->erase(std::remove_if(out->begin(), out->end(),
+                              [&](const Neighbour& nb) {
+                                return entersKeepOut(p.keep_out, from, roadmap_.node(nb.to).pose.head<2>());
+                              }),
+               out->end());
   }
 }
 
@@ -409,7 +425,7 @@ SearchOutcome BeliefSearch::greedyWith(const SearchProblem& p, PrefixCache* cach
   SearchOutcome best;
   best.reason = p.goal_nodes.empty() ? "no goal nodes" : "greedy: no run reached a goal node";
   long expanded = 0, generated = 0;
-  const CostToGo& table = costToGo(p.goal_nodes, p.extra_edges, p.mode, p.weights);
+  const CostToGo& table = costToGo(p.goal_nodes, p.extra_edges, p.mode, p.weights, p.keep_out);
   const double min_terminal = minTerminal(p);
   for (int g : p.goal_nodes) {
     const double run_ub = best.found && best.feasible ? std::min(ub, best.cost) : ub;
@@ -431,7 +447,7 @@ SearchOutcome BeliefSearch::greedy(const SearchProblem& p) const {
 }
 
 bool BeliefSearch::shortestPath(const SearchProblem& p, SearchOutcome* out) const {
-  const CostToGo& t = costToGo(p.goal_nodes, p.extra_edges, CostMode::kPetlon, p.weights);
+  const CostToGo& t = costToGo(p.goal_nodes, p.extra_edges, CostMode::kPetlon, p.weights, p.keep_out);
   *out = SearchOutcome();
   if (!std::isfinite(t.dist[static_cast<size_t>(p.start_node)])) {
     out->reason = "best_first: no path to a goal node";
@@ -483,7 +499,7 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     min_terminal = std::min(min_terminal, terminalCost(p.mode, p.weights,
                                                        planarDistance(start_pose, roadmap_.node(g).pose)));
   if (p.goal_nodes.empty()) min_terminal = 0;
-  const CostToGo& table = costToGo(p.goal_nodes, p.extra_edges, p.mode, p.weights);
+  const CostToGo& table = costToGo(p.goal_nodes, p.extra_edges, p.mode, p.weights, p.keep_out);
   const TraceFloor& floor = *floor_;
   auto h = [&](int node, double label_floor) { return table.h(node, label_floor) + min_terminal; };
 

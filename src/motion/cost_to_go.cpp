@@ -37,6 +37,19 @@ double nominalPosteriorTrace(Eigen::Matrix3d p, const Eigen::Vector3d& pose, con
 
 }  // namespace
 
+bool entersKeepOut(const std::vector<KeepOut>& keep_out, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double dd = d.squaredNorm();
+  for (const auto& k : keep_out) {
+    const Eigen::Vector2d ac = a - k.centre;
+    // Leaving: the distance to the centre does not decrease from a on.
+    if (d.dot(ac) >= 0.0 && dd > 0.0) continue;
+    const double t = dd > 0.0 ? std::clamp(-d.dot(ac) / dd, 0.0, 1.0) : 0.0;
+    if ((ac + t * d).norm() < k.radius) return true;
+  }
+  return false;
+}
+
 double TraceFloor::labelFloor(const Eigen::Matrix3d& cov) {
   const double v = cov(2, 2);
   double s = cov(0, 0) + cov(1, 1);
@@ -92,7 +105,8 @@ TraceFloor::TraceFloor(const Roadmap& roadmap, const BeliefPropagator& propagato
 }
 
 CostToGo CostToGo::build(const Roadmap& roadmap, const TraceFloor& floor, const std::vector<int>& goals,
-                         const std::vector<ExtraEdge>& extra, double wlen, double wsig) {
+                         const std::vector<ExtraEdge>& extra, double wlen, double wsig,
+                         const std::vector<KeepOut>& keep_out) {
   const size_t n = roadmap.nodes().size();
   CostToGo t;
   t.wsig = wsig;
@@ -121,6 +135,9 @@ CostToGo CostToGo::build(const Roadmap& roadmap, const TraceFloor& floor, const 
   std::vector<char> done(n, 0);
   // Relaxing node m (settled) to its neighbour u: u -> m costs edgeCost(len, m).
   auto relax = [&](int m, int u, double len, int xi) {
+    if (!keep_out.empty() &&
+        entersKeepOut(keep_out, roadmap.node(u).pose.head<2>(), roadmap.node(m).pose.head<2>()))
+      return;
     const double c = t.dist[static_cast<size_t>(m)] + edgeCost(len, m);
     const size_t ui = static_cast<size_t>(u);
     if (c < t.dist[ui]) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "mptp/execution/obstacle_memory.h"
 #include "mptp/ros/params.h"
 #include "mptp/ros/plan_conversions.h"
 
@@ -53,6 +54,10 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "scan_match_recovery", opt_.scan_match_recovery);
   readParam(pnh_, "scan_match_after", opt_.scan_match_after);
   readParam(pnh_, "scan_match_retry", opt_.scan_match_retry);
+  readParam(pnh_, "avoid_obstacles", opt_.avoid_obstacles);
+  readParam(pnh_, "obstacle_cluster", opt_.obstacle_cluster);
+  readParam(pnh_, "obstacle_margin", opt_.obstacle_margin);
+  readParam(pnh_, "obstacle_memory", opt_.obstacle_memory);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -77,6 +82,9 @@ Status ExecutorServer::start() {
   if (!(opt_.map_check_sigmas > 0)) return Status::inputError("~map_check_sigmas must be > 0");
   if (!(opt_.lost_position_sigma > 0) || !(opt_.lost_heading_sigma > 0))
     return Status::inputError("~lost_position_sigma and ~lost_heading_sigma must be > 0");
+  if (!(opt_.obstacle_cluster > 0)) return Status::inputError("~obstacle_cluster must be > 0 m");
+  if (!(opt_.obstacle_margin >= 0)) return Status::inputError("~obstacle_margin must be >= 0 m");
+  if (!(opt_.obstacle_memory >= 0)) return Status::inputError("~obstacle_memory must be >= 0 s");
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   initial_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 2);
   belief_sub_ = nh_.subscribe("belief", 10, &ExecutorServer::onBelief, this);
@@ -146,8 +154,10 @@ void ExecutorServer::resetBelief(const Eigen::Vector3d& mean, const Eigen::Matri
 }
 
 bool ExecutorServer::requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
+                                 const std::vector<std::string>& roadmap_edits,
                                  std::vector<execution::ExecutionStep>* steps, std::string* why) {
   mptp::PlanTask srv;
+  srv.request.roadmap_edits = roadmap_edits;
   srv.request.goal_regions = goal.goal_regions;
   srv.request.cost_mode = goal.cost_mode;
   srv.request.time_limit = opt_.replan_time_limit;
@@ -219,7 +229,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   if (!goal->plan.steps.empty()) {
     steps = toSteps(goal->plan);
   } else if (!goal->goal_regions.empty()) {
-    if (!requestPlan(*goal, nullptr, &steps, &why)) return finish(2, "no plan: " + why, ex, t0);
+    if (!requestPlan(*goal, nullptr, {}, &steps, &why)) return finish(2, "no plan: " + why, ex, t0);
   } else {
     return finish(3, "the goal has neither a plan nor goal_regions", ex, t0);
   }
@@ -230,6 +240,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   size_t last_step = static_cast<size_t>(-1);
   double mismatch_since = -1.0;  // sim time since the scan disagrees with the map
   double scan_match_next = 0.0;  // no scan-match recovery before this sim time
+  execution::ObstacleMemory blocked(opt_.obstacle_memory);  // parked obstacles to plan around
   while (ros::ok()) {
     if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
     int collided = 0;
@@ -401,10 +412,45 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
           resetBelief(match->pose, match->covariance);
         }
       }
-      ROS_WARN("executor: %s; replanning from the current belief", ex.lastFailure().c_str());
+      // Held up by an obstacle (not a wall) until the step failed: plan
+      // around it (a robot parked in a doorway) rather than along it again.
+      const std::string& failure = ex.lastFailure();
+      const bool timed_out = failure.rfind("time-out", 0) == 0 && held >= 0.0;
+      const bool blocked_by_obstacle =
+          failure.rfind("path blocked", 0) == 0 && failure.find("obstacle ahead") != std::string::npos;
+      std::string around;
+      if (world_ && opt_.avoid_obstacles && (timed_out || blocked_by_obstacle)) {
+        if (auto disc = execution::obstacleDisc(obstacles, est, opt_.obstacle_cluster, opt_.obstacle_margin)) {
+          blocked.add(*disc, now);
+          std::ostringstream os;
+          os.setf(std::ios::fixed);
+          os.precision(2);
+          os << "around obstacle at (" << disc->x << ", " << disc->y << ") r " << disc->radius << " m";
+          around = os.str();
+        }
+      }
+      const std::vector<std::string> edits = blocked.edits(now);
+      ROS_WARN("executor: %s; replanning from the current belief%s%s", failure.c_str(), around.empty() ? "" : ", ",
+               around.c_str());
       std::vector<execution::ExecutionStep> next;
-      if (!requestPlan(*goal, &ex, &next, &why)) return finish(1, "replanning failed: " + why, ex, t0);
-      ex.noteReplan(ex.lastFailure());
+      bool planned = requestPlan(*goal, &ex, edits, &next, &why);
+      std::string replan_note = failure;
+      if (!planned && !edits.empty()) {
+        // No way round: forget the blocks and wait it out on the usual plan.
+        std::string list;
+        for (const auto& e : edits) list += (list.empty() ? "" : " ") + e;
+        ex.noteEvent("no plan around the blocked area (" + list + "): " + why +
+                     "; replanning without it, to wait for the way to clear");
+        ROS_WARN("executor: no plan around %s (%s); replanning without it", list.c_str(), why.c_str());
+        blocked.clear();
+        around.clear();
+        planned = requestPlan(*goal, &ex, {}, &next, &why);
+      } else if (!edits.empty()) {
+        replan_note += ", " + (around.empty() ? "keeping clear of " + std::to_string(edits.size()) + " blocked area(s)"
+                                              : around);
+      }
+      if (!planned) return finish(1, "replanning failed: " + why, ex, t0);
+      ex.noteReplan(replan_note);
       s = ex.setPlan(next, estimate(&trace), ros::Time::now().toSec());
       if (!s) return finish(1, "the new plan cannot be executed: " + s.message(), ex, t0);
     }

@@ -6,6 +6,7 @@
 #include <exception>
 #include <set>
 
+#include "mptp/motion/motion_context.h"
 #include "mptp/pddl/grounding.h"
 #include "mptp/pddl/parser.h"
 #include "mptp/ros/params.h"
@@ -168,6 +169,23 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
         return true;
       }
     }
+    // Roadmap edits in force from the start (blocked areas).
+    for (const auto& e : req.roadmap_edits) {
+      if (motion::isBlockedEdit(e)) {
+        auto d = motion::parseBlockedEdit(e);
+        if (!d) {
+          fail(res, 3, "roadmap_edits: " + d.status().message());
+          return true;
+        }
+        continue;
+      }
+      const world::Door* door = world_.findDoor(e);
+      if (door == nullptr || door->opening != world::Door::Opening::kAutomatic) {
+        fail(res, 3, "roadmap_edits: '" + e + "' is neither a blocked area (blocked:X,Y,R) nor an automatic door of world '" +
+                         world_.name() + "'");
+        return true;
+      }
+    }
     // The problem.
     Result<pddl::Problem> problem = Status::inputError("no problem");
     if (!req.problem_text.empty() || !req.problem_path.empty()) {
@@ -230,6 +248,12 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
       po.initial_context.covariance = start_ctx.covariance;
       po.initial_context.roadmap_node = -1;
       po.initial_context.location = start_ctx.location;
+    }
+    po.initial_context.roadmap_edits.insert(req.roadmap_edits.begin(), req.roadmap_edits.end());
+    if (!req.roadmap_edits.empty()) {
+      std::string list;
+      for (const auto& e : req.roadmap_edits) list += (list.empty() ? "" : ", ") + e;
+      ROS_INFO("task_planner: roadmap edits in force from the start: %s", list.c_str());
     }
     task::TemporalPlanner planner(*gt, attachment, po);
     const task::PlanResult result = planner.solve();

@@ -3,6 +3,8 @@
 //  - the service transport gives the same plan as the in-process one (office,
 //    and the corridor with doors);
 //  - a plan requested from a given belief and set of achieved facts starts from them;
+//  - roadmap_edits in force from the start ("blocked:X,Y,R") keep every motion
+//    of the plan clear of the blocked area, over both transports;
 //  - bad requests get a non-success code and a message, and the node then
 //    answers a good request correctly.
 #include <gtest/gtest.h>
@@ -142,6 +144,53 @@ TEST(PlanningServices, PlanStartsFromTheGivenBeliefAndFacts) {
     if (s.action == "collect_document") {
       EXPECT_NE(s.arguments.back(), "c3") << "c3 was already collected";
     }
+}
+
+namespace {
+bool usesDoor(const mptp::TaskMotionPlan& plan, const std::string& door) {
+  for (const auto& s : plan.steps)
+    for (const auto& a : s.arguments)
+      if (a == door) return true;
+  return false;
+}
+}  // namespace
+
+TEST(PlanningServices, BlockedAreaFromTheStartIsKeptClearOverBothTransports) {
+  // The corridor mission r2, r3 from r1 goes through the automatic door a1;
+  // with a1 blocked (a robot parked in its centre (1.5, 5)) it goes round.
+  mptp::PlanTask::Request req;
+  req.goal_regions = {"r2", "r3"};
+  auto open = call("/corridor_planner/plan", req);
+  ASSERT_EQ(open.status, 0) << open.message;
+  ASSERT_TRUE(usesDoor(open.plan, "a1")) << "premise: the unblocked plan uses a1\n" << planText(open.plan);
+  req.roadmap_edits = {"blocked:1.5,5,0.3"};
+  const double kept_clear = 0.3 + 0.18;  // radius + robot radius (edges keep the clearance margin too)
+  std::vector<mptp::TaskMotionPlan> plans;
+  for (const std::string srv : {"/corridor_planner/plan", "/corridor_planner_remote/plan"}) {
+    auto res = call(srv, req);
+    ASSERT_EQ(res.status, 0) << srv << ": " << res.message;
+    EXPECT_FALSE(usesDoor(res.plan, "a1")) << srv << "\n" << planText(res.plan);
+    bool r2 = false, r3 = false;
+    for (const auto& s : res.plan.steps) {
+      if (s.action.rfind("goto_room", 0) == 0 && s.arguments.size() >= 2) {
+        r2 |= s.arguments[1] == "r2";
+        r3 |= s.arguments[1] == "r3";
+      }
+      for (const auto& p : s.path)
+        EXPECT_GT(std::hypot(p.pose.position.x - 1.5, p.pose.position.y - 5.0), kept_clear)
+            << srv << ": " << s.action << " has a waypoint in the blocked area";
+    }
+    EXPECT_TRUE(r2 && r3) << planText(res.plan);
+    plans.push_back(res.plan);
+  }
+  expectSamePlan(plans[0], plans[1]);
+  // Malformed or unknown edits are input errors naming the edit.
+  for (const std::string bad : {"blocked:1.5,5", "blocked:1.5,5,-1", "no_such_door"}) {
+    req.roadmap_edits = {bad};
+    auto res = call("/corridor_planner/plan", req);
+    EXPECT_EQ(res.status, 3) << bad;
+    EXPECT_NE(res.message.find(bad), std::string::npos) << res.message;
+  }
 }
 
 TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {

@@ -101,6 +101,8 @@ class PlanExecutor {
   ExecutorTick abortStep(const std::string& why);
   /// @brief Records that a replan was answered (counts towards max_replans).
   void noteReplan(const std::string& why);
+  /// @brief Records an event from outside (e.g. the executor node's recoveries).
+  void noteEvent(const std::string& event) { record(event); }
   const std::string& lastFailure() const { return last_failure_; }
   /// @brief The path follower of the motion steps (e.g. for heldSince()).
   const PathFollower& follower() const { return follower_; }

@@ -17,9 +17,15 @@
  *    robot's side; feasible iff the trace there is <= η (corridor: 0.75 m²);
  *    then the successor context opens the door, i.e. adds the edge between its
  *    two front nodes.
+ *  - Blocked discs in the context (MotionContext::blocked, "blocked:X,Y,R"
+ *    roadmap edits) remove every roadmap and door edge that passes within
+ *    R + robot radius + clearance_margin of their centre (a start node inside
+ *    may only be left, moving away) and every goal node that close (but the
+ *    start node); if no goal is left the answer is infeasible, with the reason.
+ *    Successor contexts keep the discs. Lower bounds ignore them (admissible).
  * Answers are deterministic: the simulated observations are seeded by a stable
  * hash of the query's inputs (query kind, start node, belief bits, target,
- * cost mode, open doors, observation_seed), and answers are memoised on
+ * cost mode, open doors, blocked discs, observation_seed), and answers are memoised on
  * everything that determines them.
  */
 #ifndef MPTP_MOTION_BELIEF_PRM_H
@@ -208,6 +214,8 @@ class BeliefPrm {
 
   Result<std::vector<int>> goalNodes(const MotionContext& ctx, const MotionQuery& q) const;
   Status checkContext(const MotionContext& ctx) const;
+  /// The blocked discs inflated by the robot's radius and the roadmap's clearance margin.
+  std::vector<KeepOut> keepOut(const std::set<BlockedDisc>& blocked) const;
   double lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode,
                            const std::vector<ExtraEdge>& extra, double label_floor) const;
   MotionQuery resolve(const MotionQuery& q) const;

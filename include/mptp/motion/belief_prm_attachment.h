@@ -5,6 +5,8 @@
  *        `external` (the motion cost) and `bound` (the goal trace), reads the
  *        trigger functions `triggered` and `expanded`, and keeps the robot's
  *        roadmap node, belief and opened doors in the GeometricContext.
+ *        Its roadmap_edits are door names and blocked discs "blocked:X,Y,R"
+ *        (motion_context.h); a malformed disc is an input error.
  *
  * Query mapping: among the action's trigger atoms with a non-zero value, the
  * last argument of the last one is the target. If it names an automatic door

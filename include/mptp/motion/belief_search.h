@@ -38,6 +38,9 @@
  *    minimum unchanged unless that run would have backed up past the prefix
  *    (a dead end below it) and then found a cheaper path elsewhere. Labels never revisit a node of
  *    their own path. Bounded by max_labels.
+ * Blocked areas (SearchProblem::keep_out) remove the moves that enter them
+ * from every search, the cost-to-go tables included (so h stays admissible
+ * and PETLON's shortest path avoids them).
  * Feasibility (paper, Algorithm 1 and §IV-C): with enforce_eta a goal whose
  * trace exceeds η is infeasible; the cheapest feasible answer wins, and only if
  * none exists the cheapest infeasible one is returned, flagged.
@@ -85,6 +88,10 @@ struct SearchProblem {
   std::vector<int> goal_nodes;          ///< pose instantiations of the goal
   std::vector<ExtraEdge> extra_edges;   ///< context edits (open door edges)
   std::set<std::string> open_doors;     ///< automatic doors open (line of sight)
+  /// Blocked areas: no move (roadmap or extra edge) that enters one is used
+  /// (entersKeepOut; a start inside may be left). Goal nodes inside are the
+  /// caller's to drop.
+  std::vector<KeepOut> keep_out;
   CostMode mode = CostMode::kMptp;
   CostWeights weights;
   double eta = std::numeric_limits<double>::infinity();  ///< [m² + rad²]
@@ -141,10 +148,11 @@ class BeliefSearch {
   /**
    * @brief The cost-to-go table toward `goals` with the extra edges `extra`
    *        for `mode` (kMptp: Mu, MΣ; kPetlon: Mu, 0; kSigmaEuclidean: 0, MΣ;
-   *        kEuclidean: 0, 0), cached per arguments (not thread-safe).
+   *        kEuclidean: 0, 0), without the moves into `keep_out`, cached per
+   *        arguments (not thread-safe).
    */
   const CostToGo& costToGo(const std::vector<int>& goals, const std::vector<ExtraEdge>& extra, CostMode mode,
-                           const CostWeights& weights) const;
+                           const CostWeights& weights, const std::vector<KeepOut>& keep_out = {}) const;
 
  private:
   const Roadmap& roadmap_;

@@ -29,7 +29,7 @@
  *     ≥ labelFloor(Σ_now) = tr(S) + v. This is exact algebra, no approximation.
  *
  * CostToGo: a reverse Dijkstra from the goal nodes over the static roadmap plus
- * given extra edges with edge cost wlen·length + wsig·nodeTrace(head), its
+ * given extra edges, less the moves into blocked areas (KeepOut), with edge cost wlen·length + wsig·nodeTrace(head), its
  * shortest-path successors, and for every node the least number of
  * landmark-free nodes any path to a goal must visit before its first landmark
  * node (0-1 BFS). The admissible heuristic for a belief at node n is
@@ -50,6 +50,23 @@ namespace mptp {
 namespace motion {
 
 struct ExtraEdge;
+
+/**
+ * @brief A disc that roadmap edges keep out of (a blocked area, inflated by
+ *        the robot's radius and the roadmap's clearance margin).
+ */
+struct KeepOut {
+  Eigen::Vector2d centre{0, 0};  ///< [m], map frame
+  double radius = 0;             ///< [m], inflated
+};
+
+/**
+ * @brief True if the straight move a -> b enters a keep-out disc: it passes
+ *        closer than the radius to a centre, unless it starts inside that disc
+ *        and leads away from its centre (the robot leaving the area it stands
+ *        in). A move into a node inside a disc from outside always enters it.
+ */
+bool entersKeepOut(const std::vector<KeepOut>& keep_out, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
 /// @brief Per-node lower bounds on tr(Σ) valid for any prior, and landmark flags.
 class TraceFloor {
@@ -85,9 +102,11 @@ struct CostToGo {
   double wsig = 0;              ///< the trace weight the table was built with
   double max_clean_trace = 0;
 
-  /// @brief Builds the table (deterministic: ties broken by node id).
+  /// @brief Builds the table (deterministic: ties broken by node id), on the
+  ///        roadmap and extra edges without the moves that enter `keep_out`.
   static CostToGo build(const Roadmap& roadmap, const TraceFloor& floor, const std::vector<int>& goals,
-                        const std::vector<ExtraEdge>& extra, double wlen, double wsig);
+                        const std::vector<ExtraEdge>& extra, double wlen, double wsig,
+                        const std::vector<KeepOut>& keep_out = {});
 
   /// @brief The admissible heuristic at node n for a belief with covariance `cov`.
   double h(int n, const Eigen::Matrix3d& cov) const {

@@ -69,6 +69,18 @@ struct ExecutorNodeOptions {
   bool scan_match_recovery = true;
   double scan_match_after = 5.0;     ///< [s]
   double scan_match_retry = 15.0;    ///< [s] before another attempt after a rejected match
+  /// Replanning around a parked obstacle (needs world_file): when a motion
+  /// step times out (or is blocked) while the follower is held up by non-wall
+  /// scan points, the executor records a blocked disc at them
+  /// (execution::obstacleDisc: the points within obstacle_cluster of the
+  /// nearest one, in the map frame by the belief mean; radius = their spread +
+  /// obstacle_margin) and sends it, with the other discs recorded less than
+  /// obstacle_memory s ago, as roadmap_edits "blocked:X,Y,R" with the replan.
+  /// If no plan avoids them, it replans without them (waits it out).
+  bool avoid_obstacles = true;
+  double obstacle_cluster = 0.6;   ///< [m]
+  double obstacle_margin = 0.15;   ///< [m]
+  double obstacle_memory = 300.0;  ///< [s, sim time]
 };
 
 class ExecutorServer {
@@ -82,7 +94,8 @@ class ExecutorServer {
   void onCollision(const mptp::Collision::ConstPtr& m);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& m);
   bool requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
-                   std::vector<execution::ExecutionStep>* steps, std::string* why);
+                   const std::vector<std::string>& roadmap_edits, std::vector<execution::ExecutionStep>* steps,
+                   std::string* why);
   void stopRobot();
   /// Publishes `initialpose` (mean, x/y/yaw covariance) and waits until the
   /// belief reflects it (or ~2 s of wall time).

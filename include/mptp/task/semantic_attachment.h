@@ -43,7 +43,10 @@ struct GeometricContext {
   int roadmap_node = -1;     ///< roadmap node id, -1 = none
   std::array<double, 3> mean{{0.0, 0.0, 0.0}};        ///< x [m], y [m], theta [rad]
   std::array<double, 9> covariance{{0, 0, 0, 0, 0, 0, 0, 0, 0}};  ///< row-major 3x3
-  std::set<std::string> roadmap_edits;  ///< sorted: opened door names / added edge ids
+  /// Sorted: opened door names / added edge ids, and areas blocked for the
+  /// whole plan as "blocked:X,Y,R" (centre, radius [m], map frame; the
+  /// belief_prm attachment's format, motion::parseBlockedEdit).
+  std::set<std::string> roadmap_edits;
   /// Attachment-specific data; both fields take part in hash() and ==.
   std::string extension_key;
   std::vector<double> extension;
