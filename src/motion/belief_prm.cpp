@@ -237,14 +237,16 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   auto goals = goalNodes(ctx, q);
   const std::vector<KeepOut> keep_out = keepOut(ctx.blocked);
   if (goals && !keep_out.empty()) {
-    // No goal inside a blocked area (the robot's own node excepted: it is there).
+    // No goal inside a blocked area, not even the robot's own node: a door
+    // whose front node is blocked cannot be opened, and a region is reached
+    // only clear of the obstacle.
     std::vector<int> kept;
     std::string inside;
     for (int g : *goals) {
       const Eigen::Vector2d gp = roadmap_.node(g).pose.head<2>();
       bool blocked = false;
       for (size_t i = 0; i < keep_out.size() && !blocked; ++i)
-        if (g != ctx.node && (gp - keep_out[i].centre).norm() < keep_out[i].radius) {
+        if ((gp - keep_out[i].centre).norm() < keep_out[i].radius) {
           blocked = true;
           if (inside.empty()) inside = formatBlockedEdit(*std::next(ctx.blocked.begin(), static_cast<long>(i)));
         }

@@ -1,7 +1,7 @@
 // mptp_plan DOMAIN PROBLEM [--attachment NAME] [--attachment-config FILE]
 //           [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]
 //           [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]
-//           [--dominance-epsilon E] [--no-transit-pruning]
+//           [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]
 //
 // Plans with the POPF-style temporal planner. Prints the plan in the common
 // temporal format (as mptp_validate and VAL read it), then "; cost", then the
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "mptp/motion/motion_context.h"
 #include "mptp/pddl/grounding.h"
 #include "mptp/pddl/parser.h"
 #include "mptp/task/attachment_config.h"
@@ -31,8 +32,10 @@ int usage() {
   std::cerr << "usage: mptp_plan DOMAIN PROBLEM [--attachment NAME] [--attachment-config FILE]\n"
                "                 [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]\n"
                "                 [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]\n"
-               "                 [--dominance-epsilon E] [--no-transit-pruning]\n"
-               "  --set feasibility=prune|check_final chooses the feasibility policy\n";
+               "                 [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]\n"
+               "  --set feasibility=prune|check_final chooses the feasibility policy\n"
+               "  --block X,Y,R keeps every motion clear of the disc at (X, Y), radius R [m, map frame]\n"
+               "                (roadmap edit blocked:X,Y,R in force from the start; repeatable)\n";
   return 3;
 }
 
@@ -110,7 +113,7 @@ void writeJson(const PlanResult& r, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> positional, overrides;
+  std::vector<std::string> positional, overrides, blocks;
   std::string attachment_name, attachment_config, json_path;
   mptp::task::PlannerOptions options;
   for (int i = 1; i < argc; ++i) {
@@ -155,6 +158,12 @@ int main(int argc, char** argv) {
     } else if (a == "--dominance-epsilon") {
       if (!value(&v) || !parseNumber(v, &options.dominance_epsilon) || !(options.dominance_epsilon >= 0))
         return inputError("--dominance-epsilon expects a number >= 0, found '" + v + "'");
+    } else if (a == "--block") {
+      if (!value(&v)) return usage();
+      const std::string edit = mptp::motion::kBlockedEditPrefix + v;
+      auto d = mptp::motion::parseBlockedEdit(edit);
+      if (!d) return inputError("--block " + v + ": " + d.status().message());
+      blocks.push_back(edit);
     } else if (a == "--no-transit-pruning") {
       options.prune_transit = false;
     } else if (a == "--no-dominance") {
@@ -205,6 +214,9 @@ int main(int argc, char** argv) {
     gopt.indirect_functions = attachment->indirectFunctions();
     gopt.trigger_functions = attachment->triggerFunctions();
     options.initial_context = attachment->initialContext();
+    options.initial_context.roadmap_edits.insert(blocks.begin(), blocks.end());
+  } else if (!blocks.empty()) {
+    return inputError("--block needs --attachment NAME (a motion module that plans around it)");
   }
   auto task = mptp::pddl::ground(*domain, *problem, gopt);
   if (!task) return inputError(task.status().message());

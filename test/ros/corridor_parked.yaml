@@ -1,8 +1,9 @@
 # Test world (parked_obstacle.test): config/worlds/corridor.yaml with its
 # other robot replaced by one that stands parked in the automatic door a1
 # (r1-r2), on the corridor mission's way, for 250 s of sim time, longer than
-# the step's time-out, before it drives off into r2. Keep the rest identical
-# to config/worlds/corridor.yaml (same map).
+# the step's time-out, before it drives off into r2: the executor replans
+# around it, through the human door d1, the corridor and d2. Keep the rest
+# identical to config/worlds/corridor.yaml (same map).
 # Corridor world (paper, Corridor Domain): 12 m x 25 m, rooms r1-r10 on both sides
 # of a central north-south corridor, each with a 1 m human-opened door to it, and
 # five 1 m automatic doors, each joining a pair of adjacent rooms (r1-r2, r2-r3,

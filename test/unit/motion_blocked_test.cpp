@@ -313,3 +313,18 @@ TEST(BlockedAttachment, EditsTravelThroughTheGeometricContext) {
   EXPECT_EQ(r->successor.roadmap_edits, std::set<std::string>{"blocked:1.5,5,0.3"});
   for (const auto& w : r->motion_plan) EXPECT_GT(std::hypot(w.x - 1.5, w.y - 5.0), 0.3 + 0.18);
 }
+
+TEST_F(CorridorBlocked, StandingAtABlockedDoorItCannotBeOpened) {
+  // At a1's front node next to the robot parked in a1: goto_door a1 has its
+  // goal (the very node the robot is at) in the blocked area: infeasible.
+  const int front = prm_->roadmap().doorFrontNode("a1", -1);
+  MotionContext ctx = prm_->initialContext();
+  ctx.node = front;
+  ctx.belief.mean = prm_->roadmap().node(front).pose;
+  const mptp::world::Door* a1 = prm_->world().findDoor("a1");
+  ctx.blocked.insert(disc(a1->center.x(), a1->center.y(), 0.3));
+  const MotionAnswer a = ask(ctx, "a1", CostMode::kMptp, ActionKind::kGotoDoor);
+  EXPECT_FALSE(a.feasible);
+  EXPECT_NE(a.reason.find("blocked"), std::string::npos) << a.reason;
+  EXPECT_TRUE(a.successor.open_doors.empty());
+}

@@ -20,8 +20,9 @@
  *  - Blocked discs in the context (MotionContext::blocked, "blocked:X,Y,R"
  *    roadmap edits) remove every roadmap and door edge that passes within
  *    R + robot radius + clearance_margin of their centre (a start node inside
- *    may only be left, moving away) and every goal node that close (but the
- *    start node); if no goal is left the answer is infeasible, with the reason.
+ *    may only be left, moving away) and every goal node that close (the
+ *    start node too: a door whose front node is blocked is not opened); if no
+ *    goal is left the answer is infeasible, with the reason.
  *    Successor contexts keep the discs. Lower bounds ignore them (admissible).
  * Answers are deterministic: the simulated observations are seeded by a stable
  * hash of the query's inputs (query kind, start node, belief bits, target,

@@ -33,7 +33,8 @@ namespace motion {
  *        frame, e.g. "blocked:1.5,4.9,0.35" (parseBlockedEdit, formatBlockedEdit).
  *        BeliefPrm then uses no edge whose segment passes within R + robot
  *        radius + the roadmap's clearance_margin of the centre, and no goal
- *        node there; a start node inside may only be left (moving away).
+ *        node there (not even the start); a start node inside may only be
+ *        left (moving away).
  */
 struct BlockedDisc {
   double x = 0.0;       ///< centre [m], map frame
