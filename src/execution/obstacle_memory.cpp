@@ -32,10 +32,13 @@ std::optional<motion::BlockedDisc> obstacleDisc(const std::vector<Eigen::Vector2
   centre /= static_cast<double>(in_map.size());
   double spread = 0.0;
   for (const auto& m : in_map) spread = std::max(spread, (m - centre).norm());
+  // Centimetre values (readable edits, "blocked:1.58,4.86,0.31"); the radius
+  // is rounded up and grows by the centre's rounding, so the disc only grows.
   motion::BlockedDisc d;
-  d.x = centre.x();
-  d.y = centre.y();
-  d.radius = std::max(spread + margin, 1e-3);
+  d.x = std::round(centre.x() * 100.0) / 100.0;
+  d.y = std::round(centre.y() * 100.0) / 100.0;
+  const double shift = (Eigen::Vector2d(d.x, d.y) - centre).norm();
+  d.radius = std::max(std::ceil((spread + margin + shift) * 100.0 - 1e-9) / 100.0, 0.01);
   return d;
 }
 

@@ -73,3 +73,14 @@ TEST(ObstacleMemory, DiscsExpireAfterTheMemoryTime) {
   m.clear();
   EXPECT_TRUE(m.edits(600.0).empty());
 }
+
+TEST(ObstacleDisc, ValuesAreWholeCentimetres) {
+  const Eigen::Vector3d robot(1.2345, 4.321, 1.4);
+  const Eigen::Vector2d centre = robot.head<2>() + 0.5 * Eigen::Vector2d(std::cos(1.4), std::sin(1.4));
+  auto d = obstacleDisc(visibleArc(robot, centre, 0.18), robot, 0.6, 0.15);
+  ASSERT_TRUE(d.has_value());
+  for (double v : {d->x, d->y, d->radius}) EXPECT_NEAR(v * 100.0, std::round(v * 100.0), 1e-6) << v;
+  auto back = mptp::motion::parseBlockedEdit(mptp::motion::formatBlockedEdit(*d));
+  ASSERT_TRUE(back.isOk());
+  EXPECT_LE(mptp::motion::formatBlockedEdit(*d).size(), std::string("blocked:-10.00,-10.00,10.00").size());
+}

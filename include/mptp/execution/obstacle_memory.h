@@ -8,7 +8,7 @@
  *    the pose estimate: centre = the cluster's centroid, radius = the largest
  *    distance of a cluster point from it plus a margin (the points lie on the
  *    obstacle's near side; the margin covers its far side and the estimate's
- *    error).
+ *    error); centre and radius in whole centimetres (the radius rounded up).
  *  - ObstacleMemory: the discs recorded, each forgotten `memory` seconds
  *    (sim time) after it was recorded, so that a later replan may use the way
  *    again; edits() gives the live ones as roadmap edits "blocked:X,Y,R"
