@@ -439,7 +439,8 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
         // No way round: forget the blocks and wait it out on the usual plan.
         std::string list;
         for (const auto& e : edits) list += (list.empty() ? "" : " ") + e;
-        ex.noteEvent("no plan around the blocked area (" + list + "): " + why +
+        ex.noteEvent(std::string("no plan around the blocked area") + (edits.size() > 1 ? "s" : "") + " (" + list +
+                     "): " + why +
                      "; replanning without it, to wait for the way to clear");
         ROS_WARN("executor: no plan around %s (%s); replanning without it", list.c_str(), why.c_str());
         blocked.clear();
