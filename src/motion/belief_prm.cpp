@@ -252,12 +252,27 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
         }
       if (!blocked) kept.push_back(g);
     }
-    if (kept.empty())
+    if (kept.empty()) {
       goals = Status(StatusCode::kInfeasible, std::string(actionKindName(q.kind)) + " '" + q.target + "': every goal node (" +
                                                   std::to_string(goals->size()) + ") lies in a blocked area (" +
                                                   inside + ", kept clear by robot radius + clearance margin)");
-    else
+    } else {
       goals = std::move(kept);
+    }
+    // A door whose way through is blocked is not worth opening: the edge
+    // between its front nodes could not be used.
+    if (goals && q.kind == ActionKind::kGotoDoor) {
+      const Eigen::Vector2d a = roadmap_.node(roadmap_.doorFrontNode(q.target, -1)).pose.head<2>();
+      const Eigen::Vector2d b = roadmap_.node(roadmap_.doorFrontNode(q.target, +1)).pose.head<2>();
+      for (size_t i = 0; i < keep_out.size(); ++i) {
+        if (!entersKeepOut({keep_out[i]}, a, b) && !entersKeepOut({keep_out[i]}, b, a)) continue;
+        goals = Status(StatusCode::kInfeasible,
+                       "goto_door '" + q.target + "': the way through the door is blocked (" +
+                           formatBlockedEdit(*std::next(ctx.blocked.begin(), static_cast<long>(i))) +
+                           ", kept clear by robot radius + clearance margin)");
+        break;
+      }
+    }
   }
   if (!goals) {
     if (goals.status().code() != StatusCode::kInfeasible) return goals.status();

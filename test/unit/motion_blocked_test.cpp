@@ -328,3 +328,24 @@ TEST_F(CorridorBlocked, StandingAtABlockedDoorItCannotBeOpened) {
   EXPECT_NE(a.reason.find("blocked"), std::string::npos) << a.reason;
   EXPECT_TRUE(a.successor.open_doors.empty());
 }
+
+TEST_F(CorridorBlocked, ADoorWhoseWayThroughIsBlockedIsNotOpened) {
+  // A small obstacle in a1: both front nodes keep clear of it, but the edge
+  // through the door does not; opening the door would be of no use.
+  const mptp::world::Door* a1 = prm_->world().findDoor("a1");
+  ASSERT_NE(a1, nullptr);
+  MotionContext ctx = prm_->initialContext();
+  const BlockedDisc small = disc(a1->center.x(), a1->center.y(), 0.05);
+  ctx.blocked.insert(small);
+  for (int side : {-1, +1})
+    ASSERT_GT((prm_->roadmap().node(prm_->roadmap().doorFrontNode("a1", side)).pose.head<2>() - a1->center).norm(),
+              keptClear(small))
+        << "premise: the front nodes are clear of the disc";
+  const MotionAnswer a = ask(ctx, "a1", CostMode::kMptp, ActionKind::kGotoDoor);
+  EXPECT_FALSE(a.feasible);
+  EXPECT_NE(a.reason.find("way through the door is blocked"), std::string::npos) << a.reason;
+  EXPECT_TRUE(a.successor.open_doors.empty());
+  // Without the disc the same query opens the door.
+  const MotionAnswer open = ask(prm_->initialContext(), "a1", CostMode::kMptp, ActionKind::kGotoDoor);
+  EXPECT_TRUE(open.feasible) << open.reason;
+}

@@ -22,7 +22,8 @@
  *    R + robot radius + clearance_margin of their centre (a start node inside
  *    may only be left, moving away) and every goal node that close (the
  *    start node too: a door whose front node is blocked is not opened); if no
- *    goal is left the answer is infeasible, with the reason.
+ *    goal is left the answer is infeasible, with the reason. goto_door is
+ *    infeasible too when the edge through the door passes a disc.
  *    Successor contexts keep the discs. Lower bounds ignore them (admissible).
  * Answers are deterministic: the simulated observations are seeded by a stable
  * hash of the query's inputs (query kind, start node, belief bits, target,
