@@ -17,7 +17,8 @@ eta_factor: 1.5
 trace_factor: 2.0
 # eta_grace: [s] how long the trace may exceed the limit. (double, default 2)
 eta_grace: 2.0
-# max_replans: give up after this many replans. (int, default 5)
+# max_replans: give up after this many replans in a row without completing a
+#   step (a long mission may recover many times). (int, default 5)
 max_replans: 5
 # wait_scale: a non-motion step (collect_document, ...) waits its PDDL
 #   duration times this [s]. (double, default 0.25)
@@ -88,3 +89,8 @@ avoid_obstacles: true         # (bool, default true)
 obstacle_cluster: 0.6         # [m] (double, default 0.6)
 obstacle_margin: 0.15         # [m] covers the far side of the obstacle and the estimate's error (double, default 0.15)
 obstacle_memory: 300.0        # [s, sim time] a disc is forgotten this long after it was recorded (double, default 300)
+# After a rejected (ambiguous) match, turn on the spot by look_around_turn
+# (alternating sides) for another view of the walls and match again at once:
+# a view along a corridor fixes the position along it. 0 disables.
+look_around_turn: 1.2         # [rad] (double, default 1.2)
+look_around_speed: 0.6        # [rad/s] (double, default 0.6)

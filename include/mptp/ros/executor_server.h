@@ -81,6 +81,10 @@ struct ExecutorNodeOptions {
   double obstacle_cluster = 0.6;   ///< [m]
   double obstacle_margin = 0.15;   ///< [m]
   double obstacle_memory = 300.0;  ///< [s, sim time]
+  /// After a rejected match, turn on the spot by this much (alternating
+  /// sides) and match again with the new view [rad]; 0 disables.
+  double look_around_turn = 1.2;
+  double look_around_speed = 0.6;    ///< [rad/s]
 };
 
 class ExecutorServer {
