@@ -1,11 +1,11 @@
 // rostest: tag detections dropped for a while during a mission
-// (detection_dropout.test). Once a motion step is under way and the belief's
-// trace has reached ~drop_at_trace, the test tells sim_node to drop every
-// detection for ~drop_duration s of sim time.
+// (detection_dropout.test). Once the first step whose action starts with
+// drop_in_action has covered drop_at_progress of its path, the test tells
+// sim_node to drop every detection for drop_duration s of sim time.
 // Asserted: during the dropout the belief's trace grows past eta (the filter
 // runs on odometry alone); the executor reacts with a replan (a "replanned:"
 // event naming the uncertainty, and replans > 0 in the result); the mission
-// still completes with every room visited and no contact.
+// still completes with every goal achieved and no contact.
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 
@@ -20,7 +20,8 @@
 
 namespace {
 std::vector<std::string> g_goals;
-double g_eta = 0.75, g_drop = 20.0, g_at_trace = 0.4, g_max_sim_time = 2000.0;
+double g_eta = 0.12, g_drop = 20.0, g_at_progress = 0.1, g_max_sim_time = 2000.0;
+std::string g_in_action = "(goto";
 }  // namespace
 
 TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
@@ -34,7 +35,7 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
   static double max_trace_in_window = 0.0;
   static ros::Subscriber fb = nh.subscribe<mptp::ExecutePlanActionFeedback>(
       "/execute_plan/feedback", 50, [&](const mptp::ExecutePlanActionFeedback::ConstPtr& f) {
-        if (dropped || f->feedback.action.rfind("(goto", 0) != 0 || f->feedback.belief_trace < g_at_trace) return;
+        if (dropped || f->feedback.action.rfind(g_in_action, 0) != 0 || f->feedback.progress < g_at_progress) return;
         std_msgs::Float64 d;
         d.data = g_drop;
         drop.publish(d);
@@ -63,8 +64,7 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
   }
   EXPECT_GT(run.result().replans, 0);
   EXPECT_TRUE(run.hasEvent("replanned: uncertainty above eta")) << "no replan for the uncertainty";
-  mptp_test::expectCompletedWithoutCollision(run, {}, {});
-  mptp_test::expectRoomsVisited(run, g_goals, std::string(MPTP_SOURCE_DIR) + "/config/worlds/corridor.yaml");
+  mptp_test::expectCompletedWithoutCollision(run, g_goals, {"(reached l)"});
 }
 
 int main(int argc, char** argv) {
@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
                                     [](ros::NodeHandle& p) {
                                       p.param("eta", g_eta, g_eta);
                                       p.param("drop_duration", g_drop, g_drop);
-                                      p.param("drop_at_trace", g_at_trace, g_at_trace);
+                                      p.param("drop_at_progress", g_at_progress, g_at_progress);
+                                      p.param("drop_in_action", g_in_action, g_in_action);
                                     });
 }
