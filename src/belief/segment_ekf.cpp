@@ -176,9 +176,7 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
     // (h is linear in theta) and P the prior's position covariance. Negligible
     // for a tight prior; for a wide one (after a landmark-poor stretch) it
     // keeps one linearisation from claiming what only the true, curved h has.
-    Jacobian g0;
-    poseAt(y_mean_, odom_t, &g0);
-    const Eigen::Matrix2d p = (g0 * y_cov_ * g0.transpose()).topLeftCorner<2, 2>();
+    const Eigen::Matrix2d p = (g * y_cov_ * g.transpose()).topLeftCorner<2, 2>();  // g: at the prior
     const double dx = landmark.x() - x.x(), dy = landmark.y() - x.y();
     const double r2 = dx * dx + dy * dy, r = std::sqrt(r2);
     Eigen::Matrix2d a_range, a_bearing;

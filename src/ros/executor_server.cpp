@@ -228,6 +228,11 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     *trace = w.covariance[0] + w.covariance[4] + w.covariance[8];
     return Eigen::Vector3d(w.x, w.y, w.theta);
   };
+  auto covariance = [&]() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const task::Waypoint w = fromPoseWithCovariance(belief_.pose);
+    return Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.covariance.data()));
+  };
   std::vector<execution::ExecutionStep> steps;
   std::string why;
   if (!goal->plan.steps.empty()) {
@@ -290,14 +295,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     if (world_ && opt_.scan_match_recovery && !near_door && (held_long || look_done)) {
       stopRobot();
       look_match_pending = false;
-      Eigen::Matrix3d cov;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        const int idx[3] = {0, 1, 5};
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
-      }
-      auto match = execution::matchScan(world_->map(), scan_all, est, cov);
+      auto match = execution::matchScan(world_->map(), scan_all, est, covariance());
       scan_match_next = now + opt_.scan_match_retry;
       if (match && match->accepted) {
         std::ostringstream os;
@@ -329,12 +327,8 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     const bool moving = ex.currentStep() != nullptr && execution::isMotionAction(ex.currentStep()->action);
     if (!relocalised && world_ && opt_.map_check && moving && static_cast<int>(scan_all.size()) >= opt_.map_check_min_points) {
       const double c = std::cos(est.z()), sn = std::sin(est.z());
-      double var_pos = 0.0, var_th = 0.0;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        var_pos = std::max(belief_.pose.covariance[0], belief_.pose.covariance[7]);
-        var_th = belief_.pose.covariance[35];
-      }
+      const Eigen::Matrix3d cov = covariance();
+      const double var_pos = std::max(cov(0, 0), cov(1, 1)), var_th = cov(2, 2);
       // A point is consistent with the map if it lies on a wall within the
       // belief's own map_check_sigmas-sigma error of a point at that range:
       // only an error beyond what the belief admits counts.
@@ -370,13 +364,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       stopRobot();
       double trace_now = 0.0;
       const Eigen::Vector3d mean = estimate(&trace_now);
-      Eigen::Matrix3d cov;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        const int idx[3] = {0, 1, 5};
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
-      }
+      Eigen::Matrix3d cov = covariance();
       const double vp = opt_.lost_position_sigma * opt_.lost_position_sigma;
       const double vh = opt_.lost_heading_sigma * opt_.lost_heading_sigma;
       cov(0, 0) = std::max(cov(0, 0), vp);
@@ -414,17 +402,13 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       if (world_ && opt_.scan_match_recovery && ex.lastFailure().rfind("path blocked", 0) == 0) {
         // Blocked by a wall the estimate did not expect: re-localise on the
         // map first, if the scan says clearly where the robot is.
-        Eigen::Matrix3d cov;
         std::vector<Eigen::Vector2d> pts;
         {
           std::lock_guard<std::mutex> lock(mutex_);
-          const int idx[3] = {0, 1, 5};
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) cov(r, c) = belief_.pose.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
           pts = scan_all_;
         }
         const Eigen::Vector3d here = estimate(&trace);
-        auto match = execution::matchScan(world_->map(), pts, here, cov);
+        auto match = execution::matchScan(world_->map(), pts, here, covariance());
         if (match && match->accepted) {
           ROS_WARN("executor: re-localised by scan matching before replanning: (%.2f, %.2f, %.2f) -> (%.2f, %.2f, "
                    "%.2f), %d/%d scan points on walls (%d before)",

@@ -29,6 +29,7 @@
 #include "mptp/belief/angles.h"
 #include "mptp/belief/ekf.h"
 #include "mptp/belief/observation_model.h"
+#include "mptp/ros/ekf_localization.h"
 #include "mptp/world/world.h"
 
 namespace {
@@ -63,12 +64,7 @@ struct Recorder {
         });
     belief_sub = nh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
         "/belief", 200, [this](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
-          mptp::belief::Belief b;
-          b.mean = Eigen::Vector3d(m->pose.pose.position.x, m->pose.pose.position.y,
-                                   tf2::getYaw(m->pose.pose.orientation));
-          const int idx[3] = {0, 1, 5};
-          for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) b.cov(r, c) = m->pose.covariance[idx[r] * 6 + idx[c]];
+          const mptp::belief::Belief b = mptp::ros_adapter::beliefFromPoseWithCovariance(m->pose);
           beliefs[m->header.stamp] = b;
           EXPECT_EQ(m->header.frame_id, "map");
         });
