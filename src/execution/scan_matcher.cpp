@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mptp/belief/angles.h"
 
@@ -12,7 +13,7 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
   const std::pair<const char*, double> positive[] = {
       {"window_sigmas", o.window_sigmas}, {"max_xy_window", o.max_xy_window},
       {"max_yaw_window", o.max_yaw_window}, {"xy_step", o.xy_step}, {"yaw_step", o.yaw_step},
-      {"hit_distance", o.hit_distance}, {"through_distance", o.through_distance}, {"min_xy_sigma", o.min_xy_sigma}, {"min_yaw_sigma", o.min_yaw_sigma}};
+      {"hit_distance", o.hit_distance}, {"min_xy_sigma", o.min_xy_sigma}, {"min_yaw_sigma", o.min_yaw_sigma}};
   for (const auto& kv : positive)
     if (!(kv.second > 0.0)) return Status::inputError(std::string("scan match ") + kv.first + " must be > 0");
   if (!(o.min_xy_window >= 0.0) || !(o.min_yaw_window >= 0.0))
@@ -24,6 +25,7 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
     return Status::inputError("scan match max_mean_fraction must be in [0, 1]");
   if (!(o.near_best_fraction >= 0.0 && o.near_best_fraction < 1.0))
     return Status::inputError("scan match near_best_fraction must be in [0, 1)");
+  if (!(o.through_margin >= 0.0)) return Status::inputError("scan match through_margin must be >= 0");
   if (!(o.min_pose_clearance >= 0.0)) return Status::inputError("scan match min_pose_clearance must be >= 0");
   if (o.min_points < 1) return Status::inputError("scan match min_points must be >= 1");
   if (!(o.max_match_sigma > 0.0)) return Status::inputError("scan match max_match_sigma must be > 0");
@@ -34,32 +36,60 @@ Status validateScanMatchOptions(const ScanMatchOptions& o) {
 }
 
 Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Eigen::Vector2d>& points,
-                            const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, const ScanMatchOptions& o) {
+                            const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, const ScanMatchOptions& o,
+                            const std::vector<Eigen::Vector2d>& free_rays) {
   Status s = validateScanMatchOptions(o);
   if (!s) return s;
   if (!mean.allFinite() || !cov.allFinite()) return Status::inputError("scan match: belief is not finite");
-  std::vector<Eigen::Vector2d> pts;
+  std::vector<Eigen::Vector2d> pts, free;
   for (const auto& p : points)
     if (p.allFinite()) pts.push_back(p);
+  for (const auto& p : free_rays)
+    if (p.allFinite() && p.norm() > o.hit_distance) free.push_back(p);
   ScanMatch m;
   m.points = static_cast<int>(pts.size());
+  m.free_rays = static_cast<int>(free.size());
   m.pose = mean;
   if (m.points < o.min_points) return m;
 
+  const world::OccupancyMap::ClearanceView clearance = map.clearanceView();
   auto hits = [&](double x, double y, double th) {
     const double c = std::cos(th), sn = std::sin(th);
     int n = 0;
     for (const auto& p : pts)
-      if (map.clearance(world::Vec2(x + c * p.x() - sn * p.y(), y + sn * p.x() + c * p.y())) <= o.hit_distance) ++n;
+      if (clearance(world::Vec2(x + c * p.x() - sn * p.y(), y + sn * p.x() + c * p.y())) <= o.hit_distance) ++n;
     return n;
   };
-  // Rays that cross a wall on the way to their point (midpoint test).
+  // Does the ray from (x, y) along unit u cross a blocked cell within length
+  // len? Marched by the clearance (no blocked cell is nearer than it, less a
+  // cell for the field's cell-centre sampling).
+  const double res = map.resolution();
+  auto crosses = [&](double x, double y, const Eigen::Vector2d& u, double len) {
+    double t = 0.0;
+    while (t < len) {
+      const double c = clearance(world::Vec2(x + t * u.x(), y + t * u.y()));
+      if (c <= 0.0) return true;
+      t += std::max(c - res, 0.5 * res);
+    }
+    return false;
+  };
+  // Rays that cross a wall before their point (it was seen through the
+  // wall), or before the sensor's range when they saw nothing (a doorway the
+  // candidate puts a wall across).
   auto through = [&](double x, double y, double th) {
     const double c = std::cos(th), sn = std::sin(th);
     int n = 0;
     for (const auto& p : pts) {
-      const Eigen::Vector2d h = 0.5 * p;
-      if (map.clearance(world::Vec2(x + c * h.x() - sn * h.y(), y + sn * h.x() + c * h.y())) <= o.through_distance) ++n;
+      const double r = p.norm();
+      const double len = r - o.hit_distance - o.through_margin;
+      if (len <= 0.0) continue;
+      if (crosses(x, y, Eigen::Vector2d(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()) / r, len)) ++n;
+    }
+    for (const auto& p : free) {
+      const double r = p.norm();
+      const double len = r - o.through_margin;
+      if (len <= 0.0) continue;
+      if (crosses(x, y, Eigen::Vector2d(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()) / r, len)) ++n;
     }
     return n;
   };
@@ -71,42 +101,53 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   const int nxy = static_cast<int>(std::ceil(wxy / o.xy_step));
   const int nth = static_cast<int>(std::ceil(wth / o.yaw_step));
 
+  // Pass 1: points on walls at every free-space pose of the window (an upper
+  // bound of the score, which subtracts the rays through walls).
   struct Cand {
-    Eigen::Vector3d pose;
-    int hits;     ///< score: points on walls less rays through walls
-    int on_wall;  ///< points on walls
-    int through;
+    float x, y, th;
+    int on_wall;
   };
   std::vector<Cand> cands;
   cands.reserve(static_cast<size_t>((2 * nxy + 1) * (2 * nxy + 1) * (2 * nth + 1)));
-  int best = -1;
-  const int near_margin = static_cast<int>(std::ceil(o.near_best_fraction * m.points));
   for (int k = -nth; k <= nth; ++k) {
     const double th = mean.z() + k * o.yaw_step;
     for (int i = -nxy; i <= nxy; ++i)
       for (int j = -nxy; j <= nxy; ++j) {
         const double x = mean.x() + i * o.xy_step, y = mean.y() + j * o.xy_step;
-        if (map.clearance(world::Vec2(x, y)) < o.min_pose_clearance) continue;
-        const int on = hits(x, y, th);
-        if (on < best - near_margin) continue;  // cannot be near the best score
-        const int tr = through(x, y, th);
-        const int h = on - tr;
-        cands.push_back(Cand{Eigen::Vector3d(x, y, th), h, on, tr});
-        best = std::max(best, h);
+        if (clearance(world::Vec2(x, y)) < o.min_pose_clearance) continue;
+        cands.push_back(Cand{static_cast<float>(i), static_cast<float>(j), static_cast<float>(k), hits(x, y, th)});
       }
+  }
+  if (cands.empty()) return m;  // no candidate in free space
+  // Pass 2 (branch and bound): in decreasing order of the bound, the full
+  // score, until the bound falls below the near-best band of the best score.
+  std::stable_sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.on_wall > b.on_wall; });
+  const int near_margin = static_cast<int>(std::ceil(o.near_best_fraction * m.points));
+  struct Scored {
+    Eigen::Vector3d pose;
+    int score, through;
+  };
+  std::vector<Scored> scored;
+  int best = std::numeric_limits<int>::min();
+  for (const Cand& c : cands) {
+    if (best != std::numeric_limits<int>::min() && c.on_wall < best - near_margin) break;
+    const Eigen::Vector3d pose(mean.x() + c.x * o.xy_step, mean.y() + c.y * o.xy_step, mean.z() + c.th * o.yaw_step);
+    const int tr = through(pose.x(), pose.y(), pose.z());
+    scored.push_back(Scored{pose, c.on_wall - tr, tr});
+    best = std::max(best, c.on_wall - tr);
   }
   // Among the best, the one closest to the mean; the near-best set gives the spread.
   const int near = best - near_margin;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double closest = 1e300;
   std::vector<Eigen::Vector3d> set;
-  for (const Cand& c : cands) {
-    if (c.hits < near) continue;
+  for (const Scored& c : scored) {
+    if (c.score < near) continue;
     Eigen::Vector3d d = c.pose - mean;
     d.z() = belief::wrapAngle(d.z());
     set.push_back(d);
     sum += d;
-    if (c.hits == best) {
+    if (c.score == best) {
       const double dist = d.head<2>().squaredNorm() + d.z() * d.z();
       if (dist < closest) {
         closest = dist;
@@ -115,7 +156,6 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
       }
     }
   }
-  if (set.empty()) return m;  // no candidate in free space
   m.hits = best;
   m.near_best = static_cast<int>(set.size());
   const Eigen::Vector3d avg = sum / static_cast<double>(set.size());

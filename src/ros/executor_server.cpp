@@ -114,17 +114,24 @@ void ExecutorServer::onCollision(const mptp::Collision::ConstPtr& m) {
 }
 
 void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
-  std::vector<Eigen::Vector2d> pts, all;
+  std::vector<Eigen::Vector2d> pts, all, free;
   for (size_t i = 0; i < m->ranges.size(); ++i) {
     const double r = m->ranges[i];
-    if (!std::isfinite(r) || r < m->range_min || r > m->range_max) continue;
     const double a = m->angle_min + static_cast<double>(i) * m->angle_increment;
+    // REP-117: +Inf is a ray that saw nothing within range_max (free space
+    // the scan matcher checks candidate poses against).
+    if ((std::isinf(r) && r > 0.0) || (std::isfinite(r) && r > m->range_max)) {
+      if (m->range_max > 0.0) free.emplace_back(m->range_max * std::cos(a), m->range_max * std::sin(a));
+      continue;
+    }
+    if (!std::isfinite(r) || r < m->range_min) continue;
     all.emplace_back(r * std::cos(a), r * std::sin(a));
     if (r <= opt_.scan_range) pts.push_back(all.back());
   }
   std::lock_guard<std::mutex> lock(mutex_);
   obstacles_.swap(pts);
   scan_all_.swap(all);
+  scan_free_.swap(free);
 }
 
 void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
@@ -256,13 +263,14 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   while (ros::ok()) {
     if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
     int collided = 0;
-    std::vector<Eigen::Vector2d> obstacles, scan_all;
+    std::vector<Eigen::Vector2d> obstacles, scan_all, scan_free;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       collided = collisions_since_tick_;
       collisions_since_tick_ = 0;
       obstacles = obstacles_;
       scan_all = scan_all_;
+      scan_free = scan_free_;
     }
     const Eigen::Vector3d est = estimate(&trace);
     // Scan points on the map's walls (placed with the estimate) only stop the
@@ -295,7 +303,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     if (world_ && opt_.scan_match_recovery && !near_door && (held_long || look_done)) {
       stopRobot();
       look_match_pending = false;
-      auto match = execution::matchScan(world_->map(), scan_all, est, covariance());
+      auto match = execution::matchScan(world_->map(), scan_all, est, covariance(), execution::ScanMatchOptions{}, scan_free);
       scan_match_next = now + opt_.scan_match_retry;
       if (match && match->accepted) {
         std::ostringstream os;
@@ -402,13 +410,14 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       if (world_ && opt_.scan_match_recovery && ex.lastFailure().rfind("path blocked", 0) == 0) {
         // Blocked by a wall the estimate did not expect: re-localise on the
         // map first, if the scan says clearly where the robot is.
-        std::vector<Eigen::Vector2d> pts;
+        std::vector<Eigen::Vector2d> pts, free;
         {
           std::lock_guard<std::mutex> lock(mutex_);
           pts = scan_all_;
+          free = scan_free_;
         }
         const Eigen::Vector3d here = estimate(&trace);
-        auto match = execution::matchScan(world_->map(), pts, here, covariance());
+        auto match = execution::matchScan(world_->map(), pts, here, covariance(), execution::ScanMatchOptions{}, free);
         if (match && match->accepted) {
           ROS_WARN("executor: re-localised by scan matching before replanning: (%.2f, %.2f, %.2f) -> (%.2f, %.2f, "
                    "%.2f), %d/%d scan points on walls (%d before)",

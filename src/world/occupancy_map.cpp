@@ -154,6 +154,21 @@ double OccupancyMap::clearance(const Vec2& p) const {
   return clearance_[static_cast<size_t>(c.row) * width_ + c.col];
 }
 
+OccupancyMap::ClearanceView OccupancyMap::clearanceView() const {
+  {
+    std::lock_guard<std::mutex> lock(clearanceMutex());
+    if (clearance_.empty()) computeClearance();
+  }
+  ClearanceView v;
+  v.field_ = &clearance_;
+  v.ox_ = origin_.x();
+  v.oy_ = origin_.y();
+  v.res_ = resolution_;
+  v.width_ = width_;
+  v.height_ = height_;
+  return v;
+}
+
 bool OccupancyMap::rayFree(const Vec2& a, const Vec2& b) const {
   // Amanatides–Woo grid traversal: visits every cell the segment touches.
   Cell c = worldToMap(a);

@@ -36,6 +36,24 @@ std::vector<Eigen::Vector2d> scanAt(const world::World& w, const Eigen::Vector3d
   return (*sim)->scan(181, belief::kPi, 4.0, 0.3);
 }
 
+// The rays of that scan without a hit within range, as their endpoints at
+// that range (robot frame).
+std::vector<Eigen::Vector2d> freeRaysAt(const world::World& w, const Eigen::Vector3d& pose) {
+  sim::SimOptions so;
+  so.dynamic_obstacles = false;
+  auto sim = sim::BulletWorld::create(w, so);
+  EXPECT_TRUE(sim.isOk());
+  EXPECT_TRUE((*sim)->setRobotPose(pose).isOk());
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < 181; ++i) {
+    const double a = -0.5 * belief::kPi + belief::kPi * i / 180.0;
+    const sim::Vec3 from(pose.x(), pose.y(), 0.3);
+    if (!(*sim)->castRay(from, from + 4.0 * sim::Vec3(std::cos(pose.z() + a), std::sin(pose.z() + a), 0.0)).hit)
+      out.emplace_back(4.0 * std::cos(a), 4.0 * std::sin(a));
+  }
+  return out;
+}
+
 TEST(ScanMatcher, RecoversTheMissedDoorwayPose) {
   const world::World w = office();
   const Eigen::Vector3d truth(20.56, 18.88, 1.32);
@@ -98,6 +116,41 @@ TEST(ScanMatcher, TooFewPointsAndBadInput) {
   bad.xy_step = 0.0;
   EXPECT_FALSE(matchScan(w.map(), {}, Eigen::Vector3d(5, 5, 0), cov, bad).isOk());
   EXPECT_FALSE(matchScan(w.map(), {}, Eigen::Vector3d(NAN, 5, 0), cov).isOk());
+}
+
+// The CI run that got lost on the way from c3 to c4 (office, sim seed 1): the
+// estimate in c4's doorway, the robot 1-2 m east or west of it, facing the
+// cubicle wall. Its scan's points all lie on one straight wall: only the rays
+// that saw nothing (into the doorways beside it) fix the position along the
+// wall. With them every view below is matched to within 0.2 m, the
+// covariance covers the error, and the near-best set is smaller than without
+// them (the points alone left the match ambiguous by 1.7-2.3 m: rejected).
+TEST(ScanMatcher, TheRaysThatSawNothingFixThePositionAlongAWall) {
+  const world::World w = office();
+  const Eigen::Vector3d mean(24.7, 19.2, 1.5708);
+  const Eigen::Matrix3d cov = Eigen::Vector3d(1.0, 1.0, 0.04).asDiagonal();
+  for (double dx : {-1.5, 1.6})
+    for (double dth : {-0.2, 0.0, 0.2}) {
+      const Eigen::Vector3d truth(mean.x() + dx, 19.15, 1.5708 + dth);
+      const auto pts = scanAt(w, truth);
+      const auto free = freeRaysAt(w, truth);
+      EXPECT_GT(free.size(), 10u);
+      auto m = matchScan(w.map(), pts, mean, cov, ScanMatchOptions{}, free);
+      auto without = matchScan(w.map(), pts, mean, cov);
+      ASSERT_TRUE(m.isOk() && without.isOk());
+      const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(),
+                              belief::wrapAngle(m->pose.z() - truth.z()));
+      std::printf("dx %+.1f dth %+.1f: %s, error %.2f m, sigma %.2f m, %d near-best (without the free rays: %s, "
+                  "%d near-best, sigma %.2f m)\n",
+                  dx, dth, m->accepted ? "accepted" : "rejected", e.head<2>().norm(),
+                  std::sqrt(std::max(m->covariance(0, 0), m->covariance(1, 1))), m->near_best,
+                  without->accepted ? "accepted" : "rejected", without->near_best,
+                  std::sqrt(std::max(without->covariance(0, 0), without->covariance(1, 1))));
+      EXPECT_TRUE(m->accepted) << "dx " << dx << " dth " << dth;
+      EXPECT_LT(e.head<2>().norm(), 0.2) << "dx " << dx << " dth " << dth;
+      EXPECT_LT(e.dot(m->covariance.ldlt().solve(e)), 14.16);  // chi^2(3), 99.7 %
+      EXPECT_LT(m->near_best, without->near_best);
+    }
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
  *        correlative matcher, brute force): the pose, within the belief's own
  *        error window, at which the most points of a planar range scan fall on
  *        the occupancy map's walls, less the rays that would have passed
- *        through a wall to reach their point; only poses in free space count. The executor uses it as a recovery when
+ *        through a wall to reach their point (or, for rays without a hit,
+ *        the sensor's range); only poses in free space count. The executor uses it as a recovery when
  *        the robot is held up in front of what its estimate says is open
  *        space (e.g. a doorway missed after a long landmark-free stretch):
  *        the matched pose, with a covariance from the spread of the
@@ -57,9 +58,10 @@ struct ScanMatchOptions {
   /// A candidate pose must be this far from every occupied cell (the robot
   /// cannot stand in a wall or a desk) [m].
   double min_pose_clearance = 0.1;
-  /// A scan point whose ray's midpoint lies within this of an occupied cell
+  /// A ray that crosses an occupied cell more than hit_distance + this before
+  /// its point (or, a ray that saw nothing, this before the sensor's range)
   /// saw through a wall from the candidate pose: it counts against it [m].
-  double through_distance = 0.02;
+  double through_margin = 0.05;
   double min_xy_sigma = 0.05;   ///< floors of the match's covariance [m]
   double min_yaw_sigma = 0.02;  ///< [rad]
 };
@@ -75,18 +77,23 @@ struct ScanMatch {
   int hits = 0;                 ///< at the best pose
   int through = 0;              ///< rays through walls at the best pose (score = hits - through)
   int hits_at_mean = 0;         ///< at the belief's mean
+  int free_rays = 0;            ///< rays without a hit used (they count only against poses)
   int near_best = 0;            ///< poses in the covariance
 };
 
 /**
  * @brief Matches `points` (robot frame, x ahead, y left [m]) against `map`
- *        around the belief (mean, covariance: x, y, theta).
+ *        around the belief (mean, covariance: x, y, theta). `free_rays` are
+ *        the rays that saw nothing within the sensor's range, each as its
+ *        endpoint at that range (robot frame): a pose that puts a wall across
+ *        one (a doorway seen as a gap in the scan) is penalised for it.
  * @return kInputError for bad options or a non-finite belief; otherwise the
  *         best pose (accepted or not).
  */
 Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Eigen::Vector2d>& points,
                             const Eigen::Vector3d& mean, const Eigen::Matrix3d& covariance,
-                            const ScanMatchOptions& options = ScanMatchOptions{});
+                            const ScanMatchOptions& options = ScanMatchOptions{},
+                            const std::vector<Eigen::Vector2d>& free_rays = {});
 
 }  // namespace execution
 }  // namespace mptp

@@ -117,6 +117,7 @@ class ExecutorServer {
   int collisions_since_tick_ = 0;
   std::vector<Eigen::Vector2d> obstacles_;  ///< latest scan points within scan_range (robot frame)
   std::vector<Eigen::Vector2d> scan_all_;   ///< latest scan points at any range (robot frame)
+  std::vector<Eigen::Vector2d> scan_free_;  ///< latest scan's rays without a hit, at range_max (robot frame)
   std::unique_ptr<world::World> world_;     ///< for telling walls from obstacles, if loaded
 };
 

@@ -7,6 +7,7 @@
 #ifndef MPTP_WORLD_OCCUPANCY_MAP_H
 #define MPTP_WORLD_OCCUPANCY_MAP_H
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -67,6 +68,25 @@ class OccupancyMap {
   /// @brief Distance [m] from p to the nearest blocked cell or the map edge
   ///        (computed by a distance transform on first use).
   double clearance(const Vec2& p) const;
+  /// @brief A view of the clearance field for hot loops (scan matching):
+  ///        the same values as clearance(), without its lock. Valid while the
+  ///        map is alive and unchanged.
+  class ClearanceView {
+   public:
+    double operator()(const Vec2& p) const {
+      const int col = static_cast<int>(std::floor((p.x() - ox_) / res_));
+      const int row = static_cast<int>(std::floor((p.y() - oy_) / res_));
+      if (col < 0 || row < 0 || col >= width_ || row >= height_) return 0.0;
+      return (*field_)[static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col)];
+    }
+
+   private:
+    friend class OccupancyMap;
+    const std::vector<float>* field_ = nullptr;
+    double ox_ = 0, oy_ = 0, res_ = 1;
+    int width_ = 0, height_ = 0;
+  };
+  ClearanceView clearanceView() const;
   /// @brief True if the straight line a→b crosses no blocked cell.
   bool rayFree(const Vec2& a, const Vec2& b) const;
 
