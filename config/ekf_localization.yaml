@@ -77,3 +77,7 @@ segments:
   # position covariance to Q (second-order EKF): a wide prior's single
   # linearisation otherwise claims more than the curved h gives. (bool, default true)
   second_order: true
+# sim_hold_ahead: [s] lockstep with sim_node (config/sim_node.yaml): after each
+#   odometry message, hold the simulator at its stamp + this, so that it waits
+#   for the filter on a loaded machine. 0 disables. (double, default 0.25)
+sim_hold_ahead: 0.25

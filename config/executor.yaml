@@ -94,3 +94,8 @@ obstacle_memory: 300.0        # [s, sim time] a disc is forgotten this long afte
 # a view along a corridor fixes the position along it. 0 disables.
 look_around_turn: 1.2         # [rad] (double, default 1.2)
 look_around_speed: 0.6        # [rad/s] (double, default 0.6)
+# Lockstep with sim_node (see config/sim_node.yaml): while a goal runs, hold
+# the simulator at most this far ahead of the control loop [s, sim time]; the
+# loop then runs at `rate` of sim time however slow the machine, and sim time
+# stands still while the executor plans or matches a scan. 0 disables.
+sim_hold_ahead: 0.25          # (double, default 0.25)

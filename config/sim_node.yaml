@@ -61,3 +61,15 @@ scan_fov: 3.14159     # [rad] total field of view, centred ahead (double, defaul
 scan_range: 4.0       # [m] maximal range (double, default 4.0)
 scan_height: 0.3      # [m] height of the scan plane above the floor (double, default 0.3):
                       #     above the base (0.2 m), below the other robots' top (0.45 m)
+
+# Lockstep: nodes that publish `sim_hold` (std_msgs/Time, "the simulation may
+# run until t"; t = 0 releases the hold) keep the simulator from stepping past
+# t. ekf_localization_node holds it just ahead of the last odometry message it
+# processed and executor_node, while a goal runs, just ahead of its control
+# loop, so a test's course depends on the seeds, not on the machine's speed or
+# load; sim time also stands still while the executor replans. With
+# real_time_factor > 0 the simulator then runs at most at that factor.
+lockstep: true            # (bool, default true)
+# lockstep_timeout: [s, wall time] a hold not renewed for this long is dropped
+#   with a warning (its node died). (double, default 120)
+lockstep_timeout: 120.0

@@ -1,6 +1,7 @@
 #include "mptp/ros/ekf_localization.h"
 
 #include <geometry_msgs/TransformStamped.h>
+#include <std_msgs/Time.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/LinearMath/Transform.h>
 #include <tf2/utils.h>
@@ -68,6 +69,7 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "detection_timeout", o.detection_timeout);
   readParam(nh, "publish_tf", o.publish_tf);
   readParam(nh, "transform_tolerance", o.transform_tolerance);
+  readParam(nh, "sim_hold_ahead", o.sim_hold_ahead);
   readParam(nh, "segments/path_tolerance", o.segments.path_tolerance);
   readParam(nh, "segments/rotation_tolerance", o.segments.rotation_tolerance);
   readParam(nh, "segments/max_segment_length", o.segments.max_segment_length);
@@ -127,6 +129,7 @@ Status EkfLocalization::start() {
   }
 
   belief_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("belief", 20);
+  if (options_.sim_hold_ahead > 0.0) hold_pub_ = nh_.advertise<std_msgs::Time>("sim_hold", 10);
   if (options_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   odom_sub_ = nh_.subscribe("odom", 100, &EkfLocalization::onOdometry, this);
   detections_sub_ = nh_.subscribe("tag_detections", 20, &EkfLocalization::onDetections, this);
@@ -153,6 +156,11 @@ void EkfLocalization::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   }
   processPending();
   if (filter_->initialised()) publish(msg->header.stamp);
+  if (options_.sim_hold_ahead > 0.0) {
+    std_msgs::Time hold;
+    hold.data = msg->header.stamp + ros::Duration(options_.sim_hold_ahead);
+    hold_pub_.publish(hold);
+  }
 }
 
 void EkfLocalization::onDetections(const mptp::TagDetectionArray::ConstPtr& msg) {

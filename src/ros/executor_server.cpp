@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/Twist.h>
 #include <mptp/PlanTask.h>
+#include <std_msgs/Time.h>
 
 #include <cmath>
 #include <sstream>
@@ -60,6 +61,7 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "obstacle_memory", opt_.obstacle_memory);
   readParam(pnh_, "look_around_turn", opt_.look_around_turn);
   readParam(pnh_, "look_around_speed", opt_.look_around_speed);
+  readParam(pnh_, "sim_hold_ahead", opt_.sim_hold_ahead);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -91,6 +93,7 @@ Status ExecutorServer::start() {
   if (!(opt_.obstacle_memory >= 0)) return Status::inputError("~obstacle_memory must be >= 0 s");
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   initial_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 2);
+  if (opt_.sim_hold_ahead > 0.0) hold_pub_ = nh_.advertise<std_msgs::Time>("sim_hold", 10);
   belief_sub_ = nh_.subscribe("belief", 10, &ExecutorServer::onBelief, this);
   collision_sub_ = nh_.subscribe("collisions", 100, &ExecutorServer::onCollision, this);
   if (opt_.use_scan) scan_sub_ = nh_.subscribe("scan", 5, &ExecutorServer::onScan, this);
@@ -105,6 +108,7 @@ void ExecutorServer::onBelief(const geometry_msgs::PoseWithCovarianceStamped::Co
   std::lock_guard<std::mutex> lock(mutex_);
   belief_ = *m;
   have_belief_ = true;
+  ++belief_count_;
 }
 
 void ExecutorServer::onCollision(const mptp::Collision::ConstPtr& m) {
@@ -136,13 +140,20 @@ void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
 
 void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
 
+void ExecutorServer::holdSim(bool release) {
+  if (!(opt_.sim_hold_ahead > 0.0)) return;
+  std_msgs::Time hold;  // data 0: release
+  if (!release) hold.data = ros::Time::now() + ros::Duration(opt_.sim_hold_ahead);
+  hold_pub_.publish(hold);
+}
+
 void ExecutorServer::resetBelief(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
   geometry_msgs::PoseWithCovarianceStamped reset;
-  ros::Time before;
+  unsigned long before = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     reset = belief_;
-    before = belief_.header.stamp;
+    before = belief_count_;
   }
   task::Waypoint w;
   w.x = mean.x();
@@ -156,10 +167,14 @@ void ExecutorServer::resetBelief(const Eigen::Vector3d& mean, const Eigen::Matri
   for (int i = 0; i < 100 && ros::ok(); ++i) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (belief_.header.stamp > before && std::abs(belief_.pose.pose.position.x - mean.x()) < 1e-6 &&
-          std::abs(belief_.pose.pose.position.y - mean.y()) < 1e-6)
+      // A new belief at the reset's mean (the filter publishes the reset at
+      // once, stamped with its last odometry; the robot may still be
+      // braking, hence the tolerance).
+      if (belief_count_ > before && std::abs(belief_.pose.pose.position.x - mean.x()) < 0.02 &&
+          std::abs(belief_.pose.pose.position.y - mean.y()) < 0.02)
         break;
     }
+    holdSim();  // the filter needs an odometry message to publish the reset
     ros::WallDuration(0.02).sleep();
   }
 }
@@ -205,6 +220,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   mptp::ExecutePlanResult result;
   auto finish = [&](int status, const std::string& message, const execution::PlanExecutor& ex, double t0) {
     stopRobot();
+    holdSim(/*release=*/true);
     result.status = status;
     result.message = message;
     result.steps_executed = ex.stepsExecuted();
@@ -220,6 +236,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     else server_->setAborted(result, message);
   };
   execution::PlanExecutor ex(exec_opt_);
+  holdSim();  // sim time stands still while the first plan is made
   // Wait for the first belief.
   for (int i = 0; i < 200 && ros::ok(); ++i) {
     {
@@ -261,6 +278,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   bool look_match_pending = false;
   double look_sign = 1.0;
   while (ros::ok()) {
+    holdSim();
     if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
     int collided = 0;
     std::vector<Eigen::Vector2d> obstacles, scan_all, scan_free;

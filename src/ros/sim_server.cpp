@@ -113,6 +113,8 @@ SimServerOptions readSimServerOptions(const ros::NodeHandle& nh) {
   readParam(nh, "scan_fov", o.scan_fov);
   readParam(nh, "scan_range", o.scan_range);
   readParam(nh, "scan_height", o.scan_height);
+  readParam(nh, "lockstep", o.lockstep);
+  readParam(nh, "lockstep_timeout", o.lockstep_timeout);
   return o;
 }
 
@@ -189,6 +191,7 @@ Status SimServer::start() {
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimServer::onCmdVel, this);
   drop_sub_ = private_nh_.subscribe("drop_detections", 10, &SimServer::onDropDetections, this);
   set_pose_srv_ = private_nh_.advertiseService("set_pose", &SimServer::onSetPose, this);
+  if (options_.lockstep) hold_sub_ = nh_.subscribe("sim_hold", 100, &SimServer::onHold, this);
 
   publishDoorsIfChanged(/*force=*/true);
   ROS_INFO(
@@ -209,9 +212,21 @@ void SimServer::spin() {
   while (ros::ok()) {
     ros::spinOnce();
     const int due = clock.stepsDue(ros::WallTime::now().toSec());
+    bool held = false;
     for (int i = 0; i < due && ros::ok(); ++i) {
+      if (!holdsAllow(sim_->time() + sim_options_.time_step)) {
+        held = true;
+        break;
+      }
       stepOnce();
       if (i % 10 == 9) ros::spinOnce();
+    }
+    if (held) {
+      // Wait for the holding nodes; the wall clock does not owe us the
+      // steps we missed meanwhile.
+      ros::WallDuration(0.0005).sleep();
+      clock.start(ros::WallTime::now().toSec());
+      continue;
     }
     if (rtf > 0.0) {
       const double wait = clock.nextStepWallTime() - ros::WallTime::now().toSec();
@@ -456,6 +471,33 @@ void SimServer::onDropDetections(const std_msgs::Float64::ConstPtr& msg) {
   drop_detections_until_ = sim_->time() + std::max(0.0, msg->data);
   ROS_INFO("sim_node: t = %.2f s: dropping tag detections until t = %.2f s", sim_->time(),
            drop_detections_until_);
+}
+
+void SimServer::onHold(const ros::MessageEvent<std_msgs::Time const>& event) {
+  const std::string who = event.getPublisherName();
+  const double until = event.getMessage()->data.toSec();
+  if (!(until > 0.0)) {
+    holds_.erase(who);
+    return;
+  }
+  if (holds_.find(who) == holds_.end())
+    ROS_INFO("sim_node: %s holds the simulation (lockstep) from t = %.2f s", who.c_str(), sim_->time());
+  holds_[who] = Hold{until, ros::WallTime::now().toSec()};
+}
+
+bool SimServer::holdsAllow(double t) {
+  const double now = ros::WallTime::now().toSec();
+  for (auto it = holds_.begin(); it != holds_.end();) {
+    if (now - it->second.renewed > options_.lockstep_timeout) {
+      ROS_WARN("sim_node: %s has not renewed its hold for %.0f s (wall time); running without it", it->first.c_str(),
+               options_.lockstep_timeout);
+      it = holds_.erase(it);
+      continue;
+    }
+    if (it->second.until < t - 1e-9) return false;
+    ++it;
+  }
+  return true;
 }
 
 bool SimServer::onSetPose(mptp::SetPose::Request& req, mptp::SetPose::Response& res) {

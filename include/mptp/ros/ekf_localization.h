@@ -58,6 +58,10 @@ struct EkfLocalizationOptions {
   bool publish_tf = true;             ///< broadcast map->odom
   double transform_tolerance = 0.0;   ///< [s] added to the map->odom stamp
   SegmentOptions segments;
+  /// Lockstep with sim_node: after each odometry message, publish `sim_hold`
+  /// (std_msgs/Time) at its stamp + this [s], so that the simulator waits for
+  /// the filter on a slow or loaded machine; <= 0 publishes no hold.
+  double sim_hold_ahead = 0.25;
 };
 
 /// @brief Reads EkfLocalizationOptions from a private node handle.
@@ -111,7 +115,7 @@ class EkfLocalization {
   Statistics stats_;
 
   ros::Subscriber odom_sub_, detections_sub_, initial_pose_sub_;
-  ros::Publisher belief_pub_;
+  ros::Publisher belief_pub_, hold_pub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };
 

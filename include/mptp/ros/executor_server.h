@@ -85,6 +85,12 @@ struct ExecutorNodeOptions {
   /// sides) and match again with the new view [rad]; 0 disables.
   double look_around_turn = 1.2;
   double look_around_speed = 0.6;    ///< [rad/s]
+  /// Lockstep with sim_node: while a goal runs, hold the simulator at most
+  /// this far ahead of the control loop [s, sim time] (`sim_hold`,
+  /// std_msgs/Time), so that the loop runs at `rate` of sim time however slow
+  /// the machine, and sim time stands still while the executor replans or
+  /// matches a scan; released when the goal ends. <= 0: no hold.
+  double sim_hold_ahead = 0.25;
 };
 
 class ExecutorServer {
@@ -101,6 +107,8 @@ class ExecutorServer {
                    const std::vector<std::string>& roadmap_edits, std::vector<execution::ExecutionStep>* steps,
                    std::string* why);
   void stopRobot();
+  /// @brief Publishes sim_hold: now + sim_hold_ahead, or 0 (release).
+  void holdSim(bool release = false);
   /// Publishes `initialpose` (mean, x/y/yaw covariance) and waits until the
   /// belief reflects it (or ~2 s of wall time).
   void resetBelief(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov);
@@ -110,9 +118,10 @@ class ExecutorServer {
   execution::PlanExecutorOptions exec_opt_;
   std::unique_ptr<actionlib::SimpleActionServer<mptp::ExecutePlanAction>> server_;
   ros::Subscriber belief_sub_, collision_sub_, scan_sub_;
-  ros::Publisher cmd_pub_, initial_pose_pub_;
+  ros::Publisher cmd_pub_, initial_pose_pub_, hold_pub_;
   std::mutex mutex_;
   bool have_belief_ = false;
+  unsigned long belief_count_ = 0;  ///< belief messages received
   geometry_msgs::PoseWithCovarianceStamped belief_;
   int collisions_since_tick_ = 0;
   std::vector<Eigen::Vector2d> obstacles_;  ///< latest scan points within scan_range (robot frame)

@@ -18,8 +18,10 @@
 #include <mptp/SetPose.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/Time.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,6 +68,15 @@ struct SimServerOptions {
   double scan_fov = 3.14159265358979;  ///< [rad], centred ahead
   double scan_range = 4.0;      ///< [m]
   double scan_height = 0.3;     ///< [m] above the floor
+  /// Lockstep: the simulator does not step past the sim time that any node
+  /// holding it (`sim_hold`, std_msgs/Time: "you may run until t"; t = 0
+  /// releases) has allowed. The executor and the EKF hold it a little ahead
+  /// of what they have processed, so their view of the robot does not depend
+  /// on the machine's speed or load. false ignores the holds.
+  bool lockstep = true;
+  /// [s, wall time] a hold not renewed for this long is dropped (a node that
+  /// died), with a warning.
+  double lockstep_timeout = 120.0;
 };
 
 /// @brief Reads SimServerOptions from a private node handle (defaults kept for unset keys).
@@ -104,6 +115,9 @@ class SimServer {
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
   void onDropDetections(const std_msgs::Float64::ConstPtr& msg);
   bool onSetPose(mptp::SetPose::Request& req, mptp::SetPose::Response& res);
+  void onHold(const ros::MessageEvent<std_msgs::Time const>& event);
+  /// @brief True if every live hold allows sim time t (drops stale holds).
+  bool holdsAllow(double t);
 
   ros::Time stamp() const;
 
@@ -122,7 +136,12 @@ class SimServer {
 
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, detections_pub_, image_pub_, scan_pub_,
       collision_pub_, doors_pub_, markers_pub_;
-  ros::Subscriber cmd_sub_, drop_sub_;
+  ros::Subscriber cmd_sub_, drop_sub_, hold_sub_;
+  struct Hold {
+    double until = 0.0;      ///< [s, sim time]
+    double renewed = 0.0;    ///< [s, wall time]
+  };
+  std::map<std::string, Hold> holds_;  ///< by the holding node's name
   ros::ServiceServer set_pose_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };
