@@ -12,7 +12,7 @@
 # sim_markers (visualization_msgs/MarkerArray), TF odom -> base_link.
 # Subscribes cmd_vel (geometry_msgs/Twist: linear.x [m/s], angular.z [rad/s]),
 # ~drop_detections (std_msgs/Float64: suppress detections for that many sim
-# seconds from now). Service ~set_pose (mptp/SetPose): teleport, for tests.
+# seconds from now), sim_hold (std_msgs/Time, see lockstep below). Service ~set_pose (mptp/SetPose): teleport, for tests.
 
 # world_file: the world YAML (walls, doors, landmarks, start, other robots). (string)
 world_file: config/worlds/office.yaml

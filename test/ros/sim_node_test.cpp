@@ -2,7 +2,8 @@
 // the odometry follows within the noise model; driving into a wall produces
 // collision messages and the robot stays outside the wall; a pose facing a
 // landmark sees its tag (and ~drop_detections suppresses it for a while); the
-// scan sees the wall ahead; the URDF's camera matches camera.yaml's mount.
+// scan sees the wall ahead; the URDF's camera matches camera.yaml's mount; a
+// sim_hold stops the clock until it is released (lockstep).
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <mptp/Collision.h>
@@ -14,6 +15,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/Time.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
@@ -301,6 +303,25 @@ TEST(SimNode, DoorStatesAreLatched) {
     EXPECT_EQ(d.opening, mptp::DoorState::OPENING_OPEN) << d.name;
     EXPECT_TRUE(d.open) << d.name;
   }
+}
+
+// Lockstep: a hold on sim_hold stops the clock at its time (it does not run
+// on while the holder lags), and releasing it lets the clock run again.
+TEST(SimNode, AHoldStopsTheClockUntilReleased) {
+  Probe& p = *g_probe;
+  ros::Publisher hold_pub = p.nh.advertise<std_msgs::Time>("/sim_hold", 10);
+  ASSERT_TRUE(p.waitFor([&] { return hold_pub.getNumSubscribers() > 0; }));
+  ASSERT_TRUE(p.waitFor([&] { return !p.clock.isZero(); }));
+  std_msgs::Time hold;
+  hold.data = p.clock + ros::Duration(0.5);
+  hold_pub.publish(hold);
+  ASSERT_TRUE(p.waitFor([&] { return p.clock >= hold.data - ros::Duration(0.011); })) << "the clock did not reach the hold";
+  // Two wall seconds: at real-time factor 5 a clock that ignored the hold would be 10 s further.
+  p.waitFor([] { return false; }, 2.0);
+  EXPECT_LE(p.clock, hold.data) << "the clock ran past the hold";
+  hold_pub.publish(std_msgs::Time());  // release
+  const ros::Time released = p.clock;
+  EXPECT_TRUE(p.waitFor([&] { return p.clock > released + ros::Duration(1.0); })) << "the clock did not run on";
 }
 
 int main(int argc, char** argv) {
