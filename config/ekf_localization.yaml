@@ -30,6 +30,16 @@ use_world_start: true
 # 13.82 = chi^2(2) 99.9% quantile; 9.21 = 99%. <= 0 disables the gate.
 # (double, default 13.82)
 mahalanobis_gate: 13.82
+# inflate_after_gated: this many detections gated in a row (none accepted in
+# between) mean the belief, not the tags, is wrong (the tags' ids are unique):
+# an overconfident filter after a long landmark-free stretch would otherwise
+# reject every tag that could correct it and stay lost. The covariance is then
+# scaled by (the run's largest d^2) / 5.99 (chi^2(2) 95 %), at most
+# max_inflation, and the next detections correct the belief. 0 disables.
+# (int, default 3)
+inflate_after_gated: 3
+# max_inflation: [-] (double, default 25)
+max_inflation: 25.0
 
 # Noise scaling (1.0 = exactly the planner's model in belief.yaml). An
 # inflation > 1 of the process noise would be documented here with its reason.

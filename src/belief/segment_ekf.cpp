@@ -230,5 +230,15 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
   return UpdateOutcome::kAccepted;
 }
 
+double GatedRunWatch::gated(double d2) {
+  ++run_;
+  if (d2 > d2_) d2_ = d2;
+  if (after_ <= 0 || run_ < after_) return 1.0;
+  constexpr double kChi2Dof2P95 = 5.991;
+  const double k = std::min(max_, std::max(1.0, d2_ / kChi2Dof2P95));
+  accepted();  // a new run starts
+  return k;
+}
+
 }  // namespace belief
 }  // namespace mptp

@@ -64,6 +64,8 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "base_frame", o.base_frame);
   readParam(nh, "use_world_start", o.use_world_start);
   readParam(nh, "mahalanobis_gate", o.mahalanobis_gate);
+  readParam(nh, "inflate_after_gated", o.inflate_after_gated);
+  readParam(nh, "max_inflation", o.max_inflation);
   readParam(nh, "motion_noise_scale", o.motion_noise_scale);
   readParam(nh, "observation_noise_scale", o.observation_noise_scale);
   readParam(nh, "detection_timeout", o.detection_timeout);
@@ -91,14 +93,15 @@ EkfLocalization::EkfLocalization(ros::NodeHandle nh, ros::NodeHandle private_nh)
 EkfLocalization::~EkfLocalization() {
   ROS_INFO(
       "ekf_localization: %ld odometry messages, %ld detections: %ld accepted, %ld gated, %ld "
-      "stale, %ld failed, %ld unknown landmark; %d segments",
+      "stale, %ld failed, %ld unknown landmark; %ld covariance inflations; %d segments",
       stats_.odometry, stats_.detections, stats_.accepted, stats_.gated, stats_.stale,
-      stats_.failed, stats_.unknown_landmark, filter_ ? filter_->segmentCount() : 0);
+      stats_.failed, stats_.unknown_landmark, stats_.inflations, filter_ ? filter_->segmentCount() : 0);
 }
 
 Status EkfLocalization::start() {
   if (!(options_.motion_noise_scale > 0.0) || !(options_.observation_noise_scale > 0.0))
     return Status::inputError("motion_noise_scale and observation_noise_scale must be > 0");
+  if (!(options_.max_inflation >= 1.0)) return Status::inputError("~max_inflation must be >= 1");
   auto world = world::World::load(resolvePackagePath(options_.world_file));
   if (!world) return world.status();
   world_ = std::move(world).value();
@@ -116,6 +119,7 @@ Status EkfLocalization::start() {
   q.sigma_phi *= options_.observation_noise_scale;
   filter_ = std::make_unique<OdometrySegmentEkf>(
       belief::Ekf(belief::MotionModel(w), belief::ObservationModel(q)), options_.segments);
+  gate_watch_ = std::make_unique<belief::GatedRunWatch>(options_.inflate_after_gated, options_.max_inflation);
 
   for (const world::Landmark& lm : world_.landmarks()) {
     landmarks_by_name_[lm.id] = Eigen::Vector2d(lm.x, lm.y);
@@ -222,10 +226,25 @@ void EkfLocalization::processPending() {
 void EkfLocalization::apply(const Pending& p) {
   double d2 = 0.0;
   switch (filter_->update(p.t, p.z, p.landmark, options_.mahalanobis_gate, &d2)) {
-    case UpdateOutcome::kAccepted: ++stats_.accepted; break;
+    case UpdateOutcome::kAccepted:
+      ++stats_.accepted;
+      gate_watch_->accepted();
+      break;
     case UpdateOutcome::kGated:
       ++stats_.gated;
-      ROS_DEBUG("ekf_localization: t = %.2f: '%s' gated (d^2 = %.1f)", p.t, p.name.c_str(), d2);
+      ROS_INFO_THROTTLE(2.0, "ekf_localization: t = %.2f: detection of '%s' gated (d^2 = %.1f > %.2f)", p.t,
+                        p.name.c_str(), d2, options_.mahalanobis_gate);
+      if (const double k = gate_watch_->gated(d2); k > 1.0) {
+        // The tags are unique: a run of rejected detections says the belief
+        // is overconfident. Widen it so that the next ones correct it.
+        belief::Belief b = filter_->current();
+        b.cov *= k;
+        filter_->resetBelief(b);
+        ++stats_.inflations;
+        ROS_WARN("ekf_localization: t = %.2f: %d detections in a row gated (last '%s', d^2 %.1f): the belief is "
+                 "overconfident; covariance scaled by %.1f",
+                 p.t, options_.inflate_after_gated, p.name.c_str(), d2, k);
+      }
       break;
     case UpdateOutcome::kStale: ++stats_.stale; break;
     case UpdateOutcome::kFailed: ++stats_.failed; break;

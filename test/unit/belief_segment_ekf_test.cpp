@@ -4,9 +4,11 @@
 // odometry (sim::WheelOdometry) with measurements inside long segments.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "mptp/belief/angles.h"
@@ -195,6 +197,79 @@ TEST(OdometrySegmentEkf, SecondOrderIteratedUpdatesAreLessOverconfidentAfterAWid
   EXPECT_LT(improved, 0.75 * plain);
   EXPECT_GE(tight, bound.lower);
   EXPECT_LE(tight, bound.upper);
+}
+
+// An overconfident belief (1.2 m and 0.15 rad off, sigmas 0.1 m and 0.03
+// rad, as after a long landmark-free stretch) driving past tags: the gate
+// rejects every detection and the filter stays lost. With GatedRunWatch the
+// third gated detection in a row widens the covariance, the next ones are
+// accepted, and the estimate ends within 3 sigma (chi^2(3) 99.7 %) and 0.3 m
+// of the truth.
+TEST(GatedRunWatch, AnOverconfidentFilterIsWidenedAndRecovers) {
+  const Ekf ekf{MotionModel(kMotion), ObservationModel(kObservation)};
+  const std::vector<Eigen::Vector2d> tags = {{3.0, 2.0}, {5.0, -2.0}, {7.0, 2.0}, {9.0, -2.0}};
+  auto run = [&](bool watch, int* inflations) {
+    OdometrySegmentEkf filter(ekf, SegmentOptions{});
+    GatedRunWatch w(watch ? 3 : 0, 25.0);
+    Belief b0;
+    b0.mean = Eigen::Vector3d(1.2, 0.3, 0.15);  // the truth starts at (0, 0, 0)
+    b0.cov = Eigen::Vector3d(0.01, 0.01, 0.0009).asDiagonal();
+    filter.reset(b0, 0.0, Eigen::Vector3d::Zero());
+    Random rng(7);
+    *inflations = 0;
+    Eigen::Vector3d truth = Eigen::Vector3d::Zero();
+    for (int i = 1; i <= 400; ++i) {  // 8 m at 0.2 m/s, exact odometry
+      truth.x() = 0.02 * i;
+      filter.addOdometry(0.1 * i, truth, 0.2);
+      if (i % 2 != 0) continue;  // detections at 5 Hz
+      for (const auto& tag : tags) {
+        const Eigen::Vector2d zt = ObservationModel::observe(truth, tag);
+        if (zt.x() > 3.5 || std::abs(zt.y()) > 0.8) continue;
+        const Eigen::Vector2d z(zt.x() + 0.02 * rng.normal(), wrapAngle(zt.y() + 0.0175 * rng.normal()));
+        double d2 = 0.0;
+        const UpdateOutcome o = filter.update(0.1 * i, z, tag, 13.82, &d2);
+        if (o == UpdateOutcome::kAccepted) {
+          w.accepted();
+        } else if (o == UpdateOutcome::kGated) {
+          if (const double k = w.gated(d2); k > 1.0) {
+            Belief b = filter.current();
+            b.cov *= k;
+            filter.resetBelief(b);
+            ++*inflations;
+          }
+        }
+      }
+    }
+    const Belief end = filter.current();
+    Eigen::Vector3d e = end.mean - truth;
+    e.z() = wrapAngle(e.z());
+    return std::make_pair(e, end.cov);
+  };
+  int inflations = 0;
+  const auto [e_plain, cov_plain] = run(false, &inflations);
+  EXPECT_EQ(inflations, 0);
+  EXPECT_GT(e_plain.head<2>().norm(), 1.0) << "without the watch every detection is gated";
+  const auto [e, cov] = run(true, &inflations);
+  std::printf("error without the watch %.2f m, with it %.3f m after %d inflation(s); NEES %.2f\n",
+              e_plain.head<2>().norm(), e.head<2>().norm(), inflations, e.dot(cov.ldlt().solve(e)));
+  EXPECT_GE(inflations, 1);
+  EXPECT_LT(e.head<2>().norm(), 0.3);
+  EXPECT_LT(e.dot(cov.ldlt().solve(e)), 14.16);
+}
+
+TEST(GatedRunWatch, TriggersOnlyOnARunAndClampsTheFactor) {
+  GatedRunWatch w(3, 25.0);
+  EXPECT_EQ(w.gated(100.0), 1.0);
+  EXPECT_EQ(w.gated(20.0), 1.0);
+  w.accepted();  // the run is broken
+  EXPECT_EQ(w.gated(20.0), 1.0);
+  EXPECT_EQ(w.gated(20.0), 1.0);
+  EXPECT_NEAR(w.gated(30.0), 30.0 / 5.991, 1e-9);  // the run's largest d^2
+  EXPECT_EQ(w.run(), 0);
+  for (int i = 0; i < 2; ++i) w.gated(1e6);
+  EXPECT_EQ(w.gated(1e6), 25.0);  // clamped
+  GatedRunWatch never(0, 25.0);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(never.gated(1e6), 1.0);
 }
 
 }  // namespace

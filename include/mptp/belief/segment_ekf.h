@@ -81,6 +81,37 @@ enum class UpdateOutcome {
   kFailed,    ///< the EKF refused it (degenerate geometry, not finite)
 };
 
+/**
+ * @brief Watches the Mahalanobis gate's verdicts. Landmarks with unique ids
+ *        (AprilTags) are not confused with each other, so a run of
+ *        `after` detections gated in a row, none accepted in between, says
+ *        the belief is overconfident (e.g. after a long landmark-free
+ *        stretch), not the detections wrong; a filter that kept gating them
+ *        would stay lost. gated() then returns the factor to scale the
+ *        covariance by: the run's largest d^2 over chi^2(2) 95 % (5.99),
+ *        within [1, max_inflation]; the next detections pass the gate and
+ *        correct the belief.
+ */
+class GatedRunWatch {
+ public:
+  /// @param after run length that triggers (<= 0: never)
+  /// @param max_inflation largest factor (>= 1)
+  GatedRunWatch(int after, double max_inflation) : after_(after), max_(max_inflation < 1.0 ? 1.0 : max_inflation) {}
+  void accepted() {
+    run_ = 0;
+    d2_ = 0.0;
+  }
+  /// @return the covariance factor (> 1) when the run is complete, else 1.
+  double gated(double d2);
+  int run() const { return run_; }
+
+ private:
+  int after_;
+  double max_;
+  int run_ = 0;
+  double d2_ = 0.0;
+};
+
 /// @brief The EKF over odometry segments (see the file comment).
 class OdometrySegmentEkf {
  public:

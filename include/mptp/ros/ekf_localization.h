@@ -52,6 +52,13 @@ struct EkfLocalizationOptions {
   std::string base_frame = "base_link";
   bool use_world_start = true;        ///< start from the world's start pose and covariance
   double mahalanobis_gate = 13.82;    ///< squared Mahalanobis distance (chi^2(2) 99.9%); <= 0: off
+  /// This many detections gated in a row (none accepted between) mean the
+  /// belief, not the tags, is wrong (an overconfident filter after a long
+  /// landmark-free stretch; the tags' ids are unique): the covariance is
+  /// scaled by (largest d^2 of the run) / chi^2(2) 95 % (5.99), at most
+  /// max_inflation, so that the next detections correct it. 0: never.
+  int inflate_after_gated = 3;
+  double max_inflation = 25.0;
   double motion_noise_scale = 1.0;    ///< multiplies belief.yaml's alpha1..alpha4 [-]
   double observation_noise_scale = 1.0;  ///< multiplies sigma_r0, k_r, sigma_phi [-]
   double detection_timeout = 1.0;     ///< [s] detections waiting longer for odometry are dropped
@@ -86,7 +93,7 @@ class EkfLocalization {
   /// @brief Counters of measurement outcomes since start.
   struct Statistics {
     long odometry = 0, detections = 0, accepted = 0, gated = 0, stale = 0, failed = 0,
-         unknown_landmark = 0;
+         unknown_landmark = 0, inflations = 0;
   };
   const Statistics& statistics() const { return stats_; }
 
@@ -113,6 +120,7 @@ class EkfLocalization {
   std::optional<belief::Belief> initial_;  ///< waiting for the first odometry
   std::vector<Pending> pending_;
   Statistics stats_;
+  std::unique_ptr<belief::GatedRunWatch> gate_watch_;
 
   ros::Subscriber odom_sub_, detections_sub_, initial_pose_sub_;
   ros::Publisher belief_pub_, hold_pub_;
