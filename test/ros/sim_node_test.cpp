@@ -95,7 +95,10 @@ struct Probe {
   }
   bool waitSim(double seconds) { return drive(0.0, 0.0, seconds); }
 
-  /// Teleports and waits for ground truth and odometry stamped after it.
+  /// Teleports and waits for ground truth at the new pose and odometry
+  /// stamped no earlier; `teleported` is that ground truth's stamp. (The
+  /// /clock seen here may lag the simulator on a loaded machine, so "after
+  /// the teleport" is judged by the messages' own stamps, not by `clock`.)
   bool teleport(double x, double y, double yaw) {
     mptp::SetPose srv;
     srv.request.pose.position.x = x;
@@ -105,12 +108,14 @@ struct Probe {
     srv.request.pose.orientation.w = q.w();
     srv.request.pose.orientation.z = q.z();
     if (!set_pose.call(srv) || !srv.response.success) return false;
-    waitFor([&] { return !clock.isZero(); });
-    const ros::Time after = clock;
-    return waitFor([&] {
-      return truth && odom && truth->header.stamp > after && odom->header.stamp > after;
+    const bool there = waitFor([&] {
+      return truth && std::hypot(truth->pose.pose.position.x - x, truth->pose.pose.position.y - y) < 1e-3;
     });
+    if (!there) return false;
+    teleported = truth->header.stamp;
+    return waitFor([&] { return odom && odom->header.stamp >= teleported; });
   }
+  ros::Time teleported;
 };
 
 std::unique_ptr<Probe> g_probe;
@@ -221,7 +226,7 @@ TEST(SimNode, FacingALandmarkDetectsItsTag) {
   // In front of the notice board (it faces west, towards the start area).
   const double x = board->x - 2.4, y = board->y;
   ASSERT_TRUE(p.teleport(x, y, 0.0));
-  const ros::Time after = p.clock;
+  const ros::Time after = p.teleported;
   ASSERT_TRUE(p.waitFor([&] {
     return p.detections && p.detections->header.stamp > after + ros::Duration(0.3);
   }));
@@ -241,7 +246,7 @@ TEST(SimNode, FacingALandmarkDetectsItsTag) {
 
   // Facing away: not seen.
   ASSERT_TRUE(p.teleport(x, y, mptp::belief::kPi));
-  const ros::Time away = p.clock;
+  const ros::Time away = p.teleported;
   ASSERT_TRUE(p.waitFor([&] {
     return p.detections && p.detections->header.stamp > away + ros::Duration(0.3);
   }));
@@ -283,7 +288,7 @@ TEST(SimNode, DropDetectionsSuppressesThemForAWhile) {
 TEST(SimNode, ScanSeesTheWallAhead) {
   Probe& p = *g_probe;
   ASSERT_TRUE(p.teleport(5.5, 12.0, 0.0));
-  const ros::Time after = p.clock;
+  const ros::Time after = p.teleported;
   ASSERT_TRUE(p.waitFor([&] { return p.scan && p.scan->header.stamp > after; }));
   const auto& s = *p.scan;
   EXPECT_EQ(s.header.frame_id, "base_link");
