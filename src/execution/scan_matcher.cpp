@@ -41,14 +41,29 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   Status s = validateScanMatchOptions(o);
   if (!s) return s;
   if (!mean.allFinite() || !cov.allFinite()) return Status::inputError("scan match: belief is not finite");
-  std::vector<Eigen::Vector2d> pts, free;
+  std::vector<Eigen::Vector2d> pts;
   for (const auto& p : points)
     if (p.allFinite()) pts.push_back(p);
-  for (const auto& p : free_rays)
-    if (p.allFinite() && p.norm() > o.hit_distance) free.push_back(p);
+  // The rays tested for crossing a wall (robot frame): up to hit_distance +
+  // through_margin before each point, and through_margin before the range of
+  // each ray that saw nothing.
+  struct Ray {
+    Eigen::Vector2d u;  ///< unit direction
+    double len;         ///< tested length [m]
+  };
+  std::vector<Ray> rays;
+  auto addRay = [&](const Eigen::Vector2d& end, double margin) {
+    const double r = end.norm();
+    if (r - margin > 0.0) rays.push_back(Ray{end / r, r - margin});
+  };
+  for (const auto& p : pts) addRay(p, o.hit_distance + o.through_margin);
   ScanMatch m;
+  for (const auto& p : free_rays)
+    if (p.allFinite()) {
+      addRay(p, o.through_margin);
+      ++m.free_rays;
+    }
   m.points = static_cast<int>(pts.size());
-  m.free_rays = static_cast<int>(free.size());
   m.pose = mean;
   if (m.points < o.min_points) return m;
 
@@ -79,18 +94,9 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   auto through = [&](double x, double y, double th) {
     const double c = std::cos(th), sn = std::sin(th);
     int n = 0;
-    for (const auto& p : pts) {
-      const double r = p.norm();
-      const double len = r - o.hit_distance - o.through_margin;
-      if (len <= 0.0) continue;
-      if (crosses(x, y, Eigen::Vector2d(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()) / r, len)) ++n;
-    }
-    for (const auto& p : free) {
-      const double r = p.norm();
-      const double len = r - o.through_margin;
-      if (len <= 0.0) continue;
-      if (crosses(x, y, Eigen::Vector2d(c * p.x() - sn * p.y(), sn * p.x() + c * p.y()) / r, len)) ++n;
-    }
+    for (const Ray& ray : rays)
+      if (crosses(x, y, Eigen::Vector2d(c * ray.u.x() - sn * ray.u.y(), sn * ray.u.x() + c * ray.u.y()), ray.len))
+        ++n;
     return n;
   };
   m.hits_at_mean = hits(mean.x(), mean.y(), mean.z());
@@ -104,7 +110,7 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   // Pass 1: points on walls at every free-space pose of the window (an upper
   // bound of the score, which subtracts the rays through walls).
   struct Cand {
-    float x, y, th;
+    int i, j, k;  ///< grid offsets from the mean (x, y, theta)
     int on_wall;
   };
   std::vector<Cand> cands;
@@ -115,7 +121,7 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
       for (int j = -nxy; j <= nxy; ++j) {
         const double x = mean.x() + i * o.xy_step, y = mean.y() + j * o.xy_step;
         if (clearance(world::Vec2(x, y)) < o.min_pose_clearance) continue;
-        cands.push_back(Cand{static_cast<float>(i), static_cast<float>(j), static_cast<float>(k), hits(x, y, th)});
+        cands.push_back(Cand{i, j, k, hits(x, y, th)});
       }
   }
   if (cands.empty()) return m;  // no candidate in free space
@@ -131,7 +137,7 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   int best = std::numeric_limits<int>::min();
   for (const Cand& c : cands) {
     if (best != std::numeric_limits<int>::min() && c.on_wall < best - near_margin) break;
-    const Eigen::Vector3d pose(mean.x() + c.x * o.xy_step, mean.y() + c.y * o.xy_step, mean.z() + c.th * o.yaw_step);
+    const Eigen::Vector3d pose(mean.x() + c.i * o.xy_step, mean.y() + c.j * o.xy_step, mean.z() + c.k * o.yaw_step);
     const int tr = through(pose.x(), pose.y(), pose.z());
     scored.push_back(Scored{pose, c.on_wall - tr, tr});
     best = std::max(best, c.on_wall - tr);

@@ -118,14 +118,14 @@ void ExecutorServer::onCollision(const mptp::Collision::ConstPtr& m) {
 }
 
 void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
-  std::vector<Eigen::Vector2d> pts, all, free;
+  std::vector<Eigen::Vector2d> pts, all, free_rays;
   for (size_t i = 0; i < m->ranges.size(); ++i) {
     const double r = m->ranges[i];
     const double a = m->angle_min + static_cast<double>(i) * m->angle_increment;
     // REP-117: +Inf is a ray that saw nothing within range_max (free space
     // the scan matcher checks candidate poses against).
     if ((std::isinf(r) && r > 0.0) || (std::isfinite(r) && r > m->range_max)) {
-      if (m->range_max > 0.0) free.emplace_back(m->range_max * std::cos(a), m->range_max * std::sin(a));
+      if (m->range_max > 0.0) free_rays.emplace_back(m->range_max * std::cos(a), m->range_max * std::sin(a));
       continue;
     }
     if (!std::isfinite(r) || r < m->range_min) continue;
@@ -135,7 +135,7 @@ void ExecutorServer::onScan(const sensor_msgs::LaserScan::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(mutex_);
   obstacles_.swap(pts);
   scan_all_.swap(all);
-  scan_free_.swap(free);
+  scan_free_.swap(free_rays);
 }
 
 void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
@@ -428,14 +428,14 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
       if (world_ && opt_.scan_match_recovery && ex.lastFailure().rfind("path blocked", 0) == 0) {
         // Blocked by a wall the estimate did not expect: re-localise on the
         // map first, if the scan says clearly where the robot is.
-        std::vector<Eigen::Vector2d> pts, free;
+        std::vector<Eigen::Vector2d> pts, free_rays;
         {
           std::lock_guard<std::mutex> lock(mutex_);
           pts = scan_all_;
-          free = scan_free_;
+          free_rays = scan_free_;
         }
         const Eigen::Vector3d here = estimate(&trace);
-        auto match = execution::matchScan(world_->map(), pts, here, covariance(), execution::ScanMatchOptions{}, free);
+        auto match = execution::matchScan(world_->map(), pts, here, covariance(), execution::ScanMatchOptions{}, free_rays);
         if (match && match->accepted) {
           ROS_WARN("executor: re-localised by scan matching before replanning: (%.2f, %.2f, %.2f) -> (%.2f, %.2f, "
                    "%.2f), %d/%d scan points on walls (%d before)",

@@ -144,15 +144,7 @@ void OccupancyMap::computeClearance() const {
   clearance_.swap(cl);
 }
 
-double OccupancyMap::clearance(const Vec2& p) const {
-  const Cell c = worldToMap(p);
-  if (!inBounds(c)) return 0.0;
-  {
-    std::lock_guard<std::mutex> lock(clearanceMutex());
-    if (clearance_.empty()) computeClearance();
-  }
-  return clearance_[static_cast<size_t>(c.row) * width_ + c.col];
-}
+double OccupancyMap::clearance(const Vec2& p) const { return clearanceView()(p); }
 
 OccupancyMap::ClearanceView OccupancyMap::clearanceView() const {
   {

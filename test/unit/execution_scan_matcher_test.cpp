@@ -27,31 +27,32 @@ world::World office() {
   return std::move(w).value();
 }
 
-std::vector<Eigen::Vector2d> scanAt(const world::World& w, const Eigen::Vector3d& pose) {
-  sim::SimOptions so;
-  so.dynamic_obstacles = false;
-  auto sim = sim::BulletWorld::create(w, so);
-  EXPECT_TRUE(sim.isOk());
-  EXPECT_TRUE((*sim)->setRobotPose(pose).isOk());
-  return (*sim)->scan(181, belief::kPi, 4.0, 0.3);
-}
+// A planar scan at `pose` in the simulator (181 rays over pi, 4 m, 0.3 m
+// high): its hit points and, as their endpoints at the range, the rays that
+// hit nothing (robot frame).
+struct Scan {
+  std::vector<Eigen::Vector2d> points, free_rays;
+};
 
-// The rays of that scan without a hit within range, as their endpoints at
-// that range (robot frame).
-std::vector<Eigen::Vector2d> freeRaysAt(const world::World& w, const Eigen::Vector3d& pose) {
+Scan scanWithFreeRaysAt(const world::World& w, const Eigen::Vector3d& pose) {
   sim::SimOptions so;
   so.dynamic_obstacles = false;
   auto sim = sim::BulletWorld::create(w, so);
   EXPECT_TRUE(sim.isOk());
   EXPECT_TRUE((*sim)->setRobotPose(pose).isOk());
-  std::vector<Eigen::Vector2d> out;
+  Scan out;
+  out.points = (*sim)->scan(181, belief::kPi, 4.0, 0.3);
   for (int i = 0; i < 181; ++i) {
     const double a = -0.5 * belief::kPi + belief::kPi * i / 180.0;
     const sim::Vec3 from(pose.x(), pose.y(), 0.3);
     if (!(*sim)->castRay(from, from + 4.0 * sim::Vec3(std::cos(pose.z() + a), std::sin(pose.z() + a), 0.0)).hit)
-      out.emplace_back(4.0 * std::cos(a), 4.0 * std::sin(a));
+      out.free_rays.emplace_back(4.0 * std::cos(a), 4.0 * std::sin(a));
   }
   return out;
+}
+
+std::vector<Eigen::Vector2d> scanAt(const world::World& w, const Eigen::Vector3d& pose) {
+  return scanWithFreeRaysAt(w, pose).points;
 }
 
 TEST(ScanMatcher, RecoversTheMissedDoorwayPose) {
@@ -132,8 +133,9 @@ TEST(ScanMatcher, TheRaysThatSawNothingFixThePositionAlongAWall) {
   for (double dx : {-1.5, 1.6})
     for (double dth : {-0.2, 0.0, 0.2}) {
       const Eigen::Vector3d truth(mean.x() + dx, 19.15, 1.5708 + dth);
-      const auto pts = scanAt(w, truth);
-      const auto free = freeRaysAt(w, truth);
+      const Scan scan = scanWithFreeRaysAt(w, truth);
+      const auto& pts = scan.points;
+      const auto& free = scan.free_rays;
       EXPECT_GT(free.size(), 10u);
       auto m = matchScan(w.map(), pts, mean, cov, ScanMatchOptions{}, free);
       auto without = matchScan(w.map(), pts, mean, cov);
