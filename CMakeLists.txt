@@ -18,7 +18,7 @@ set(MPTP_WARNINGS -Wall -Wextra -Werror)
 # warnings never break our -Werror build.
 # ---------------------------------------------------------------------------
 set(MPTP_ROS_COMPONENTS
-  roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
   tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_generation)
 find_package(catkin REQUIRED COMPONENTS ${MPTP_ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
@@ -55,7 +55,7 @@ endif()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mptp_core mptp_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
                  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_runtime
 )
 
@@ -83,7 +83,9 @@ target_include_directories(mptp_core SYSTEM PUBLIC ${MPTP_CORE_THIRD_PARTY_INCLU
 target_link_libraries(mptp_core PUBLIC
   ${OMPL_LIBRARIES} ${BULLET_LIBRARIES} ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils yaml-cpp
   Threads::Threads)
-target_compile_definitions(mptp_core PUBLIC MPTP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# No source path is compiled into the core, the nodes or the tools: they find
+# the package's files through common/resource_path.h. Tests name their
+# fixtures in the source tree (MPTP_SOURCE_DIR, tests only).
 
 # The boundary check (DESIGN.md §2): fail configuration if mptp_core was given
 # any catkin include directory or library, or if a core source includes ROS.
@@ -155,7 +157,28 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
     target_link_libraries(${name} mptp_core gtest_main)
+    target_compile_definitions(${name} PRIVATE MPTP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   endforeach()
+
+  # test/ros_unit/<name>_test.cpp: gtests of the ROS layer that need no master
+  # (message conversions).
+  file(GLOB MPTP_ROS_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros_unit/*_test.cpp)
+  foreach(src ${MPTP_ROS_UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${name} ${src} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
+    target_link_libraries(${name} mptp_ros gtest_main)
+  endforeach()
+
+  # The package as installed: package.xml against scripts/setup.sh, and the
+  # install space (cmake --build build --target install first, as
+  # scripts/test.sh does) running a tool and a launch file on its own.
+  add_test(NAME package_xml_dependencies
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/install/check_package_xml.py ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME install_space
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/install/run_from_install_space.sh ${CMAKE_INSTALL_PREFIX}
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(install_space PROPERTIES TIMEOUT 300)
 
   file(GLOB MPTP_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
   foreach(launch ${MPTP_ROS_TESTS})
@@ -165,6 +188,7 @@ if(CATKIN_ENABLE_TESTING)
       add_rostest_gtest(${name}_test ${launch} ${node_src})
       target_compile_options(${name}_test PRIVATE ${MPTP_WARNINGS})
       target_link_libraries(${name}_test mptp_ros)
+      target_compile_definitions(${name}_test PRIVATE MPTP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     else()
       add_rostest(${launch})
     endif()

@@ -14,6 +14,7 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
@@ -26,7 +27,17 @@
   <depend>actionlib_msgs</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>urdf</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>rosout</exec_depend>
+  <exec_depend>rosservice</exec_depend>
+  <exec_depend>rostopic</exec_depend>
+  <exec_depend>rosnode</exec_depend>
+  <exec_depend>rosparam</exec_depend>
+  <exec_depend>rosmsg</exec_depend>
 
   <depend>eigen</depend>
   <depend>ompl</depend>
@@ -34,8 +45,9 @@
   <depend>apriltag</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
-  <depend>urdfdom</depend>
+  <exec_depend>urdfdom</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

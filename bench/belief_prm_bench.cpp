@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
+#include "mptp/common/resource_path.h"
 #include "mptp/motion/belief_prm.h"
 
 using mptp::motion::BeliefPrm;
@@ -21,14 +23,6 @@ using mptp::motion::MotionAnswer;
 using mptp::motion::MotionContext;
 
 namespace {
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(item);
-  return out;
-}
 
 std::string landmarksSeen(const BeliefPrm& prm, const MotionAnswer& a) {
   std::string out;
@@ -47,30 +41,27 @@ double minY(const MotionAnswer& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string root = MPTP_SOURCE_DIR;
+  const std::string root = mptp::packageDirectory();
   std::string world = root + "/config/worlds/office.yaml";
   std::string belief_yaml = root + "/config/belief.yaml";
   int seeds = 3;
   std::vector<std::string> densities{"1", "1.5", "2"}, modes{"mptp", "petlon"};
   std::map<std::string, std::string> sets;
   bool paths = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << a << " needs a value\n";
-        std::exit(3);
-      }
-      return argv[++i];
-    };
-    if (a == "--seeds") seeds = std::atoi(next().c_str());
-    else if (a == "--densities") densities = split(next());
-    else if (a == "--modes") modes = split(next());
-    else if (a == "--world") world = next();
-    else if (a == "--belief") belief_yaml = next();
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    std::string v;
+    mptp::Status s;
+    if (a == "--seeds") s = mptp::assign(args.integer(1), &seeds);
+    else if (a == "--densities") { s = mptp::assign(args.value(), &v); densities = mptp::splitList(v); }
+    else if (a == "--modes") { s = mptp::assign(args.value(), &v); modes = mptp::splitList(v); }
+    else if (a == "--world") s = mptp::assign(args.value(), &world);
+    else if (a == "--belief") s = mptp::assign(args.value(), &belief_yaml);
     else if (a == "--paths") paths = true;
     else if (a == "--set") {
-      const std::string kv = next();
+      s = mptp::assign(args.value(), &v);
+      const std::string kv = v;
       const auto eq = kv.find('=');
       if (eq == std::string::npos) {
         std::cerr << "--set expects KEY=VALUE\n";
@@ -80,6 +71,10 @@ int main(int argc, char** argv) {
     } else {
       std::cerr << "usage: belief_prm_bench [--seeds N] [--densities a,b] [--modes m,n] [--world PATH] [--belief PATH] "
                    "[--set KEY=VALUE]... [--paths]\n";
+      return 3;
+    }
+    if (!s) {
+      std::cerr << "error: " << s.message() << "\n";
       return 3;
     }
   }

@@ -22,10 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/params.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/random.h"
+#include "mptp/common/resource_path.h"
 #include "mptp/sim/apriltag_camera.h"
 
 using namespace mptp;
@@ -51,7 +52,7 @@ struct Stats {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string src = MPTP_SOURCE_DIR;
+  const std::string src = mptp::packageDirectory();
   std::string camera_yaml = src + "/config/camera.yaml";
   std::string belief_yaml = src + "/config/belief.yaml";
   std::string csv_path;
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
   }
   const belief::SensingLimits limits = camera->limitsFor(tag_size);
   const belief::ObservationNoise& q = belief->observation;
-  belief::Random rng(seed);
+  mptp::Random rng(seed);
 
   std::printf("# camera_bench seed=%llu trials=%d tag_size=%.3f m fx=%.1f %dx%d noise_sigma=%.1f "
               "blur_sigma=%.2f supersampling=%d quad_decimate=%.1f %s\n",
@@ -108,10 +109,10 @@ int main(int argc, char** argv) {
               gated ? "gated" : "ungated");
   std::printf("# derived limits for this tag: range_max=%.3f m (x cos(psi)), fov=%.2f deg, "
               "max_viewing_angle=%.1f deg\n",
-              limits.range_max, belief::radToDeg(limits.fov),
-              belief::radToDeg(limits.max_viewing_angle));
+              limits.range_max, mptp::radToDeg(limits.fov),
+              mptp::radToDeg(limits.max_viewing_angle));
   std::printf("# belief.yaml Q: sigma_r = %.3f + %.3f r [m], sigma_phi = %.4f rad (%.2f deg)\n",
-              q.sigma_r0, q.k_r, q.sigma_phi, belief::radToDeg(q.sigma_phi));
+              q.sigma_r0, q.k_r, q.sigma_phi, mptp::radToDeg(q.sigma_phi));
 
   std::FILE* csv = nullptr;
   if (!csv_path.empty()) csv = std::fopen(csv_path.c_str(), "w");
@@ -133,11 +134,11 @@ int main(int argc, char** argv) {
     for (double angle_deg : {0.0, 15.0, 30.0, 45.0, 60.0}) {
       Stats range_err, bearing_err;
       int detected = 0;
-      const double psi_abs = belief::degToRad(angle_deg);
+      const double psi_abs = mptp::degToRad(angle_deg);
       // The limits' verdict for this cell (at zero bearing).
       const bool limits_ok = limits.canDetect(r, 0.0, psi_abs);
       const double max_phi =
-          std::max(0.0, fov_margin - std::atan2(0.5 * tag_size, r) - belief::degToRad(2.0));
+          std::max(0.0, fov_margin - std::atan2(0.5 * tag_size, r) - mptp::degToRad(2.0));
       for (int t = 0; t < trials; ++t) {
         const double phi = rng.uniform(-max_phi, max_phi);
         const double psi = (rng.uniform() < 0.5 ? -1.0 : 1.0) * psi_abs;
@@ -146,7 +147,7 @@ int main(int argc, char** argv) {
         lm.x = r * std::cos(phi);
         lm.y = r * std::sin(phi);
         lm.z = config->mount.z;
-        lm.yaw = belief::wrapAngle(phi + belief::kPi + psi);
+        lm.yaw = mptp::wrapAngle(phi + mptp::kPi + psi);
         lm.tag_id = static_cast<int>(rng.uniform(0.0, 587.0));
         lm.tag_size = tag_size;
         const auto t0 = std::chrono::steady_clock::now();
@@ -158,7 +159,7 @@ int main(int argc, char** argv) {
           if (d.tag_id != lm.tag_id) continue;  // a false positive would show as a low rate
           ++detected;
           range_err.add(d.range - r);
-          bearing_err.add(belief::radToDeg(belief::wrapAngle(d.bearing - phi)));
+          bearing_err.add(mptp::radToDeg(mptp::wrapAngle(d.bearing - phi)));
           break;
         }
       }
@@ -182,7 +183,7 @@ int main(int argc, char** argv) {
                     "%llu,%.3f,%.1f,%.0f,%d,%d,%.3f,%.4f,%.4f,%.3f,%.3f,%.4f,%.2f,%.1f\n", seed,
                     tag_size, r, angle_deg, limits_ok ? 1 : 0, trials, rate, range_err.mean(),
                     range_err.std(), bearing_err.mean(), bearing_err.std(), q.sigmaRange(r),
-                    belief::radToDeg(q.sigma_phi), edge);
+                    mptp::radToDeg(q.sigma_phi), edge);
       std::printf("%s", line);
       if (csv) std::fprintf(csv, "%s", line);
     }
@@ -208,7 +209,7 @@ int main(int argc, char** argv) {
   std::printf("# bearing error inside the limits: mean %.3f deg, std %.3f deg, RMS %.3f deg "
               "(belief.yaml sigma_phi %.2f deg)\n",
               bearing_all.mean(), bearing_all.std(), bearing_all.rms(),
-              belief::radToDeg(q.sigma_phi));
+              mptp::radToDeg(q.sigma_phi));
   std::printf("# detection rate inside the limits: %d/%d = %.3f over %d cells\n", limit_detected,
               limit_trials, limit_trials ? static_cast<double>(limit_detected) / limit_trials : 0.0,
               limit_cells);

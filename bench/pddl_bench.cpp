@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "mptp/common/resource_path.h"
 #include "mptp/pddl/grounding.h"
 #include "mptp/pddl/parser.h"
 #include "mptp/task/table_attachment.h"
@@ -37,7 +38,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int repeat = 21;
   if (argc == 3 && std::string(argv[1]) == "--repeat") repeat = std::max(1, std::atoi(argv[2]));
-  const std::string root = MPTP_SOURCE_DIR;
+  const std::string root = mptp::packageDirectory();
   mptp::task::TableAttachment table;
   mptp::pddl::GroundingOptions opt;
   opt.indirect_functions = table.indirectFunctions();

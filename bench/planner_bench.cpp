@@ -3,8 +3,6 @@
 // cubicles: time to the first plan (anytime mode), time to the optimal plan
 // and to the proof, expansions per second, and expansions with LM-cut against
 // h = 0. Then how close to a -t bound the planner exits. Medians over N runs.
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,10 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "mptp/pddl/grounding.h"
-#include "mptp/pddl/parser.h"
-#include "mptp/task/table_attachment.h"
-#include "mptp/task/temporal_planner.h"
+#include "mptp/common/resource_path.h"
+#include "mptp/task/plan_request.h"
 
 using namespace mptp;
 
@@ -35,15 +31,22 @@ int main(int argc, char** argv) {
     if (a == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
     else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
   }
-  const std::string root = MPTP_SOURCE_DIR;
-  auto domain = pddl::loadDomain(root + "/pddl/office/domain.pddl");
-  if (!domain) {
-    std::fprintf(stderr, "%s\n", domain.status().message().c_str());
+  const std::string root = mptp::packageDirectory();
+  task::PlanningSetup setup;
+  setup.domain_file = root + "/pddl/office/domain.pddl";
+  setup.attachment = {"table", root + "/pddl/office/tables/office.yaml", {}};
+  auto made = task::PlanningFacade::create(setup);
+  if (!made) {
+    std::fprintf(stderr, "%s\n", made.status().toString().c_str());
     return 3;
   }
-  task::TableAttachment table;
-  const std::string tpath = root + "/pddl/office/tables/office.yaml";
-  if (!table.configure(YAML::LoadFile(tpath), tpath)) return 3;
+  task::PlanningFacade& facade = **made;
+  auto plan = [&](int c, const task::PlannerOptions& o) {
+    task::PlanRequest req;
+    req.problem_path = root + "/pddl/office/problems/office_c" + std::to_string(c) + ".pddl";
+    req.search = o;
+    return facade.plan(req);
+  };
   std::ofstream out(csv);
   out << "c,mode,heuristic,first_plan_s,optimal_s,total_s,cost,expanded,expansions_per_s\n";
   std::printf("office domain, table attachment, median of %d runs\n", reps);
@@ -51,16 +54,6 @@ int main(int argc, char** argv) {
               "proof [s]", "cost", "expanded", "expanded/s");
   std::printf("----+------------------------+------------+------------+------------+-----------+-----------+-------------\n");
   for (int c : {2, 4, 6, 9}) {
-    auto problem = pddl::loadProblem(root + "/pddl/office/problems/office_c" + std::to_string(c) + ".pddl", *domain);
-    if (!problem) {
-      std::fprintf(stderr, "%s\n", problem.status().message().c_str());
-      return 3;
-    }
-    pddl::GroundingOptions g;
-    g.indirect_functions = table.indirectFunctions();
-    g.trigger_functions = table.triggerFunctions();
-    auto gt = pddl::ground(*domain, *problem, g);
-    if (!gt) return 3;
     struct Config {
       const char* name;
       task::SearchMode mode;
@@ -76,8 +69,11 @@ int main(int argc, char** argv) {
         task::PlannerOptions o;
         o.mode = cfg.mode;
         o.heuristic = cfg.h;
-        task::TemporalPlanner planner(*gt, &table, o);
-        const auto res = planner.solve();
+        const auto res = plan(c, o);
+        if (res.status == task::PlanStatus::kInputError) {
+          std::fprintf(stderr, "%s\n", res.message.c_str());
+          return 3;
+        }
         first.push_back(res.stats.first_plan_seconds);
         optimal.push_back(res.improvements.empty() ? -1 : res.improvements.back().first);
         total.push_back(res.stats.total_seconds);
@@ -95,19 +91,13 @@ int main(int argc, char** argv) {
   // Time bound: anytime search with h = 0 on c = 9 so it cannot finish early.
   std::printf("\n-t bound (anytime, h=0 bound, office c=9): wall-clock exit time\n");
   std::printf("%10s | %10s | %10s | %s\n", "bound [s]", "exit [s]", "over [ms]", "status");
-  auto problem = pddl::loadProblem(root + "/pddl/office/problems/office_c9.pddl", *domain);
-  pddl::GroundingOptions g;
-  g.indirect_functions = table.indirectFunctions();
-  g.trigger_functions = table.triggerFunctions();
-  auto gt = pddl::ground(*domain, *problem, g);
   for (double bound : {0.02, 0.05, 0.1, 0.2}) {
     task::PlannerOptions o;
     o.mode = task::SearchMode::kAnytime;
     o.heuristic = task::HeuristicKind::kBlind;
     o.time_limit = bound;
     const auto t0 = std::chrono::steady_clock::now();
-    task::TemporalPlanner planner(*gt, &table, o);
-    const auto res = planner.solve();
+    const auto res = plan(9, o);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%10.3f | %10.4f | %10.2f | %s\n", bound, t, (t - bound) * 1000.0, task::planStatusName(res.status));
   }

@@ -23,27 +23,19 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
+#include "mptp/common/resource_path.h"
 #include "mptp/motion/belief_prm_attachment.h"
-#include "mptp/pddl/grounding.h"
-#include "mptp/pddl/parser.h"
-#include "mptp/task/attachment_config.h"
-#include "mptp/task/temporal_planner.h"
+#include "mptp/task/plan_request.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(item);
-  return out;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
@@ -77,20 +69,30 @@ PaperCell paper(const std::string& mode, const std::string& d, int c) {
   return it->second[static_cast<size_t>(k)];
 }
 
-/// Grounds `problem` for `attachment` and plans it (A*, optimal) within
-/// `time_limit` [s]; an input error if grounding fails.
-mptp::Result<mptp::task::PlanResult> planWith(const mptp::pddl::Domain& domain, const mptp::pddl::Problem& problem,
-                                              mptp::task::SemanticAttachment* attachment, double time_limit) {
-  mptp::pddl::GroundingOptions gopt;
-  gopt.indirect_functions = attachment->indirectFunctions();
-  gopt.trigger_functions = attachment->triggerFunctions();
-  auto task = mptp::pddl::ground(domain, problem, gopt);
-  if (!task) return task.status();
-  mptp::task::PlannerOptions options;
-  options.time_limit = time_limit;
-  options.initial_context = attachment->initialContext();
-  mptp::task::TemporalPlanner planner(*task, attachment, options);
-  return planner.solve();
+/// A planning facade on the office domain with the belief_prm attachment.
+std::unique_ptr<mptp::task::PlanningFacade> officeFacade(const std::string& root, const std::string& world) {
+  mptp::task::PlanningSetup setup;
+  setup.domain_file = root + "/pddl/office/domain.pddl";
+  setup.attachment = {"belief_prm", root + "/config/belief_prm.yaml", {"world_file=" + world}};
+  auto f = mptp::task::PlanningFacade::create(setup);
+  if (!f) {
+    std::cerr << f.status().toString() << "\n";
+    std::exit(3);
+  }
+  return std::move(f).value();
+}
+
+/// Plans `problem` (A*, optimal) within `time_limit` [s] with the facade's
+/// attachment for (mode, seed, d).
+mptp::task::PlanResult planWith(mptp::task::PlanningFacade& facade, const std::string& problem,
+                                const std::string& mode, int seed, double d, double time_limit) {
+  mptp::task::PlanRequest req;
+  req.problem_path = problem;
+  req.cost_mode = mode;
+  req.seed = seed;
+  req.density = d;
+  req.search.time_limit = time_limit;
+  return facade.plan(req);
 }
 
 struct Run {
@@ -105,31 +107,31 @@ struct Run {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string root = MPTP_SOURCE_DIR;
+  const std::string root = mptp::packageDirectory();
   int seeds = 25;
   std::vector<std::string> cs{"2", "4", "6"}, ds{"1", "1.5", "2"}, modes{"mptp", "petlon"};
   double time_limit = 60;
   std::string out_path = root + "/bench/out/table1.csv";
   std::string world = "config/worlds/office.yaml";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << a << " needs a value\n";
-        std::exit(3);
-      }
-      return argv[++i];
-    };
-    if (a == "--seeds") seeds = std::atoi(next().c_str());
-    else if (a == "--c") cs = split(next());
-    else if (a == "--d") ds = split(next());
-    else if (a == "--modes") modes = split(next());
-    else if (a == "--time-limit") time_limit = std::atof(next().c_str());
-    else if (a == "--out") out_path = next();
-    else if (a == "--world") world = next();
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    std::string v;
+    mptp::Status s;
+    if (a == "--seeds") s = mptp::assign(args.integer(1), &seeds);
+    else if (a == "--c") { s = mptp::assign(args.value(), &v); cs = mptp::splitList(v); }
+    else if (a == "--d") { s = mptp::assign(args.value(), &v); ds = mptp::splitList(v); }
+    else if (a == "--modes") { s = mptp::assign(args.value(), &v); modes = mptp::splitList(v); }
+    else if (a == "--time-limit") s = mptp::assign(args.number(0.0), &time_limit);
+    else if (a == "--out") s = mptp::assign(args.value(), &out_path);
+    else if (a == "--world") s = mptp::assign(args.value(), &world);
     else {
       std::cerr << "usage: table1_bench [--seeds N] [--c 2,4,6] [--d 1,1.5,2] [--modes mptp,petlon] "
                    "[--time-limit S] [--out PATH] [--world PATH]\n";
+      return 3;
+    }
+    if (!s) {
+      std::cerr << "error: " << s.message() << "\n";
       return 3;
     }
   }
@@ -142,20 +144,12 @@ int main(int argc, char** argv) {
   csv << "mode,d,c,seed,status,plan,timeout,create_s,plan_s,total_s,cost,nodes,edges,ekf_steps,attachment_calls,"
          "memo_hits,expanded,peak_rss_mb\n";
 
-  auto domain = mptp::pddl::loadDomain(root + "/pddl/office/domain.pddl");
-  if (!domain) {
-    std::cerr << domain.status().toString() << "\n";
-    return 3;
-  }
-
   // Warm-up, untimed: the process's one-time costs (shared libraries' lazy
   // binding, first page faults of the allocator's arenas, the map image's
   // first read) would otherwise land on whichever cell runs first.
   {
-    auto warm = mptp::task::makeAttachment("belief_prm", root + "/config/belief_prm.yaml",
-                                           {"world_file=" + world, "density=1", "cost_mode=mptp"});
-    auto problem = mptp::pddl::loadProblem(root + "/pddl/office/problems/office_c2.pddl", *domain);
-    if (warm && problem) (void)planWith(*domain, *problem, warm->get(), 0.0);
+    auto warm = officeFacade(root, world);
+    (void)planWith(*warm, root + "/pddl/office/problems/office_c2.pddl", "mptp", -1, 1.0, 0.0);
   }
 
   std::printf("Table 1 on world %s, %d seed(s), time limit %.0f s per run (times: medians in s; "
@@ -168,31 +162,22 @@ int main(int argc, char** argv) {
   for (const auto& mode : modes) {
     for (const auto& d : ds) {
       for (const auto& c : cs) {
-        auto problem = mptp::pddl::loadProblem(root + "/pddl/office/problems/office_c" + c + ".pddl", *domain);
-        if (!problem) {
-          std::cerr << problem.status().toString() << "\n";
-          return 3;
-        }
+        const std::string problem_path = root + "/pddl/office/problems/office_c" + c + ".pddl";
         std::vector<Run> runs;
         for (int seed = 1; seed <= seeds; ++seed) {
           Run r;
-          const std::vector<std::string> sets{"world_file=" + world, "density=" + d, "seed=" + std::to_string(seed),
-                                              "observation_seed=" + std::to_string(seed), "cost_mode=" + mode};
+          // A facade of its own per run: its time includes building the roadmap.
+          auto facade = officeFacade(root, world);
           const auto t0 = Clock::now();
-          auto made = mptp::task::makeAttachment("belief_prm", root + "/config/belief_prm.yaml", sets);
+          auto made = facade->attachment(mode, seed, std::atof(d.c_str()));
           r.create_s = std::chrono::duration<double>(Clock::now() - t0).count();
           if (!made) {
             std::cerr << made.status().toString() << "\n";
             return 3;
           }
-          auto attachment = std::move(made).value();
+          mptp::task::SemanticAttachment* attachment = *made;
           const auto t1 = Clock::now();
-          auto planned = planWith(*domain, *problem, attachment.get(), time_limit);
-          if (!planned) {
-            std::cerr << planned.status().toString() << "\n";
-            return 3;
-          }
-          const mptp::task::PlanResult& res = *planned;
+          const mptp::task::PlanResult res = planWith(*facade, problem_path, mode, seed, std::atof(d.c_str()), time_limit);
           r.plan_s = std::chrono::duration<double>(Clock::now() - t1).count();
           r.ok = res.status != mptp::task::PlanStatus::kInputError;
           r.plan = res.hasPlan();
@@ -202,7 +187,7 @@ int main(int argc, char** argv) {
           if (r.plan) r.cost = res.cost;
           r.calls = res.stats.attachment_calls;
           r.expanded = res.stats.expanded;
-          if (auto* bp = dynamic_cast<mptp::motion::BeliefPrmAttachment*>(attachment.get())) {
+          if (auto* bp = dynamic_cast<mptp::motion::BeliefPrmAttachment*>(attachment)) {
             const auto& m = bp->module();
             r.nodes = static_cast<long>(m.roadmap().nodes().size());
             r.edges = static_cast<long>(m.roadmap().edgeCount());

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian 12 packages mptp needs (idempotent: skips what is
-# installed), then builds the package into build/ at the repository root.
+# installed), then builds the package: the build tree in build/, the devel
+# space in devel/ (beside build/, not under it, so that rosrun finds the
+# executables), the install space (cmake --build build --target install) in
+# build/install/.
 # Usage: scripts/setup.sh [--no-build] [--with-rviz]
 set -euo pipefail
 # A pyenv python3 ahead of /usr/bin breaks catkin (SETUP-NOTES pitfall 1).
@@ -18,8 +21,8 @@ PKGS=(
   python3-tf2-msgs python3-tf2-ros
   libactionlib-dev libactionlib-msgs-dev ros-actionlib-msgs python3-actionlib python3-actionlib-msgs
   ros-robot-state-publisher
-  libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev liburdf-dev liburdfdom-dev
-  libeigen3-dev libompl-dev libbullet-dev libapriltag-dev libopencv-dev libgtest-dev libyaml-cpp-dev
+  libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev liburdf-dev liburdfdom-dev libroslib-dev
+  libeigen3-dev libompl-dev libbullet-dev libapriltag-dev libopencv-dev libgtest-dev libyaml-cpp-dev python3-yaml
 )
 BUILD=1
 for a in "$@"; do
@@ -47,6 +50,7 @@ fi
 if ! getent hosts "$(hostname)" >/dev/null 2>&1; then export ROS_HOSTNAME=localhost; fi
 
 if ((BUILD)); then
-  cmake -S "$REPO" -B "$REPO/build" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 >/dev/null
+  cmake -S "$REPO" -B "$REPO/build" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+    -DCATKIN_DEVEL_PREFIX="$REPO/devel" -DCMAKE_INSTALL_PREFIX="$REPO/build/install" >/dev/null
   cmake --build "$REPO/build" -j2
 fi

@@ -5,6 +5,8 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 "$MPTP_REPO/scripts/setup.sh"
 cmake --build "$MPTP_REPO/build" -j2 --target tests
+# The install space, for the test that runs from it (test/install/).
+cmake --build "$MPTP_REPO/build" --target install >/dev/null
 mptp_source_devel
 cd "$MPTP_REPO/build"
 status=0

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace belief {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace belief {

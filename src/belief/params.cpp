@@ -10,7 +10,7 @@
 #include <sstream>
 #include <utility>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace belief {

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/observation_model.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace belief {

@@ -9,17 +9,17 @@
 #include <fstream>
 #include <utility>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/observation_model.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/random.h"
+#include "mptp/common/stable_hash.h"
 #include "mptp/motion/belief_propagation.h"
-#include "mptp/motion/stable_hash.h"
 
 namespace mptp {
 namespace execution {
 
-using belief::wrapAngle;
+using mptp::wrapAngle;
 
 const char* noiseCorrelationName(NoiseCorrelation c) {
   return c == NoiseCorrelation::kPerEdge ? "per_edge" : "per_increment";
@@ -41,7 +41,7 @@ Status validateMonteCarloOptions(const MonteCarloOptions& o) {
 }
 
 std::uint64_t runSeed(std::uint64_t seed, int run) {
-  return motion::splitmix64(motion::splitmix64(seed) ^ (0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(run) + 1)));
+  return mptp::splitmix64(mptp::splitmix64(seed) ^ (0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(run) + 1)));
 }
 
 bool isNavigationAction(const std::string& a) {
@@ -92,6 +92,27 @@ Result<PlanFile> loadPlanJson(const std::string& path) {
     return Status::inputError(path + ": malformed step: " + e.what());
   }
   return plan;
+}
+
+PlanFile planFileFromResult(const task::PlanResult& result) {
+  PlanFile pf;
+  pf.status = task::planStatusName(result.status);
+  pf.cost = result.cost;
+  for (const auto& s : result.steps) {
+    PlanLeg leg;
+    leg.action = s.action;
+    leg.args = s.args;
+    leg.target = navigationTarget(s.action, s.args);
+    leg.cost = s.cost;
+    for (const auto& w : s.motion_plan) {
+      leg.waypoints.emplace_back(w.x, w.y, w.theta);
+      Eigen::Matrix3d c;
+      for (int k = 0; k < 9; ++k) c(k / 3, k % 3) = w.covariance[static_cast<size_t>(k)];
+      leg.covariances.push_back(c);
+    }
+    pf.steps.push_back(std::move(leg));
+  }
+  return pf;
 }
 
 ExecutionScenario scenarioFromPlan(const PlanFile& plan, const world::World& world, const std::string& name) {
@@ -147,7 +168,7 @@ bool MonteCarlo::collides(const Eigen::Vector2d& p, const std::set<std::string>&
 namespace {
 
 /// A sample of N(0, cov) (cov positive semidefinite).
-Eigen::Vector3d sampleGaussian(const Eigen::Matrix3d& cov, belief::Random& rng) {
+Eigen::Vector3d sampleGaussian(const Eigen::Matrix3d& cov, mptp::Random& rng) {
   const Eigen::Vector3d n(rng.normal(), rng.normal(), rng.normal());
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(belief::symmetrise(cov));
   const Eigen::Vector3d sd = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
@@ -163,7 +184,7 @@ Result<RunResult> MonteCarlo::run(const ExecutionScenario& sc, int run_index) co
   RunResult r;
   r.run = run_index;
   r.seed = runSeed(o.seed, run_index);
-  belief::Random rng(r.seed);
+  mptp::Random rng(r.seed);
 
   const belief::MotionModel mm(params_.motion);
   const belief::ObservationModel om(params_.observation);

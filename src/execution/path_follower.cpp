@@ -9,12 +9,12 @@
 #include <map>
 #include <sstream>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace execution {
 
-using belief::wrapAngle;
+using mptp::wrapAngle;
 
 const char* followStatusName(FollowStatus s) {
   switch (s) {
@@ -141,6 +141,7 @@ Status PathFollower::setPath(const std::vector<Eigen::Vector3d>& waypoints,
   avoid_side_ = 0;
   clear_since_ = now;
   blocker_.clear();
+  obstacle_ahead_ = false;
   held_since_ = -1.0;
   resetProgress(now);
   return Status::ok();
@@ -227,12 +228,12 @@ double PathFollower::avoidance(const std::vector<Eigen::Vector2d>& pts, double g
     avoid_side_ = lateral_sum > 0.0 ? -1 : 1;
   }
   const double needed = blocker + depth;
-  const double max_angle = manoeuvre ? 0.5 * belief::kPi : o.avoid_max_angle;
+  const double max_angle = manoeuvre ? 0.5 * mptp::kPi : o.avoid_max_angle;
   const int steps = static_cast<int>(std::floor(max_angle / o.avoid_angle_step + 1e-9));
   for (int side : {avoid_side_, -avoid_side_}) {
     for (int k = 1; k <= steps; ++k) {
       const double phi = goal_error + side * k * o.avoid_angle_step;
-      if (std::abs(phi) > 0.5 * belief::kPi + 1e-9) break;
+      if (std::abs(phi) > 0.5 * mptp::kPi + 1e-9) break;
       if (gap(phi, needed) >= needed && wall_gap(phi, o.avoid_influence) >= o.avoid_influence) {
         avoid_side_ = side;
         return phi;
@@ -354,7 +355,7 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
         for (int k = 1; k <= steps && !found; ++k) {
           for (int side : {1, -1}) {
             const double phi = err + side * k * o.avoid_angle_step;
-            if (std::abs(phi) > 0.5 * belief::kPi) continue;
+            if (std::abs(phi) > 0.5 * mptp::kPi) continue;
             if (wallGap(*static_points, phi, depth) >= depth &&
                 (!obstacles || wallGap(*obstacles, phi, depth) >= depth)) {
               err = phi;
@@ -368,6 +369,7 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
     }
     // What holds the robot back, for the blocked message.
     blocker_.clear();
+    obstacle_ahead_ = false;
     auto nearest = [](const std::vector<Eigen::Vector2d>& pts) {
       Eigen::Vector2d best(std::numeric_limits<double>::infinity(), 0.0);
       for (const auto& p : pts)
@@ -380,6 +382,7 @@ FollowCommand PathFollower::update(const Eigen::Vector3d& est, double now,
     if (obstacles && obstacle_factor < 1.0 && !obstacles->empty()) {
       const Eigen::Vector2d p = nearest(*obstacles);
       why << "; obstacle ahead (nearest point " << p.x() << ", " << p.y() << " in the robot frame)";
+      obstacle_ahead_ = true;
     }
     if (static_points && factor < obstacle_factor && !static_points->empty()) {
       const Eigen::Vector2d p = nearest(*static_points);

@@ -73,9 +73,23 @@ void PlanExecutor::finishStep(const std::string& how) {
   ++index_;
 }
 
-ExecutorTick PlanExecutor::fail(const std::string& why) {
+const char* failureKindName(FailureKind kind) {
+  switch (kind) {
+    case FailureKind::kNone: return "none";
+    case FailureKind::kCollision: return "collision";
+    case FailureKind::kTimeOut: return "time-out";
+    case FailureKind::kUncertainty: return "uncertainty";
+    case FailureKind::kPathBlocked: return "path blocked";
+    case FailureKind::kAborted: return "aborted";
+  }
+  return "?";
+}
+
+ExecutorTick PlanExecutor::fail(FailureKind kind, const std::string& why) {
+  last_failure_obstacle_ = kind == FailureKind::kPathBlocked && follower_.obstacleAhead();
   follower_.cancel();
   last_failure_ = why;
+  last_failure_kind_ = kind;
   record("failure: " + why);
   ExecutorTick t;
   t.event = why;
@@ -91,7 +105,7 @@ ExecutorTick PlanExecutor::abortStep(const std::string& why) {
     t.status = ExecutorTick::Status::kDone;
     return t;
   }
-  return fail(why + " during " + steps_[index_].toString());
+  return fail(FailureKind::kAborted, why + " during " + steps_[index_].toString());
 }
 
 void PlanExecutor::noteReplan(const std::string& why) {
@@ -118,9 +132,9 @@ ExecutorTick PlanExecutor::tick(const Eigen::Vector3d& estimate, double trace, d
   }
   if (collided) {
     ++collisions_;
-    return fail("collision during " + steps_[index_].toString());
+    return fail(FailureKind::kCollision, "collision during " + steps_[index_].toString());
   }
-  if (now > step_deadline_) return fail("time-out of " + steps_[index_].toString());
+  if (now > step_deadline_) return fail(FailureKind::kTimeOut, "time-out of " + steps_[index_].toString());
   const ExecutionStep& s = steps_[index_];
   if (waiting_) {
     if (now >= wait_until_) {
@@ -147,7 +161,7 @@ ExecutorTick PlanExecutor::tick(const Eigen::Vector3d& estimate, double trace, d
     if (now - eta_since_ >= opt_.eta_grace) {
       std::ostringstream os;
       os << "uncertainty above eta: trace " << trace << " > " << limit << " during " << s.toString();
-      return fail(os.str());
+      return fail(FailureKind::kUncertainty, os.str());
     }
   } else {
     eta_since_ = -1.0;
@@ -155,7 +169,8 @@ ExecutorTick PlanExecutor::tick(const Eigen::Vector3d& estimate, double trace, d
   const FollowCommand c = follower_.update(estimate, now, obstacles, static_points);
   t.v = c.v;
   t.w = c.w;
-  if (c.status == FollowStatus::kBlocked) return fail("path blocked during " + s.toString() + ": " + follower_.statusMessage());
+  if (c.status == FollowStatus::kBlocked)
+    return fail(FailureKind::kPathBlocked, "path blocked during " + s.toString() + ": " + follower_.statusMessage());
   if (c.status == FollowStatus::kReached) {
     finishStep("");
     t.event = "done " + s.toString();

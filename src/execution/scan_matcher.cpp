@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace execution {
@@ -150,7 +150,7 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   for (const Scored& c : scored) {
     if (c.score < near) continue;
     Eigen::Vector3d d = c.pose - mean;
-    d.z() = belief::wrapAngle(d.z());
+    d.z() = mptp::wrapAngle(d.z());
     set.push_back(d);
     sum += d;
     if (c.score == best) {
@@ -173,7 +173,7 @@ Result<ScanMatch> matchScan(const world::OccupancyMap& map, const std::vector<Ei
   c(1, 1) = std::max(c(1, 1) + o.xy_step * o.xy_step / 12.0, o.min_xy_sigma * o.min_xy_sigma);
   c(2, 2) = std::max(c(2, 2) + o.yaw_step * o.yaw_step / 12.0, o.min_yaw_sigma * o.min_yaw_sigma);
   m.covariance = c;
-  m.pose.z() = belief::wrapAngle(m.pose.z());
+  m.pose.z() = mptp::wrapAngle(m.pose.z());
   const double spread = std::sqrt(std::max(c(0, 0), c(1, 1)));
   m.accepted = best >= o.min_hit_fraction * m.points && best - m.hits_at_mean >= o.min_gain * m.points &&
                m.hits_at_mean <= o.max_mean_fraction * m.points &&

@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-#include "mptp/motion/stable_hash.h"
+#include "mptp/common/stable_hash.h"
 
 namespace mptp {
 namespace motion {
@@ -211,31 +211,33 @@ Result<MotionAnswer> BeliefPrm::gotoDoor(const MotionContext& ctx, const std::st
   return query(ctx, q);
 }
 
-Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuery& raw) {
-  Status ok = checkContext(ctx);
-  if (!ok) return ok;
-  const MotionQuery q = resolve(raw);
-  const CostMode mode = *q.mode;
-
+std::string BeliefPrm::memoKey(const MotionContext& ctx, const MotionQuery& q) const {
   KeyWriter key;
-  key.i64(static_cast<int>(q.kind)).str(q.target).i64(static_cast<int>(mode)).i64(static_cast<int>(*q.search));
+  key.i64(static_cast<int>(q.kind)).str(q.target).i64(static_cast<int>(*q.mode)).i64(static_cast<int>(*q.search));
   key.i64(*q.enforce_eta ? 1 : 0).i64(ctx.node).belief(ctx.belief).i64(static_cast<std::int64_t>(ctx.open_doors.size()));
   for (const auto& d : ctx.open_doors) key.str(d);
   key.i64(static_cast<std::int64_t>(ctx.blocked.size()));
   for (const auto& b : ctx.blocked) key.f64(b.x).f64(b.y).f64(b.radius);
-  if (options_.memoise) {
-    auto it = memo_.find(key.key());
-    if (it != memo_.end()) {
-      ++memo_hits_;
-      MotionAnswer a = it->second;
-      a.memo_hit = true;
-      return a;
-    }
-  }
-  ++memo_misses_;
+  return key.key();
+}
 
+std::uint64_t BeliefPrm::noiseSeed(const MotionContext& ctx, const MotionQuery& q) const {
+  const CostMode mode = *q.mode;
+  StableHasher h;
+  h.i64(static_cast<int>(q.kind)).i64(ctx.node).matrix(ctx.belief.mean).matrix(ctx.belief.cov).str(q.target);
+  h.i64(static_cast<int>(mode)).u64(ctx.open_doors.size());
+  for (const auto& d : ctx.open_doors) h.str(d);
+  if (!ctx.blocked.empty()) {  // only when present: unblocked queries keep their seeds
+    h.str(kBlockedEditPrefix).u64(ctx.blocked.size());
+    for (const auto& b : ctx.blocked) h.f64(b.x).f64(b.y).f64(b.radius);
+  }
+  h.u64(options_.observation_seed);
+  return h.value();
+}
+
+Result<std::vector<int>> BeliefPrm::reachableGoals(const MotionContext& ctx, const MotionQuery& q,
+                                                   const std::vector<KeepOut>& keep_out) const {
   auto goals = goalNodes(ctx, q);
-  const std::vector<KeepOut> keep_out = keepOut(ctx.blocked);
   if (goals && !keep_out.empty()) {
     // No goal inside a blocked area, not even the robot's own node: a door
     // whose front node is blocked cannot be opened, and a region is reached
@@ -274,77 +276,41 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
       }
     }
   }
-  if (!goals) {
-    if (goals.status().code() != StatusCode::kInfeasible) return goals.status();
-    MotionAnswer a;  // e.g. goto_door from the wrong side: an infeasible answer
-    a.query = q;
-    a.start = ctx;
-    a.eta = eta_;
-    a.reason = goals.status().message();
-    a.successor = ctx;
-    return a;
-  }
-  auto extra = extraEdges(ctx.open_doors);
-  if (!extra) return extra.status();
+  return goals;
+}
 
-  SearchProblem p;
-  p.start_node = ctx.node;
-  p.start_belief = ctx.belief;
-  p.goal_nodes = *goals;
-  p.extra_edges = *extra;
-  p.open_doors = ctx.open_doors;
-  p.keep_out = keep_out;
-  p.mode = mode;
-  p.weights = options_.weights;
-  p.eta = eta_;
-  p.enforce_eta = *q.enforce_eta;
-  p.max_labels = options_.max_labels;
-  p.dominance_epsilon = options_.dominance_epsilon;
-  p.max_greedy_steps = options_.max_greedy_steps;
-  StableHasher h;
-  h.i64(static_cast<int>(q.kind)).i64(ctx.node).matrix(ctx.belief.mean).matrix(ctx.belief.cov).str(q.target);
-  h.i64(static_cast<int>(mode)).u64(ctx.open_doors.size());
-  for (const auto& d : ctx.open_doors) h.str(d);
-  if (!ctx.blocked.empty()) {  // only when present: unblocked queries keep their seeds
-    h.str(kBlockedEditPrefix).u64(ctx.blocked.size());
-    for (const auto& b : ctx.blocked) h.f64(b.x).f64(b.y).f64(b.radius);
-  }
-  h.u64(options_.observation_seed);
-  p.noise_seed = h.value();
-
+SearchOutcome BeliefPrm::straightLine(const MotionContext& ctx, const std::vector<int>& goal_nodes) const {
   SearchOutcome o;
-  if (mode == CostMode::kEuclidean) {
-    // No motion planning: straight line to the nearest instantiation (ties: lowest id).
-    const auto& sp = roadmap_.node(ctx.node).pose;
-    int best = -1;
-    double bd = kInf;
-    for (int g : p.goal_nodes) {
-      const double d = planarDistance(sp, roadmap_.node(g).pose);
-      if (d < bd) {
-        bd = d;
-        best = g;
-      }
+  // No motion planning: straight line to the nearest instantiation (ties: lowest id).
+  const auto& sp = roadmap_.node(ctx.node).pose;
+  int best = -1;
+  double bd = kInf;
+  for (int g : goal_nodes) {
+    const double d = planarDistance(sp, roadmap_.node(g).pose);
+    if (d < bd) {
+      bd = d;
+      best = g;
     }
-    o.path.push_back({ctx.node, sp, ctx.belief});
-    if (best != ctx.node) {
-      belief::Belief carried = ctx.belief;  // not propagated: the mean moves, Σ is carried unchanged
-      carried.mean = roadmap_.node(best).pose;
-      o.path.push_back({best, roadmap_.node(best).pose, carried});
-    }
-    o.found = true;
-    o.cost = bd;
-    o.length = bd;
-    o.sum_trace = 0;
-    o.goal_node = best;
-    o.goal_trace = o.path.back().belief.cov.trace();
-    o.feasible = true;
-    o.reason = "ok (euclidean: no motion planning, eta not checked)";
-  } else if (*q.search == SearchAlgorithm::kGreedy) {
-    o = search_->greedy(p);
-  } else {
-    o = search_->bestFirst(p);
   }
+  o.path.push_back({ctx.node, sp, ctx.belief});
+  if (best != ctx.node) {
+    belief::Belief carried = ctx.belief;  // not propagated: the mean moves, Σ is carried unchanged
+    carried.mean = roadmap_.node(best).pose;
+    o.path.push_back({best, roadmap_.node(best).pose, carried});
+  }
+  o.found = true;
+  o.cost = bd;
+  o.length = bd;
+  o.sum_trace = 0;
+  o.goal_node = best;
+  o.goal_trace = o.path.back().belief.cov.trace();
+  o.feasible = true;
+  o.reason = "ok (euclidean: no motion planning, eta not checked)";
+  return o;
+}
 
+MotionAnswer BeliefPrm::assemble(const MotionContext& ctx, const MotionQuery& q, const SearchOutcome& o,
+                                 std::uint64_t noise_seed) {
   MotionAnswer a;
   a.query = q;
   a.start = ctx;
@@ -366,7 +332,7 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   a.labels_generated = o.labels_generated;
   a.label_limit_reached = o.limit_reached;
   a.doors_traversed = o.doors_traversed;
-  a.noise_seed = p.noise_seed;
+  a.noise_seed = noise_seed;
   a.successor = ctx;
   if (o.found) {
     a.successor.node = o.goal_node;
@@ -380,7 +346,60 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
       }
     }
   }
-  if (options_.memoise) memo_.emplace(key.key(), a);
+  return a;
+}
+
+Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuery& raw) {
+  Status ok = checkContext(ctx);
+  if (!ok) return ok;
+  const MotionQuery q = resolve(raw);
+  const std::string key = memoKey(ctx, q);
+  if (options_.memoise) {
+    auto it = memo_.find(key);
+    if (it != memo_.end()) {
+      ++memo_hits_;
+      MotionAnswer a = it->second;
+      a.memo_hit = true;
+      return a;
+    }
+  }
+  ++memo_misses_;
+  const std::vector<KeepOut> keep_out = keepOut(ctx.blocked);
+  auto goals = reachableGoals(ctx, q, keep_out);
+  if (!goals) {
+    if (goals.status().code() != StatusCode::kInfeasible) return goals.status();
+    MotionAnswer a;  // e.g. goto_door from the wrong side: an infeasible answer
+    a.query = q;
+    a.start = ctx;
+    a.eta = eta_;
+    a.reason = goals.status().message();
+    a.successor = ctx;
+    return a;
+  }
+  auto extra = extraEdges(ctx.open_doors);
+  if (!extra) return extra.status();
+
+  SearchProblem p;
+  p.start_node = ctx.node;
+  p.start_belief = ctx.belief;
+  p.goal_nodes = *goals;
+  p.extra_edges = *extra;
+  p.open_doors = ctx.open_doors;
+  p.keep_out = keep_out;
+  p.mode = *q.mode;
+  p.weights = options_.weights;
+  p.eta = eta_;
+  p.enforce_eta = *q.enforce_eta;
+  p.max_labels = options_.max_labels;
+  p.dominance_epsilon = options_.dominance_epsilon;
+  p.max_greedy_steps = options_.max_greedy_steps;
+  p.noise_seed = noiseSeed(ctx, q);
+  SearchOutcome o;
+  if (*q.mode == CostMode::kEuclidean) o = straightLine(ctx, p.goal_nodes);
+  else if (*q.search == SearchAlgorithm::kGreedy) o = search_->greedy(p);
+  else o = search_->bestFirst(p);
+  MotionAnswer a = assemble(ctx, q, o, p.noise_seed);
+  if (options_.memoise) memo_.emplace(key, a);
   return a;
 }
 

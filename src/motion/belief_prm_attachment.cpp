@@ -1,3 +1,4 @@
+#include "mptp/common/resource_path.h"
 #include "mptp/motion/belief_prm_attachment.h"
 
 #include <yaml-cpp/yaml.h>
@@ -7,15 +8,6 @@
 
 namespace mptp {
 namespace motion {
-
-namespace {
-
-std::string resolve(const std::string& p) {
-  if (p.empty() || p.front() == '/') return p;
-  return std::string(MPTP_SOURCE_DIR) + "/" + p;
-}
-
-}  // namespace
 
 Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::string& source) {
   source_ = source;
@@ -34,9 +26,9 @@ Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::strin
   }
   if (world_file.empty())
     return Status::inputError(source + ": key 'world_file': missing (required): the world the roadmap is built on");
-  auto world = world::World::load(resolve(world_file));
+  auto world = world::World::load(resolveResource(world_file));
   if (!world) return world.status();
-  auto params = belief::loadBeliefParams(resolve(belief_file));
+  auto params = belief::loadBeliefParams(resolveResource(belief_file));
   if (!params) return params.status();
   YAML::Emitter e;
   e << options;
@@ -124,7 +116,7 @@ Result<task::AttachmentAnswer> BeliefPrmAttachment::evaluate(const task::Attachm
   if (!tgt) return tgt.status();
   auto ctx = toMotion(in);
   if (!ctx) return ctx.status();
-  auto ans = tgt->second ? prm_->gotoDoor(*ctx, tgt->first) : prm_->gotoRegion(*ctx, tgt->first);
+  auto ans = tgt->second ? prm_->gotoDoor(*ctx, tgt->first, mode_) : prm_->gotoRegion(*ctx, tgt->first, mode_);
   if (!ans) return ans.status();
   task::AttachmentAnswer out;
   out.values["external"] = ans->cost;
@@ -162,17 +154,28 @@ std::map<std::string, double> BeliefPrmAttachment::lowerBound(const task::Attach
   if (tgt->second) {
     // goto_door (expanded ?r ?d): from the room to the door's front node on its side.
     if (w.findRegion(from) == nullptr) return lb;
-    v = prm_->lowerBoundToDoor(from, tgt->first);
+    v = prm_->lowerBoundToDoor(from, tgt->first, mode_);
   } else if (w.findRegion(from) != nullptr) {
-    v = prm_->lowerBound(from, tgt->first);
+    v = prm_->lowerBound(from, tgt->first, mode_);
   } else if (w.findDoor(from) != nullptr) {
     // (triggered ?d ?to): the move starts at a front node of the opened door.
-    v = prm_->lowerBoundFromDoor(from, tgt->first);
+    v = prm_->lowerBoundFromDoor(from, tgt->first, mode_);
   } else {
     return lb;
   }
   if (v && std::isfinite(*v)) lb["external"] = std::max(0.0, *v);
   return lb;
+}
+
+Result<std::unique_ptr<task::SemanticAttachment>> BeliefPrmAttachment::withCostMode(const std::string& mode) {
+  if (!prm_) return Status::internal("belief_prm: not configured");
+  auto m = parseCostMode(mode);
+  if (!m) return Status::inputError(source_ + ": cost mode: " + m.status().message());
+  auto a = std::make_unique<BeliefPrmAttachment>();
+  a->prm_ = prm_;
+  a->mode_ = *m;
+  a->source_ = source_;
+  return std::unique_ptr<task::SemanticAttachment>(std::move(a));
 }
 
 MPTP_REGISTER_ATTACHMENT(BeliefPrmAttachment, "belief_prm")

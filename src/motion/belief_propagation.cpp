@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "mptp/belief/angles.h"
-#include "mptp/motion/stable_hash.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/stable_hash.h"
 
 namespace mptp {
 namespace motion {
@@ -68,7 +68,7 @@ Eigen::Vector2d BeliefPropagator::simulateObservation(const Eigen::Vector3d& nod
                                 .value();
   const Eigen::Vector2d n = keyedStandardNormal2(key);
   z(0) += std::sqrt(q(0, 0)) * n(0);
-  z(1) = belief::wrapAngle(z(1) + std::sqrt(q(1, 1)) * n(1));
+  z(1) = mptp::wrapAngle(z(1) + std::sqrt(q(1, 1)) * n(1));
   return z;
 }
 

@@ -16,18 +16,6 @@ double planarDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a.head<2>() - b.head<2>()).norm();
 }
 
-/// The part of the search cost added by one step onto a node of trace `tr`
-/// over an edge of `length` (greedy's choice adds MG·cG to it).
-double stepCost(CostMode mode, const CostWeights& w, double length, double tr) {
-  switch (mode) {
-    case CostMode::kMptp: return w.mu * length + w.msigma * tr;
-    case CostMode::kPetlon: return w.mu * length;
-    case CostMode::kSigmaEuclidean: return w.msigma * tr;
-    case CostMode::kEuclidean: return 0.0;
-  }
-  return 0.0;
-}
-
 }  // namespace
 
 bool isBetter(const SearchOutcome& a, const SearchOutcome& b) {
@@ -313,7 +301,7 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
       for (size_t k = 0; k < nbs.size(); ++k) {
         if (visited[static_cast<size_t>(nbs[k].to)]) continue;
         const auto& pose = roadmap_.node(nbs[k].to).pose;
-        order.push_back({stepCost(p.mode, p.weights, nbs[k].length, 0.0) + p.weights.mg * planarDistance(pose, goal_pose),
+        order.push_back({additiveCost(p.mode, p.weights, nbs[k].length, 0.0) + p.weights.mg * planarDistance(pose, goal_pose),
                          k});
       }
       std::stable_sort(order.begin(), order.end(),
@@ -338,7 +326,7 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
         if (visited[static_cast<size_t>(nbs[k].to)]) continue;  // never revisit: take the next best
         const auto& pose = roadmap_.node(nbs[k].to).pose;
         const double tr_lb = floor_->clean(nbs[k].to) ? cur_floor * (1.0 - 1e-9) : 0.0;  // rounding margin
-        order.push_back({stepCost(p.mode, p.weights, nbs[k].length, tr_lb) +
+        order.push_back({additiveCost(p.mode, p.weights, nbs[k].length, tr_lb) +
                              p.weights.mg * planarDistance(pose, goal_pose),
                          k});
       }
@@ -351,7 +339,7 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
         const int id = cache->child(cur_id, nb.to);
         ++out.labels_generated;
         if (id < 0) continue;
-        const double c = stepCost(p.mode, p.weights, nb.length, cache->belief(id).cov.trace()) +
+        const double c = additiveCost(p.mode, p.weights, nb.length, cache->belief(id).cov.trace()) +
                          p.weights.mg * planarDistance(roadmap_.node(nb.to).pose, goal_pose);
         if (c < best_c || (c == best_c && k < best_k)) {
           best_c = c;

@@ -179,7 +179,7 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
   for (const auto& d : w.doors()) {
     for (int side : {-1, +1}) {
       const world::Vec2 p = d.approach(side, opt.door_approach);
-      const double yaw = world::wrapAngle(side < 0 ? d.yaw : d.yaw + M_PI);
+      const double yaw = mptp::wrapAngle(side < 0 ? d.yaw : d.yaw + M_PI);
       if (!w.isPointFree(p, radius)) {
         sp.si->freeState(state);
         return Status::inputError("roadmap: the node in front of door '" + d.name + "' collides with the map");

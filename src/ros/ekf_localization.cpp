@@ -11,49 +11,22 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/params.h"
+#include "mptp/common/angles.h"
+#include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
 
 namespace mptp {
 namespace ros_adapter {
 
 using belief::MotionModel;
-using belief::wrapAngle;
+using mptp::wrapAngle;
 
 // ---------------------------------------------------------------------------
 // Conversions and options
 // ---------------------------------------------------------------------------
-
-geometry_msgs::PoseWithCovariance beliefToPoseWithCovariance(const belief::Belief& b) {
-  geometry_msgs::PoseWithCovariance out;
-  out.pose.position.x = b.mean(0);
-  out.pose.position.y = b.mean(1);
-  tf2::Quaternion q;
-  q.setRPY(0.0, 0.0, b.mean(2));
-  out.pose.orientation.x = q.x();
-  out.pose.orientation.y = q.y();
-  out.pose.orientation.z = q.z();
-  out.pose.orientation.w = q.w();
-  const int index[3] = {0, 1, 5};  // x, y, yaw in (x, y, z, roll, pitch, yaw)
-  for (double& c : out.covariance) c = 0.0;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out.covariance[index[r] * 6 + index[c]] = b.cov(r, c);
-  return out;
-}
-
-belief::Belief beliefFromPoseWithCovariance(const geometry_msgs::PoseWithCovariance& msg) {
-  belief::Belief b;
-  b.mean = Eigen::Vector3d(msg.pose.position.x, msg.pose.position.y,
-                           wrapAngle(tf2::getYaw(msg.pose.orientation)));
-  const int index[3] = {0, 1, 5};
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) b.cov(r, c) = msg.covariance[index[r] * 6 + index[c]];
-  b.cov = belief::symmetrise(b.cov);
-  return b;
-}
 
 EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   EkfLocalizationOptions o;

@@ -8,59 +8,40 @@
 #include <sstream>
 
 #include "mptp/execution/obstacle_memory.h"
+#include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
-#include "mptp/ros/plan_conversions.h"
 
 namespace mptp {
 namespace ros_adapter {
-
-namespace {
-std::vector<execution::ExecutionStep> toSteps(const mptp::TaskMotionPlan& plan) {
-  std::vector<execution::ExecutionStep> steps;
-  for (const auto& s : plan.steps) {
-    execution::ExecutionStep e;
-    e.action = s.action;
-    e.args = s.arguments;
-    e.duration = s.duration;
-    for (const auto& p : s.path) {
-      const task::Waypoint w = fromPoseWithCovariance(p);
-      e.path.emplace_back(w.x, w.y, w.theta);
-      e.planned_trace.push_back(w.covariance[0] + w.covariance[4] + w.covariance[8]);
-    }
-    steps.push_back(std::move(e));
-  }
-  return steps;
-}
-}  // namespace
 
 ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   readParam(pnh_, "plan_service", opt_.plan_service);
   readParam(pnh_, "rate", opt_.rate);
   readParam(pnh_, "eta", opt_.eta);
   readParam(pnh_, "eta_factor", opt_.eta_factor);
-  readParam(pnh_, "use_scan", opt_.use_scan);
+  readParam(pnh_, "use_scan", opt_.supervisor.use_scan);
   readParam(pnh_, "scan_range", opt_.scan_range);
   readParam(pnh_, "replan_time_limit", opt_.replan_time_limit);
   readParam(pnh_, "anytime", opt_.anytime);
   readParam(pnh_, "path_follower_config", opt_.path_follower_config);
   readParam(pnh_, "world_file", opt_.world_file);
-  readParam(pnh_, "wall_tolerance", opt_.wall_tolerance);
-  readParam(pnh_, "map_check", opt_.map_check);
-  readParam(pnh_, "map_match_min", opt_.map_match_min);
-  readParam(pnh_, "map_check_min_points", opt_.map_check_min_points);
-  readParam(pnh_, "map_check_time", opt_.map_check_time);
-  readParam(pnh_, "map_check_sigmas", opt_.map_check_sigmas);
-  readParam(pnh_, "lost_position_sigma", opt_.lost_position_sigma);
-  readParam(pnh_, "lost_heading_sigma", opt_.lost_heading_sigma);
-  readParam(pnh_, "scan_match_recovery", opt_.scan_match_recovery);
-  readParam(pnh_, "scan_match_after", opt_.scan_match_after);
-  readParam(pnh_, "scan_match_retry", opt_.scan_match_retry);
-  readParam(pnh_, "avoid_obstacles", opt_.avoid_obstacles);
-  readParam(pnh_, "obstacle_cluster", opt_.obstacle_cluster);
-  readParam(pnh_, "obstacle_margin", opt_.obstacle_margin);
-  readParam(pnh_, "obstacle_memory", opt_.obstacle_memory);
-  readParam(pnh_, "look_around_turn", opt_.look_around_turn);
-  readParam(pnh_, "look_around_speed", opt_.look_around_speed);
+  readParam(pnh_, "wall_tolerance", opt_.supervisor.wall_tolerance);
+  readParam(pnh_, "map_check", opt_.supervisor.map_check);
+  readParam(pnh_, "map_match_min", opt_.supervisor.map_match_min);
+  readParam(pnh_, "map_check_min_points", opt_.supervisor.map_check_min_points);
+  readParam(pnh_, "map_check_time", opt_.supervisor.map_check_time);
+  readParam(pnh_, "map_check_sigmas", opt_.supervisor.map_check_sigmas);
+  readParam(pnh_, "lost_position_sigma", opt_.supervisor.lost_position_sigma);
+  readParam(pnh_, "lost_heading_sigma", opt_.supervisor.lost_heading_sigma);
+  readParam(pnh_, "scan_match_recovery", opt_.supervisor.scan_match_recovery);
+  readParam(pnh_, "scan_match_after", opt_.supervisor.scan_match_after);
+  readParam(pnh_, "scan_match_retry", opt_.supervisor.scan_match_retry);
+  readParam(pnh_, "avoid_obstacles", opt_.supervisor.avoid_obstacles);
+  readParam(pnh_, "obstacle_cluster", opt_.supervisor.obstacle_cluster);
+  readParam(pnh_, "obstacle_margin", opt_.supervisor.obstacle_margin);
+  readParam(pnh_, "obstacle_memory", opt_.supervisor.obstacle_memory);
+  readParam(pnh_, "look_around_turn", opt_.supervisor.look_around_turn);
+  readParam(pnh_, "look_around_speed", opt_.supervisor.look_around_speed);
   readParam(pnh_, "sim_hold_ahead", opt_.sim_hold_ahead);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
@@ -70,12 +51,11 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
 
 Status ExecutorServer::start() {
   if (!(opt_.rate > 0)) return Status::inputError("~rate must be > 0 Hz");
-  if (opt_.look_around_turn > 0.0 && !(opt_.look_around_speed > 0.0))
-    return Status::inputError("~look_around_speed must be > 0 rad/s when ~look_around_turn is > 0");
   auto fo = execution::loadPathFollowerOptions(resolvePackagePath(opt_.path_follower_config));
   if (!fo) return fo.status();
   exec_opt_.follower = *fo;
-  if (!(opt_.wall_tolerance >= 0)) return Status::inputError("~wall_tolerance must be >= 0 m");
+  Status valid = execution::validateSupervisorOptions(opt_.supervisor);
+  if (!valid) return Status::inputError("~" + valid.message());
   if (!opt_.world_file.empty()) {
     auto w = world::World::load(resolvePackagePath(opt_.world_file));
     if (!w) return Status(w.status().code(), "~world_file: " + w.status().message());
@@ -83,20 +63,12 @@ Status ExecutorServer::start() {
   }
   exec_opt_.eta = opt_.eta > 0 ? opt_.eta * opt_.eta_factor : 0.0;
   readParam(pnh_, "trace_factor", exec_opt_.trace_factor);
-  if (!(opt_.map_match_min >= 0 && opt_.map_match_min <= 1)) return Status::inputError("~map_match_min must be in [0, 1]");
-  if (!(opt_.map_check_time > 0)) return Status::inputError("~map_check_time must be > 0 s");
-  if (!(opt_.map_check_sigmas > 0)) return Status::inputError("~map_check_sigmas must be > 0");
-  if (!(opt_.lost_position_sigma > 0) || !(opt_.lost_heading_sigma > 0))
-    return Status::inputError("~lost_position_sigma and ~lost_heading_sigma must be > 0");
-  if (!(opt_.obstacle_cluster > 0)) return Status::inputError("~obstacle_cluster must be > 0 m");
-  if (!(opt_.obstacle_margin >= 0)) return Status::inputError("~obstacle_margin must be >= 0 m");
-  if (!(opt_.obstacle_memory >= 0)) return Status::inputError("~obstacle_memory must be >= 0 s");
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   initial_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 2);
   if (opt_.sim_hold_ahead > 0.0) hold_pub_ = nh_.advertise<std_msgs::Time>("sim_hold", 10);
   belief_sub_ = nh_.subscribe("belief", 10, &ExecutorServer::onBelief, this);
   collision_sub_ = nh_.subscribe("collisions", 100, &ExecutorServer::onCollision, this);
-  if (opt_.use_scan) scan_sub_ = nh_.subscribe("scan", 5, &ExecutorServer::onScan, this);
+  if (opt_.supervisor.use_scan) scan_sub_ = nh_.subscribe("scan", 5, &ExecutorServer::onScan, this);
   server_ = std::make_unique<actionlib::SimpleActionServer<mptp::ExecutePlanAction>>(
       nh_, "execute_plan", [this](const mptp::ExecutePlanGoalConstPtr& g) { execute(g); }, false);
   server_->start();
@@ -207,18 +179,42 @@ bool ExecutorServer::requestPlan(const mptp::ExecutePlanGoal& goal, const execut
     *why = "call to " + opt_.plan_service + " failed";
     return false;
   }
-  if (srv.response.status != 0) {
+  if (srv.response.status != mptp::PlanTask::Response::OK) {
     *why = "planner: " + srv.response.message;
     return false;
   }
-  *steps = toSteps(srv.response.plan);
+  *steps = toExecutionSteps(srv.response.plan);
   *why = srv.response.message;
   return true;
 }
 
+Eigen::Vector3d ExecutorServer::estimate() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const task::Waypoint w = fromPoseWithCovariance(belief_.pose);
+  return Eigen::Vector3d(w.x, w.y, w.theta);
+}
+
+execution::Perception ExecutorServer::perceive() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  execution::Perception p;
+  p.now = ros::Time::now().toSec();
+  const task::Waypoint w = fromPoseWithCovariance(belief_.pose);
+  p.estimate = Eigen::Vector3d(w.x, w.y, w.theta);
+  p.covariance = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.covariance.data());
+  p.collided = collisions_since_tick_ > 0;
+  collisions_since_tick_ = 0;
+  p.near_points = obstacles_;
+  p.scan_points = scan_all_;
+  p.free_rays = scan_free_;
+  return p;
+}
+
 void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
+  execution::Supervisor sup(world_.get(), opt_.supervisor, exec_opt_);
+  const execution::PlanExecutor& ex = sup.executor();
   mptp::ExecutePlanResult result;
-  auto finish = [&](int status, const std::string& message, const execution::PlanExecutor& ex, double t0) {
+  const double t0 = ros::Time::now().toSec();
+  auto finish = [&](int status, const std::string& message) {
     stopRobot();
     holdSim(/*release=*/true);
     result.status = status;
@@ -231,184 +227,51 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     result.events = ex.events();
     ROS_INFO("executor: %s (%d steps, %d replans, %d collisions, %.1f s)", message.c_str(), ex.stepsExecuted(),
              ex.replans(), ex.collisions(), result.execution_time);
-    if (status == 0) server_->setSucceeded(result, message);
-    else if (status == 6) server_->setPreempted(result, message);
+    if (status == mptp::ExecutePlanResult::COMPLETED) server_->setSucceeded(result, message);
+    else if (status == mptp::ExecutePlanResult::PREEMPTED) server_->setPreempted(result, message);
     else server_->setAborted(result, message);
   };
-  execution::PlanExecutor ex(exec_opt_);
   holdSim();  // sim time stands still while the first plan is made
-  // Wait for the first belief.
-  for (int i = 0; i < 200 && ros::ok(); ++i) {
+  for (int i = 0; i < 200 && ros::ok(); ++i) {  // wait for the first belief
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (have_belief_) break;
     }
     ros::WallDuration(0.05).sleep();
   }
-  const double t0 = ros::Time::now().toSec();
-  auto estimate = [&](double* trace) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const task::Waypoint w = fromPoseWithCovariance(belief_.pose);
-    *trace = w.covariance[0] + w.covariance[4] + w.covariance[8];
-    return Eigen::Vector3d(w.x, w.y, w.theta);
-  };
-  auto covariance = [&]() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const task::Waypoint w = fromPoseWithCovariance(belief_.pose);
-    return Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.covariance.data()));
-  };
   std::vector<execution::ExecutionStep> steps;
   std::string why;
   if (!goal->plan.steps.empty()) {
-    steps = toSteps(goal->plan);
+    steps = toExecutionSteps(goal->plan);
   } else if (!goal->goal_regions.empty()) {
-    if (!requestPlan(*goal, nullptr, {}, &steps, &why)) return finish(2, "no plan: " + why, ex, t0);
+    if (!requestPlan(*goal, nullptr, {}, &steps, &why)) return finish(mptp::ExecutePlanResult::NO_PLAN, "no plan: " + why);
   } else {
-    return finish(3, "the goal has neither a plan nor goal_regions", ex, t0);
+    return finish(mptp::ExecutePlanResult::BAD_GOAL, "the goal has neither a plan nor goal_regions");
   }
-  double trace = 0;
-  Status s = ex.setPlan(steps, estimate(&trace), ros::Time::now().toSec());
-  if (!s) return finish(3, s.message(), ex, t0);
+  Status s = sup.start(steps, estimate(), ros::Time::now().toSec());
+  if (!s) return finish(mptp::ExecutePlanResult::BAD_GOAL, s.message());
   ros::Rate rate(opt_.rate);
   size_t last_step = static_cast<size_t>(-1);
-  double mismatch_since = -1.0;  // sim time since the scan disagrees with the map
-  double scan_match_next = 0.0;  // no scan-match recovery before this sim time
-  execution::ObstacleMemory blocked(opt_.obstacle_memory);  // parked obstacles to plan around
-  double look_until = -1.0;       // turning on the spot for another view until this sim time
-  bool look_match_pending = false;
-  double look_sign = 1.0;
+  using D = execution::Decision;
   while (ros::ok()) {
     holdSim();
-    if (server_->isPreemptRequested()) return finish(6, "preempted", ex, t0);
-    int collided = 0;
-    std::vector<Eigen::Vector2d> obstacles, scan_all, scan_free;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      collided = collisions_since_tick_;
-      collisions_since_tick_ = 0;
-      obstacles = obstacles_;
-      scan_all = scan_all_;
-      scan_free = scan_free_;
-    }
-    const Eigen::Vector3d est = estimate(&trace);
-    // Scan points on the map's walls (placed with the estimate) only stop the
-    // robot before contact; the rest (other robots, closed doors) are avoided.
-    std::vector<Eigen::Vector2d> walls;
-    if (world_) {
-      std::vector<Eigen::Vector2d> others;
-      const double c = std::cos(est.z()), sn = std::sin(est.z());
-      for (const auto& p : obstacles) {
-        const world::Vec2 m(est.x() + c * p.x() - sn * p.y(), est.y() + sn * p.x() + c * p.y());
-        (world_->map().clearance(m) <= opt_.wall_tolerance ? walls : others).push_back(p);
-      }
-      obstacles.swap(others);
-    }
-    const double now = ros::Time::now().toSec();
-    bool lost = false, relocalised = false;
-    std::string lost_why;
-    // Recovery: held up for a while in front of what the estimate says is
-    // open space? Match the scan against the map within the belief's window.
-    const double held = ex.follower().heldSince();
-    // In front of a door, being held up is expected (a closed leaf, which
-    // the map does not have; a human door opens after a wait).
-    bool near_door = false;
-    if (world_)
-      for (const auto& d : world_->doors())
-        if (d.opening != world::Door::Opening::kOpen && (d.center - est.head<2>()).norm() < 2.0)
-          near_door = true;
-    const bool held_long = held >= 0.0 && now - held >= opt_.scan_match_after && now >= scan_match_next;
-    const bool look_done = look_match_pending && now >= look_until;
-    if (world_ && opt_.scan_match_recovery && !near_door && (held_long || look_done)) {
-      stopRobot();
-      look_match_pending = false;
-      auto match = execution::matchScan(world_->map(), scan_all, est, covariance(), execution::ScanMatchOptions{}, scan_free);
-      scan_match_next = now + opt_.scan_match_retry;
-      if (match && match->accepted) {
-        std::ostringstream os;
-        os.setf(std::ios::fixed);
-        os.precision(2);
-        os << "re-localised by scan matching: (" << est.x() << ", " << est.y() << ", " << est.z() << ") -> ("
-           << match->pose.x() << ", " << match->pose.y() << ", " << match->pose.z() << "), " << match->hits << "/"
-           << match->points << " scan points on walls (" << match->hits_at_mean << " before)";
-        ROS_WARN("executor: %s", os.str().c_str());
-        resetBelief(match->pose, match->covariance);
-        relocalised = true;
-        lost_why = os.str();
-      } else if (match) {
-        const bool look = opt_.look_around_turn > 0.0 && !look_done;
-        ROS_INFO("executor: held up for %.1f s; scan match rejected (%d/%d points on walls, %d at the estimate)%s",
-                 held >= 0.0 ? now - held : 0.0, match->hits, match->points, match->hits_at_mean,
-                 look ? "; turning on the spot for another view" : "");
-        if (look) {
-          // Another view of the walls (e.g. along a corridor, which fixes the
-          // position along it) often settles an ambiguous match: turn on the
-          // spot, alternating sides, and match again at once.
-          look_sign = -look_sign;
-          look_until = now + opt_.look_around_turn / opt_.look_around_speed;
-          look_match_pending = true;
-        }
-      }
-    }
-    // Localisation integrity: do the scan's points fall on the map's walls?
-    const bool moving = ex.currentStep() != nullptr && execution::isMotionAction(ex.currentStep()->action);
-    if (!relocalised && world_ && opt_.map_check && moving && static_cast<int>(scan_all.size()) >= opt_.map_check_min_points) {
-      const double c = std::cos(est.z()), sn = std::sin(est.z());
-      const Eigen::Matrix3d cov = covariance();
-      const double var_pos = std::max(cov(0, 0), cov(1, 1)), var_th = cov(2, 2);
-      // A point is consistent with the map if it lies on a wall within the
-      // belief's own map_check_sigmas-sigma error of a point at that range:
-      // only an error beyond what the belief admits counts.
-      int on_walls = 0;
-      for (const auto& p : scan_all) {
-        const world::Vec2 m(est.x() + c * p.x() - sn * p.y(), est.y() + sn * p.x() + c * p.y());
-        const double sigma = std::sqrt(std::max(0.0, var_pos) + p.squaredNorm() * std::max(0.0, var_th));
-        if (world_->map().clearance(m) <= std::max(opt_.wall_tolerance, opt_.map_check_sigmas * sigma)) ++on_walls;
-      }
-      const double match = static_cast<double>(on_walls) / static_cast<double>(scan_all.size());
-      if (match < opt_.map_match_min) {
-        if (mismatch_since < 0) mismatch_since = now;
-        if (now - mismatch_since >= opt_.map_check_time) {
-          std::ostringstream os;
-          os.precision(2);
-          os << "localisation disagrees with the map (" << 100.0 * match << " % of " << scan_all.size()
-             << " scan points on walls)";
-          lost = true;
-          lost_why = os.str();
-        }
-      } else {
-        mismatch_since = -1.0;
-      }
-    } else {
-      mismatch_since = -1.0;
-    }
-    const auto tick = lost || relocalised ? ex.abortStep(lost_why)
-                           : ex.tick(est, trace, now, collided > 0, opt_.use_scan ? &obstacles : nullptr,
-                                     opt_.use_scan && world_ ? &walls : nullptr);
-    if (lost && tick.status == execution::ExecutorTick::Status::kNeedReplan) {
-      // Widen the belief around the same mean, so that the replan starts from
-      // an honest uncertainty (and re-localises at landmarks).
-      stopRobot();
-      double trace_now = 0.0;
-      const Eigen::Vector3d mean = estimate(&trace_now);
-      Eigen::Matrix3d cov = covariance();
-      const double vp = opt_.lost_position_sigma * opt_.lost_position_sigma;
-      const double vh = opt_.lost_heading_sigma * opt_.lost_heading_sigma;
-      cov(0, 0) = std::max(cov(0, 0), vp);
-      cov(1, 1) = std::max(cov(1, 1), vp);
-      cov(2, 2) = std::max(cov(2, 2), vh);
-      ROS_WARN("executor: %s; widening the belief (initialpose) before replanning", lost_why.c_str());
-      resetBelief(mean, cov);
-      mismatch_since = -1.0;
+    if (server_->isPreemptRequested()) return finish(mptp::ExecutePlanResult::PREEMPTED, "preempted");
+    const execution::Perception p = perceive();
+    const execution::SupervisorTick t = sup.tick(p);
+    if (t.stop_first) stopRobot();
+    for (const auto& line : t.log) ROS_INFO("executor: %s", line.c_str());
+    const execution::Action& last = t.actions.back();
+    for (const auto& a : t.actions) {
+      if (a.decision != D::kRelocalise && a.decision != D::kWiden) continue;
+      if (a.decision == D::kWiden) stopRobot();
+      ROS_WARN("executor: %s", a.why.c_str());
+      resetBelief(a.pose, a.covariance);
     }
     geometry_msgs::Twist cmd;
-    cmd.linear.x = tick.v;
-    cmd.angular.z = tick.w;
-    if (now < look_until && tick.status == execution::ExecutorTick::Status::kRunning) {
-      cmd.linear.x = 0.0;  // a turn on the spot is free of contact for the round base
-      cmd.angular.z = look_sign * opt_.look_around_speed;
-    }
+    cmd.linear.x = last.v;
+    cmd.angular.z = last.w;
     cmd_pub_.publish(cmd);
-    if (!tick.event.empty()) ROS_INFO("executor: %s", tick.event.c_str());
+    if (!t.executor.event.empty()) ROS_INFO("executor: %s", t.executor.event.c_str());
     if (ex.stepIndex() != last_step && ex.currentStep() != nullptr) {
       last_step = ex.stepIndex();
       ROS_INFO("executor: step %zu/%zu %s", ex.stepIndex() + 1, ex.stepCount(), ex.currentStep()->toString().c_str());
@@ -417,79 +280,28 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     fb.step_index = static_cast<int>(ex.stepIndex());
     fb.action = ex.currentStep() ? ex.currentStep()->toString() : "";
     fb.progress = ex.progress();
-    fb.belief_trace = trace;
-    fb.event = tick.event;
+    fb.belief_trace = p.covariance.trace();
+    fb.event = t.executor.event;
     server_->publishFeedback(fb);
-    using S = execution::ExecutorTick::Status;
-    if (tick.status == S::kDone) return finish(0, "mission complete", ex, t0);
-    if (tick.status == S::kFailed) return finish(1, "failed: " + ex.lastFailure(), ex, t0);
-    if (tick.status == S::kNeedReplan) {
+    if (last.decision == D::kDone) return finish(mptp::ExecutePlanResult::COMPLETED, last.why);
+    if (last.decision == D::kAbort) return finish(mptp::ExecutePlanResult::FAILED, last.why);
+    if (last.decision == D::kReplanWithBlocks) {
       stopRobot();
-      if (world_ && opt_.scan_match_recovery && ex.lastFailure().rfind("path blocked", 0) == 0) {
-        // Blocked by a wall the estimate did not expect: re-localise on the
-        // map first, if the scan says clearly where the robot is.
-        std::vector<Eigen::Vector2d> pts, free_rays;
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          pts = scan_all_;
-          free_rays = scan_free_;
-        }
-        const Eigen::Vector3d here = estimate(&trace);
-        auto match = execution::matchScan(world_->map(), pts, here, covariance(), execution::ScanMatchOptions{}, free_rays);
-        if (match && match->accepted) {
-          ROS_WARN("executor: re-localised by scan matching before replanning: (%.2f, %.2f, %.2f) -> (%.2f, %.2f, "
-                   "%.2f), %d/%d scan points on walls (%d before)",
-                   here.x(), here.y(), here.z(), match->pose.x(), match->pose.y(), match->pose.z(), match->hits,
-                   match->points, match->hits_at_mean);
-          resetBelief(match->pose, match->covariance);
-        }
+      ROS_WARN("executor: %s", last.why.c_str());
+      std::vector<std::string> edits = last.edits;
+      while (true) {
+        std::vector<execution::ExecutionStep> next;
+        const bool planned = requestPlan(*goal, &ex, edits, &next, &why);
+        const execution::Action answer = sup.onReplan(planned, next, why, estimate(), ros::Time::now().toSec());
+        if (answer.decision == D::kAbort) return finish(mptp::ExecutePlanResult::FAILED, answer.why);
+        if (answer.decision != D::kReplanWithout) break;
+        ROS_WARN("executor: %s", answer.why.c_str());
+        edits.clear();
       }
-      // Held up by an obstacle (not a wall) until the step failed: plan
-      // around it (a robot parked in a doorway) rather than along it again.
-      const std::string& failure = ex.lastFailure();
-      const bool timed_out = failure.rfind("time-out", 0) == 0 && held >= 0.0;
-      const bool blocked_by_obstacle =
-          failure.rfind("path blocked", 0) == 0 && failure.find("obstacle ahead") != std::string::npos;
-      std::string around;
-      if (world_ && opt_.avoid_obstacles && (timed_out || blocked_by_obstacle)) {
-        if (auto disc = execution::obstacleDisc(obstacles, est, opt_.obstacle_cluster, opt_.obstacle_margin)) {
-          blocked.add(*disc, now);
-          std::ostringstream os;
-          os.setf(std::ios::fixed);
-          os.precision(2);
-          os << "around obstacle at (" << disc->x << ", " << disc->y << ") r " << disc->radius << " m";
-          around = os.str();
-        }
-      }
-      const std::vector<std::string> edits = blocked.edits(now);
-      ROS_WARN("executor: %s; replanning from the current belief%s%s", failure.c_str(), around.empty() ? "" : ", ",
-               around.c_str());
-      std::vector<execution::ExecutionStep> next;
-      bool planned = requestPlan(*goal, &ex, edits, &next, &why);
-      std::string replan_note = failure;
-      if (!planned && !edits.empty()) {
-        // No way round: forget the blocks and wait it out on the usual plan.
-        std::string list;
-        for (const auto& e : edits) list += (list.empty() ? "" : " ") + e;
-        ex.noteEvent(std::string("no plan around the blocked area") + (edits.size() > 1 ? "s" : "") + " (" + list +
-                     "): " + why +
-                     "; replanning without it, to wait for the way to clear");
-        ROS_WARN("executor: no plan around %s (%s); replanning without it", list.c_str(), why.c_str());
-        blocked.clear();
-        around.clear();
-        planned = requestPlan(*goal, &ex, {}, &next, &why);
-      } else if (!edits.empty()) {
-        replan_note += ", " + (around.empty() ? "keeping clear of " + std::to_string(edits.size()) + " blocked area(s)"
-                                              : around);
-      }
-      if (!planned) return finish(1, "replanning failed: " + why, ex, t0);
-      ex.noteReplan(replan_note);
-      s = ex.setPlan(next, estimate(&trace), ros::Time::now().toSec());
-      if (!s) return finish(1, "the new plan cannot be executed: " + s.message(), ex, t0);
     }
     rate.sleep();
   }
-  finish(1, "shut down", ex, t0);
+  finish(mptp::ExecutePlanResult::FAILED, "shut down");
 }
 
 }  // namespace ros_adapter

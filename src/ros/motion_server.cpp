@@ -5,10 +5,9 @@
 
 #include <exception>
 
+#include "mptp/ros/markers.h"
+#include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
-#include "mptp/ros/plan_conversions.h"
-#include "mptp/ros/roadmap_markers.h"
-#include "mptp/ros/world_conversions.h"
 #include "mptp/task/attachment_config.h"
 
 namespace mptp {

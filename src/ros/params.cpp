@@ -1,11 +1,27 @@
 #include "mptp/ros/params.h"
 
+#include <ros/package.h>
+
+#include "mptp/common/resource_path.h"
+
 namespace mptp {
 namespace ros_adapter {
 
+std::string packagePath() {
+  // Found once through the ROS package path and handed to the core, so that
+  // the paths written inside configuration files resolve the same way.
+  static const std::string dir = [] {
+    const std::string d = ros::package::getPath("mptp");
+    if (!d.empty()) setPackageDirectory(d);
+    return d;
+  }();
+  return dir;
+}
+
 std::string resolvePackagePath(const std::string& path) {
   if (path.empty() || path.front() == '/') return path;
-  return std::string(MPTP_SOURCE_DIR) + "/" + path;
+  const std::string dir = packagePath();
+  return dir.empty() ? resolveResource(path) : dir + "/" + path;
 }
 
 std::vector<std::string> attachmentOverrides(const std::string& attachment, const std::string& cost_mode, int seed,

@@ -3,7 +3,7 @@
 #include <mptp/DescribeMotion.h>
 #include <mptp/MotionCost.h>
 
-#include "mptp/ros/plan_conversions.h"
+#include "mptp/ros/msg_conversions.h"
 
 namespace mptp {
 namespace ros_adapter {

@@ -17,68 +17,16 @@
 #include <limits>
 
 #include "mptp/belief/params.h"
+#include "mptp/ros/markers.h"
+#include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
 #include "mptp/sim/sim_clock.h"
+#include "mptp/sim/sim_hold.h"
 
 namespace mptp {
 namespace ros_adapter {
 
 namespace {
-
-geometry_msgs::Quaternion yawToQuaternion(double yaw) {
-  tf2::Quaternion q;
-  q.setRPY(0.0, 0.0, yaw);
-  geometry_msgs::Quaternion out;
-  out.x = q.x();
-  out.y = q.y();
-  out.z = q.z();
-  out.w = q.w();
-  return out;
-}
-
-geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
-  geometry_msgs::Point out;
-  out.x = p.x();
-  out.y = p.y();
-  out.z = p.z();
-  return out;
-}
-
-const char* bodyKindName(sim::BodyKind kind) {
-  switch (kind) {
-    case sim::BodyKind::kWall: return mptp::Collision::KIND_WALL.c_str();
-    case sim::BodyKind::kDoor: return mptp::Collision::KIND_DOOR.c_str();
-    case sim::BodyKind::kObstacle: return mptp::Collision::KIND_OBSTACLE.c_str();
-  }
-  return "unknown";
-}
-
-std::string openingName(world::Door::Opening opening) {
-  switch (opening) {
-    case world::Door::Opening::kHuman: return mptp::DoorState::OPENING_HUMAN;
-    case world::Door::Opening::kAutomatic: return mptp::DoorState::OPENING_AUTOMATIC;
-    case world::Door::Opening::kOpen: return mptp::DoorState::OPENING_OPEN;
-  }
-  return "unknown";
-}
-
-const char* overrideName(sim::DoorOverride mode) {
-  switch (mode) {
-    case sim::DoorOverride::kNone: return "none";
-    case sim::DoorOverride::kForceOpen: return "force_open";
-    case sim::DoorOverride::kForceClosed: return "force_closed";
-  }
-  return "unknown";
-}
-
-std_msgs::ColorRGBA color(float r, float g, float b, float a) {
-  std_msgs::ColorRGBA c;
-  c.r = r;
-  c.g = g;
-  c.b = b;
-  c.a = a;
-  return c;
-}
 
 template <typename T>
 void readOptional(const ros::NodeHandle& nh, const std::string& key, std::optional<T>& out) {
@@ -144,6 +92,7 @@ Status SimServer::start() {
   if (options_.seed) sim_options_.seed = static_cast<std::uint64_t>(*options_.seed);
   if (options_.dynamic_obstacles) sim_options_.dynamic_obstacles = *options_.dynamic_obstacles;
 
+  holds_ = sim::SimHolds(options_.lockstep_timeout);
   auto sim = sim::BulletWorld::create(world_, sim_options_);
   if (!sim) return sim.status();
   sim_ = std::move(sim).value();
@@ -155,19 +104,8 @@ Status SimServer::start() {
     auto camera = sim::AprilTagCamera::create(*camera_config);
     if (!camera) return camera.status();
     camera_.emplace(std::move(camera).value());
-    // Occlusion from Bullet ray tests (walls, closed doors, other robots). As
-    // World::hasLineOfSight, the last tag_clearance metres before the tag are
-    // ignored: they lie on the object that carries it.
-    const double clearance = camera_config->tag_clearance;
-    const sim::BulletWorld* bullet = sim_.get();
-    camera_->setLineOfSightTest(
-        [bullet, clearance](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
-          const Eigen::Vector3d d = to - from;
-          const double length = d.norm();
-          if (length <= clearance) return true;
-          return bullet->rayFree(from, from + d * ((length - clearance) / length));
-        });
-    camera_rng_ = std::make_unique<belief::Random>(static_cast<std::uint64_t>(options_.camera_seed));
+    camera_->setLineOfSightTest(sim_->lineOfSightTest(camera_config->tag_clearance));
+    camera_rng_ = std::make_unique<mptp::Random>(static_cast<std::uint64_t>(options_.camera_seed));
   }
 
   const double dt = sim_options_.time_step;
@@ -258,34 +196,17 @@ void SimServer::publishClock() {
 
 void SimServer::publishOdometry() {
   const ros::Time t = stamp();
-  const Eigen::Vector3d& odom = sim_->odometry();
-  const Eigen::Vector3d& truth = sim_->groundTruth();
-  const sim::Twist& vel = sim_->velocity();
-
-  nav_msgs::Odometry msg;
-  msg.header.stamp = t;
-  msg.header.frame_id = options_.odom_frame;
-  msg.child_frame_id = options_.base_frame;
-  msg.pose.pose.position.x = odom.x();
-  msg.pose.pose.position.y = odom.y();
-  msg.pose.pose.orientation = yawToQuaternion(odom.z());
-  msg.twist.twist.linear.x = vel.v;
-  msg.twist.twist.angular.z = vel.w;
+  const nav_msgs::Odometry msg =
+      toOdometry(sim_->odometry(), sim_->velocity().v, sim_->velocity().w, t, options_.odom_frame, options_.base_frame);
   odom_pub_.publish(msg);
-
-  nav_msgs::Odometry gt = msg;
-  gt.header.frame_id = options_.map_frame;
-  gt.pose.pose.position.x = truth.x();
-  gt.pose.pose.position.y = truth.y();
-  gt.pose.pose.orientation = yawToQuaternion(truth.z());
-  truth_pub_.publish(gt);
-
+  truth_pub_.publish(
+      toOdometry(sim_->groundTruth(), sim_->velocity().v, sim_->velocity().w, t, options_.map_frame, options_.base_frame));
   if (tf_) {
     geometry_msgs::TransformStamped tf;
     tf.header = msg.header;
     tf.child_frame_id = options_.base_frame;
-    tf.transform.translation.x = odom.x();
-    tf.transform.translation.y = odom.y();
+    tf.transform.translation.x = msg.pose.pose.position.x;
+    tf.transform.translation.y = msg.pose.pose.position.y;
     tf.transform.rotation = msg.pose.pose.orientation;
     tf_->sendTransform(tf);
   }
@@ -299,34 +220,13 @@ void SimServer::publishCamera() {
   mptp::TagDetectionArray msg;
   msg.header.stamp = stamp();
   msg.header.frame_id = options_.base_frame;
-  if (sim_->time() >= drop_detections_until_) {
-    for (const sim::Detection& d : detections) {
-      mptp::TagDetection det;
-      det.tag_id = d.tag_id;
-      det.landmark = d.landmark;
-      det.range = d.range;
-      det.bearing = d.bearing;
-      det.decision_margin = d.decision_margin;
-      det.hamming = d.hamming;
-      det.position = toPoint(d.position_base);
-      msg.detections.push_back(det);
-    }
-  }
+  if (sim_->time() >= drop_detections_until_)
+    for (const sim::Detection& d : detections) msg.detections.push_back(toMessage(d));
   detections_pub_.publish(msg);
   if (want_image && !image.empty()) {
-    sensor_msgs::Image img;
-    img.header.stamp = msg.header.stamp;
-    img.header.frame_id = options_.camera_frame;
-    img.height = static_cast<uint32_t>(image.rows);
-    img.width = static_cast<uint32_t>(image.cols);
-    img.encoding = "mono8";
-    img.is_bigendian = 0;
-    img.step = static_cast<uint32_t>(image.cols);
-    img.data.resize(static_cast<size_t>(image.rows) * image.cols);
-    for (int r = 0; r < image.rows; ++r)
-      std::copy(image.ptr<uint8_t>(r), image.ptr<uint8_t>(r) + image.cols,
-                img.data.begin() + static_cast<long>(r) * image.cols);
-    image_pub_.publish(img);
+    std_msgs::Header header = msg.header;
+    header.frame_id = options_.camera_frame;
+    image_pub_.publish(toImage(image, header));
   }
 }
 
@@ -343,58 +243,21 @@ void SimServer::publishScan() {
   scan.scan_time = static_cast<float>(scan_every_ * sim_options_.time_step);
   scan.range_min = 0.0f;
   scan.range_max = static_cast<float>(options_.scan_range);
-  // REP-117: +Inf where a ray returned nothing within range.
-  scan.ranges.assign(static_cast<size_t>(rays), std::numeric_limits<float>::infinity());
-  // scan() returns only the hits, in ray order, each on its own ray: recover
-  // the ray index from the point's bearing.
-  for (const Eigen::Vector2d& p :
-       sim_->scan(rays, fov, options_.scan_range, options_.scan_height)) {
-    const double a = std::atan2(p.y(), p.x());
-    const int i = rays == 1 ? 0 : static_cast<int>(std::lround((a + 0.5 * fov) / fov * (rays - 1)));
-    if (i < 0 || i >= rays) continue;
-    scan.ranges[static_cast<size_t>(i)] = static_cast<float>(p.norm());
-  }
+  scan.ranges = sim::scanRanges(sim_->scan(rays, fov, options_.scan_range, options_.scan_height), rays, fov);
   scan_pub_.publish(scan);
 }
 
 void SimServer::publishContacts() {
-  for (const sim::ContactEvent& c : sim_->takeContacts()) {
-    mptp::Collision msg;
-    msg.header.stamp = ros::Time(c.time);
-    msg.header.frame_id = options_.map_frame;
-    msg.kind = bodyKindName(c.kind);
-    msg.name = c.other;
-    msg.point_on_robot = toPoint(c.point_on_robot);
-    msg.point_on_other = toPoint(c.point_on_other);
-    msg.normal.x = c.normal.x();
-    msg.normal.y = c.normal.y();
-    msg.normal.z = c.normal.z();
-    msg.distance = c.distance;
-    msg.blocked = c.blocked;
-    collision_pub_.publish(msg);
-  }
+  for (const sim::ContactEvent& c : sim_->takeContacts()) collision_pub_.publish(toMessage(c, options_.map_frame));
 }
 
 void SimServer::publishDoorsIfChanged(bool force) {
   std::vector<sim::DoorStatus> doors = sim_->doorStates();
   bool changed = force || doors.size() != last_doors_.size();
   for (size_t i = 0; !changed && i < doors.size(); ++i)
-    changed = doors[i].open != last_doors_[i].open ||
-              doors[i].override_mode != last_doors_[i].override_mode;
+    changed = doors[i].open != last_doors_[i].open || doors[i].override_mode != last_doors_[i].override_mode;
   if (!changed) return;
-  mptp::DoorStateArray msg;
-  msg.header.stamp = stamp();
-  msg.header.frame_id = options_.map_frame;
-  for (const sim::DoorStatus& d : doors) {
-    mptp::DoorState s;
-    s.name = d.name;
-    s.opening = openingName(d.opening);
-    s.open = d.open;
-    s.override_mode = overrideName(d.override_mode);
-    s.waited = d.waited;
-    msg.doors.push_back(s);
-  }
-  doors_pub_.publish(msg);
+  doors_pub_.publish(toMessage(doors, stamp(), options_.map_frame));
   if (!force) {
     for (size_t i = 0; i < doors.size(); ++i)
       if (i >= last_doors_.size() || doors[i].open != last_doors_[i].open)
@@ -405,62 +268,8 @@ void SimServer::publishDoorsIfChanged(bool force) {
 }
 
 void SimServer::publishMarkers() {
-  visualization_msgs::MarkerArray array;
-  const ros::Time t = stamp();
-  auto base = [&](const std::string& ns, int id, int type) {
-    visualization_msgs::Marker m;
-    m.header.stamp = t;
-    m.header.frame_id = options_.map_frame;
-    m.ns = ns;
-    m.id = id;
-    m.type = type;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    return m;
-  };
-  int id = 0;
-  for (const sim::DoorStatus& d : sim_->doorStates()) {
-    const world::Door* door = world_.findDoor(d.name);
-    if (!door || door->opening == world::Door::Opening::kOpen) continue;
-    const world::Segment leaf = door->leaf();
-    visualization_msgs::Marker m = base("sim_doors", id++, visualization_msgs::Marker::CUBE);
-    const Eigen::Vector2d c = 0.5 * (leaf.a + leaf.b);
-    const Eigen::Vector2d dir = leaf.b - leaf.a;
-    m.pose.position.x = c.x();
-    m.pose.position.y = c.y();
-    m.pose.position.z = 0.5 * sim_options_.wall_height;
-    m.pose.orientation = yawToQuaternion(std::atan2(dir.y(), dir.x()));
-    m.scale.x = std::max(leaf.length(), 0.01);
-    m.scale.y = 0.08;
-    m.scale.z = sim_options_.wall_height;
-    m.color = d.open ? color(0.1f, 0.8f, 0.1f, 0.25f) : color(0.8f, 0.1f, 0.1f, 0.8f);
-    array.markers.push_back(m);
-  }
-  id = 0;
-  for (const sim::ObstacleStatus& o : sim_->obstacleStates()) {
-    visualization_msgs::Marker m = base("sim_obstacles", id++, visualization_msgs::Marker::CYLINDER);
-    m.pose.position.x = o.position.x();
-    m.pose.position.y = o.position.y();
-    m.pose.position.z = 0.5 * sim_options_.obstacle_height;
-    m.scale.x = m.scale.y = 2.0 * o.radius;
-    m.scale.z = sim_options_.obstacle_height;
-    m.color = o.waiting ? color(0.9f, 0.6f, 0.0f, 0.9f) : color(0.9f, 0.4f, 0.0f, 0.9f);
-    array.markers.push_back(m);
-  }
-  {
-    const Eigen::Vector3d& truth = sim_->groundTruth();
-    visualization_msgs::Marker m = base("sim_robot_truth", 0, visualization_msgs::Marker::ARROW);
-    m.pose.position.x = truth.x();
-    m.pose.position.y = truth.y();
-    m.pose.position.z = 0.05;
-    m.pose.orientation = yawToQuaternion(truth.z());
-    m.scale.x = 0.4;
-    m.scale.y = 0.06;
-    m.scale.z = 0.06;
-    m.color = color(0.1f, 0.3f, 0.9f, 0.9f);
-    array.markers.push_back(m);
-  }
-  markers_pub_.publish(array);
+  markers_pub_.publish(simMarkers(world_, sim_->doorStates(), sim_->obstacleStates(), sim_->groundTruth(), stamp(),
+                                  options_.map_frame, sim_options_.wall_height, sim_options_.obstacle_height));
 }
 
 void SimServer::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
@@ -475,29 +284,17 @@ void SimServer::onDropDetections(const std_msgs::Float64::ConstPtr& msg) {
 
 void SimServer::onHold(const ros::MessageEvent<std_msgs::Time const>& event) {
   const std::string who = event.getPublisherName();
-  const double until = event.getMessage()->data.toSec();
-  if (!(until > 0.0)) {
-    holds_.erase(who);
-    return;
-  }
-  if (holds_.find(who) == holds_.end())
+  if (holds_.hold(who, event.getMessage()->data.toSec(), ros::WallTime::now().toSec()))
     ROS_INFO("sim_node: %s holds the simulation (lockstep) from t = %.2f s", who.c_str(), sim_->time());
-  holds_[who] = Hold{until, ros::WallTime::now().toSec()};
 }
 
 bool SimServer::holdsAllow(double t) {
-  const double now = ros::WallTime::now().toSec();
-  for (auto it = holds_.begin(); it != holds_.end();) {
-    if (now - it->second.renewed > options_.lockstep_timeout) {
-      ROS_WARN("sim_node: %s has not renewed its hold for %.0f s (wall time); running without it", it->first.c_str(),
-               options_.lockstep_timeout);
-      it = holds_.erase(it);
-      continue;
-    }
-    if (it->second.until < t - 1e-9) return false;
-    ++it;
-  }
-  return true;
+  std::vector<std::string> dropped;
+  const bool allowed = holds_.allows(t, ros::WallTime::now().toSec(), &dropped);
+  for (const auto& who : dropped)
+    ROS_WARN("sim_node: %s has not renewed its hold for %.0f s (wall time); running without it", who.c_str(),
+             holds_.timeout());
+  return allowed;
 }
 
 bool SimServer::onSetPose(mptp::SetPose::Request& req, mptp::SetPose::Response& res) {

@@ -3,8 +3,9 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "mptp/ros/markers.h"
+#include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
-#include "mptp/ros/world_conversions.h"
 
 namespace mptp {
 namespace ros_adapter {

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <utility>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/observation_model.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace sim {
@@ -71,7 +71,7 @@ Status validateCameraConfig(const AprilTagCameraConfig& c) {
       !std::isfinite(m.yaw) || !std::isfinite(m.pitch)) {
     return Status::inputError("mount values must be finite");
   }
-  if (!(std::abs(m.pitch) < 0.5 * belief::kPi)) {
+  if (!(std::abs(m.pitch) < 0.5 * mptp::kPi)) {
     return Status::inputError("mount.pitch must be in (-pi/2, pi/2)");
   }
   if (!(c.max_range > 0.0) || !std::isfinite(c.max_range)) {
@@ -261,20 +261,20 @@ std::vector<RenderedTag> AprilTagCamera::visible(const Eigen::Vector3d& truth,
 
 Result<CaptureResult> AprilTagCamera::captureDetailed(const Eigen::Vector3d& truth,
                                                       const world::World& world,
-                                                      belief::Random& rng) {
+                                                      mptp::Random& rng) {
   return captureWith(truth, world.landmarks(), occlusionFor(&world), rng);
 }
 
 Result<CaptureResult> AprilTagCamera::captureDetailed(
     const Eigen::Vector3d& truth, const std::vector<world::Landmark>& landmarks,
-    belief::Random& rng) {
+    mptp::Random& rng) {
   return captureWith(truth, landmarks, occlusionFor(nullptr), rng);
 }
 
 Result<CaptureResult> AprilTagCamera::captureWith(const Eigen::Vector3d& truth,
                                                   const std::vector<world::Landmark>& landmarks,
                                                   const Occlusion& clear_of,
-                                                  belief::Random& rng) {
+                                                  mptp::Random& rng) {
   CaptureResult result;
   result.rendered = visible(truth, landmarks, clear_of);
   std::vector<const world::Landmark*> drawn;
@@ -312,14 +312,14 @@ Result<CaptureResult> AprilTagCamera::captureWith(const Eigen::Vector3d& truth,
     d.pose_error = t.pose_error;
     d.position_base = base_from_optical * t.translation;
     d.range = d.position_base.head<2>().norm();
-    d.bearing = belief::wrapAngle(std::atan2(d.position_base.y(), d.position_base.x()));
+    d.bearing = mptp::wrapAngle(std::atan2(d.position_base.y(), d.position_base.x()));
     result.detections.push_back(std::move(d));
   }
   return result;
 }
 
 std::vector<Detection> AprilTagCamera::capture(const Eigen::Vector3d& truth,
-                                               const world::World& world, belief::Random& rng,
+                                               const world::World& world, mptp::Random& rng,
                                                cv::Mat* image_out) {
   Result<CaptureResult> r = captureDetailed(truth, world, rng);
   if (!r) {

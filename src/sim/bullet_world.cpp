@@ -9,7 +9,7 @@
 #include <map>
 #include <utility>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace sim {
@@ -250,7 +250,7 @@ Status BulletWorld::build() {
       rt.leaf = std::make_unique<btCollisionObject>();
       rt.leaf->setCollisionShape(box.get());
       rt.leaf->setWorldTransform(
-          planarTransform(d.center.x(), d.center.y(), 0.5 * h, d.yaw + 0.5 * belief::kPi));
+          planarTransform(d.center.x(), d.center.y(), 0.5 * h, d.yaw + 0.5 * mptp::kPi));
       rt.leaf->setUserPointer(im.addInfo(BodyKind::kDoor, d.name));
       im.shapes.push_back(std::move(box));
       im.dynamics.addCollisionObject(rt.leaf.get(), kGroupDoor, btBroadphaseProxy::AllFilter);
@@ -360,7 +360,7 @@ Status BulletWorld::setRobotPose(const Eigen::Vector3d& pose) {
   if (penetrationAt(pose) > options_.penetration_tolerance)
     return Status(StatusCode::kInfeasible, "robot pose is in collision");
   pose_ = pose;
-  pose_(2) = belief::wrapAngle(pose_(2));
+  pose_(2) = mptp::wrapAngle(pose_(2));
   placeRobot(pose_);
   drive_.reset();
   odometry_.reset(pose_);
@@ -557,6 +557,15 @@ RayHit BulletWorld::castRay(const Vec3& from, const Vec3& to) const {
     hit.other = info->name;
   }
   return hit;
+}
+
+std::function<bool(const Vec3&, const Vec3&)> BulletWorld::lineOfSightTest(double tag_clearance) const {
+  return [this, tag_clearance](const Vec3& from, const Vec3& to) {
+    const Vec3 d = to - from;
+    const double length = d.norm();
+    if (length <= tag_clearance) return true;
+    return rayFree(from, from + d * ((length - tag_clearance) / length));
+  };
 }
 
 bool BulletWorld::rayFree(const Vec3& from, const Vec3& to) const {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace sim {
@@ -47,7 +47,7 @@ Eigen::Vector3d DiffDrive::integrate(const Eigen::Vector3d& pose, double v, doub
     out(0) += r * (std::sin(th + dth) - std::sin(th));
     out(1) += -r * (std::cos(th + dth) - std::cos(th));
   }
-  out(2) = belief::wrapAngle(th + dth);
+  out(2) = mptp::wrapAngle(th + dth);
   return out;
 }
 

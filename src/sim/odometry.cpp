@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace sim {
@@ -41,7 +41,7 @@ void WheelOdometry::startSegment() {
 
 const Eigen::Vector3d& WheelOdometry::update(const Eigen::Vector3d& true_pose) {
   const Eigen::Vector2d step = true_pose.head<2>() - true_last_.head<2>();
-  const double step_rot = std::abs(belief::wrapAngle(true_pose(2) - true_last_(2)));
+  const double step_rot = std::abs(mptp::wrapAngle(true_pose(2) - true_last_(2)));
   Eigen::Vector3d u = belief::MotionModel::controlBetween(true_start_, true_pose);
   const double path = path_length_ + step.norm();
   const double rot = rotation_sum_ + step_rot;

@@ -122,7 +122,7 @@ std::optional<TagProjection> TagRenderer::project(const PinholeCamera& camera,
 
 cv::Mat TagRenderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& map_from_optical,
                             const std::vector<const world::Landmark*>& landmarks,
-                            belief::Random& rng) {
+                            mptp::Random& rng) {
   const Intrinsics& k = camera.intrinsics();
   const int s = options_.supersampling;
   cv::Mat image(k.height, k.width, CV_32F, cv::Scalar(options_.background_level));

@@ -30,7 +30,7 @@ std::string header(const std::string& world_file) {
          "; do not edit (re-run the generator instead).\n";
 }
 
-std::vector<const Region*> regionsOfKind(const World& w, const std::set<std::string>& kinds) {
+std::vector<const Region*> regionsOfKind(const World& w, const std::set<world::RegionKind>& kinds) {
   std::vector<const Region*> out;
   for (const auto& r : w.regions()) if (kinds.count(r.kind)) out.push_back(&r);
   return out;
@@ -70,9 +70,9 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> kOfficeSubse
 Result<std::string> officeProblemText(const World& w, const std::string& wf, const std::string& file,
                                       const std::string& comment, const std::vector<std::string>& wanted,
                                       const std::string& start, const std::set<std::string>& collected) {
-  const auto starts = regionsOfKind(w, {"start"});
-  const auto cubicles = regionsOfKind(w, {"cubicle"});
-  const auto lifts = regionsOfKind(w, {"lift"});
+  const auto starts = regionsOfKind(w, {world::RegionKind::kStart});
+  const auto cubicles = regionsOfKind(w, {world::RegionKind::kCubicle});
+  const auto lifts = regionsOfKind(w, {world::RegionKind::kLift});
   if (starts.size() != 1 || lifts.empty() || cubicles.empty())
     return Status::inputError(wf + ": the office needs one start region, cubicles and a lift");
   std::set<std::string> cubicle_names;
@@ -113,9 +113,9 @@ Result<std::string> officeProblemText(const World& w, const std::string& wf, con
 }
 
 Status office(const World& w, const std::string& wf, std::vector<GeneratedFile>* out) {
-  const auto starts = regionsOfKind(w, {"start"});
-  const auto cubicles = regionsOfKind(w, {"cubicle"});
-  const auto lifts = regionsOfKind(w, {"lift"});
+  const auto starts = regionsOfKind(w, {world::RegionKind::kStart});
+  const auto cubicles = regionsOfKind(w, {world::RegionKind::kCubicle});
+  const auto lifts = regionsOfKind(w, {world::RegionKind::kLift});
   if (starts.size() != 1 || lifts.empty() || cubicles.empty()) {
     return Status::inputError(wf + ": the office needs one start region, cubicles and a lift");
   }
@@ -130,7 +130,7 @@ Status office(const World& w, const std::string& wf, std::vector<GeneratedFile>*
     out->push_back({"pddl/office/problems/" + scenario.first + ".pddl", *text});
   }
   CostTable costs;
-  auto places = regionsOfKind(w, {"start", "cubicle", "lift"});
+  auto places = regionsOfKind(w, {world::RegionKind::kStart, world::RegionKind::kCubicle, world::RegionKind::kLift});
   for (const auto* a : places) {
     auto& row = costs[a->name];
     for (const auto* b : places) {
@@ -156,7 +156,7 @@ struct CorridorModel {
 
 Result<CorridorModel> corridorModel(const World& w, const std::string& wf) {
   CorridorModel m;
-  m.rooms = regionsOfKind(w, {"room"});
+  m.rooms = regionsOfKind(w, {world::RegionKind::kRoom});
   if (m.rooms.empty()) return Status::inputError(wf + ": the corridor world has no rooms");
   std::map<std::string, const Region*> by_name;
   for (const auto& r : w.regions()) by_name[r.name] = &r;
@@ -296,9 +296,9 @@ Status corridor(const World& w, const std::string& wf, std::vector<GeneratedFile
 // ---------------------------------------------------------------------------
 
 Status willow(const World& w, const std::string& wf, std::vector<GeneratedFile>* out) {
-  const auto starts = regionsOfKind(w, {"start"});
-  const auto objects = regionsOfKind(w, {"object"});
-  const auto persons = regionsOfKind(w, {"person"});
+  const auto starts = regionsOfKind(w, {world::RegionKind::kStart});
+  const auto objects = regionsOfKind(w, {world::RegionKind::kObject});
+  const auto persons = regionsOfKind(w, {world::RegionKind::kPerson});
   if (starts.size() != 1 || persons.size() != 1 || objects.size() < 4) {
     return Status::inputError(wf + ": willow needs one start, one person and at least four objects");
   }
@@ -315,7 +315,7 @@ Status willow(const World& w, const std::string& wf, std::vector<GeneratedFile>*
     out->push_back({"pddl/willow/problems/willow_k" + std::to_string(k) + ".pddl", o.str()});
   }
   CostTable costs;
-  auto places = regionsOfKind(w, {"start", "object", "person"});
+  auto places = regionsOfKind(w, {world::RegionKind::kStart, world::RegionKind::kObject, world::RegionKind::kPerson});
   for (const auto* a : places) {
     for (const auto* b : places) {
       if (a != b) costs[a->name][b->name] = (a->center() - b->center()).norm();
@@ -344,7 +344,7 @@ Result<std::string> makeProblem(const world::World& w, const std::string& world_
   std::string comment = "Requested goal:";
   for (const auto& g : req.goal_regions) comment += " " + g;
   if (w.name() == "office") {
-    const auto starts = regionsOfKind(w, {"start"});
+    const auto starts = regionsOfKind(w, {world::RegionKind::kStart});
     const std::string start = req.start_region.empty() ? (starts.empty() ? "" : starts[0]->name) : req.start_region;
     for (const auto& c : achieved_args[0])
       if (std::find(req.goal_regions.begin(), req.goal_regions.end(), c) == req.goal_regions.end())

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "mptp/common/resource_path.h"
 #include "mptp/common/status.h"
 #include "mptp/task/problem_generator.h"
 
@@ -34,7 +35,7 @@ bool makeDirs(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string source_dir = MPTP_SOURCE_DIR;
+  std::string source_dir = mptp::packageDirectory();
   bool check = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -30,13 +30,12 @@
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
 #include "mptp/belief/params.h"
+#include "mptp/common/resource_path.h"
 #include "mptp/execution/monte_carlo.h"
 #include "mptp/motion/belief_prm.h"
-#include "mptp/pddl/grounding.h"
-#include "mptp/pddl/parser.h"
-#include "mptp/task/attachment_config.h"
-#include "mptp/task/temporal_planner.h"
+#include "mptp/task/plan_request.h"
 #include "mptp/world/world.h"
 
 namespace {
@@ -46,8 +45,7 @@ using mptp::Status;
 namespace ex = mptp::execution;
 
 std::string src(const std::string& rel) {
-  if (!rel.empty() && rel.front() == '/') return rel;
-  return std::string(MPTP_SOURCE_DIR) + "/" + rel;
+  return mptp::resolveResource(rel);
 }
 
 int usage() {
@@ -57,15 +55,6 @@ int usage() {
                "         [--no-stop-on-collision] [--no-noise] [--set KEY=VALUE ...] [--csv FILE] [--runs-csv FILE]\n"
                "         [--traces-dir DIR]\n";
   return 3;
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, sep))
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 struct Job {
@@ -114,41 +103,19 @@ Result<Job> officeJob(const std::string& mode, const std::vector<std::string>& s
 }
 
 Result<Job> corridorJob(const std::string& mode, const std::vector<std::string>& sets) {
-  auto domain = mptp::pddl::loadDomain(src("pddl/corridor/domain.pddl"));
-  if (!domain) return domain.status();
-  auto problem = mptp::pddl::loadProblem(src("pddl/corridor/problems/corridor_r2_r3.pddl"), *domain);
-  if (!problem) return problem.status();
-  std::vector<std::string> ov = sets;
-  ov.push_back("world_file=config/worlds/corridor.yaml");
-  ov.push_back("cost_mode=" + mode);
-  auto att = mptp::task::makeAttachment("belief_prm", src("config/belief_prm.yaml"), ov);
-  if (!att) return att.status();
-  mptp::pddl::GroundingOptions g;
-  g.indirect_functions = (*att)->indirectFunctions();
-  g.trigger_functions = (*att)->triggerFunctions();
-  auto task = mptp::pddl::ground(*domain, *problem, g);
-  if (!task) return task.status();
-  mptp::task::PlannerOptions po;
-  po.initial_context = (*att)->initialContext();
-  mptp::task::TemporalPlanner planner(*task, att->get(), po);
-  const auto plan = planner.solve();
+  mptp::task::PlanningSetup setup;
+  setup.domain_file = src("pddl/corridor/domain.pddl");
+  setup.attachment = {"belief_prm", src("config/belief_prm.yaml"), sets};
+  setup.attachment.overrides.push_back("world_file=config/worlds/corridor.yaml");
+  auto facade = mptp::task::PlanningFacade::create(setup);
+  if (!facade) return facade.status();
+  mptp::task::PlanRequest req;
+  req.problem_path = src("pddl/corridor/problems/corridor_r2_r3.pddl");
+  req.cost_mode = mode;
+  const auto plan = (*facade)->plan(req);
+  if (plan.status == mptp::task::PlanStatus::kInputError) return Status::inputError(plan.message);
   if (!plan.hasPlan()) return Status(mptp::StatusCode::kUnsolvable, "corridor r2,r3 (" + mode + "): " + plan.message);
-  ex::PlanFile pf;
-  pf.cost = plan.cost;
-  for (const auto& s : plan.steps) {
-    ex::PlanLeg leg;
-    leg.action = s.action;
-    leg.args = s.args;
-    leg.target = ex::navigationTarget(s.action, s.args);
-    leg.cost = s.cost;
-    for (const auto& w : s.motion_plan) {
-      leg.waypoints.emplace_back(w.x, w.y, w.theta);
-      Eigen::Matrix3d c;
-      for (int k = 0; k < 9; ++k) c(k / 3, k % 3) = w.covariance[static_cast<size_t>(k)];
-      leg.covariances.push_back(c);
-    }
-    pf.steps.push_back(leg);
-  }
+  const ex::PlanFile pf = ex::planFileFromResult(plan);
   auto world = mptp::world::World::load(src("config/worlds/corridor.yaml"));
   if (!world) return world.status();
   Job j;
@@ -171,29 +138,31 @@ int main(int argc, char** argv) {
   std::string runs_csv, traces_dir = src("bench/out");
   std::vector<std::string> sets, plan_jsons;
   ex::MonteCarloOptions mc;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : std::string(); };
-    if (a == "--scenario") scenario = next();
-    else if (a == "--modes") modes = next();
-    else if (a == "--plan-json") plan_jsons.push_back(next());
-    else if (a == "--world") world_path = next();
-    else if (a == "--runs") mc.runs = std::atoi(next().c_str());
-    else if (a == "--seed") mc.seed = std::strtoull(next().c_str(), nullptr, 10);
-    else if (a == "--dt") mc.dt = std::atof(next().c_str());
-    else if (a == "--observation-period") mc.observation_period = std::atof(next().c_str());
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    std::string v;
+    Status s;
+    if (a == "--scenario") s = mptp::assign(args.value(), &scenario);
+    else if (a == "--modes") s = mptp::assign(args.value(), &modes);
+    else if (a == "--plan-json") { s = mptp::assign(args.value(), &v); plan_jsons.push_back(v); }
+    else if (a == "--world") s = mptp::assign(args.value(), &world_path);
+    else if (a == "--runs") s = mptp::assign(args.integer(1), &mc.runs);
+    else if (a == "--seed") s = mptp::assign(args.integer(0), &mc.seed);
+    else if (a == "--dt") s = mptp::assign(args.number(0.0, false), &mc.dt);
+    else if (a == "--observation-period") s = mptp::assign(args.number(0.0, false), &mc.observation_period);
     else if (a == "--correlation") {
-      auto c = ex::parseNoiseCorrelation(next());
-      if (!c) { std::cerr << "error: " << c.status().message() << "\n"; return 3; }
-      mc.correlation = *c;
+      s = mptp::assign(args.value(), &v);
+      if (s) s = mptp::assign(ex::parseNoiseCorrelation(v), &mc.correlation);
     } else if (a == "--no-stop-on-collision") mc.stop_on_collision = false;
     else if (a == "--no-noise") mc.sample_start = mc.motion_noise = mc.observation_noise = false;
-    else if (a == "--set") sets.push_back(next());
-    else if (a == "--csv") csv = next();
-    else if (a == "--runs-csv") runs_csv = next();
-    else if (a == "--traces-dir") traces_dir = next();
+    else if (a == "--set") { s = mptp::assign(args.value(), &v); sets.push_back(v); }
+    else if (a == "--csv") s = mptp::assign(args.value(), &csv);
+    else if (a == "--runs-csv") s = mptp::assign(args.value(), &runs_csv);
+    else if (a == "--traces-dir") s = mptp::assign(args.value(), &traces_dir);
     else if (a == "-h" || a == "--help") { usage(); return 0; }
     else { std::cerr << "error: unknown argument '" << a << "'\n"; return usage(); }
+    if (!s) { std::cerr << "error: " << s.message() << "\n"; return 3; }
   }
   if (Status v = ex::validateMonteCarloOptions(mc); !v) { std::cerr << "error: " << v.message() << "\n"; return 3; }
   auto follower = mptp::execution::loadPathFollowerOptions(src("config/path_follower.yaml"));
@@ -228,10 +197,10 @@ int main(int argc, char** argv) {
       jobs.push_back(std::move(j));
     }
   } else {
-    for (const auto& m : split(modes, ',')) {
+    for (const auto& m : mptp::splitList(modes)) {
       if ((scenario == "all" || scenario == "office_c3") && !add(officeJob(m, sets))) return 3;
     }
-    for (const auto& m : split(modes, ',')) {
+    for (const auto& m : mptp::splitList(modes)) {
       if ((scenario == "all" || scenario == "corridor_r2_r3") && !add(corridorJob(m, sets))) return 3;
     }
     if (jobs.empty()) { std::cerr << "error: unknown scenario '" << scenario << "'\n"; return usage(); }

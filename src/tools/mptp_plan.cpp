@@ -8,6 +8,7 @@
 // search statistics. Exit codes: 0 plan found, 2 no plan (proven unsolvable, or
 // no feasible plan on this roadmap), 3 input error, 4 time limit with no plan,
 // 5 memory limit with no plan.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -18,11 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "mptp/motion/motion_context.h"
-#include "mptp/pddl/grounding.h"
+#include "mptp/common/resource_path.h"
+#include "mptp/common/cli.h"
 #include "mptp/pddl/parser.h"
-#include "mptp/task/attachment_config.h"
-#include "mptp/task/temporal_planner.h"
+#include "mptp/task/plan_request.h"
 
 namespace {
 
@@ -34,6 +34,7 @@ int usage() {
                "                 [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]\n"
                "                 [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]\n"
                "  --set feasibility=prune|check_final chooses the feasibility policy\n"
+               "  --seed N sets the attachment's roadmap seed and observation seed (seed=N, observation_seed=N)\n"
                "  --block X,Y,R keeps every motion clear of the disc at (X, Y), radius R [m, map frame]\n"
                "                (roadmap edit blocked:X,Y,R in force from the start; repeatable)\n";
   return 3;
@@ -44,11 +45,7 @@ int inputError(const std::string& m) {
   return 3;
 }
 
-bool parseNumber(const std::string& s, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(s.c_str(), &end);
-  return end != s.c_str() && *end == '\0';
-}
+bool readNumber(const std::string& s, double* out) { return mptp::assign(mptp::parseNumber(s, ""), out).isOk(); }
 
 std::string jsonEscape(const std::string& s) {
   std::string o;
@@ -113,7 +110,9 @@ void writeJson(const PlanResult& r, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> positional, overrides, blocks;
+  std::vector<std::string> positional, overrides;
+  std::vector<mptp::task::RoadmapEdit> blocks;
+  int seed = -1;
   std::string attachment_name, attachment_config, json_path;
   mptp::task::PlannerOptions options;
   for (int i = 1; i < argc; ++i) {
@@ -133,21 +132,22 @@ int main(int argc, char** argv) {
       overrides.push_back(v);
     } else if (a == "--seed") {
       if (!value(&v)) return usage();
-      double seed = 0;
-      if (!parseNumber(v, &seed) || seed < 0) return inputError("--seed expects a non-negative integer, found '" + v + "'");
-      overrides.push_back("seed=" + v);
+      double x = 0;
+      if (!readNumber(v, &x) || x < 0 || x != std::floor(x) || x > 2147483647.0)
+        return inputError("--seed expects a non-negative integer, found '" + v + "'");
+      seed = static_cast<int>(x);
     } else if (a == "-n") {
       options.mode = mptp::task::SearchMode::kAnytime;
     } else if (a == "-t") {
-      if (!value(&v) || !parseNumber(v, &options.time_limit) || !(options.time_limit > 0))
+      if (!value(&v) || !readNumber(v, &options.time_limit) || !(options.time_limit > 0))
         return inputError("-t expects a positive number of seconds, found '" + v + "'");
     } else if (a == "--memory-limit") {
-      if (!value(&v) || !parseNumber(v, &options.memory_limit_mb) || !(options.memory_limit_mb > 0))
+      if (!value(&v) || !readNumber(v, &options.memory_limit_mb) || !(options.memory_limit_mb > 0))
         return inputError("--memory-limit expects a positive number of MB, found '" + v + "'");
     } else if (a == "--json") {
       if (!value(&json_path)) return usage();
     } else if (a == "--epsilon") {
-      if (!value(&v) || !parseNumber(v, &options.epsilon) || !(options.epsilon > 0))
+      if (!value(&v) || !readNumber(v, &options.epsilon) || !(options.epsilon > 0))
         return inputError("--epsilon expects a positive number, found '" + v + "'");
     } else if (a == "--heuristic") {
       if (!value(&v)) return usage();
@@ -156,14 +156,13 @@ int main(int argc, char** argv) {
       else if (v == "blind") options.heuristic = mptp::task::HeuristicKind::kBlind;
       else return inputError("--heuristic expects lmcut, hmax or blind, found '" + v + "'");
     } else if (a == "--dominance-epsilon") {
-      if (!value(&v) || !parseNumber(v, &options.dominance_epsilon) || !(options.dominance_epsilon >= 0))
+      if (!value(&v) || !readNumber(v, &options.dominance_epsilon) || !(options.dominance_epsilon >= 0))
         return inputError("--dominance-epsilon expects a number >= 0, found '" + v + "'");
     } else if (a == "--block") {
       if (!value(&v)) return usage();
-      const std::string edit = mptp::motion::kBlockedEditPrefix + v;
-      auto d = mptp::motion::parseBlockedEdit(edit);
+      auto d = mptp::task::parseBlockedEdit(mptp::task::kBlockedEditPrefix + v);
       if (!d) return inputError("--block " + v + ": " + d.status().message());
-      blocks.push_back(edit);
+      blocks.push_back(mptp::task::RoadmapEdit::blocked(*d));
     } else if (a == "--no-transit-pruning") {
       options.prune_transit = false;
     } else if (a == "--no-dominance") {
@@ -181,46 +180,31 @@ int main(int argc, char** argv) {
   if (positional.size() != 2) return usage();
   if (attachment_name.empty() && (!attachment_config.empty() || !overrides.empty()))
     return inputError("--attachment-config, --set and --seed need --attachment NAME");
-
-  auto domain = mptp::pddl::loadDomain(positional[0]);
-  if (!domain) return inputError(domain.status().message());
-  auto problem = mptp::pddl::loadProblem(positional[1], *domain);
-  if (!problem) return inputError(problem.status().message());
-
-  std::unique_ptr<mptp::task::SemanticAttachment> attachment;
-  mptp::pddl::GroundingOptions gopt;
-  if (!attachment_name.empty()) {
-    auto config = mptp::task::loadAttachmentConfig(attachment_config, overrides);
-    if (!config) return inputError(config.status().message());
-    if (attachment_name == "belief_prm" && !(*config)["world_file"]) {
-      // Convenience: the world of a shipped domain (office, corridor, willow),
-      // unless the configuration or --set names one.
-      const std::string guess = std::string(MPTP_SOURCE_DIR) + "/config/worlds/" + domain->name + ".yaml";
-      if (std::ifstream(guess).good()) {
-        (*config)["world_file"] = guess;
-        std::cout << "; world_file: " << guess << " (the domain's world; --set world_file=... to change)\n";
-      }
-    }
-    if ((*config)["feasibility"]) {
-      const std::string f = (*config)["feasibility"].as<std::string>("");
-      if (f == "prune") options.feasibility = mptp::task::FeasibilityPolicy::kPrune;
-      else if (f == "check_final") options.feasibility = mptp::task::FeasibilityPolicy::kCheckFinal;
-      else return inputError("feasibility: expected prune or check_final, found '" + f + "'");
-    }
-    auto made = mptp::task::makeAttachment(attachment_name, *config,
-                                           attachment_config.empty() ? "<--set overrides>" : attachment_config);
-    if (!made) return inputError(made.status().message());
-    attachment = std::move(made).value();
-    gopt.indirect_functions = attachment->indirectFunctions();
-    gopt.trigger_functions = attachment->triggerFunctions();
-    options.initial_context = attachment->initialContext();
-    options.initial_context.roadmap_edits.insert(blocks.begin(), blocks.end());
-  } else if (!blocks.empty()) {
+  if (attachment_name.empty() && !blocks.empty())
     return inputError("--block needs --attachment NAME (a motion module that plans around it)");
-  }
-  auto task = mptp::pddl::ground(*domain, *problem, gopt);
-  if (!task) return inputError(task.status().message());
 
+  mptp::task::PlanningSetup setup;
+  setup.attachment = {attachment_name, attachment_config, overrides};
+  auto facade = mptp::task::PlanningFacade::create(setup);
+  if (!facade) return inputError(facade.status().message());
+  if (attachment_name == "belief_prm" && (*facade)->worldFile().empty()) {
+    // Convenience: the world of a shipped domain (office, corridor, willow),
+    // unless the configuration or --set names one.
+    auto domain = mptp::pddl::loadDomain(positional[0]);
+    if (!domain) return inputError(domain.status().message());
+    const std::string guess = mptp::resolveResource("config/worlds/" + domain->name + ".yaml");
+    if (std::ifstream(guess).good()) {
+      setup.attachment.overrides.push_back("world_file=" + guess);
+      std::cout << "; world_file: " << guess << " (the domain's world; --set world_file=... to change)\n";
+      facade = mptp::task::PlanningFacade::create(setup);
+      if (!facade) return inputError(facade.status().message());
+    }
+  }
+  mptp::task::PlanRequest request;
+  request.domain_path = positional[0];
+  request.problem_path = positional[1];
+  request.seed = seed;
+  request.roadmap_edits = blocks;
   const double eps = options.epsilon;
   if (options.mode == mptp::task::SearchMode::kAnytime) {
     options.on_plan = [eps](const PlanResult& r) {
@@ -229,9 +213,10 @@ int main(int argc, char** argv) {
                 << mptp::task::formatPlan(r, eps) << std::flush;
     };
   }
-  mptp::task::TemporalPlanner planner(*task, attachment.get(), options);
-  const PlanResult result = planner.solve();
-  std::cout << "; " << mptp::pddl::describeCounts(*task) << "\n";
+  request.search = options;
+  const PlanResult result = (*facade)->plan(request);
+  if (result.ground_counts.empty()) return inputError(result.message);  // refused before the search
+  std::cout << "; " << result.ground_counts << "\n";
   std::cout << "; status: " << mptp::task::planStatusName(result.status) << " — " << result.message << "\n";
   if (result.hasPlan() || result.status == mptp::task::PlanStatus::kNoFeasiblePlan) {
     if (!result.hasPlan()) std::cout << "; the rejected plan:\n";

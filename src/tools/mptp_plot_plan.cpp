@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
+#include "mptp/common/resource_path.h"
 #include "mptp/execution/monte_carlo.h"
 #include "mptp/motion/belief_prm.h"
 #include "mptp/world/render.h"
@@ -40,7 +42,7 @@ std::string src(const std::string& rel) {
   if (rel.empty() || rel.front() == '/') return rel;
   std::ifstream f(rel);
   if (f) return rel;  // relative to the working directory if it exists there
-  return std::string(MPTP_SOURCE_DIR) + "/" + rel;
+  return mptp::resolveResource(rel);
 }
 
 int usage() {
@@ -60,14 +62,6 @@ struct Trace {
   std::vector<Vec2> points;
 };
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, sep))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 std::map<int, Trace> loadTraces(const std::string& path, std::string* err) {
   std::map<int, Trace> out;
@@ -79,7 +73,7 @@ std::map<int, Trace> loadTraces(const std::string& path, std::string* err) {
   std::string line;
   std::getline(in, line);  // header: run,collided,t,true_x,true_y,...
   while (std::getline(in, line)) {
-    const auto f = split(line, ',');
+    const auto f = mptp::splitList(line);
     if (f.size() < 5) continue;
     Trace& t = out[std::atoi(f[0].c_str())];
     t.collided = f[1] == "1";
@@ -139,10 +133,10 @@ mptp::Result<PanelData> panelData(const Panel& p, mptp::motion::BeliefPrm& prm) 
     return s;
   };
   if (!p.from.empty() && p.from != "start" && p.from != prm.world().robot().start_region) steps.push_back(step(p.from));
-  for (const auto& t : split(p.to, ',')) steps.push_back(step(t));
+  for (const auto& t : mptp::splitList(p.to)) steps.push_back(step(t));
   auto answers = ex::replayPlan(prm, steps, *mode);
   if (!answers) return answers.status();
-  const size_t skip = steps.size() - split(p.to, ',').size();
+  const size_t skip = steps.size() - mptp::splitList(p.to).size();
   for (size_t i = skip; i < answers->size(); ++i) {
     const auto& a = (*answers)[i];
     if (!a.found) return mptp::Status(mptp::StatusCode::kInfeasible, "no path to " + a.query.target);
@@ -162,30 +156,33 @@ int main(int argc, char** argv) {
   int cols = 0;
   double ppm = 0;
   std::vector<Panel> panels(1);
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : std::string(); };
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
     Panel& p = panels.back();
-    if (a == "--world") world_path = next();
-    else if (a == "--out") out_path = next();
-    else if (a == "--cols") cols = std::atoi(next().c_str());
-    else if (a == "--ppm") ppm = std::atof(next().c_str());
+    std::string v;
+    mptp::Status s;
+    if (a == "--world") s = mptp::assign(args.value(), &world_path);
+    else if (a == "--out") s = mptp::assign(args.value(), &out_path);
+    else if (a == "--cols") s = mptp::assign(args.integer(0), &cols);
+    else if (a == "--ppm") s = mptp::assign(args.number(0.0), &ppm);
     else if (a == "--set") {
-      const std::string kv = next();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) return usage();
-      overrides[kv.substr(0, eq)] = kv.substr(eq + 1);
+      s = mptp::assign(args.value(), &v);
+      const auto eq = v.find('=');
+      if (s && eq == std::string::npos) return usage();
+      if (s) overrides[v.substr(0, eq)] = v.substr(eq + 1);
     } else if (a == "--panel") panels.emplace_back();
-    else if (a == "--plan") p.plan_json = next();
-    else if (a == "--from") p.from = next();
-    else if (a == "--to") p.to = next();
-    else if (a == "--mode") p.mode = next();
-    else if (a == "--seed") overrides["observation_seed"] = next();
-    else if (a == "--traces") p.traces = next();
-    else if (a == "--title") p.title = next();
-    else if (a == "--sigma") p.sigma = std::atof(next().c_str());
+    else if (a == "--plan") s = mptp::assign(args.value(), &p.plan_json);
+    else if (a == "--from") s = mptp::assign(args.value(), &p.from);
+    else if (a == "--to") s = mptp::assign(args.value(), &p.to);
+    else if (a == "--mode") s = mptp::assign(args.value(), &p.mode);
+    else if (a == "--seed") s = mptp::assign(args.value(), &overrides["observation_seed"]);
+    else if (a == "--traces") s = mptp::assign(args.value(), &p.traces);
+    else if (a == "--title") s = mptp::assign(args.value(), &p.title);
+    else if (a == "--sigma") s = mptp::assign(args.number(0.0, false), &p.sigma);
     else if (a == "-h" || a == "--help") { usage(); return 0; }
     else { std::cerr << "error: unknown argument '" << a << "'\n"; return usage(); }
+    if (!s) { std::cerr << "error: " << s.message() << "\n"; return 3; }
   }
   if (world_path.empty() || out_path.empty()) return usage();
   auto prm = mptp::motion::BeliefPrm::create(src(world_path), src("config/belief.yaml"), src("config/belief_prm.yaml"),

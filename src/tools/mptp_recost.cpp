@@ -20,20 +20,18 @@
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
+#include "mptp/common/resource_path.h"
 #include "mptp/execution/monte_carlo.h"
 #include "mptp/motion/belief_prm.h"
-#include "mptp/pddl/grounding.h"
-#include "mptp/pddl/parser.h"
-#include "mptp/task/attachment_config.h"
-#include "mptp/task/temporal_planner.h"
+#include "mptp/task/plan_request.h"
 
 namespace {
 
 namespace ex = mptp::execution;
 
 std::string src(const std::string& rel) {
-  if (rel.empty() || rel.front() == '/') return rel;
-  return std::string(MPTP_SOURCE_DIR) + "/" + rel;
+  return mptp::resolveResource(rel);
 }
 
 int usage() {
@@ -52,17 +50,20 @@ int fail(const mptp::Status& s) {
 int main(int argc, char** argv) {
   std::string plan_json, world_path, plan_mode = "euclidean", mode = "sigma_euclidean";
   std::vector<std::string> positional, sets;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : std::string(); };
-    if (a == "--plan") plan_json = next();
-    else if (a == "--world") world_path = next();
-    else if (a == "--plan-mode") plan_mode = next();
-    else if (a == "--mode") mode = next();
-    else if (a == "--set") sets.push_back(next());
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    std::string v;
+    mptp::Status s;
+    if (a == "--plan") s = mptp::assign(args.value(), &plan_json);
+    else if (a == "--world") s = mptp::assign(args.value(), &world_path);
+    else if (a == "--plan-mode") s = mptp::assign(args.value(), &plan_mode);
+    else if (a == "--mode") s = mptp::assign(args.value(), &mode);
+    else if (a == "--set") { s = mptp::assign(args.value(), &v); sets.push_back(v); }
     else if (a == "-h" || a == "--help") { usage(); return 0; }
     else if (!a.empty() && a[0] == '-') { std::cerr << "error: unknown option '" << a << "'\n"; return usage(); }
     else positional.push_back(a);
+    if (!s) return fail(s);
   }
   if (world_path.empty() || (plan_json.empty() == (positional.size() != 2))) return usage();
   auto pm = mptp::motion::parseCostMode(plan_mode);
@@ -76,35 +77,19 @@ int main(int argc, char** argv) {
     if (!pf) return fail(pf.status());
     plan = *pf;
   } else {
-    auto domain = mptp::pddl::loadDomain(positional[0]);
-    if (!domain) return fail(domain.status());
-    auto problem = mptp::pddl::loadProblem(positional[1], *domain);
-    if (!problem) return fail(problem.status());
-    std::vector<std::string> ov = sets;
-    ov.push_back("world_file=" + world_path);
-    ov.push_back("cost_mode=" + plan_mode);
-    auto att = mptp::task::makeAttachment("belief_prm", src("config/belief_prm.yaml"), ov);
-    if (!att) return fail(att.status());
-    mptp::pddl::GroundingOptions g;
-    g.indirect_functions = (*att)->indirectFunctions();
-    g.trigger_functions = (*att)->triggerFunctions();
-    auto task = mptp::pddl::ground(*domain, *problem, g);
-    if (!task) return fail(task.status());
-    mptp::task::PlannerOptions po;
-    po.initial_context = (*att)->initialContext();
-    mptp::task::TemporalPlanner planner(*task, att->get(), po);
-    const auto r = planner.solve();
+    mptp::task::PlanningSetup setup;
+    setup.attachment = {"belief_prm", src("config/belief_prm.yaml"), sets};
+    setup.attachment.overrides.push_back("world_file=" + world_path);
+    auto facade = mptp::task::PlanningFacade::create(setup);
+    if (!facade) return fail(facade.status());
+    mptp::task::PlanRequest req;
+    req.domain_path = positional[0];
+    req.problem_path = positional[1];
+    req.cost_mode = plan_mode;
+    const auto r = (*facade)->plan(req);
+    if (r.status == mptp::task::PlanStatus::kInputError) return fail(mptp::Status::inputError(r.message));
     if (!r.hasPlan()) return fail(mptp::Status(mptp::StatusCode::kUnsolvable, r.message));
-    plan.status = mptp::task::planStatusName(r.status);
-    plan.cost = r.cost;
-    for (const auto& s : r.steps) {
-      ex::PlanLeg l;
-      l.action = s.action;
-      l.args = s.args;
-      l.target = ex::navigationTarget(s.action, s.args);
-      l.cost = s.cost;
-      plan.steps.push_back(l);
-    }
+    plan = ex::planFileFromResult(r);
   }
 
   std::map<std::string, std::string> overrides;

@@ -6,13 +6,6 @@
 namespace mptp {
 namespace world {
 
-double wrapAngle(double a) {
-  if (!std::isfinite(a)) return a;
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a <= 0) a += 2.0 * M_PI;
-  return a - M_PI;
-}
-
 bool pointInPolygon(const Vec2& p, const Polygon& poly) {
   bool inside = false;
   const size_t n = poly.size();

@@ -10,13 +10,17 @@ namespace mptp {
 namespace world {
 
 namespace {
-cv::Scalar regionColour(const std::string& kind) {
-  if (kind == "start") return cv::Scalar(80, 200, 80);
-  if (kind == "cubicle" || kind == "room") return cv::Scalar(230, 170, 90);
-  if (kind == "lift") return cv::Scalar(60, 60, 220);
-  if (kind == "corridor") return cv::Scalar(200, 200, 120);
-  if (kind == "object") return cv::Scalar(60, 170, 60);
-  if (kind == "person") return cv::Scalar(40, 40, 230);
+cv::Scalar regionColour(RegionKind kind) {
+  switch (kind) {
+    case RegionKind::kStart: return cv::Scalar(80, 200, 80);
+    case RegionKind::kCubicle:
+    case RegionKind::kRoom: return cv::Scalar(230, 170, 90);
+    case RegionKind::kLift: return cv::Scalar(60, 60, 220);
+    case RegionKind::kCorridor: return cv::Scalar(200, 200, 120);
+    case RegionKind::kObject: return cv::Scalar(60, 170, 60);
+    case RegionKind::kPerson: return cv::Scalar(40, 40, 230);
+    case RegionKind::kArea: break;
+  }
   return cv::Scalar(180, 140, 200);
 }
 
@@ -166,7 +170,7 @@ std::string describeWorld(const World& world) {
   os << "  regions (" << world.regions().size() << "):\n";
   for (const auto& r : world.regions()) {
     const Box b = polygonBounds(r.polygon);
-    os << "    " << std::left << std::setw(10) << r.name << std::setw(9) << r.kind << " centre ("
+    os << "    " << std::left << std::setw(10) << r.name << std::setw(9) << regionKindName(r.kind) << " centre ("
        << r.center().x() << ", " << r.center().y() << "), " << (b.xmax - b.xmin) << " x "
        << (b.ymax - b.ymin) << " m, area " << std::abs(polygonSignedArea(r.polygon)) << " m^2\n";
   }

@@ -12,8 +12,29 @@
 namespace mptp {
 namespace world {
 
-namespace {
+const char* regionKindName(RegionKind kind) {
+  switch (kind) {
+    case RegionKind::kStart: return "start";
+    case RegionKind::kCubicle: return "cubicle";
+    case RegionKind::kLift: return "lift";
+    case RegionKind::kRoom: return "room";
+    case RegionKind::kCorridor: return "corridor";
+    case RegionKind::kObject: return "object";
+    case RegionKind::kPerson: return "person";
+    case RegionKind::kArea: return "area";
+  }
+  return "?";
+}
 
+Result<RegionKind> parseRegionKind(const std::string& name) {
+  for (RegionKind k : {RegionKind::kStart, RegionKind::kCubicle, RegionKind::kLift, RegionKind::kRoom,
+                       RegionKind::kCorridor, RegionKind::kObject, RegionKind::kPerson, RegionKind::kArea})
+    if (name == regionKindName(k)) return k;
+  return Status::inputError("unknown region kind '" + name +
+                            "' (expected start, cubicle, lift, room, corridor, object, person or area)");
+}
+
+namespace {
 
 /// Thrown inside the loader only; converted to a Status at its boundary.
 struct LoadError {
@@ -332,7 +353,12 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
       const YAML::Node& rn = regions[i];
       Region r;
       r.name = rd.name(rn, key, "name");
-      r.kind = rd.string(rn, key, "kind");
+      {
+        const std::string kind = rd.string(rn, key, "kind");
+        auto k = parseRegionKind(kind);
+        if (!k) rd.fail(rn["kind"], key + ".kind", k.status().message());
+        r.kind = *k;
+      }
       if (YAML::Node box = rd.child(rn, key, "box", false)) {
         const auto v = rd.numbers(box, key + ".box", 4);
         r.polygon = {Vec2(v[0], v[1]), Vec2(v[2], v[1]), Vec2(v[2], v[3]), Vec2(v[0], v[3])};

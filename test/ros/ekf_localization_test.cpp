@@ -26,10 +26,11 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/ekf.h"
 #include "mptp/belief/observation_model.h"
+#include "mptp/common/angles.h"
 #include "mptp/ros/ekf_localization.h"
+#include "mptp/ros/msg_conversions.h"
 #include "mptp/world/world.h"
 
 namespace {
@@ -131,7 +132,7 @@ TEST(EkfLocalization, BeliefStaysConsistentWithGroundTruthAroundALoop) {
 
   // The loop (commands; the actual path differs slightly: acceleration limits).
   // Start (2, 12.5) facing east; the notice board (7.92, 12.5) faces west.
-  const double v = 0.3, w = 0.5, quarter = 0.5 * mptp::belief::kPi / w;
+  const double v = 0.3, w = 0.5, quarter = 0.5 * mptp::kPi / w;
   struct Leg { double v, w, seconds; };
   const std::vector<Leg> legs = {
       {v, 0.0, 11.0},      // east towards the notice board (in view from x ~ 4.4)

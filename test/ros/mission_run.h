@@ -44,9 +44,10 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/ekf.h"
+#include "mptp/common/angles.h"
 #include "mptp/ros/ekf_localization.h"
+#include "mptp/ros/msg_conversions.h"
 #include "mptp/world/world.h"
 
 namespace mptp_test {

@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/params.h"
+#include "mptp/common/angles.h"
 #include "mptp/sim/apriltag_camera.h"
 #include "mptp/world/world.h"
 
@@ -188,7 +188,7 @@ TEST(SimNode, ForwardCommandMovesTheRobotAndOdometryFollows) {
   const double sd_trans = std::sqrt(belief->motion.alpha3) * moved;
   const double sd_rot = std::sqrt(belief->motion.alpha2) * moved;
   EXPECT_NEAR((odom1 - odom0).head<2>().norm(), moved, 4.0 * sd_trans + 1e-3);
-  EXPECT_NEAR(mptp::belief::wrapAngle(odom1.z() - odom0.z()), 0.0, 8.0 * sd_rot + 1e-3);
+  EXPECT_NEAR(mptp::wrapAngle(odom1.z() - odom0.z()), 0.0, 8.0 * sd_rot + 1e-3);
   EXPECT_GT(odom1.x() - odom0.x(), 0.0);
 }
 
@@ -245,7 +245,7 @@ TEST(SimNode, FacingALandmarkDetectsItsTag) {
   EXPECT_TRUE(found);
 
   // Facing away: not seen.
-  ASSERT_TRUE(p.teleport(x, y, mptp::belief::kPi));
+  ASSERT_TRUE(p.teleport(x, y, mptp::kPi));
   const ros::Time away = p.teleported;
   ASSERT_TRUE(p.waitFor([&] {
     return p.detections && p.detections->header.stamp > away + ros::Duration(0.3);

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <string>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/ekf.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 
 namespace mptp {
 namespace belief {

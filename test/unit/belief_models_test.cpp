@@ -7,10 +7,10 @@
 #include <cmath>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/observation_model.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 
 namespace mptp {
 namespace belief {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/params.h"
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace belief {

@@ -11,11 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/ekf.h"
 #include "mptp/belief/observation_model.h"
-#include "mptp/belief/random.h"
 #include "mptp/belief/segment_ekf.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 #include "mptp/sim/odometry.h"
 
 namespace mptp {

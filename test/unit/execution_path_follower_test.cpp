@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 #include "mptp/execution/path_follower.h"
 #include "mptp/sim/bullet_world.h"
 #include "mptp/world/world.h"
@@ -15,7 +15,7 @@ namespace mptp {
 namespace execution {
 namespace {
 
-using belief::kPi;
+using mptp::kPi;
 
 world::World loadWorld(const std::string& name) {
   auto w = world::World::load(std::string(MPTP_SOURCE_DIR) + "/config/worlds/" + name + ".yaml");
@@ -81,7 +81,7 @@ TEST(PathFollower, ReachesWaypointsInTheOfficeWithoutCollisionAndStops) {
     EXPECT_LE(r.closest[i], f.options().waypoint_tolerance + 1e-9) << "waypoint " << i;
   const Eigen::Vector3d end = (*sim)->groundTruth();
   EXPECT_LE((end.head<2>() - wps.back().head<2>()).norm(), f.options().goal_tolerance + 1e-9);
-  EXPECT_LE(std::abs(belief::wrapAngle(end(2) - kPi)), f.options().yaw_tolerance + 1e-9);
+  EXPECT_LE(std::abs(mptp::wrapAngle(end(2) - kPi)), f.options().yaw_tolerance + 1e-9);
   EXPECT_EQ(f.currentWaypoint(), wps.size());
   // It stays stopped: commands are zero and the base comes to rest.
   for (int i = 0; i < 200; ++i) {

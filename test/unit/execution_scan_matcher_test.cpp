@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
 #include "mptp/execution/scan_matcher.h"
 #include "mptp/sim/bullet_world.h"
 #include "mptp/world/world.h"
@@ -41,9 +41,9 @@ Scan scanWithFreeRaysAt(const world::World& w, const Eigen::Vector3d& pose) {
   EXPECT_TRUE(sim.isOk());
   EXPECT_TRUE((*sim)->setRobotPose(pose).isOk());
   Scan out;
-  out.points = (*sim)->scan(181, belief::kPi, 4.0, 0.3);
+  out.points = (*sim)->scan(181, mptp::kPi, 4.0, 0.3);
   for (int i = 0; i < 181; ++i) {
-    const double a = -0.5 * belief::kPi + belief::kPi * i / 180.0;
+    const double a = -0.5 * mptp::kPi + mptp::kPi * i / 180.0;
     const sim::Vec3 from(pose.x(), pose.y(), 0.3);
     if (!(*sim)->castRay(from, from + 4.0 * sim::Vec3(std::cos(pose.z() + a), std::sin(pose.z() + a), 0.0)).hit)
       out.free_rays.emplace_back(4.0 * std::cos(a), 4.0 * std::sin(a));
@@ -65,9 +65,9 @@ TEST(ScanMatcher, RecoversTheMissedDoorwayPose) {
   ASSERT_TRUE(m.isOk());
   EXPECT_TRUE(m->accepted) << m->hits << "/" << m->points << " hits, " << m->hits_at_mean << " at the mean";
   EXPECT_LT((m->pose.head<2>() - truth.head<2>()).norm(), 0.25);  // from 1.07 m
-  EXPECT_LT(std::abs(belief::wrapAngle(m->pose.z() - truth.z())), 0.05);
+  EXPECT_LT(std::abs(mptp::wrapAngle(m->pose.z() - truth.z())), 0.05);
   // The covariance covers the remaining error (3 sigma) and is positive definite.
-  const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(), belief::wrapAngle(m->pose.z() - truth.z()));
+  const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(), mptp::wrapAngle(m->pose.z() - truth.z()));
   EXPECT_LT(e.dot(m->covariance.ldlt().solve(e)), 14.16);  // chi^2(3), 99.7 %
   EXPECT_GT(m->covariance.determinant(), 0.0);
 }
@@ -88,7 +88,7 @@ TEST(ScanMatcher, MatchesOnlyFreeSpacePosesWhoseRaysReachTheirPoints) {
   EXPECT_GE(w.map().clearance(world::Vec2(m->pose.x(), m->pose.y())), ScanMatchOptions{}.min_pose_clearance);
   EXPECT_TRUE(m->accepted);
   EXPECT_LT((m->pose.head<2>() - truth.head<2>()).norm(), 0.3) << m->pose.transpose();
-  const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(), belief::wrapAngle(m->pose.z() - truth.z()));
+  const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(), mptp::wrapAngle(m->pose.z() - truth.z()));
   EXPECT_LT(e.dot(m->covariance.ldlt().solve(e)), 14.16);  // chi^2(3), 99.7 %
   std::printf("match %s at (%.2f, %.2f, %.2f): %d/%d on walls less %d through, %d at the mean, %d near-best, "
               "sigma %.2f m\n",
@@ -141,7 +141,7 @@ TEST(ScanMatcher, TheRaysThatSawNothingFixThePositionAlongAWall) {
       auto without = matchScan(w.map(), pts, mean, cov);
       ASSERT_TRUE(m.isOk() && without.isOk());
       const Eigen::Vector3d e(m->pose.x() - truth.x(), m->pose.y() - truth.y(),
-                              belief::wrapAngle(m->pose.z() - truth.z()));
+                              mptp::wrapAngle(m->pose.z() - truth.z()));
       std::printf("dx %+.1f dth %+.1f: %s, error %.2f m, sigma %.2f m, %d near-best (without the free rays: %s, "
                   "%d near-best, sigma %.2f m)\n",
                   dx, dth, m->accepted ? "accepted" : "rejected", e.head<2>().norm(),

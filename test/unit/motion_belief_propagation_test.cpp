@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstring>
 
-#include "mptp/belief/angles.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/stable_hash.h"
 #include "mptp/motion/belief_prm.h"
 #include "mptp/motion/belief_propagation.h"
-#include "mptp/motion/stable_hash.h"
 
 using mptp::belief::Belief;
 using mptp::belief::BeliefParams;
@@ -49,7 +49,7 @@ bool sameBits(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 /// A pose at distance `r` from the landmark, on its facing side, looking at it.
 Eigen::Vector3d faceOn(const mptp::world::Landmark& lm, double r) {
   const double px = lm.x + r * std::cos(lm.yaw), py = lm.y + r * std::sin(lm.yaw);
-  return Eigen::Vector3d(px, py, mptp::belief::wrapAngle(lm.yaw + mptp::belief::kPi));
+  return Eigen::Vector3d(px, py, mptp::wrapAngle(lm.yaw + mptp::kPi));
 }
 
 }  // namespace
@@ -97,12 +97,12 @@ TEST(BeliefPropagation, FieldOfViewAndViewingAngleAreRespected) {
   const auto& lm = *w.findLandmark("water_cooler");
   Eigen::Vector3d p = faceOn(lm, 2.0);
   ASSERT_TRUE(prop.canObserve(p, lm, {}));
-  p(2) = mptp::belief::wrapAngle(p(2) + mptp::belief::kPi);  // looking away: outside the FoV
+  p(2) = mptp::wrapAngle(p(2) + mptp::kPi);  // looking away: outside the FoV
   EXPECT_FALSE(prop.canObserve(p, lm, {}));
   // 70 deg off the tag's normal (max viewing angle is 60 deg), looking at it.
-  const double a = lm.yaw + mptp::belief::degToRad(70.0);
+  const double a = lm.yaw + mptp::degToRad(70.0);
   const Eigen::Vector3d side(lm.x + 1.5 * std::cos(a), lm.y + 1.5 * std::sin(a),
-                             mptp::belief::wrapAngle(a + mptp::belief::kPi));
+                             mptp::wrapAngle(a + mptp::kPi));
   EXPECT_FALSE(prop.canObserve(side, lm, {}));
 }
 
@@ -118,9 +118,9 @@ TEST(BeliefPropagation, LandmarkBehindAWallIsNotUsed) {
       const auto lim = prop.limitsFor(lm);
       for (double r = 0.5; r < lim.range_max; r += 0.25) {
         for (double deg = -55; deg <= 55; deg += 5) {
-          const double a = lm.yaw + mptp::belief::degToRad(deg);
+          const double a = lm.yaw + mptp::degToRad(deg);
           const Eigen::Vector3d p(lm.x + r * std::cos(a), lm.y + r * std::sin(a),
-                                  mptp::belief::wrapAngle(a + mptp::belief::kPi));
+                                  mptp::wrapAngle(a + mptp::kPi));
           if (!w.isPointFree(p.head<2>(), w.robot().radius)) continue;
           if (!mptp::belief::isDetectable(lim, p, Eigen::Vector2d(lm.x, lm.y), lm.yaw)) continue;
           if (w.hasLineOfSight(p.head<2>(), lm, {})) continue;
@@ -175,9 +175,9 @@ TEST(BeliefPropagation, ObservationNoiseIsKeyedNotSequential) {
 }
 
 TEST(StableHash, IsStableAndSensitive) {
-  using mptp::motion::StableHasher;
+  using mptp::StableHasher;
   // Golden values: changing them changes every simulated observation.
-  EXPECT_EQ(StableHasher().value(), mptp::motion::splitmix64(0xcbf29ce484222325ULL));
+  EXPECT_EQ(StableHasher().value(), mptp::splitmix64(0xcbf29ce484222325ULL));
   EXPECT_EQ(StableHasher().str("ab").str("c").value(), StableHasher().str("ab").str("c").value());
   EXPECT_NE(StableHasher().str("ab").str("c").value(), StableHasher().str("a").str("bc").value());
   EXPECT_NE(StableHasher().f64(0.0).value(), StableHasher().f64(-0.0).value());

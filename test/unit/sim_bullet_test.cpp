@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/motion_model.h"
+#include "mptp/common/angles.h"
 #include "mptp/sim/bullet_world.h"
 #include "mptp/sim/odometry.h"
 #include "mptp/sim/sim_clock.h"
@@ -21,7 +21,7 @@ namespace mptp {
 namespace sim {
 namespace {
 
-using belief::kPi;
+using mptp::kPi;
 
 world::World loadWorld(const std::string& name) {
   auto w = world::World::load(std::string(MPTP_SOURCE_DIR) + "/config/worlds/" + name + ".yaml");
@@ -307,7 +307,7 @@ TEST(SimOdometry, OneEdgeIsExactlyTheMotionModelSampleAtAnyReadRate) {
   const auto poses = edgePoses(x0, u, 0.01);
   const belief::MotionModel model(noise);
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    belief::Random rng(seed);
+    mptp::Random rng(seed);
     const Eigen::Vector3d expected = model.sample(x0, belief::MotionModel::controlBetween(x0, poses.back()), rng);
     for (int every : {1, 50}) {
       WheelOdometry odo(noise, OdometryOptions{}, seed);
@@ -317,7 +317,7 @@ TEST(SimOdometry, OneEdgeIsExactlyTheMotionModelSampleAtAnyReadRate) {
       EXPECT_EQ(odo.segmentCount(), 1);
       EXPECT_NEAR(odo.pose()(0), expected(0), 1e-9);
       EXPECT_NEAR(odo.pose()(1), expected(1), 1e-9);
-      EXPECT_NEAR(belief::wrapAngle(odo.pose()(2) - expected(2)), 0.0, 1e-9);
+      EXPECT_NEAR(mptp::wrapAngle(odo.pose()(2) - expected(2)), 0.0, 1e-9);
     }
   }
 }
@@ -338,7 +338,7 @@ TEST(SimOdometry, ZeroAlphaGivesExactOdometry) {
   const double c = std::cos(x0(2)), s = std::sin(x0(2));
   EXPECT_NEAR(sim->odometry()(0), c * d.x() + s * d.y(), 1e-9);
   EXPECT_NEAR(sim->odometry()(1), -s * d.x() + c * d.y(), 1e-9);
-  EXPECT_NEAR(belief::wrapAngle(sim->odometry()(2) - (x(2) - x0(2))), 0.0, 1e-9);
+  EXPECT_NEAR(mptp::wrapAngle(sim->odometry()(2) - (x(2) - x0(2))), 0.0, 1e-9);
   EXPECT_EQ(sim->contactCount(), 0);
 }
 
@@ -365,7 +365,7 @@ Stats odometryErrorStats(const std::vector<Eigen::Vector3d>& poses,
       }
     }
     Eigen::Vector3d e = odo.pose() - poses.back();
-    e(2) = belief::wrapAngle(e(2));
+    e(2) = mptp::wrapAngle(e(2));
     errors.push_back(e);
   }
   Stats s;

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/angles.h"
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/params.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 #include "mptp/sim/apriltag_camera.h"
 #include "mptp/world/world.h"
 
@@ -23,8 +23,8 @@ namespace mptp {
 namespace sim {
 namespace {
 
-using belief::degToRad;
-using belief::radToDeg;
+using mptp::degToRad;
+using mptp::radToDeg;
 
 const std::string kSrc = MPTP_SOURCE_DIR;
 
@@ -56,7 +56,7 @@ world::Landmark tagAt(double range, double bearing, double psi, double size, int
   lm.x = range * std::cos(bearing);
   lm.y = range * std::sin(bearing);
   lm.z = 0.4;
-  lm.yaw = belief::wrapAngle(bearing + belief::kPi + psi);
+  lm.yaw = mptp::wrapAngle(bearing + mptp::kPi + psi);
   lm.tag_id = id;
   lm.tag_size = size;
   return lm;
@@ -152,7 +152,7 @@ TEST(SimCamera, FaceOnBlackSquareEdgeIsFxTimesSizeOverDistance) {
   const double fx = config.camera.fx;
   for (double d : {1.0, 2.0, 3.0, 4.0}) {
     const std::vector<world::Landmark> tags = {tagAt(d, 0.0, 0.0, size)};
-    belief::Random rng(1);
+    mptp::Random rng(1);
     auto cap = camera.captureDetailed(kOrigin, tags, rng);
     ASSERT_TRUE(cap.isOk());
     ASSERT_EQ(cap->rendered.size(), 1u) << "d=" << d;
@@ -177,7 +177,7 @@ TEST(SimCamera, DetectsRangeAndBearingFromThePoseAcrossDistanceAndAngle) {
   const belief::SensingLimits limits = camera.limitsFor(size);
   ASSERT_GT(limits.range_max, 6.0);
   int checked = 0, gated = 0;
-  belief::Random rng(42);
+  mptp::Random rng(42);
   for (double d : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0}) {
     for (double psi_deg : {0.0, 20.0, -40.0, 55.0, -60.0}) {
       for (double phi_deg : {0.0, 15.0, -15.0}) {
@@ -202,7 +202,7 @@ TEST(SimCamera, DetectsRangeAndBearingFromThePoseAcrossDistanceAndAngle) {
         EXPECT_EQ(det.tag_id, 17) << where;
         EXPECT_EQ(det.landmark, "tag") << where;
         EXPECT_NEAR(det.range, d, 0.03 * d + 0.02) << where;
-        EXPECT_NEAR(radToDeg(belief::wrapAngle(det.bearing - phi)), 0.0, 1.0) << where;
+        EXPECT_NEAR(radToDeg(mptp::wrapAngle(det.bearing - phi)), 0.0, 1.0) << where;
         // The detected corners are the projected ones, in the same order.
         for (int i = 0; i < 4; ++i) {
           EXPECT_LT((det.corners[i] - cap->rendered[0].projection.corners[i]).norm(), 1.0)
@@ -221,7 +221,7 @@ TEST(SimCamera, WorldTagsAreDetectedUpToTheirDerivedRange) {
   // The worlds' 0.2 m tags, face-on, 1 m up to just inside the derived range.
   AprilTagCamera camera = makeCamera(defaultConfig());
   const belief::SensingLimits limits = camera.limitsFor(0.2);
-  belief::Random rng(3);
+  mptp::Random rng(3);
   for (double d = 1.0; d <= limits.range_max - 0.05; d += 0.5) {
     const std::vector<world::Landmark> tags = {tagAt(d, 0.05, 0.1, 0.2, 5)};
     const auto dets = camera.captureDetailed(kOrigin, tags, rng)->detections;
@@ -239,7 +239,7 @@ TEST(SimCamera, MountOffsetIsCompensated) {
   config.mount.pitch = degToRad(-3.0);  // tilted slightly up towards the 0.4 m tags
   config.gate_with_sensing_limits = false;
   AprilTagCamera camera = makeCamera(config);
-  belief::Random rng(5);
+  mptp::Random rng(5);
   const Eigen::Vector3d pose(1.0, 2.0, 0.7);
   for (double d : {1.5, 3.0}) {
     for (double phi_deg : {-15.0, 0.0, 15.0}) {
@@ -249,13 +249,13 @@ TEST(SimCamera, MountOffsetIsCompensated) {
           Eigen::Rotation2Dd(pose(2)) * Eigen::Vector2d(lm.x, lm.y) + pose.head<2>();
       lm.x = p.x();
       lm.y = p.y();
-      lm.yaw = belief::wrapAngle(lm.yaw + pose(2));
+      lm.yaw = mptp::wrapAngle(lm.yaw + pose(2));
       auto cap = camera.captureDetailed(pose, std::vector<world::Landmark>{lm}, rng);
       ASSERT_TRUE(cap.isOk());
       ASSERT_EQ(cap->detections.size(), 1u) << d << " " << phi_deg;
       const Eigen::Vector2d truth = belief::ObservationModel::observe(pose, p);
       EXPECT_NEAR(cap->detections[0].range, truth(0), 0.03 * truth(0) + 0.02);
-      EXPECT_NEAR(radToDeg(belief::wrapAngle(cap->detections[0].bearing - truth(1))), 0.0, 1.0);
+      EXPECT_NEAR(radToDeg(mptp::wrapAngle(cap->detections[0].bearing - truth(1))), 0.0, 1.0);
       EXPECT_NEAR(cap->detections[0].position_base.z(), 0.4, 0.05);
     }
   }
@@ -266,7 +266,7 @@ TEST(SimCamera, TagsBehindOutsideTheFieldOfViewOrFacingAwayAreNotRendered) {
   AprilTagCamera camera = makeCamera(config);
   const double half_fov = 0.5 * camera.limitsFor(0.2).fov;
   const std::vector<world::Landmark> cases = {
-      tagAt(2.0, belief::kPi, 0.0, 0.2),                      // behind the robot
+      tagAt(2.0, mptp::kPi, 0.0, 0.2),                      // behind the robot
       tagAt(2.0, degToRad(100.0), 0.0, 0.2),                   // to the side
       tagAt(2.0, half_fov + degToRad(5.0), 0.0, 0.2),          // just outside the FoV
       tagAt(2.0, 0.0, degToRad(120.0), 0.2),                   // printed side facing away
@@ -274,7 +274,7 @@ TEST(SimCamera, TagsBehindOutsideTheFieldOfViewOrFacingAwayAreNotRendered) {
       tagAt(camera.limitsFor(0.2).range_max + 0.3, 0.0, 0.0, 0.2),  // too far
   };
   for (size_t i = 0; i < cases.size(); ++i) {
-    belief::Random rng(11);
+    mptp::Random rng(11);
     auto cap = camera.captureDetailed(kOrigin, std::vector<world::Landmark>{cases[i]}, rng);
     ASSERT_TRUE(cap.isOk());
     EXPECT_TRUE(cap->rendered.empty()) << "case " << i;
@@ -288,7 +288,7 @@ TEST(SimCamera, TagsBehindOutsideTheFieldOfViewOrFacingAwayAreNotRendered) {
   // outside the FoV is at most partly drawn and never detected whole.
   config.gate_with_sensing_limits = false;
   AprilTagCamera ungated = makeCamera(config);
-  belief::Random rng(12);
+  mptp::Random rng(12);
   EXPECT_TRUE(ungated.visibleTags(kOrigin, std::vector<world::Landmark>{cases[0]}).empty());
   EXPECT_TRUE(ungated.visibleTags(kOrigin, std::vector<world::Landmark>{cases[3]}).empty());
   EXPECT_TRUE(ungated.capture(kOrigin, world::World(), rng).empty());
@@ -302,7 +302,7 @@ TEST(SimCamera, OccludedTagsAreNotRenderedAndTheRayTestIsInjectable) {
     rays.emplace_back(from, to);
     return false;
   });
-  belief::Random rng(2);
+  mptp::Random rng(2);
   auto blocked = camera.captureDetailed(kOrigin, tags, rng);
   ASSERT_TRUE(blocked.isOk());
   EXPECT_TRUE(blocked->rendered.empty());
@@ -329,7 +329,7 @@ TEST_P(SimCameraWorld, WallsOccludeByDefault) {
   // A few of each kind are captured: occluded ones are never detected, clear
   // ones are, with the landmark's id.
   int occluded = 0, visible = 0, occluded_captured = 0, visible_captured = 0;
-  belief::Random rng(8);
+  mptp::Random rng(8);
   for (const world::Landmark& lm : w.landmarks()) {
     const belief::SensingLimits limits = camera.limitsFor(lm.tag_size);
     const double reach = limits.range_max;
@@ -380,7 +380,7 @@ TEST(SimCamera, SeveralTagsKeepTheirIds) {
       tagAt(3.0, degToRad(0.0), 0.0, 0.2, 586, "b"),  // the last tag36h11 id
       tagAt(2.0, degToRad(14.0), degToRad(-20.0), 0.2, 42, "c"),
   };
-  belief::Random rng(9);
+  mptp::Random rng(9);
   auto cap = camera.captureDetailed(kOrigin, tags, rng);
   ASSERT_TRUE(cap.isOk());
   ASSERT_EQ(cap->detections.size(), 3u);
@@ -400,7 +400,7 @@ TEST(SimCamera, SameSeedSameImageAndDetections) {
   AprilTagCamera camera = makeCamera(defaultConfig());
   const std::vector<world::Landmark> tags = {tagAt(3.0, 0.1, 0.3, 0.2, 1),
                                              tagAt(2.0, -0.2, -0.2, 0.2, 2)};
-  belief::Random a(123), b(123), c(124);
+  mptp::Random a(123), b(123), c(124);
   auto ca = camera.captureDetailed(kOrigin, tags, a);
   auto cb = camera.captureDetailed(kOrigin, tags, b);
   auto cc = camera.captureDetailed(kOrigin, tags, c);
@@ -422,7 +422,7 @@ TEST(SimCamera, NoiseAndBlurChangeTheImageNotTheAnswer) {
   config.render.blur_sigma = 0.8;
   AprilTagCamera camera = makeCamera(config);
   const std::vector<world::Landmark> tags = {tagAt(2.0, 0.1, 0.2, 0.2, 7)};
-  belief::Random rng(4);
+  mptp::Random rng(4);
   cv::Mat image;
   auto dets = camera.capture(kOrigin, world::World(), rng, &image);
   EXPECT_TRUE(dets.empty());  // an empty world has no landmarks

@@ -16,6 +16,7 @@ using mptp::world::Cell;
 using mptp::world::Door;
 using mptp::world::DoorState;
 using mptp::world::OccupancyMap;
+using mptp::world::RegionKind;
 using mptp::world::Vec2;
 using mptp::world::World;
 
@@ -142,7 +143,7 @@ TEST(OfficeWorld, MatchesThePaper) {
   for (int i = 1; i <= 9; ++i) {
     const auto* c = w.findRegion("c" + std::to_string(i));
     ASSERT_NE(c, nullptr) << i;
-    EXPECT_EQ(c->kind, "cubicle");
+    EXPECT_EQ(c->kind, RegionKind::kCubicle);
     // The doorway: the widest free run along the cubicle's open wall is 2 m.
     const bool top = c->center().y() > 12.5;
     const double y = top ? 19.5 : 5.5;
@@ -154,7 +155,7 @@ TEST(OfficeWorld, MatchesThePaper) {
   for (const auto& l : w.landmarks()) {
     const Vec2 front = Vec2(l.x, l.y) + 0.3 * Vec2(std::cos(l.yaw), std::sin(l.yaw));
     const auto* r = w.findRegion(w.regionAt(front));
-    if (r == nullptr || r->kind != "cubicle") ++outside;
+    if (r == nullptr || r->kind != RegionKind::kCubicle) ++outside;
   }
   EXPECT_GE(outside, 6);
   // Landmark-rich south corridor, landmark-poor north corridor: count tags in
@@ -182,8 +183,8 @@ TEST(CorridorWorld, MatchesThePaper) {
     EXPECT_DOUBLE_EQ(d.width, 1.0) << d.name;
     if (d.opening == Door::Opening::kAutomatic) {
       automatic.insert({d.from, d.to});
-      EXPECT_EQ(w.findRegion(d.from)->kind, "room");
-      EXPECT_EQ(w.findRegion(d.to)->kind, "room");
+      EXPECT_EQ(w.findRegion(d.from)->kind, RegionKind::kRoom);
+      EXPECT_EQ(w.findRegion(d.to)->kind, RegionKind::kRoom);
     } else if (d.to == "corridor") {
       to_corridor.insert(d.from);
     }
@@ -203,10 +204,10 @@ TEST(WillowWorld, MatchesThePaper) {
   EXPECT_DOUBLE_EQ(w.mapSpec().width, 58.0);
   EXPECT_DOUBLE_EQ(w.mapSpec().height, 45.0);
   int objects = 0;
-  for (const auto& r : w.regions()) objects += r.kind == "object";
+  for (const auto& r : w.regions()) objects += r.kind == RegionKind::kObject;
   EXPECT_EQ(objects, 9);
   ASSERT_NE(w.findRegion("person"), nullptr);
-  EXPECT_EQ(w.findRegion("person")->kind, "person");
+  EXPECT_EQ(w.findRegion("person")->kind, RegionKind::kPerson);
 }
 
 // ---------------------------------------------------------------------------
@@ -354,6 +355,12 @@ TEST(WorldErrors, DuplicateLandmarkId) {
   const std::string m = loadError("dup_landmark.yaml", "id: vending_machine", "id: printer");
   EXPECT_NE(m.find("landmarks[1].id"), std::string::npos) << m;
   EXPECT_NE(m.find("duplicate landmark id 'printer'"), std::string::npos) << m;
+}
+
+TEST(WorldErrors, UnknownRegionKind) {
+  const std::string m = loadError("region_kind.yaml", "{name: c3, kind: cubicle,", "{name: c3, kind: cubical,");
+  EXPECT_NE(m.find("regions[3].kind"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown region kind 'cubical'"), std::string::npos) << m;
 }
 
 TEST(WorldErrors, UpperCaseName) {

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 
 #include "mptp/belief/params.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/random.h"
 
 namespace mptp {
 namespace belief {

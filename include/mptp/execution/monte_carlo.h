@@ -48,6 +48,7 @@
 #include "mptp/common/status.h"
 #include "mptp/execution/path_follower.h"
 #include "mptp/motion/belief_prm.h"
+#include "mptp/task/temporal_planner.h"
 #include "mptp/world/world.h"
 
 namespace mptp {
@@ -117,6 +118,10 @@ Result<PlanFile> loadPlanJson(const std::string& path);
 /// @brief True for the navigation actions of the paper's A_s (goto_region,
 ///        goto_lift, goto_room, goto_door, goto_room_via_door).
 bool isNavigationAction(const std::string& action);
+
+/// @brief A planner's result as a plan file: every step with its cost, and the
+///        motion plan's poses and covariances as waypoints.
+PlanFile planFileFromResult(const task::PlanResult& result);
 
 /**
  * @brief The scenario of a plan: its navigation steps with waypoints as legs,

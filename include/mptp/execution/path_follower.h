@@ -129,6 +129,9 @@ class PathFollower {
   /// @brief Since when [s] an obstacle point (not a wall) has held the robot
   ///        up without a break (wait_for_obstacles), or < 0 if it is not held.
   double heldSince() const { return held_since_; }
+  /// @brief True if obstacle points (not walls) slowed the last command; a
+  ///        kBlocked message then says "obstacle ahead".
+  bool obstacleAhead() const { return obstacle_ahead_; }
   /// @brief Why it is blocked / what it does, for logs.
   const std::string& statusMessage() const { return message_; }
   const PathFollowerOptions& options() const { return options_; }
@@ -164,6 +167,7 @@ class PathFollower {
   int avoid_side_ = 0;  ///< +1 steer left, -1 right, 0 none chosen
   double clear_since_ = 0.0;
   std::string blocker_;  ///< what slowed the last command, for statusMessage()
+  bool obstacle_ahead_ = false;  ///< blocker_ names an obstacle
   double held_since_ = -1.0;
 };
 

@@ -52,6 +52,18 @@ struct PlanExecutorOptions {
   PathFollowerOptions follower;
 };
 
+/// @brief Why a step failed (Nav2 style: typed, not by message prefix).
+enum class FailureKind {
+  kNone,         ///< no step has failed
+  kCollision,    ///< a contact was reported
+  kTimeOut,      ///< the step's time-out passed
+  kUncertainty,  ///< the belief's trace stayed above the limit for eta_grace
+  kPathBlocked,  ///< the follower made no progress (PathFollower kBlocked)
+  kAborted,      ///< failed from outside (abortStep: e.g. localisation lost)
+};
+/// @brief "collision", "time-out", ...
+const char* failureKindName(FailureKind kind);
+
 /// @brief What the executor asks the robot to do, and what happened.
 struct ExecutorTick {
   enum class Status {
@@ -107,13 +119,16 @@ class PlanExecutor {
   /// @brief Records an event from outside (e.g. the executor node's recoveries).
   void noteEvent(const std::string& event) { record(event); }
   const std::string& lastFailure() const { return last_failure_; }
+  FailureKind lastFailureKind() const { return last_failure_kind_; }
+  /// @brief For kPathBlocked: obstacle points (not walls) held the robot up.
+  bool lastFailureObstacleAhead() const { return last_failure_obstacle_; }
   /// @brief The path follower of the motion steps (e.g. for heldSince()).
   const PathFollower& follower() const { return follower_; }
 
  private:
   void startStep(const Eigen::Vector3d& estimate, double now);
   void finishStep(const std::string& how);
-  ExecutorTick fail(const std::string& why);
+  ExecutorTick fail(FailureKind kind, const std::string& why);
   void record(const std::string& e);
 
   PlanExecutorOptions opt_;
@@ -129,6 +144,8 @@ class PlanExecutor {
   std::vector<std::string> achieved_;
   std::vector<std::string> events_;
   std::string last_failure_;
+  FailureKind last_failure_kind_ = FailureKind::kNone;
+  bool last_failure_obstacle_ = false;
   int replans_ = 0, executed_ = 0, collisions_ = 0;
   int replans_in_a_row_ = 0;  ///< since the last completed step
   double plan_start_trace_ = -1.0;  ///< the trace at the current plan's first tick

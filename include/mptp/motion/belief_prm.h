@@ -221,6 +221,17 @@ class BeliefPrm {
   double lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode,
                            const std::vector<ExtraEdge>& extra, double label_floor) const;
   MotionQuery resolve(const MotionQuery& q) const;
+  // The steps of query(): its memo key (the exact bytes of everything that
+  // determines the answer), the seed of its simulated observations, its goal
+  // nodes clear of the blocked discs, the search (or the straight line of the
+  // euclidean mode), and the answer with its successor context.
+  std::string memoKey(const MotionContext& ctx, const MotionQuery& q) const;
+  std::uint64_t noiseSeed(const MotionContext& ctx, const MotionQuery& q) const;
+  Result<std::vector<int>> reachableGoals(const MotionContext& ctx, const MotionQuery& q,
+                                          const std::vector<KeepOut>& keep_out) const;
+  SearchOutcome straightLine(const MotionContext& ctx, const std::vector<int>& goal_nodes) const;
+  MotionAnswer assemble(const MotionContext& ctx, const MotionQuery& q, const SearchOutcome& o,
+                        std::uint64_t noise_seed);
 };
 
 }  // namespace motion

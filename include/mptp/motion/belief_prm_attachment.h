@@ -27,6 +27,7 @@
 #define MPTP_MOTION_BELIEF_PRM_ATTACHMENT_H
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "mptp/motion/belief_prm.h"
@@ -47,6 +48,11 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
   task::GeometricContext initialContext() const override;
   bool movesCompose() const override { return prm_ && prm_->options().moves_compose; }
   double beliefDominanceEpsilon() const override { return prm_ ? prm_->options().dominance_epsilon : 0.0; }
+  /// @brief Shares this attachment's BeliefPrm (roadmap, memo, statistics)
+  ///        and answers under `mode`.
+  Result<std::unique_ptr<task::SemanticAttachment>> withCostMode(const std::string& mode) override;
+  /// @brief The cost mode its queries use (the module's option unless set by withCostMode).
+  CostMode costMode() const { return mode_ ? *mode_ : prm_->options().cost_mode; }
 
   /// @brief The module (configure() must have succeeded).
   BeliefPrm& module() { return *prm_; }
@@ -60,7 +66,8 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
  private:
   /// The target of a query and whether it is a door.
   Result<std::pair<std::string, bool>> target(const task::AttachmentQuery& q) const;
-  std::unique_ptr<BeliefPrm> prm_;
+  std::shared_ptr<BeliefPrm> prm_;
+  std::optional<CostMode> mode_;  ///< unset: the module's cost_mode option
   std::string source_;
 };
 

@@ -21,46 +21,21 @@
 
 #include "mptp/belief/ekf.h"
 #include "mptp/common/status.h"
+#include "mptp/task/roadmap_edit.h"
 
 namespace mptp {
 namespace motion {
 
-/**
- * @brief A disc on the map that roadmap paths must keep clear of, e.g. another
- *        robot parked on the way (recorded by the executor when a step timed
- *        out behind it). In a task::GeometricContext's roadmap_edits it is the
- *        string "blocked:X,Y,R": centre (X, Y) and radius R in metres, map
- *        frame, e.g. "blocked:1.5,4.9,0.35" (parseBlockedEdit, formatBlockedEdit).
- *        BeliefPrm then uses no edge whose segment passes within R + robot
- *        radius + the roadmap's clearance_margin of the centre, and no goal
- *        node there (not even the start); a start node inside may only be
- *        left (moving away).
- */
-struct BlockedDisc {
-  double x = 0.0;       ///< centre [m], map frame
-  double y = 0.0;       ///< centre [m], map frame
-  double radius = 0.0;  ///< [m], > 0: the obstacle's own extent
-
-  bool operator==(const BlockedDisc& o) const { return x == o.x && y == o.y && radius == o.radius; }
-  bool operator<(const BlockedDisc& o) const {
-    if (x != o.x) return x < o.x;
-    if (y != o.y) return y < o.y;
-    return radius < o.radius;
-  }
-};
-
-/// @brief The prefix of a blocked-disc roadmap edit ("blocked:").
-extern const char* const kBlockedEditPrefix;
-/// @brief True if `edit` starts with "blocked:" (a disc, not a door name).
-bool isBlockedEdit(const std::string& edit);
-/**
- * @brief Parses "blocked:X,Y,R" (three finite decimal numbers, no spaces
- *        needed, R > 0). kInputError naming the edit, the field and why.
- */
-Result<BlockedDisc> parseBlockedEdit(const std::string& edit);
-/// @brief "blocked:X,Y,R" with the shortest decimal forms that parse back to
-///        the same doubles (so a context survives a round trip bit-identically).
-std::string formatBlockedEdit(const BlockedDisc& disc);
+/// The blocked disc and its one parser and formatter live with the typed
+/// roadmap edits (task/roadmap_edit.h). BeliefPrm uses no edge whose segment
+/// passes within R + robot radius + the roadmap's clearance_margin of a
+/// disc's centre, and no goal node there (not even the start); a start node
+/// inside may only be left (moving away).
+using task::BlockedDisc;
+using task::formatBlockedEdit;
+using task::isBlockedEdit;
+using task::kBlockedEditPrefix;
+using task::parseBlockedEdit;
 
 /// @brief Robot node, belief and open automatic doors of one search state.
 struct MotionContext {

@@ -16,6 +16,10 @@
  * error reads "file:line:column: <what> ..." and says what was expected and
  * what was found; undefined predicates, functions, types, objects, variables,
  * arity and type mismatches and duplicate definitions are reported the same way.
+ *
+ * Implemented in src/pddl/: domain_parser.cpp (parseDomain, loadDomain),
+ * problem_parser.cpp (parseProblem, loadProblem) and parser_common.cpp (the
+ * shared parser machinery of parser_common.h, and isSupportedRequirement).
  */
 #ifndef MPTP_PDDL_PARSER_H
 #define MPTP_PDDL_PARSER_H

@@ -74,12 +74,6 @@ struct EkfLocalizationOptions {
 /// @brief Reads EkfLocalizationOptions from a private node handle.
 EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& private_nh);
 
-/// @brief The planar belief as a 6x6 PoseWithCovariance (x, y, yaw entries;
-///        z, roll and pitch rows are zero: the robot is planar).
-geometry_msgs::PoseWithCovariance beliefToPoseWithCovariance(const belief::Belief& belief);
-/// @brief The (x, y, yaw) belief of a PoseWithCovariance.
-belief::Belief beliefFromPoseWithCovariance(const geometry_msgs::PoseWithCovariance& msg);
-
 /// @brief The node: odometry + tag detections in, belief and TF map->odom out
 ///        (see the file comment; parameters in config/ekf_localization.yaml).
 class EkfLocalization {

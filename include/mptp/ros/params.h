@@ -21,8 +21,13 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, T& value) {
   nh.param<T>(key, value, value);
 }
 
-/// @brief Resolves a path parameter: "$(find mptp)"-free relative paths are taken
-///        relative to the package's source directory.
+/// @brief The package's directory (ros::package::getPath("mptp"): the source
+///        directory from a devel space, share/mptp from an install space),
+///        also handed to the core (setPackageDirectory) on first use.
+std::string packagePath();
+
+/// @brief Resolves a path parameter: absolute paths as they are, relative ones
+///        ("$(find mptp)"-free) relative to packagePath().
 std::string resolvePackagePath(const std::string& path);
 
 /// @brief The `--set` overrides a node applies to its attachment: cost mode,

@@ -27,10 +27,11 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/random.h"
+#include "mptp/common/random.h"
 #include "mptp/common/status.h"
 #include "mptp/sim/apriltag_camera.h"
 #include "mptp/sim/bullet_world.h"
+#include "mptp/sim/sim_hold.h"
 #include "mptp/sim/sim_options.h"
 #include "mptp/world/world.h"
 
@@ -127,7 +128,7 @@ class SimServer {
   sim::SimOptions sim_options_;
   std::unique_ptr<sim::BulletWorld> sim_;
   std::optional<sim::AprilTagCamera> camera_;
-  std::unique_ptr<belief::Random> camera_rng_;
+  std::unique_ptr<mptp::Random> camera_rng_;
 
   long step_count_ = 0;
   int clock_every_ = 1, odom_every_ = 0, camera_every_ = 0, scan_every_ = 0, marker_every_ = 0;
@@ -137,11 +138,7 @@ class SimServer {
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, detections_pub_, image_pub_, scan_pub_,
       collision_pub_, doors_pub_, markers_pub_;
   ros::Subscriber cmd_sub_, drop_sub_, hold_sub_;
-  struct Hold {
-    double until = 0.0;      ///< [s, sim time]
-    double renewed = 0.0;    ///< [s, wall time]
-  };
-  std::map<std::string, Hold> holds_;  ///< by the holding node's name
+  sim::SimHolds holds_;  ///< the lockstep holds (sim_hold), by the holding node
   ros::ServiceServer set_pose_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };

@@ -18,8 +18,7 @@
 #include <vector>
 
 #include "mptp/common/status.h"
-#include "mptp/task/semantic_attachment.h"
-#include "mptp/world/world.h"
+#include "mptp/task/plan_request.h"
 
 namespace mptp {
 namespace ros_adapter {
@@ -58,12 +57,11 @@ class TaskPlannerServer {
   bool plan(mptp::PlanTask::Request& req, mptp::PlanTask::Response& res);
 
  private:
-  Result<task::SemanticAttachment*> attachmentFor(const std::string& cost_mode);
+  /// The cost mode a request plans with ("" = the node's default).
+  std::string costMode(const std::string& requested) const;
   ros::NodeHandle nh_, pnh_;
   TaskPlannerOptions opt_;
-  world::World world_;
-  std::string world_path_;
-  std::map<std::string, std::unique_ptr<task::SemanticAttachment>> attachments_;  ///< by cost mode
+  std::unique_ptr<task::PlanningFacade> facade_;  ///< the request sequence and the attachment cache
   ros::ServiceServer service_;
   ros::Publisher plan_pub_, path_pub_;
 };

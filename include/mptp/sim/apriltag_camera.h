@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "mptp/belief/params.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/random.h"
 #include "mptp/common/status.h"
 #include "mptp/sim/pinhole_camera.h"
 #include "mptp/sim/tag_detector.h"
@@ -123,7 +123,7 @@ using LineOfSightTest =
  *   auto config = sim::loadCameraConfig("config/camera.yaml", "config/belief.yaml");
  *   auto camera = sim::AprilTagCamera::create(*config);
  *   camera->setLineOfSightTest(bullet_ray_test);  // optional; default: the world's grid
- *   belief::Random rng(seed);
+ *   mptp::Random rng(seed);
  *   for (const sim::Detection& d : camera->capture(true_pose, world, rng))
  *     ekf.update(d.measurement(), landmark_of(d.landmark));
  * @endcode
@@ -162,16 +162,16 @@ class AprilTagCamera {
   /// @brief Renders, detects and measures. Detections of tag ids no landmark
   ///        carries are dropped; a tag id carried twice maps to the first landmark.
   Result<CaptureResult> captureDetailed(const Eigen::Vector3d& truth, const world::World& world,
-                                        belief::Random& rng);
+                                        mptp::Random& rng);
   /// @brief As above for a plain landmark list (occlusion as in visibleTags).
   Result<CaptureResult> captureDetailed(const Eigen::Vector3d& truth,
                                         const std::vector<world::Landmark>& landmarks,
-                                        belief::Random& rng);
+                                        mptp::Random& rng);
 
   /// @brief As captureDetailed, returning only the detections (empty on
   ///        error) and optionally the image.
   std::vector<Detection> capture(const Eigen::Vector3d& truth, const world::World& world,
-                                 belief::Random& rng, cv::Mat* image_out = nullptr);
+                                 mptp::Random& rng, cv::Mat* image_out = nullptr);
 
   /// @brief Sensing limits of the camera for a tag of the given edge [m].
   belief::SensingLimits limitsFor(double tag_size) const;
@@ -187,7 +187,7 @@ class AprilTagCamera {
                                    const Occlusion& clear) const;
   Result<CaptureResult> captureWith(const Eigen::Vector3d& truth,
                                     const std::vector<world::Landmark>& landmarks,
-                                    const Occlusion& clear, belief::Random& rng);
+                                    const Occlusion& clear, mptp::Random& rng);
   Occlusion occlusionFor(const world::World* world) const;
 
   AprilTagCameraConfig config_;

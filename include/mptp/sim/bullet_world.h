@@ -43,6 +43,7 @@
 #define MPTP_SIM_BULLET_WORLD_H
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -149,6 +150,11 @@ class BulletWorld {
   /// @brief True if nothing (walls, closed doors, other robots; never our
   ///        robot) lies on the segment from->to [m, map frame]. For camera occlusion.
   bool rayFree(const Vec3& from, const Vec3& to) const;
+  /// @brief The camera's occlusion test (AprilTagCamera::setLineOfSightTest):
+  ///        rayFree() from the camera to the tag, the last `tag_clearance`
+  ///        metres before the tag ignored (they lie on the object that carries
+  ///        it, as World::hasLineOfSight). The world must outlive the test.
+  std::function<bool(const Vec3& from, const Vec3& to)> lineOfSightTest(double tag_clearance) const;
   /// @brief The first body hit on from->to (our robot excluded).
   RayHit castRay(const Vec3& from, const Vec3& to) const;
   /// @brief A planar range scan from the robot centre at `height` [m]:

@@ -40,7 +40,7 @@
 
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/params.h"
-#include "mptp/belief/random.h"
+#include "mptp/common/random.h"
 
 namespace mptp {
 namespace sim {
@@ -87,7 +87,7 @@ class WheelOdometry {
 
   belief::MotionModel model_;
   OdometryOptions options_;
-  belief::Random rng_;
+  mptp::Random rng_;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
   bool z_drawn_ = false;
   Eigen::Vector3d true_start_ = Eigen::Vector3d::Zero();

@@ -13,7 +13,7 @@
  * the patch is box-filtered down (anti-aliasing: each image pixel gets its
  * area-weighted coverage, edges resolved to 1/supersampling px). The whole
  * image is then optionally Gaussian-blurred (defocus), and Gaussian pixel
- * noise from a seeded belief::Random is added.
+ * noise from a seeded mptp::Random is added.
  */
 #ifndef MPTP_SIM_TAG_RENDERER_H
 #define MPTP_SIM_TAG_RENDERER_H
@@ -26,7 +26,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "mptp/belief/random.h"
+#include "mptp/common/random.h"
 #include "mptp/common/status.h"
 #include "mptp/sim/pinhole_camera.h"
 #include "mptp/sim/tag_family.h"
@@ -91,7 +91,7 @@ class TagRenderer {
    *        noise_sigma > 0), so a seed fixes the image.
    */
   cv::Mat render(const PinholeCamera& camera, const Eigen::Isometry3d& map_from_optical,
-                 const std::vector<const world::Landmark*>& landmarks, belief::Random& rng);
+                 const std::vector<const world::Landmark*>& landmarks, mptp::Random& rng);
 
   /// @brief True if tag36h11 has this id.
   bool hasTagId(int tag_id) const;

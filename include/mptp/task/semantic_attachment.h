@@ -128,6 +128,14 @@ class SemanticAttachment {
   ///        order [m² + rad²] are alike for the module's costs; the planner's
   ///        default state-dominance tolerance. 0 by default.
   virtual double beliefDominanceEpsilon() const { return 0.0; }
+  /// @brief The same module, on the same roadmap and with the same state,
+  ///        answering under cost mode `mode` (the planning facade's cache
+  ///        shares one roadmap across cost modes). nullptr: not supported
+  ///        (the caller makes a new instance); kInputError for an unknown mode.
+  virtual Result<std::unique_ptr<SemanticAttachment>> withCostMode(const std::string& mode) {
+    (void)mode;
+    return std::unique_ptr<SemanticAttachment>();
+  }
   /// @brief Context-free lower bounds on the indirect values (for heuristics);
   ///        must never overestimate what evaluate() can return.
   virtual std::map<std::string, double> lowerBound(const AttachmentQuery& query) const = 0;

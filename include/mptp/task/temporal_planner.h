@@ -26,6 +26,14 @@
  * and helpful actions for a fast first plan, then anytime weighted A* with
  * bound pruning until the space is exhausted, which proves the last plan
  * optimal); time and memory limits.
+ *
+ * Implementation (src/task/, sharing the private planner_internal.h, which
+ * declares the search node and TemporalPlanner::Impl): temporal_planner.cpp
+ * (this class, the task analysis and the modes), search_node.cpp (the state
+ * key, dominance, heuristic values), successor_generator.cpp (snap actions,
+ * attachment calls, the successor's STN), search_engines.cpp (A*, anytime
+ * weighted A*, greedy best-first search) and plan_extraction.cpp (the
+ * PlanResult of a goal node, formatPlan, planStatusName).
  */
 #ifndef MPTP_TASK_TEMPORAL_PLANNER_H
 #define MPTP_TASK_TEMPORAL_PLANNER_H
@@ -134,8 +142,17 @@ struct PlanResult {
   SearchStats stats;
   /// (seconds since start, cost) of every plan found, in order.
   std::vector<std::pair<double, double>> improvements;
+  /// What the planning facade decided on the request's behalf (plan_request.h),
+  /// e.g. the region that stands for a start belief between regions.
+  std::vector<std::string> notes;
+  /// The ground task's size (pddl::describeCounts), set by the facade.
+  std::string ground_counts;
   bool hasPlan() const { return status == PlanStatus::kOptimal || status == PlanStatus::kBestFound; }
-  /// @brief mptp_plan's exit code: 0 plan, 2 no plan, 3 input error, 4 time, 5 memory.
+  /// @brief The outcome as the one status enum: kOk (a plan), kUnsolvable (no
+  ///        plan, or no feasible one), kInputError, kTimeLimit, kMemoryLimit.
+  StatusCode statusCode() const;
+  /// @brief static_cast<int>(statusCode()): mptp_plan's exit code and the plan
+  ///        service's status (0 plan, 2 no plan, 3 input error, 4 time, 5 memory).
   int exitCode() const;
 };
 

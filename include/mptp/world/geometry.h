@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mptp/common/angles.h"  // wrapAngle
+
 namespace mptp {
 namespace world {
 
@@ -29,9 +31,6 @@ struct Box {
     return p.x() >= xmin && p.x() <= xmax && p.y() >= ymin && p.y() <= ymax;
   }
 };
-
-/// @brief Wraps an angle to (-pi, pi].
-double wrapAngle(double a);
 
 /// @brief Even-odd point-in-polygon test; points on the boundary may go either way.
 bool pointInPolygon(const Vec2& p, const Polygon& poly);

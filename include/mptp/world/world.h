@@ -21,10 +21,17 @@
 namespace mptp {
 namespace world {
 
+/// @brief What a region is for the task domains.
+enum class RegionKind { kStart, kCubicle, kLift, kRoom, kCorridor, kObject, kPerson, kArea };
+/// @brief "start", "cubicle", "lift", "room", "corridor", "object", "person", "area".
+const char* regionKindName(RegionKind kind);
+/// @brief The inverse of regionKindName; kInputError listing the kinds otherwise.
+Result<RegionKind> parseRegionKind(const std::string& name);
+
 /// @brief A named area where poses are instantiated (a cubicle, room, lift...).
 struct Region {
   std::string name;  ///< lower case, exactly as PDDL problems name it
-  std::string kind;  ///< start, cubicle, lift, room, corridor, object, person, area
+  RegionKind kind = RegionKind::kArea;
   Polygon polygon;   ///< counter-clockwise or clockwise, simple polygon [m]
   Vec2 center() const { return polygonCentroid(polygon); }
 };

@@ -7,16 +7,14 @@
  * std::mt19937_64, whose output sequence the C++ standard fixes) rather than with
  * std::normal_distribution, whose algorithm differs between standard libraries;
  * so a seed gives the same samples with libstdc++ and libc++.
- * Kept inside belief/ because common/ has no RNG helper yet.
  */
-#ifndef MPTP_BELIEF_RANDOM_H
-#define MPTP_BELIEF_RANDOM_H
+#ifndef MPTP_COMMON_RANDOM_H
+#define MPTP_COMMON_RANDOM_H
 
 #include <cstdint>
 #include <random>
 
 namespace mptp {
-namespace belief {
 
 /// @brief A seeded std::mt19937_64 with uniform and normal samplers.
 class Random {
@@ -49,7 +47,6 @@ class Random {
   double spare_ = 0.0;
 };
 
-}  // namespace belief
 }  // namespace mptp
 
-#endif  // MPTP_BELIEF_RANDOM_H
+#endif  // MPTP_COMMON_RANDOM_H

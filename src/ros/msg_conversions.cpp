@@ -1,8 +1,12 @@
-#include "mptp/ros/plan_conversions.h"
+#include "mptp/ros/msg_conversions.h"
 
-#include <Eigen/Eigenvalues>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "mptp/common/angles.h"
 
 namespace mptp {
 namespace ros_adapter {
@@ -30,6 +34,26 @@ task::Waypoint fromPoseWithCovariance(const geometry_msgs::PoseWithCovariance& p
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) w.covariance[static_cast<size_t>(r * 3 + c)] = p.covariance[static_cast<size_t>(idx[r] * 6 + idx[c])];
   return w;
+}
+
+geometry_msgs::PoseWithCovariance beliefToPoseWithCovariance(const belief::Belief& b) {
+  task::Waypoint w;
+  w.x = b.mean(0);
+  w.y = b.mean(1);
+  w.theta = b.mean(2);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) w.covariance[static_cast<size_t>(r * 3 + c)] = b.cov(r, c);
+  return toPoseWithCovariance(w);
+}
+
+belief::Belief beliefFromPoseWithCovariance(const geometry_msgs::PoseWithCovariance& msg) {
+  const task::Waypoint w = fromPoseWithCovariance(msg);
+  belief::Belief b;
+  b.mean = Eigen::Vector3d(w.x, w.y, wrapAngle(w.theta));
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) b.cov(r, c) = w.covariance[static_cast<size_t>(r * 3 + c)];
+  b.cov = belief::symmetrise(b.cov);
+  return b;
 }
 
 mptp::TaskMotionPlan toMessage(const task::PlanResult& r, const std::string& frame_id) {
@@ -67,6 +91,23 @@ mptp::TaskMotionPlan toMessage(const task::PlanResult& r, const std::string& fra
   return m;
 }
 
+std::vector<execution::ExecutionStep> toExecutionSteps(const mptp::TaskMotionPlan& plan) {
+  std::vector<execution::ExecutionStep> steps;
+  for (const auto& s : plan.steps) {
+    execution::ExecutionStep e;
+    e.action = s.action;
+    e.args = s.arguments;
+    e.duration = s.duration;
+    for (const auto& p : s.path) {
+      const task::Waypoint w = fromPoseWithCovariance(p);
+      e.path.emplace_back(w.x, w.y, w.theta);
+      e.planned_trace.push_back(w.covariance[0] + w.covariance[4] + w.covariance[8]);
+    }
+    steps.push_back(std::move(e));
+  }
+  return steps;
+}
+
 nav_msgs::Path toPath(const task::PlanResult& r, const std::string& frame_id) {
   nav_msgs::Path path;
   path.header.frame_id = frame_id;
@@ -79,43 +120,6 @@ nav_msgs::Path toPath(const task::PlanResult& r, const std::string& frame_id) {
       path.poses.push_back(ps);
     }
   return path;
-}
-
-visualization_msgs::MarkerArray beliefEllipses(const mptp::TaskMotionPlan& plan, const std::string& ns) {
-  visualization_msgs::MarkerArray out;
-  visualization_msgs::Marker clear;
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  clear.ns = ns;
-  out.markers.push_back(clear);
-  int id = 0;
-  for (const auto& step : plan.steps) {
-    for (const auto& p : step.path) {
-      Eigen::Matrix2d c;
-      c << p.covariance[0], p.covariance[1], p.covariance[6], p.covariance[7];
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(c);
-      const Eigen::Vector2d ev = es.eigenvalues().cwiseMax(1e-8);
-      const Eigen::Vector2d major = es.eigenvectors().col(1);
-      visualization_msgs::Marker m;
-      m.header = plan.header;
-      m.ns = ns;
-      m.id = id++;
-      m.type = visualization_msgs::Marker::CYLINDER;
-      m.action = visualization_msgs::Marker::ADD;
-      m.pose.position = p.pose.position;
-      const double yaw = std::atan2(major.y(), major.x());
-      m.pose.orientation.z = std::sin(yaw / 2);
-      m.pose.orientation.w = std::cos(yaw / 2);
-      m.scale.x = 2.0 * 2.0 * std::sqrt(ev(1));  // 2-sigma diameter
-      m.scale.y = 2.0 * 2.0 * std::sqrt(ev(0));
-      m.scale.z = 0.02;
-      m.color.r = step.feasible ? 0.1f : 0.9f;
-      m.color.g = 0.3f;
-      m.color.b = step.feasible ? 0.9f : 0.1f;
-      m.color.a = 0.35f;
-      out.markers.push_back(m);
-    }
-  }
-  return out;
 }
 
 mptp::GeometricContext toMessage(const task::GeometricContext& c) {
@@ -201,6 +205,141 @@ Result<task::AttachmentAnswer> fromMessage(const mptp::MotionAnswer& m) {
   for (const auto& p : m.path) a.motion_plan.push_back(fromPoseWithCovariance(p));
   a.successor = fromMessage(m.successor);
   return a;
+}
+
+geometry_msgs::Quaternion yawToQuaternion(double yaw) {
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, yaw);
+  geometry_msgs::Quaternion out;
+  out.x = q.x();
+  out.y = q.y();
+  out.z = q.z();
+  out.w = q.w();
+  return out;
+}
+
+nav_msgs::Odometry toOdometry(const Eigen::Vector3d& pose, double v, double w, const ros::Time& stamp,
+                              const std::string& frame_id, const std::string& child_frame_id) {
+  nav_msgs::Odometry msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame_id;
+  msg.child_frame_id = child_frame_id;
+  msg.pose.pose.position.x = pose.x();
+  msg.pose.pose.position.y = pose.y();
+  msg.pose.pose.orientation = yawToQuaternion(pose.z());
+  msg.twist.twist.linear.x = v;
+  msg.twist.twist.angular.z = w;
+  return msg;
+}
+
+namespace {
+geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
+  geometry_msgs::Point out;
+  out.x = p.x();
+  out.y = p.y();
+  out.z = p.z();
+  return out;
+}
+
+const char* bodyKindName(sim::BodyKind kind) {
+  switch (kind) {
+    case sim::BodyKind::kWall: return mptp::Collision::KIND_WALL.c_str();
+    case sim::BodyKind::kDoor: return mptp::Collision::KIND_DOOR.c_str();
+    case sim::BodyKind::kObstacle: return mptp::Collision::KIND_OBSTACLE.c_str();
+  }
+  return "unknown";
+}
+
+std::string openingName(world::Door::Opening opening) {
+  switch (opening) {
+    case world::Door::Opening::kHuman: return mptp::DoorState::OPENING_HUMAN;
+    case world::Door::Opening::kAutomatic: return mptp::DoorState::OPENING_AUTOMATIC;
+    case world::Door::Opening::kOpen: return mptp::DoorState::OPENING_OPEN;
+  }
+  return "unknown";
+}
+
+const char* overrideName(sim::DoorOverride mode) {
+  switch (mode) {
+    case sim::DoorOverride::kNone: return "none";
+    case sim::DoorOverride::kForceOpen: return "force_open";
+    case sim::DoorOverride::kForceClosed: return "force_closed";
+  }
+  return "unknown";
+}
+}  // namespace
+
+mptp::Collision toMessage(const sim::ContactEvent& c, const std::string& frame_id) {
+  mptp::Collision msg;
+  msg.header.stamp = ros::Time(c.time);
+  msg.header.frame_id = frame_id;
+  msg.kind = bodyKindName(c.kind);
+  msg.name = c.other;
+  msg.point_on_robot = toPoint(c.point_on_robot);
+  msg.point_on_other = toPoint(c.point_on_other);
+  msg.normal.x = c.normal.x();
+  msg.normal.y = c.normal.y();
+  msg.normal.z = c.normal.z();
+  msg.distance = c.distance;
+  msg.blocked = c.blocked;
+  return msg;
+}
+
+mptp::DoorStateArray toMessage(const std::vector<sim::DoorStatus>& doors, const ros::Time& stamp,
+                               const std::string& frame_id) {
+  mptp::DoorStateArray msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame_id;
+  for (const sim::DoorStatus& d : doors) {
+    mptp::DoorState s;
+    s.name = d.name;
+    s.opening = openingName(d.opening);
+    s.open = d.open;
+    s.override_mode = overrideName(d.override_mode);
+    s.waited = d.waited;
+    msg.doors.push_back(s);
+  }
+  return msg;
+}
+
+mptp::TagDetection toMessage(const sim::Detection& d) {
+  mptp::TagDetection det;
+  det.tag_id = d.tag_id;
+  det.landmark = d.landmark;
+  det.range = d.range;
+  det.bearing = d.bearing;
+  det.decision_margin = d.decision_margin;
+  det.hamming = d.hamming;
+  det.position = toPoint(d.position_base);
+  return det;
+}
+
+sensor_msgs::Image toImage(const cv::Mat& image, const std_msgs::Header& header) {
+  sensor_msgs::Image img;
+  img.header = header;
+  img.height = static_cast<uint32_t>(image.rows);
+  img.width = static_cast<uint32_t>(image.cols);
+  img.encoding = "mono8";
+  img.is_bigendian = 0;
+  img.step = static_cast<uint32_t>(image.cols);
+  img.data.resize(static_cast<size_t>(image.rows) * image.cols);
+  for (int r = 0; r < image.rows; ++r)
+    std::copy(image.ptr<uint8_t>(r), image.ptr<uint8_t>(r) + image.cols,
+              img.data.begin() + static_cast<long>(r) * image.cols);
+  return img;
+}
+
+nav_msgs::OccupancyGrid toOccupancyGrid(const world::OccupancyMap& map, const std::string& frame_id) {
+  nav_msgs::OccupancyGrid g;
+  g.header.frame_id = frame_id;
+  g.info.resolution = static_cast<float>(map.resolution());
+  g.info.width = static_cast<uint32_t>(map.width());
+  g.info.height = static_cast<uint32_t>(map.height());
+  g.info.origin.position.x = map.origin().x();
+  g.info.origin.position.y = map.origin().y();
+  g.info.origin.orientation.w = 1.0;
+  g.data.assign(map.data().begin(), map.data().end());
+  return g;
 }
 
 }  // namespace ros_adapter

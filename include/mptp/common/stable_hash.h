@@ -9,8 +9,8 @@
  *        observations is derived from the inputs of a query (so the same query
  *        always yields the same answer, across processes and ROS transports).
  */
-#ifndef MPTP_MOTION_STABLE_HASH_H
-#define MPTP_MOTION_STABLE_HASH_H
+#ifndef MPTP_COMMON_STABLE_HASH_H
+#define MPTP_COMMON_STABLE_HASH_H
 
 #include <Eigen/Core>
 #include <cmath>
@@ -19,7 +19,6 @@
 #include <string>
 
 namespace mptp {
-namespace motion {
 
 /// @brief splitmix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mix.
 inline std::uint64_t splitmix64(std::uint64_t x) {
@@ -81,7 +80,6 @@ inline Eigen::Vector2d keyedStandardNormal2(std::uint64_t key) {
   return Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
 }
 
-}  // namespace motion
 }  // namespace mptp
 
-#endif  // MPTP_MOTION_STABLE_HASH_H
+#endif  // MPTP_COMMON_STABLE_HASH_H

@@ -1,9 +1,8 @@
-#include "mptp/belief/random.h"
+#include "mptp/common/random.h"
 
 #include <cmath>
 
 namespace mptp {
-namespace belief {
 
 Random::Random(std::uint64_t seed) : seed_(seed), engine_(seed) {}
 
@@ -39,5 +38,4 @@ double Random::normal(double mean, double stddev) {
   return mean + stddev * normal();
 }
 
-}  // namespace belief
 }  // namespace mptp

@@ -1,0 +1,337 @@
+#include "mptp/common/resource_path.h"
+#include "mptp/task/plan_request.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <set>
+#include <sstream>
+
+#include "mptp/pddl/grounding.h"
+#include "mptp/pddl/parser.h"
+#include "mptp/task/attachment_config.h"
+#include "mptp/task/problem_generator.h"
+
+namespace mptp {
+namespace task {
+
+const char* planStrategyName(PlanStrategy s) {
+  switch (s) {
+    case PlanStrategy::kAttachmentSearch:
+      return "attachment_search";
+  }
+  return "?";
+}
+
+Result<PlanStrategy> parsePlanStrategy(const std::string& name) {
+  if (name == "attachment_search") return PlanStrategy::kAttachmentSearch;
+  return Status::inputError("unknown strategy '" + name + "' (expected attachment_search)");
+}
+
+std::string FactAtom::toString() const {
+  std::string s = "(" + predicate;
+  for (const auto& a : args) s += " " + a;
+  return s + ")";
+}
+
+Result<FactAtom> parseFactAtom(const std::string& text) {
+  const std::string where = "fact '" + text + "'";
+  std::string t = text;
+  const auto first = t.find_first_not_of(" \t\n");
+  const auto last = t.find_last_not_of(" \t\n");
+  if (first == std::string::npos || t[first] != '(' || t[last] != ')')
+    return Status::inputError(where + ": expected a parenthesised ground atom, e.g. (collected c3)");
+  t = t.substr(first + 1, last - first - 1);
+  if (t.find_first_of("()") != std::string::npos)
+    return Status::inputError(where + ": nested parentheses; expected one ground atom, e.g. (collected c3)");
+  std::istringstream is(t);
+  FactAtom f;
+  if (!(is >> f.predicate)) return Status::inputError(where + ": no predicate name");
+  for (std::string a; is >> a;) {
+    if (a[0] == '?') return Status::inputError(where + ": '" + a + "' is a variable; a fact names objects only");
+    f.args.push_back(a);
+  }
+  return f;
+}
+
+namespace {
+
+PlanResult inputError(const std::string& message) {
+  PlanResult r;
+  r.status = PlanStatus::kInputError;
+  r.message = message;
+  return r;
+}
+
+Result<FeasibilityPolicy> configuredFeasibility(const YAML::Node& config) {
+  if (!config || !config.IsMap() || !config["feasibility"]) return FeasibilityPolicy::kPrune;
+  const std::string f = config["feasibility"].as<std::string>("");
+  if (f == "prune") return FeasibilityPolicy::kPrune;
+  if (f == "check_final") return FeasibilityPolicy::kCheckFinal;
+  return Status::inputError("feasibility: expected prune or check_final, found '" + f + "'");
+}
+
+std::string fixed2(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<PlanningFacade>> PlanningFacade::create(PlanningSetup setup) {
+  std::unique_ptr<PlanningFacade> f(new PlanningFacade(std::move(setup)));
+  const AttachmentSpec& a = f->setup_.attachment;
+  if (a.name.empty() && (!a.config_file.empty() || !a.overrides.empty()))
+    return Status::inputError("an attachment configuration or overrides need an attachment name");
+  if (!a.name.empty()) {
+    auto config = loadAttachmentConfig(a.config_file, a.overrides);
+    if (!config) return config.status();
+    f->config_ = *config;
+    auto feas = configuredFeasibility(f->config_);
+    if (!feas) return feas.status();
+  }
+  f->world_file_ = f->setup_.world_file;
+  if (f->world_file_.empty() && f->config_.IsMap() && f->config_["world_file"])
+    f->world_file_ = f->config_["world_file"].as<std::string>("");
+  if (!f->world_file_.empty()) {
+    // The attachment resolves its own relative paths; the facade reads the
+    // same file for the request checks.
+    f->world_file_ = resolveResource(f->world_file_);
+    auto w = world::World::load(f->world_file_);
+    if (!w) return w.status();
+    f->world_.emplace(std::move(w).value());
+  }
+  return f;
+}
+
+Result<SemanticAttachment*> PlanningFacade::attachment(const std::string& cost_mode, int seed, double density) {
+  if (setup_.attachment.name.empty()) return static_cast<SemanticAttachment*>(nullptr);
+  const int s = seed >= 0 ? seed : -1;
+  const double d = density > 0 ? density : -1.0;
+  const Key key{cost_mode, s, d};
+  auto it = cache_.find(key);
+  if (it != cache_.end()) return it->second.get();
+  // Another cost mode on the same roadmap: share it, if the attachment can.
+  if (!cost_mode.empty()) {
+    for (auto& [k, att] : cache_) {
+      if (std::get<1>(k) != s || std::get<2>(k) != d) continue;
+      auto shared = att->withCostMode(cost_mode);
+      if (!shared) return shared.status();
+      if (*shared) {
+        SemanticAttachment* raw = shared->get();
+        cache_[key] = std::move(shared).value();
+        return raw;
+      }
+      break;
+    }
+  }
+  AttachmentSpec spec = setup_.attachment;
+  if (!cost_mode.empty()) spec.overrides.push_back("cost_mode=" + cost_mode);
+  if (s >= 0) {
+    spec.overrides.push_back("seed=" + std::to_string(s));
+    spec.overrides.push_back("observation_seed=" + std::to_string(s));
+  }
+  if (d > 0) {
+    std::ostringstream o;
+    o.precision(17);
+    o << d;
+    spec.overrides.push_back("density=" + o.str());
+  }
+  Result<std::unique_ptr<SemanticAttachment>> made =
+      setup_.maker ? setup_.maker(spec, cost_mode) : makeAttachment(spec.name, spec.config_file, spec.overrides);
+  if (!made) return made.status();
+  SemanticAttachment* raw = made->get();
+  cache_[key] = std::move(made).value();
+  return raw;
+}
+
+Status PlanningFacade::startContext(const PlanRequest& req, GeometricContext* ctx,
+                                    std::vector<std::string>* notes) const {
+  Waypoint w = *req.start_belief;
+  if (!world_) return Status::inputError("start_belief: the planner has no world to place it in");
+  const world::World& world = *world_;
+  for (double c : w.covariance)
+    if (!std::isfinite(c)) return Status::inputError("start_belief: the covariance has a non-finite entry");
+  if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.theta))
+    return Status::inputError("start_belief: the mean is not finite");
+  if (!world.isPointFree(world::Vec2(w.x, w.y), 0.0)) {
+    // The robot stands in free space: a mean inside a wall or a desk (an
+    // estimate that drifted) is moved to the nearest point where the robot
+    // fits, if the belief admits it (within 3 sigma, at most 2 m).
+    const double sigma = std::sqrt(std::max(w.covariance[0], w.covariance[4]));
+    const double reach = std::min(2.0, 3.0 * sigma);
+    const double step = world.map().resolution();
+    double best = 1e300;
+    world::Vec2 moved(w.x, w.y);
+    const int n = static_cast<int>(std::ceil(reach / step));
+    for (int i = -n; i <= n; ++i)
+      for (int j = -n; j <= n; ++j) {
+        const world::Vec2 q(w.x + i * step, w.y + j * step);
+        const double d = (q - world::Vec2(w.x, w.y)).norm();
+        if (d > reach || d >= best || !world.isPointFree(q, world.robot().radius)) continue;
+        best = d;
+        moved = q;
+      }
+    if (best > reach)
+      return Status::inputError("start_belief (" + std::to_string(w.x) + ", " + std::to_string(w.y) +
+                                ") is not in free space, and no free pose lies within 3 sigma (" +
+                                std::to_string(reach) + " m) of it");
+    notes->push_back("start belief (" + fixed2(w.x) + ", " + fixed2(w.y) +
+                     ") is not in free space; planning from the nearest free pose (" + fixed2(moved.x()) + ", " +
+                     fixed2(moved.y()) + "), " + fixed2(best) + " m away (within 3 sigma)");
+    w.x = moved.x();
+    w.y = moved.y();
+  }
+  ctx->mean = {w.x, w.y, w.theta};
+  ctx->covariance = w.covariance;
+  ctx->roadmap_node = -1;
+  std::string start_region = world.regionAt(world::Vec2(w.x, w.y));
+  // A corridor region is no place of the task domain (no PDDL object): plan
+  // from the nearest region that is.
+  if (const world::Region* r = world.findRegion(start_region))
+    if (r->kind == world::RegionKind::kCorridor) start_region.clear();
+  if (start_region.empty()) {
+    // Between regions (e.g. in a corridor the domain does not name): the
+    // nearest region stands for the robot's place in the task state; the
+    // motion module plans from the belief itself. A region still to be
+    // achieved (a goal cubicle or room not yet collected/visited, or a lift)
+    // never stands for it: the plan would then "achieve" it right here,
+    // outside it, or could not go there at all (moves require from != to).
+    // The plan's first motion starts from the belief whichever region is named.
+    std::set<std::string> excluded;
+    for (const auto& r : world.regions())
+      if (r.kind == world::RegionKind::kLift || r.kind == world::RegionKind::kCorridor) excluded.insert(r.name);
+    for (const auto& g : req.goal_regions) {
+      bool done = false;
+      for (const auto& f : req.achieved)
+        if (!f.args.empty() && f.args.back() == g) done = true;
+      if (!done) excluded.insert(g);
+    }
+    if (excluded.size() >= world.regions().size()) excluded.clear();
+    double best = 1e300;
+    const world::Vec2 p(w.x, w.y);
+    for (const auto& r : world.regions()) {
+      if (excluded.count(r.name)) continue;
+      for (size_t k = 0; k < r.polygon.size(); ++k) {
+        const world::Segment e{r.polygon[k], r.polygon[(k + 1) % r.polygon.size()]};
+        const double d = world::pointSegmentDistance(p, e);
+        if (d < best) {
+          best = d;
+          start_region = r.name;
+        }
+      }
+    }
+    notes->push_back("start belief is in no region; planning from the nearest, '" + start_region + "' (" +
+                     fixed2(best) + " m away)");
+  }
+  ctx->location = start_region;
+  return Status::ok();
+}
+
+PlanResult PlanningFacade::plan(const PlanRequest& req) {
+  try {
+    if (req.search.time_limit < 0)
+      return inputError("time_limit must be >= 0 s (0 = none), got " + std::to_string(req.search.time_limit));
+    // The domain.
+    Result<pddl::Domain> domain = Status::inputError("no domain");
+    const std::string domain_path = req.domain_path.empty() ? setup_.domain_file : req.domain_path;
+    if (!req.domain_text.empty()) domain = pddl::parseDomain(req.domain_text, "<request domain_text>");
+    else if (!domain_path.empty()) domain = pddl::loadDomain(domain_path);
+    else return inputError("no domain: give domain_path or domain_text (the planner has no default domain)");
+    if (!domain) return inputError(domain.status().message());
+    // The start belief, if given.
+    std::vector<std::string> notes;
+    GeometricContext start_ctx;
+    if (req.start_belief) {
+      Status s = startContext(req, &start_ctx, &notes);
+      if (!s) return inputError(s.message());
+    }
+    // Roadmap edits in force from the start (blocked areas, opened doors).
+    std::set<std::string> edits;
+    for (const auto& e : req.roadmap_edits) {
+      if (e.kind == RoadmapEdit::Kind::kBlockedDisc) {
+        if (!std::isfinite(e.disc.x) || !std::isfinite(e.disc.y) || !std::isfinite(e.disc.radius) ||
+            !(e.disc.radius > 0))
+          return inputError("roadmap_edits: blocked disc (" + std::to_string(e.disc.x) + ", " +
+                            std::to_string(e.disc.y) + ", " + std::to_string(e.disc.radius) +
+                            "): the centre must be finite and the radius finite and > 0 m");
+      } else {
+        const world::Door* door = world_ ? world_->findDoor(e.door) : nullptr;
+        if (door == nullptr || door->opening != world::Door::Opening::kAutomatic)
+          return inputError("roadmap_edits: '" + e.door +
+                            "' is neither a blocked area (blocked:X,Y,R) nor an automatic door of world '" +
+                            (world_ ? world_->name() : std::string("<none>")) + "'");
+      }
+      edits.insert(e.toString());
+    }
+    if (!edits.empty() && setup_.attachment.name.empty())
+      return inputError("roadmap edits need an attachment (a motion module that plans around them)");
+    // The problem.
+    Result<pddl::Problem> problem = Status::inputError("no problem");
+    if (!req.problem_text.empty() || !req.problem_path.empty()) {
+      if (!req.achieved.empty())
+        return inputError("achieved_facts are supported with goal_regions; for a given problem, put them in its :init");
+      problem = !req.problem_text.empty() ? pddl::parseProblem(req.problem_text, "<request problem_text>", *domain)
+                                          : pddl::loadProblem(req.problem_path, *domain);
+    } else if (!req.goal_regions.empty()) {
+      if (!world_) return inputError("goal_regions: the planner has no world to generate the problem from");
+      ProblemRequest pr;
+      pr.goal_regions = req.goal_regions;
+      for (const auto& f : req.achieved) pr.achieved.push_back(f.toString());
+      if (req.start_belief) {
+        if (start_ctx.location.empty())
+          return inputError("start_belief lies in no region of world '" + world_->name() + "'");
+        pr.start_region = start_ctx.location;
+      }
+      auto text = makeProblem(*world_, world_file_, pr);
+      if (!text) return inputError(text.status().message());
+      problem = pddl::parseProblem(*text, "<generated problem>", *domain);
+    } else {
+      return inputError("no problem: give problem_path, problem_text or goal_regions");
+    }
+    if (!problem) return inputError(problem.status().message());
+    auto att = attachment(req.cost_mode, req.seed, req.density);
+    if (!att) return inputError(att.status().message());
+    SemanticAttachment* a = *att;
+    pddl::GroundingOptions gopt;
+    if (a != nullptr) {
+      gopt.indirect_functions = a->indirectFunctions();
+      gopt.trigger_functions = a->triggerFunctions();
+    }
+    auto gt = pddl::ground(*domain, *problem, gopt);
+    if (!gt) return inputError(gt.status().message());
+    PlannerOptions po = req.search;
+    if (req.feasibility) {
+      po.feasibility = *req.feasibility;
+    } else {
+      auto f = configuredFeasibility(config_);
+      if (!f) return inputError(f.status().message());
+      po.feasibility = *f;
+    }
+    po.initial_context = a != nullptr ? a->initialContext() : GeometricContext();
+    if (req.start_belief) {
+      po.initial_context.mean = start_ctx.mean;
+      po.initial_context.covariance = start_ctx.covariance;
+      po.initial_context.roadmap_node = -1;
+      po.initial_context.location = start_ctx.location;
+    }
+    po.initial_context.roadmap_edits.insert(edits.begin(), edits.end());
+    if (!edits.empty()) {
+      std::string list;
+      for (const auto& e : edits) list += (list.empty() ? "" : ", ") + e;
+      notes.push_back("roadmap edits in force from the start: " + list);
+    }
+    TemporalPlanner planner(*gt, a, po);
+    PlanResult result = planner.solve();
+    result.ground_counts = pddl::describeCounts(*gt);
+    result.notes.insert(result.notes.begin(), notes.begin(), notes.end());
+    return result;
+  } catch (const std::exception& e) {
+    return inputError(std::string("internal error while planning: ") + e.what());
+  }
+}
+
+}  // namespace task
+}  // namespace mptp
