@@ -139,8 +139,18 @@ Result<SemanticAttachment*> PlanningFacade::attachment(const std::string& cost_m
     o << d;
     spec.overrides.push_back("density=" + o.str());
   }
-  Result<std::unique_ptr<SemanticAttachment>> made =
-      setup_.maker ? setup_.maker(spec, cost_mode) : makeAttachment(spec.name, spec.config_file, spec.overrides);
+  Result<std::unique_ptr<SemanticAttachment>> made = Status::internal("no attachment made");
+  if (setup_.maker) {
+    made = setup_.maker(spec, cost_mode);
+  } else {
+    // The configuration read by create(), with this entry's overrides on top.
+    YAML::Node config = YAML::Clone(config_);
+    for (size_t i = setup_.attachment.overrides.size(); i < spec.overrides.size(); ++i) {
+      Status st = applyOverride(config, spec.overrides[i]);
+      if (!st) return st;
+    }
+    made = makeAttachment(spec.name, config, spec.config_file.empty() ? "<--set overrides>" : spec.config_file);
+  }
   if (!made) return made.status();
   SemanticAttachment* raw = made->get();
   cache_[key] = std::move(made).value();

@@ -34,8 +34,6 @@ class ArgReader {
   bool next() { return ++i_ < argc_; }
   /// @brief The current argument.
   std::string arg() const { return argv_[i_]; }
-  /// @brief True if the current argument looks like an option (-x, --x).
-  bool isOption() const { return argv_[i_][0] == '-' && argv_[i_][1] != '\0'; }
   /// @brief The value that follows the current option.
   Result<std::string> value();
   /// @brief value() as a number > `above` (or >= it when `inclusive`).
