@@ -25,6 +25,7 @@
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/params.h"
 #include "mptp/common/angles.h"
+#include "mptp/common/cli.h"
 #include "mptp/common/random.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/sim/apriltag_camera.h"
@@ -60,24 +61,23 @@ int main(int argc, char** argv) {
   int trials = 30;
   unsigned long long seed = 1;
   bool gated = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s needs a value\n", a.c_str());
-        std::exit(3);
-      }
-      return argv[++i];
-    };
-    if (a == "--tag-size") tag_size = std::stod(next());
-    else if (a == "--trials") trials = std::stoi(next());
-    else if (a == "--seed") seed = std::stoull(next());
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    Status s;
+    if (a == "--tag-size") s = mptp::assign(args.number(0.0, false), &tag_size);
+    else if (a == "--trials") s = mptp::assign(args.integer(1), &trials);
+    else if (a == "--seed") s = mptp::assign(args.integer(0), &seed);
     else if (a == "--gated") gated = true;
-    else if (a == "--camera") camera_yaml = next();
-    else if (a == "--belief") belief_yaml = next();
-    else if (a == "--csv") csv_path = next();
+    else if (a == "--camera") s = mptp::assign(args.value(), &camera_yaml);
+    else if (a == "--belief") s = mptp::assign(args.value(), &belief_yaml);
+    else if (a == "--csv") s = mptp::assign(args.value(), &csv_path);
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
+      return 3;
+    }
+    if (!s) {
+      std::fprintf(stderr, "%s\n", s.message().c_str());
       return 3;
     }
   }

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <dirent.h>
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
+#include "mptp/common/statistics.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/pddl/grounding.h"
 #include "mptp/pddl/parser.h"
@@ -28,16 +29,19 @@ std::vector<std::string> list(const std::string& dir) {
   return out;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 21;
-  if (argc == 3 && std::string(argv[1]) == "--repeat") repeat = std::max(1, std::atoi(argv[2]));
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {  // other arguments are ignored
+    mptp::Status s;
+    if (args.arg() == "--repeat") s = mptp::assign(args.integer(1), &repeat);
+    if (!s) {
+      std::fprintf(stderr, "error: %s\n", s.message().c_str());
+      return 3;
+    }
+  }
   const std::string root = mptp::packageDirectory();
   mptp::task::TableAttachment table;
   mptp::pddl::GroundingOptions opt;
@@ -65,7 +69,7 @@ int main(int argc, char** argv) {
         ground_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
         stats = t->stats;
       }
-      const double pm = median(parse_ms), gm = median(ground_ms);
+      const double pm = mptp::median(parse_ms), gm = mptp::median(ground_ms);
       worst = std::max(worst, pm + gm);
       std::printf("%s,%s,%zu,%zu,%zu,%zu,%zu,%zu,%.3f,%.3f,%.3f\n", name.c_str(), f.c_str(), stats.facts,
                   stats.variables, stats.actions, stats.candidate_actions, stats.static_pruned,

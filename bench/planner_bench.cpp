@@ -6,30 +6,30 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
+#include "mptp/common/statistics.h"
 #include "mptp/task/plan_request.h"
 
 using namespace mptp;
 
-namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-}  // namespace
-
 int main(int argc, char** argv) {
   int reps = 5;
   std::string csv = "bench/out/planner_bench.csv";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--reps" && i + 1 < argc) reps = std::atoi(argv[++i]);
-    else if (a == "--csv" && i + 1 < argc) csv = argv[++i];
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {  // other arguments are ignored
+    const std::string a = args.arg();
+    Status s;
+    if (a == "--reps") s = mptp::assign(args.integer(1), &reps);
+    else if (a == "--csv") s = mptp::assign(args.value(), &csv);
+    if (!s) {
+      std::fprintf(stderr, "error: %s\n", s.message().c_str());
+      return 3;
+    }
   }
   const std::string root = mptp::packageDirectory();
   task::PlanningSetup setup;

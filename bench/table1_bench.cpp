@@ -30,19 +30,13 @@
 
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
+#include "mptp/common/statistics.h"
 #include "mptp/motion/belief_prm_attachment.h"
 #include "mptp/task/plan_request.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double peakRssMb() {
   struct rusage ru {};
@@ -220,11 +214,11 @@ int main(int argc, char** argv) {
           exp.push_back(static_cast<double>(r.expanded));
         }
         const PaperCell pc = paper(mode, d, std::atoi(c.c_str()));
-        const double mt = median(total);
+        const double mt = mptp::median(total);
         char cost_s[32], paper_t[32], paper_c[32], speed[32];
         if (2 * to > static_cast<int>(runs.size())) std::snprintf(cost_s, sizeof cost_s, "TO");
         else if (2 * no_plan > static_cast<int>(runs.size()) || cost.empty()) std::snprintf(cost_s, sizeof cost_s, "-");
-        else std::snprintf(cost_s, sizeof cost_s, "%.2f", median(cost));
+        else std::snprintf(cost_s, sizeof cost_s, "%.2f", mptp::median(cost));
         if (std::isnan(pc.time)) {
           std::snprintf(paper_t, sizeof paper_t, "-");
           std::snprintf(paper_c, sizeof paper_c, "-");
@@ -235,8 +229,8 @@ int main(int argc, char** argv) {
           std::snprintf(speed, sizeof speed, "%.1fx", pc.time / mt);
         }
         std::printf("%-6s %-4s %-2s | %8.3f %8.3f %9s %4d/%-2zu | %8s %8s %8s | %3d %3d | %6.0f %6.0f %9.0f %6.0f %6.0f %7.1f\n",
-                    mode.c_str(), d.c_str(), c.c_str(), mt, median(plan), cost_s, no_plan, runs.size(), paper_t,
-                    paper_c, speed, to, ok, median(nodes), median(edges), median(ekf), median(calls), median(exp),
+                    mode.c_str(), d.c_str(), c.c_str(), mt, mptp::median(plan), cost_s, no_plan, runs.size(), paper_t,
+                    paper_c, speed, to, ok, mptp::median(nodes), mptp::median(edges), mptp::median(ekf), mptp::median(calls), mptp::median(exp),
                     peakRssMb());
         std::fflush(stdout);
       }

@@ -30,27 +30,30 @@ Result<std::string> ArgReader::value() {
   return std::string(argv_[++i_]);
 }
 
-Result<double> ArgReader::number(double above, bool inclusive) {
+Result<double> ArgReader::number(double above, bool inclusive, const std::string& expects) {
   const std::string option = arg();
   auto v = value();
   if (!v) return v.status();
   auto x = parseNumber(*v, option);
-  if (!x) return x.status();
-  if (inclusive ? !(*x >= above) : !(*x > above)) {
-    std::ostringstream os;
-    os << option << " expects a number " << (inclusive ? ">= " : "> ") << above << ", found '" << *v << "'";
-    return Status::inputError(os.str());
-  }
-  return *x;
+  if (x && (inclusive ? *x >= above : *x > above)) return *x;
+  std::ostringstream os;
+  os << option << " expects ";
+  if (!expects.empty()) os << expects;
+  else if (!x) os << "a number";
+  else os << "a number " << (inclusive ? ">= " : "> ") << above;
+  os << ", found '" << *v << "'";
+  return Status::inputError(os.str());
 }
 
-Result<int> ArgReader::integer(int min) {
+Result<int> ArgReader::integer(int min, const std::string& expects) {
   const std::string option = arg();
   auto v = value();
   if (!v) return v.status();
   auto x = parseNumber(*v, option);
   if (!x || *x != std::floor(*x) || *x < min || *x > 2147483647.0)
-    return Status::inputError(option + " expects a whole number >= " + std::to_string(min) + ", found '" + *v + "'");
+    return Status::inputError(option + " expects " +
+                              (expects.empty() ? "a whole number >= " + std::to_string(min) : expects) +
+                              ", found '" + *v + "'");
   return static_cast<int>(*x);
 }
 

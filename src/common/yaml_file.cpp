@@ -1,6 +1,20 @@
 #include "mptp/common/yaml_file.h"
 
+#include <fstream>
+#include <sstream>
+
 namespace mptp {
+
+namespace {
+
+Status invalidYaml(const std::string& source, const YAML::Exception& e) {
+  std::string at = source;
+  if (e.mark.line >= 0)
+    at += ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+  return Status::inputError(at + ": invalid YAML: " + e.msg);
+}
+
+}  // namespace
 
 Result<YAML::Node> loadYamlFile(const std::string& path, const std::string& what) {
   try {
@@ -8,9 +22,24 @@ Result<YAML::Node> loadYamlFile(const std::string& path, const std::string& what
   } catch (const YAML::BadFile&) {
     return Status::inputError(path + ": cannot open " + what);
   } catch (const YAML::Exception& e) {
-    return Status::inputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                              ": invalid YAML: " + e.msg);
+    return invalidYaml(path, e);
   }
+}
+
+Result<YAML::Node> parseYamlText(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return invalidYaml(source, e);
+  }
+}
+
+Result<std::string> readTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) return Status::notFound(path + ": cannot open " + what);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::string resolveBeside(const std::string& file, const std::string& path) {

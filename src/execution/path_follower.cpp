@@ -1,15 +1,13 @@
 #include "mptp/execution/path_follower.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <map>
 #include <sstream>
+#include <utility>
 
 #include "mptp/common/angles.h"
+#include "mptp/common/config_reader.h"
 
 namespace mptp {
 namespace execution {
@@ -62,63 +60,51 @@ Status validatePathFollowerOptions(const PathFollowerOptions& o) {
 
 Result<PathFollowerOptions> parsePathFollowerOptions(const std::string& text,
                                                      const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    return Status::inputError(source + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " +
-                              e.msg);
-  }
+  auto root = parseYamlText(text, source);
+  if (!root) return root.status();
   PathFollowerOptions o;
-  if (root.IsNull()) return o;
-  if (!root.IsMap()) return Status::inputError(source + ": expected a map of options");
-  std::map<std::string, double*> numbers = {
-      {"max_linear_speed", &o.max_linear_speed}, {"min_linear_speed", &o.min_linear_speed},
-      {"max_angular_speed", &o.max_angular_speed}, {"min_angular_speed", &o.min_angular_speed},
-      {"max_linear_accel", &o.max_linear_accel}, {"decel", &o.decel},
-      {"heading_gain", &o.heading_gain}, {"turn_in_place_threshold", &o.turn_in_place_threshold},
-      {"drive_threshold", &o.drive_threshold}, {"lookahead", &o.lookahead},
-      {"waypoint_tolerance", &o.waypoint_tolerance}, {"goal_tolerance", &o.goal_tolerance},
-      {"yaw_tolerance", &o.yaw_tolerance}, {"stuck_timeout", &o.stuck_timeout},
-      {"progress_distance", &o.progress_distance}, {"progress_angle", &o.progress_angle},
-      {"robot_radius", &o.robot_radius}, {"avoid_margin", &o.avoid_margin},
-      {"stop_distance", &o.stop_distance}, {"slowdown_distance", &o.slowdown_distance},
-      {"avoid_influence", &o.avoid_influence}, {"avoid_angle_step", &o.avoid_angle_step},
-      {"avoid_max_angle", &o.avoid_max_angle},
-      {"avoid_release_time", &o.avoid_release_time}, {"wall_margin", &o.wall_margin},
-      {"wall_stop_distance", &o.wall_stop_distance},
-      {"wall_slowdown_distance", &o.wall_slowdown_distance}};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string at = source + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" + key + "'";
-    try {
-      if (key == "align_final_heading") {
-        o.align_final_heading = kv.second.as<bool>();
-        continue;
-      }
-      if (key == "wait_for_obstacles") {
-        o.wait_for_obstacles = kv.second.as<bool>();
-        continue;
-      }
-      auto it = numbers.find(key);
-      if (it == numbers.end()) return Status::inputError(at + ": unknown key");
-      if (!kv.second.IsScalar()) return Status::inputError(at + ": expected a number");
-      *it->second = kv.second.as<double>();
-    } catch (const YAML::Exception&) {
-      return Status::inputError(at + ": wrong type");
-    }
-  }
+  ConfigTable table;
+  table.number("max_linear_speed", &o.max_linear_speed)
+      .number("min_linear_speed", &o.min_linear_speed)
+      .number("max_angular_speed", &o.max_angular_speed)
+      .number("min_angular_speed", &o.min_angular_speed)
+      .number("max_linear_accel", &o.max_linear_accel)
+      .number("decel", &o.decel)
+      .number("heading_gain", &o.heading_gain)
+      .number("turn_in_place_threshold", &o.turn_in_place_threshold)
+      .number("drive_threshold", &o.drive_threshold)
+      .number("lookahead", &o.lookahead)
+      .number("waypoint_tolerance", &o.waypoint_tolerance)
+      .number("goal_tolerance", &o.goal_tolerance)
+      .boolean("align_final_heading", &o.align_final_heading)
+      .number("yaw_tolerance", &o.yaw_tolerance)
+      .number("stuck_timeout", &o.stuck_timeout)
+      .number("progress_distance", &o.progress_distance)
+      .number("progress_angle", &o.progress_angle)
+      .number("robot_radius", &o.robot_radius)
+      .number("avoid_margin", &o.avoid_margin)
+      .number("stop_distance", &o.stop_distance)
+      .number("slowdown_distance", &o.slowdown_distance)
+      .number("avoid_influence", &o.avoid_influence)
+      .number("avoid_angle_step", &o.avoid_angle_step)
+      .number("avoid_max_angle", &o.avoid_max_angle)
+      .number("avoid_release_time", &o.avoid_release_time)
+      .number("wall_margin", &o.wall_margin)
+      .number("wall_stop_distance", &o.wall_stop_distance)
+      .number("wall_slowdown_distance", &o.wall_slowdown_distance)
+      .boolean("wait_for_obstacles", &o.wait_for_obstacles);
+  ConfigReader r(source);
+  table.read(r, *root);
+  if (!r.ok()) return r.status();
   Status s = validatePathFollowerOptions(o);
   if (!s) return Status::inputError(source + ": " + s.message());
   return o;
 }
 
 Result<PathFollowerOptions> loadPathFollowerOptions(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Status::notFound(path + ": cannot open path follower options file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parsePathFollowerOptions(ss.str(), path);
+  auto text = readTextFile(path, "path follower options file");
+  if (!text) return text.status();
+  return parsePathFollowerOptions(*text, path);
 }
 
 PathFollower::PathFollower(const PathFollowerOptions& options) : options_(options) {}

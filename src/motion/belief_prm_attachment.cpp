@@ -11,30 +11,24 @@ namespace motion {
 
 Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::string& source) {
   source_ = source;
-  if (config && !config.IsNull() && !config.IsMap())
-    return Status::inputError(source + ": the belief_prm configuration must be a map");
+  // The belief_prm options and the attachment's own keys, read straight from
+  // the configuration node by one table.
+  BeliefPrmOptions options;
   std::string world_file, belief_file = "config/belief.yaml";
-  YAML::Node options(YAML::NodeType::Map);
-  if (config && config.IsMap()) {
-    for (auto it = config.begin(); it != config.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
-      if (key == "world_file") world_file = it->second.as<std::string>("");
-      else if (key == "belief_file") belief_file = it->second.as<std::string>("");
-      else if (key == "feasibility") continue;  // the planner's key, in the same file
-      else options[key] = it->second;
-    }
-  }
+  ConfigTable table = beliefPrmOptionTable(&options);
+  table.text("world_file", &world_file)
+      .text("belief_file", &belief_file)
+      .accept("feasibility");  // the planner's key, in the same file
+  ConfigReader reader(source);
+  table.read(reader, config);
+  if (!reader.ok()) return reader.status();
   if (world_file.empty())
     return Status::inputError(source + ": key 'world_file': missing (required): the world the roadmap is built on");
   auto world = world::World::load(resolveResource(world_file));
   if (!world) return world.status();
   auto params = belief::loadBeliefParams(resolveResource(belief_file));
   if (!params) return params.status();
-  YAML::Emitter e;
-  e << options;
-  auto opts = parseBeliefPrmOptions(e.c_str(), source);
-  if (!opts) return opts.status();
-  auto prm = BeliefPrm::create(std::move(world).value(), std::move(params).value(), std::move(opts).value());
+  auto prm = BeliefPrm::create(std::move(world).value(), std::move(params).value(), std::move(options));
   if (!prm) return Status(prm.status().code(), source + ": " + prm.status().message());
   prm_ = std::move(prm).value();
   return Status::ok();
@@ -119,11 +113,11 @@ Result<task::AttachmentAnswer> BeliefPrmAttachment::evaluate(const task::Attachm
   auto ans = tgt->second ? prm_->gotoDoor(*ctx, tgt->first, mode_) : prm_->gotoRegion(*ctx, tgt->first, mode_);
   if (!ans) return ans.status();
   task::AttachmentAnswer out;
-  out.values["external"] = ans->cost;
-  out.values["bound"] = ans->goal_trace;
-  out.values["length"] = ans->path_length;
-  out.values["sum_trace"] = ans->sum_trace;
-  out.values["goal_trace"] = ans->goal_trace;
+  out.values.external = ans->cost;
+  out.values.bound = ans->goal_trace;
+  out.values.length = ans->path_length;
+  out.values.sum_trace = ans->sum_trace;
+  out.values.goal_trace = ans->goal_trace;
   out.feasible = ans->found && ans->feasible;
   out.reason = ans->found ? (ans->feasible ? "" : ans->reason) : "no path on this roadmap: " + ans->reason;
   for (const auto& p : ans->path) {
@@ -140,8 +134,8 @@ Result<task::AttachmentAnswer> BeliefPrmAttachment::evaluate(const task::Attachm
   return out;
 }
 
-std::map<std::string, double> BeliefPrmAttachment::lowerBound(const task::AttachmentQuery& query) const {
-  std::map<std::string, double> lb{{"external", 0.0}, {"bound", 0.0}};
+task::AttachmentValues BeliefPrmAttachment::lowerBound(const task::AttachmentQuery& query) const {
+  task::AttachmentValues lb;
   if (!prm_) return lb;
   auto tgt = target(query);
   if (!tgt) return lb;
@@ -163,7 +157,7 @@ std::map<std::string, double> BeliefPrmAttachment::lowerBound(const task::Attach
   } else {
     return lb;
   }
-  if (v && std::isfinite(*v)) lb["external"] = std::max(0.0, *v);
+  if (v && std::isfinite(*v)) lb.external = std::max(0.0, *v);
   return lb;
 }
 

@@ -11,25 +11,30 @@
 namespace mptp {
 namespace motion {
 
-Status splitRoadmapEdits(const std::set<std::string>& edits, std::set<std::string>* doors,
+Status splitRoadmapEdits(const std::set<task::RoadmapEdit>& edits, std::set<std::string>* doors,
                          std::set<BlockedDisc>* blocked) {
   doors->clear();
   blocked->clear();
   for (const auto& e : edits) {
-    if (!isBlockedEdit(e)) {
-      doors->insert(e);
+    if (e.kind == task::RoadmapEdit::Kind::kOpenDoor) {
+      if (e.door.empty()) return Status::inputError("roadmap edit: an opened door without a name");
+      doors->insert(e.door);
       continue;
     }
-    auto d = parseBlockedEdit(e);
-    if (!d) return d.status();
-    blocked->insert(*d);
+    const BlockedDisc& d = e.disc;
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.radius) || !(d.radius > 0))
+      return Status::inputError("roadmap edit '" + formatBlockedEdit(d) +
+                                "': a blocked disc needs a finite centre and a finite radius > 0 m");
+    blocked->insert(d);
   }
   return Status::ok();
 }
 
-std::set<std::string> joinRoadmapEdits(const std::set<std::string>& doors, const std::set<BlockedDisc>& blocked) {
-  std::set<std::string> out = doors;
-  for (const auto& d : blocked) out.insert(formatBlockedEdit(d));
+std::set<task::RoadmapEdit> joinRoadmapEdits(const std::set<std::string>& doors,
+                                             const std::set<BlockedDisc>& blocked) {
+  std::set<task::RoadmapEdit> out;
+  for (const auto& d : doors) out.insert(task::RoadmapEdit::openDoor(d));
+  for (const auto& d : blocked) out.insert(task::RoadmapEdit::blocked(d));
   return out;
 }
 

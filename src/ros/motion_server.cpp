@@ -81,7 +81,7 @@ bool MotionServer::motionCost(mptp::MotionCost::Request& req, mptp::MotionCost::
       for (const auto& lb : (*att)->lowerBoundBatch(qs)) {
         mptp::MotionAnswer a;
         a.ok = true;
-        for (const auto& [k, v] : lb) {
+        for (const auto& [k, v] : lb.byName()) {
           a.value_names.push_back(k);
           a.values.push_back(v);
         }
@@ -92,8 +92,9 @@ bool MotionServer::motionCost(mptp::MotionCost::Request& req, mptp::MotionCost::
     // Queries may come from different contexts: answer them in order,
     // batching those that share one.
     for (const auto& q : req.queries) {
-      const task::GeometricContext ctx = fromMessage(q.context);
-      res.answers.push_back(toMessage((*att)->evaluate(fromMessage(q), ctx)));
+      const Result<task::GeometricContext> ctx = fromMessage(q.context);
+      res.answers.push_back(toMessage(ctx ? (*att)->evaluate(fromMessage(q), *ctx)
+                                          : Result<task::AttachmentAnswer>(ctx.status())));
     }
   } catch (const std::exception& e) {
     res.answers.clear();

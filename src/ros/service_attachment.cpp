@@ -30,7 +30,9 @@ class ServiceAttachment : public task::SemanticAttachment {
     name_ = d.response.name;
     indirect_.insert(d.response.indirect_functions.begin(), d.response.indirect_functions.end());
     triggers_.insert(d.response.trigger_functions.begin(), d.response.trigger_functions.end());
-    initial_ = fromMessage(d.response.initial_context);
+    auto initial = fromMessage(d.response.initial_context);
+    if (!initial) return Status::inputError("'" + describe + "' answered a bad initial context: " + initial.status().message());
+    initial_ = std::move(initial).value();
     moves_compose_ = d.response.moves_compose;
     dominance_epsilon_ = d.response.dominance_epsilon;
     return Status::ok();
@@ -64,21 +66,21 @@ class ServiceAttachment : public task::SemanticAttachment {
     return out;
   }
 
-  std::map<std::string, double> lowerBound(const task::AttachmentQuery& q) const override {
+  task::AttachmentValues lowerBound(const task::AttachmentQuery& q) const override {
     return lowerBoundBatch({q}).front();
   }
 
-  std::vector<std::map<std::string, double>> lowerBoundBatch(
+  std::vector<task::AttachmentValues> lowerBoundBatch(
       const std::vector<task::AttachmentQuery>& queries) const override {
     mptp::MotionCost srv;
     srv.request.cost_mode = cost_mode_;
     srv.request.lower_bounds_only = true;
     for (const auto& q : queries) srv.request.queries.push_back(toMessage(q, initial_));
-    std::vector<std::map<std::string, double>> out(queries.size());
+    std::vector<task::AttachmentValues> out(queries.size());
     if (!call(srv) || srv.response.answers.size() != queries.size()) return out;  // zeros: still admissible
     for (size_t i = 0; i < queries.size(); ++i) {
       const auto& a = srv.response.answers[i];
-      for (size_t k = 0; k < a.value_names.size() && k < a.values.size(); ++k) out[i][a.value_names[k]] = a.values[k];
+      for (size_t k = 0; k < a.value_names.size() && k < a.values.size(); ++k) out[i].set(a.value_names[k], a.values[k]);
     }
     return out;
   }

@@ -115,6 +115,14 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
     pr.roadmap_edits.push_back(*edit);
   }
   pr.cost_mode = costMode(req.cost_mode);
+  if (!req.strategy.empty()) {
+    auto strategy = task::parsePlanStrategy(req.strategy);
+    if (!strategy) {
+      fail(res, mptp::PlanTask::Response::INPUT_ERROR, "strategy: " + strategy.status().message());
+      return true;
+    }
+    pr.strategy = *strategy;
+  }
   pr.search.mode = req.anytime ? task::SearchMode::kAnytime : task::SearchMode::kOptimal;
   pr.search.time_limit = req.time_limit > 0 ? req.time_limit : opt_.time_limit;
   pr.search.memory_limit_mb = opt_.memory_limit_mb;

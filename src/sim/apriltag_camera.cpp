@@ -1,63 +1,15 @@
 #include "mptp/sim/apriltag_camera.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <utility>
 
 #include "mptp/belief/observation_model.h"
 #include "mptp/common/angles.h"
+#include "mptp/common/config_reader.h"
 
 namespace mptp {
 namespace sim {
-
-namespace {
-
-std::string where(const std::string& source, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  if (m.line < 0) return source;
-  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-}
-
-/// Setters of one YAML section, by key; each returns false on a bad value.
-using Setter = std::function<bool(const YAML::Node&)>;
-
-template <typename T>
-Setter set(T* field) {
-  return [field](const YAML::Node& n) {
-    try {
-      *field = n.as<T>();
-      return true;
-    } catch (const YAML::Exception&) {
-      return false;
-    }
-  };
-}
-
-Status readSection(const YAML::Node& root, const std::string& section,
-                   const std::map<std::string, Setter>& setters, const std::string& source) {
-  const YAML::Node node = root[section];
-  if (!node || node.IsNull()) return Status::ok();
-  if (!node.IsMap()) return Status::inputError(where(source, node) + ": '" + section + "' must be a map");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    auto it = setters.find(key);
-    if (it == setters.end()) {
-      return Status::inputError(where(source, kv.first) + ": unknown key '" + section + "." + key +
-                                "'");
-    }
-    if (!kv.second.IsScalar() || !it->second(kv.second)) {
-      return Status::inputError(where(source, kv.second) + ": '" + section + "." + key +
-                                "' has the wrong type");
-    }
-  }
-  return Status::ok();
-}
-
-}  // namespace
 
 Status validateCameraConfig(const AprilTagCameraConfig& c) {
   Status s = belief::validateCamera(c.camera);
@@ -86,60 +38,45 @@ Status validateCameraConfig(const AprilTagCameraConfig& c) {
 Result<AprilTagCameraConfig> parseCameraConfig(const std::string& yaml_text,
                                                const std::string& source,
                                                const belief::CameraParams& camera) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    return Status::inputError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                              std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
+  auto root = parseYamlText(yaml_text, source);
+  if (!root) return root.status();
   AprilTagCameraConfig c;
   c.camera = camera;
-  if (root.IsNull()) return c;
-  if (!root.IsMap()) return Status::inputError(source + ": top level must be a map");
-  const std::map<std::string, bool> sections = {
-      {"mount", true}, {"render", true}, {"detector", true}, {"gating", true}};
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    if (!sections.count(key)) {
-      return Status::inputError(where(source, kv.first) + ": unknown section '" + key + "'");
-    }
-  }
-  Status s = readSection(root, "mount",
-                         {{"x", set(&c.mount.x)},
-                          {"y", set(&c.mount.y)},
-                          {"z", set(&c.mount.z)},
-                          {"yaw", set(&c.mount.yaw)},
-                          {"pitch", set(&c.mount.pitch)}},
-                         source);
-  if (!s) return s;
-  s = readSection(root, "render",
-                  {{"supersampling", set(&c.render.supersampling)},
-                   {"background_level", set(&c.render.background_level)},
-                   {"white_level", set(&c.render.white_level)},
-                   {"black_level", set(&c.render.black_level)},
-                   {"noise_sigma", set(&c.render.noise_sigma)},
-                   {"blur_sigma", set(&c.render.blur_sigma)},
-                   {"margin_cells", set(&c.render.margin_cells)}},
-                  source);
-  if (!s) return s;
-  s = readSection(root, "detector",
-                  {{"quad_decimate", set(&c.detector.quad_decimate)},
-                   {"quad_sigma", set(&c.detector.quad_sigma)},
-                   {"nthreads", set(&c.detector.nthreads)},
-                   {"refine_edges", set(&c.detector.refine_edges)},
-                   {"decode_sharpening", set(&c.detector.decode_sharpening)},
-                   {"max_hamming", set(&c.detector.max_hamming)},
-                   {"min_decision_margin", set(&c.detector.min_decision_margin)}},
-                  source);
-  if (!s) return s;
-  s = readSection(root, "gating",
-                  {{"gate_with_sensing_limits", set(&c.gate_with_sensing_limits)},
-                   {"max_range", set(&c.max_range)},
-                   {"tag_clearance", set(&c.tag_clearance)}},
-                  source);
-  if (!s) return s;
-  s = validateCameraConfig(c);
+  ConfigTable mount;
+  mount.number("x", &c.mount.x)
+      .number("y", &c.mount.y)
+      .number("z", &c.mount.z)
+      .number("yaw", &c.mount.yaw)
+      .number("pitch", &c.mount.pitch);
+  ConfigTable render;
+  render.integer("supersampling", &c.render.supersampling)
+      .number("background_level", &c.render.background_level)
+      .number("white_level", &c.render.white_level)
+      .number("black_level", &c.render.black_level)
+      .number("noise_sigma", &c.render.noise_sigma)
+      .number("blur_sigma", &c.render.blur_sigma)
+      .integer("margin_cells", &c.render.margin_cells);
+  ConfigTable detector;
+  detector.number("quad_decimate", &c.detector.quad_decimate)
+      .number("quad_sigma", &c.detector.quad_sigma)
+      .integer("nthreads", &c.detector.nthreads)
+      .boolean("refine_edges", &c.detector.refine_edges)
+      .number("decode_sharpening", &c.detector.decode_sharpening)
+      .integer("max_hamming", &c.detector.max_hamming)
+      .number("min_decision_margin", &c.detector.min_decision_margin);
+  ConfigTable gating;
+  gating.boolean("gate_with_sensing_limits", &c.gate_with_sensing_limits)
+      .number("max_range", &c.max_range)
+      .number("tag_clearance", &c.tag_clearance);
+  ConfigTable table;
+  table.section("mount", std::move(mount))
+      .section("render", std::move(render))
+      .section("detector", std::move(detector))
+      .section("gating", std::move(gating));
+  ConfigReader r(source);
+  table.read(r, *root);
+  if (!r.ok()) return r.status();
+  const Status s = validateCameraConfig(c);
   if (!s) return Status::inputError(source + ": " + s.message());
   return c;
 }
@@ -148,11 +85,9 @@ Result<AprilTagCameraConfig> loadCameraConfig(const std::string& camera_yaml_pat
                                               const std::string& belief_yaml_path) {
   Result<belief::BeliefParams> belief = belief::loadBeliefParams(belief_yaml_path);
   if (!belief) return belief.status();
-  std::ifstream in(camera_yaml_path);
-  if (!in) return Status::notFound("cannot open camera config '" + camera_yaml_path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseCameraConfig(text.str(), camera_yaml_path, belief->camera);
+  auto text = readTextFile(camera_yaml_path, "camera config file");
+  if (!text) return text.status();
+  return parseCameraConfig(*text, camera_yaml_path, belief->camera);
 }
 
 Result<AprilTagCamera> AprilTagCamera::create(const AprilTagCameraConfig& config) {

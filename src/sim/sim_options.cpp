@@ -1,85 +1,9 @@
 #include "mptp/sim/sim_options.h"
 
-#include <yaml-cpp/yaml.h>
-
-#include <cmath>
-#include <fstream>
-#include <functional>
-#include <map>
-#include <sstream>
+#include "mptp/common/config_reader.h"
 
 namespace mptp {
 namespace sim {
-
-namespace {
-
-std::string where(const std::string& source, const YAML::Node& n, const std::string& key) {
-  std::ostringstream os;
-  os << source;
-  if (n.Mark().line >= 0) os << ":" << n.Mark().line + 1 << ":" << n.Mark().column + 1;
-  os << ": key '" << key << "'";
-  return os.str();
-}
-
-/// One section: keys mapped to setters; unknown keys are errors.
-using Setter = std::function<Status(const YAML::Node&, const std::string&)>;
-
-Setter number(double* out) {
-  return [out](const YAML::Node& n, const std::string& w) -> Status {
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) return Status::inputError(w + ": expected a finite number");
-      *out = v;
-      return Status::ok();
-    } catch (const YAML::Exception&) {
-      return Status::inputError(w + ": expected a number");
-    }
-  };
-}
-Setter boolean(bool* out) {
-  return [out](const YAML::Node& n, const std::string& w) -> Status {
-    try {
-      *out = n.as<bool>();
-      return Status::ok();
-    } catch (const YAML::Exception&) {
-      return Status::inputError(w + ": expected true or false");
-    }
-  };
-}
-Setter unsignedInt(std::uint64_t* out) {
-  return [out](const YAML::Node& n, const std::string& w) -> Status {
-    try {
-      *out = n.as<std::uint64_t>();
-      return Status::ok();
-    } catch (const YAML::Exception&) {
-      return Status::inputError(w + ": expected a non-negative integer");
-    }
-  };
-}
-
-Status readSection(const YAML::Node& node, const std::string& prefix, const std::string& source,
-                   const std::map<std::string, Setter>& keys) {
-  if (!node.IsMap()) return Status::inputError(where(source, node, prefix) + ": expected a map");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    const std::string full = prefix.empty() ? key : prefix + "." + key;
-    auto it = keys.find(key);
-    if (it == keys.end()) return Status::inputError(where(source, kv.first, full) + ": unknown key");
-    Status s = it->second(kv.second, where(source, kv.second, full));
-    if (!s) return s;
-  }
-  return Status::ok();
-}
-
-Setter section(const std::string& name, const std::string& source,
-               std::map<std::string, Setter> keys) {
-  return [name, source, keys](const YAML::Node& n, const std::string&) {
-    return readSection(n, name, source, keys);
-  };
-}
-
-}  // namespace
 
 Status validateSimOptions(const SimOptions& o) {
   auto positive = [](double v, const char* k) {
@@ -125,65 +49,61 @@ Status validateSimOptions(const SimOptions& o) {
 }
 
 Result<SimOptions> parseSimOptions(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    return Status::inputError(source + ":" + std::to_string(e.mark.line + 1) + ":" +
-                              std::to_string(e.mark.column + 1) + ": invalid YAML: " + e.msg);
-  }
+  auto root = parseYamlText(yaml_text, source);
+  if (!root) return root.status();
   SimOptions o;
-  if (root.IsNull()) return o;
-  const std::map<std::string, Setter> keys = {
-      {"time_step", number(&o.time_step)},
-      {"real_time_factor", number(&o.real_time_factor)},
-      {"wall_height", number(&o.wall_height)},
-      {"obstacle_height", number(&o.obstacle_height)},
-      {"collision_margin", number(&o.collision_margin)},
-      {"contact_tolerance", number(&o.contact_tolerance)},
-      {"penetration_tolerance", number(&o.penetration_tolerance)},
-      {"max_substep_translation", number(&o.max_substep_translation)},
-      {"obstacle_clearance", number(&o.obstacle_clearance)},
-      {"obstacle_turn_back", number(&o.obstacle_turn_back)},
-      {"dynamic_obstacles", boolean(&o.dynamic_obstacles)},
-      {"seed", unsignedInt(&o.seed)},
-      {"robot", section("robot", source, {{"height", number(&o.robot.height)},
-                                          {"mass", number(&o.robot.mass)}})},
-      {"drive", section("drive", source,
-                        {{"max_linear_speed", number(&o.drive.max_linear_speed)},
-                         {"max_angular_speed", number(&o.drive.max_angular_speed)},
-                         {"max_linear_accel", number(&o.drive.max_linear_accel)},
-                         {"max_angular_accel", number(&o.drive.max_angular_accel)},
-                         {"command_timeout", number(&o.drive.command_timeout)}})},
-      {"doors", section("doors", source,
-                        {{"human_trigger_distance", number(&o.doors.human_trigger_distance)},
-                         {"human_wait_time", number(&o.doors.human_wait_time)},
-                         {"human_stop_speed", number(&o.doors.human_stop_speed)},
-                         {"human_stop_turn_rate", number(&o.doors.human_stop_turn_rate)},
-                         {"human_doors_close", boolean(&o.doors.human_doors_close)},
-                         {"auto_trigger_distance", number(&o.doors.auto_trigger_distance)},
-                         {"auto_open_delay", number(&o.doors.auto_open_delay)},
-                         {"auto_close_distance", number(&o.doors.auto_close_distance)},
-                         {"auto_close_delay", number(&o.doors.auto_close_delay)}})},
-      {"odometry", section("odometry", source,
-                           {{"path_tolerance", number(&o.odometry.path_tolerance)},
-                            {"rotation_tolerance", number(&o.odometry.rotation_tolerance)},
-                            {"max_segment_length", number(&o.odometry.max_segment_length)},
-                            {"noise_scale", number(&o.odometry.noise_scale)}})},
-  };
-  Status s = readSection(root, "", source, keys);
-  if (!s) return s;
-  s = validateSimOptions(o);
+  ConfigTable robot;
+  robot.number("height", &o.robot.height).number("mass", &o.robot.mass);
+  ConfigTable drive;
+  drive.number("max_linear_speed", &o.drive.max_linear_speed)
+      .number("max_angular_speed", &o.drive.max_angular_speed)
+      .number("max_linear_accel", &o.drive.max_linear_accel)
+      .number("max_angular_accel", &o.drive.max_angular_accel)
+      .number("command_timeout", &o.drive.command_timeout);
+  ConfigTable doors;
+  doors.number("human_trigger_distance", &o.doors.human_trigger_distance)
+      .number("human_wait_time", &o.doors.human_wait_time)
+      .number("human_stop_speed", &o.doors.human_stop_speed)
+      .number("human_stop_turn_rate", &o.doors.human_stop_turn_rate)
+      .boolean("human_doors_close", &o.doors.human_doors_close)
+      .number("auto_trigger_distance", &o.doors.auto_trigger_distance)
+      .number("auto_open_delay", &o.doors.auto_open_delay)
+      .number("auto_close_distance", &o.doors.auto_close_distance)
+      .number("auto_close_delay", &o.doors.auto_close_delay);
+  ConfigTable odometry;
+  odometry.number("path_tolerance", &o.odometry.path_tolerance)
+      .number("rotation_tolerance", &o.odometry.rotation_tolerance)
+      .number("max_segment_length", &o.odometry.max_segment_length)
+      .number("noise_scale", &o.odometry.noise_scale);
+  ConfigTable table;
+  table.number("time_step", &o.time_step)
+      .number("real_time_factor", &o.real_time_factor)
+      .number("wall_height", &o.wall_height)
+      .number("obstacle_height", &o.obstacle_height)
+      .number("collision_margin", &o.collision_margin)
+      .number("contact_tolerance", &o.contact_tolerance)
+      .number("penetration_tolerance", &o.penetration_tolerance)
+      .number("max_substep_translation", &o.max_substep_translation)
+      .number("obstacle_clearance", &o.obstacle_clearance)
+      .number("obstacle_turn_back", &o.obstacle_turn_back)
+      .boolean("dynamic_obstacles", &o.dynamic_obstacles)
+      .integer("seed", &o.seed, 0)
+      .section("robot", std::move(robot))
+      .section("drive", std::move(drive))
+      .section("doors", std::move(doors))
+      .section("odometry", std::move(odometry));
+  ConfigReader r(source);
+  table.read(r, *root);
+  if (!r.ok()) return r.status();
+  const Status s = validateSimOptions(o);
   if (!s) return Status::inputError(source + ": " + s.message());
   return o;
 }
 
 Result<SimOptions> loadSimOptions(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Status::notFound(path + ": cannot open sim options file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseSimOptions(ss.str(), path);
+  auto text = readTextFile(path, "sim options file");
+  if (!text) return text.status();
+  return parseSimOptions(*text, path);
 }
 
 }  // namespace sim

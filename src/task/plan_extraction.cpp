@@ -105,8 +105,8 @@ std::string formatPlan(const PlanResult& result, double epsilon, bool with_step_
     if (s.durative) os << " [" << std::setprecision(decimals) << s.duration << "]";
     if (with_step_comments) {
       os << " ; cost " << std::setprecision(3) << s.cost;
-      auto len = s.attachment_values.find("length");
-      if (len != s.attachment_values.end()) os << ", length " << std::setprecision(2) << len->second << " m";
+      if (s.attachment_values.length)
+        os << ", length " << std::setprecision(2) << *s.attachment_values.length << " m";
       if (!s.feasible) os << ", INFEASIBLE: " << s.infeasible_reason;
     }
     os << "\n";

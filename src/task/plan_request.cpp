@@ -11,6 +11,7 @@
 #include "mptp/pddl/grounding.h"
 #include "mptp/pddl/parser.h"
 #include "mptp/task/attachment_config.h"
+#include "mptp/task/petlon_loop.h"
 #include "mptp/task/problem_generator.h"
 
 namespace mptp {
@@ -20,13 +21,16 @@ const char* planStrategyName(PlanStrategy s) {
   switch (s) {
     case PlanStrategy::kAttachmentSearch:
       return "attachment_search";
+    case PlanStrategy::kPetlonLoop:
+      return "petlon_loop";
   }
   return "?";
 }
 
 Result<PlanStrategy> parsePlanStrategy(const std::string& name) {
   if (name == "attachment_search") return PlanStrategy::kAttachmentSearch;
-  return Status::inputError("unknown strategy '" + name + "' (expected attachment_search)");
+  if (name == "petlon_loop") return PlanStrategy::kPetlonLoop;
+  return Status::inputError("unknown strategy '" + name + "' (expected attachment_search or petlon_loop)");
 }
 
 std::string FactAtom::toString() const {
@@ -107,6 +111,11 @@ Result<std::unique_ptr<PlanningFacade>> PlanningFacade::create(PlanningSetup set
 }
 
 Result<SemanticAttachment*> PlanningFacade::attachment(const std::string& cost_mode, int seed, double density) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return cachedAttachment(cost_mode, seed, density);
+}
+
+Result<SemanticAttachment*> PlanningFacade::cachedAttachment(const std::string& cost_mode, int seed, double density) {
   if (setup_.attachment.name.empty()) return static_cast<SemanticAttachment*>(nullptr);
   const int s = seed >= 0 ? seed : -1;
   const double d = density > 0 ? density : -1.0;
@@ -241,7 +250,14 @@ Status PlanningFacade::startContext(const PlanRequest& req, GeometricContext* ct
 }
 
 PlanResult PlanningFacade::plan(const PlanRequest& req) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return planLocked(req);
+}
+
+PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
   try {
+    if (req.strategy == PlanStrategy::kPetlonLoop && setup_.attachment.name.empty())
+      return inputError("strategy petlon_loop needs an attachment (the motion planner whose costs it learns)");
     if (req.search.time_limit < 0)
       return inputError("time_limit must be >= 0 s (0 = none), got " + std::to_string(req.search.time_limit));
     // The domain.
@@ -259,7 +275,7 @@ PlanResult PlanningFacade::plan(const PlanRequest& req) {
       if (!s) return inputError(s.message());
     }
     // Roadmap edits in force from the start (blocked areas, opened doors).
-    std::set<std::string> edits;
+    std::set<RoadmapEdit> edits;
     for (const auto& e : req.roadmap_edits) {
       if (e.kind == RoadmapEdit::Kind::kBlockedDisc) {
         if (!std::isfinite(e.disc.x) || !std::isfinite(e.disc.y) || !std::isfinite(e.disc.radius) ||
@@ -274,7 +290,7 @@ PlanResult PlanningFacade::plan(const PlanRequest& req) {
                             "' is neither a blocked area (blocked:X,Y,R) nor an automatic door of world '" +
                             (world_ ? world_->name() : std::string("<none>")) + "'");
       }
-      edits.insert(e.toString());
+      edits.insert(e);
     }
     if (!edits.empty() && setup_.attachment.name.empty())
       return inputError("roadmap edits need an attachment (a motion module that plans around them)");
@@ -302,7 +318,7 @@ PlanResult PlanningFacade::plan(const PlanRequest& req) {
       return inputError("no problem: give problem_path, problem_text or goal_regions");
     }
     if (!problem) return inputError(problem.status().message());
-    auto att = attachment(req.cost_mode, req.seed, req.density);
+    auto att = cachedAttachment(req.cost_mode, req.seed, req.density);
     if (!att) return inputError(att.status().message());
     SemanticAttachment* a = *att;
     pddl::GroundingOptions gopt;
@@ -330,11 +346,17 @@ PlanResult PlanningFacade::plan(const PlanRequest& req) {
     po.initial_context.roadmap_edits.insert(edits.begin(), edits.end());
     if (!edits.empty()) {
       std::string list;
-      for (const auto& e : edits) list += (list.empty() ? "" : ", ") + e;
+      for (const auto& e : edits) list += (list.empty() ? "" : ", ") + e.toString();
       notes.push_back("roadmap edits in force from the start: " + list);
     }
-    TemporalPlanner planner(*gt, a, po);
-    PlanResult result = planner.solve();
+    PlanResult result;
+    if (req.strategy == PlanStrategy::kPetlonLoop) {
+      if (a == nullptr) return inputError("strategy petlon_loop needs an attachment (the motion planner whose costs it learns)");
+      result = planPetlonLoop(*gt, *a, po);
+    } else {
+      TemporalPlanner planner(*gt, a, po);
+      result = planner.solve();
+    }
     result.ground_counts = pddl::describeCounts(*gt);
     result.notes.insert(result.notes.begin(), notes.begin(), notes.end());
     return result;

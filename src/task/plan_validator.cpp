@@ -424,7 +424,7 @@ Status Validator::callAttachment(int step, const State& s, GeometricContext* ctx
     return Status(answer.status().code(), stepName(step) + ": attachment '" + opt_.attachment->name() +
                                               "': " + answer.status().message());
   }
-  in.indirect = answer->values;
+  in.indirect = answer->values.byName();
   for (const auto& f : indirect_) {
     if (!in.indirect.count(f)) {
       return Status::internal(stepName(step) + ": attachment '" + opt_.attachment->name() +

@@ -97,7 +97,7 @@ enum class SnapKind : std::uint8_t { kStart, kEnd, kInstant };
 
 /// @brief What the attachment said for a started action (kept for the plan output).
 struct AttachmentRecord {
-  std::map<std::string, double> values;
+  AttachmentValues values;
   std::vector<Waypoint> motion_plan;
   bool feasible = true;
   std::string reason;

@@ -43,7 +43,7 @@ std::string TemporalPlanner::Impl::stateKey(const Node& n, bool with_belief) con
   k.push_back('\0');
   appendBytes(k, &c.roadmap_node, sizeof(int));
   for (const auto& e : c.roadmap_edits) {
-    k += e;
+    k += e.toString();
     k.push_back('\0');
   }
   k += c.extension_key;

@@ -25,7 +25,13 @@ std::size_t GeometricContext::hash() const {
   mix(&h, std::hash<int>()(roadmap_node));
   for (double v : mean) mix(&h, hashDouble(v));
   for (double v : covariance) mix(&h, hashDouble(v));
-  for (const auto& e : roadmap_edits) mix(&h, std::hash<std::string>()(e));
+  for (const auto& e : roadmap_edits) {
+    mix(&h, static_cast<std::size_t>(e.kind));
+    mix(&h, std::hash<std::string>()(e.door));
+    mix(&h, hashDouble(e.disc.x));
+    mix(&h, hashDouble(e.disc.y));
+    mix(&h, hashDouble(e.disc.radius));
+  }
   mix(&h, std::hash<std::string>()(extension_key));
   for (double v : extension) mix(&h, hashDouble(v));
   return h;
@@ -45,9 +51,57 @@ std::vector<Result<AttachmentAnswer>> SemanticAttachment::evaluateBatch(const st
   return out;
 }
 
-std::vector<std::map<std::string, double>> SemanticAttachment::lowerBoundBatch(
+double AttachmentValues::get(const std::string& name) const {
+  if (name == "external") return external;
+  if (name == "bound") return bound;
+  if (name == "length") return length.value_or(0.0);
+  if (name == "sum_trace") return sum_trace.value_or(0.0);
+  if (name == "goal_trace") return goal_trace.value_or(0.0);
+  auto it = extras.find(name);
+  return it == extras.end() ? 0.0 : it->second;
+}
+
+bool AttachmentValues::has(const std::string& name) const {
+  if (name == "external" || name == "bound") return true;
+  if (name == "length") return length.has_value();
+  if (name == "sum_trace") return sum_trace.has_value();
+  if (name == "goal_trace") return goal_trace.has_value();
+  return extras.count(name) != 0;
+}
+
+void AttachmentValues::set(const std::string& name, double value) {
+  if (name == "external") external = value;
+  else if (name == "bound") bound = value;
+  else if (name == "length") length = value;
+  else if (name == "sum_trace") sum_trace = value;
+  else if (name == "goal_trace") goal_trace = value;
+  else extras[name] = value;
+}
+
+std::map<std::string, double> AttachmentValues::byName() const {
+  std::map<std::string, double> out = extras;
+  out["external"] = external;
+  out["bound"] = bound;
+  if (length) out["length"] = *length;
+  if (sum_trace) out["sum_trace"] = *sum_trace;
+  if (goal_trace) out["goal_trace"] = *goal_trace;
+  return out;
+}
+
+AttachmentValues AttachmentValues::fromNames(const std::map<std::string, double>& values) {
+  AttachmentValues v;
+  for (const auto& [name, x] : values) v.set(name, x);
+  return v;
+}
+
+bool AttachmentValues::operator==(const AttachmentValues& o) const {
+  return external == o.external && bound == o.bound && length == o.length && sum_trace == o.sum_trace &&
+         goal_trace == o.goal_trace && extras == o.extras;
+}
+
+std::vector<AttachmentValues> SemanticAttachment::lowerBoundBatch(
     const std::vector<AttachmentQuery>& queries) const {
-  std::vector<std::map<std::string, double>> out;
+  std::vector<AttachmentValues> out;
   out.reserve(queries.size());
   for (const auto& q : queries) out.push_back(lowerBound(q));
   return out;

@@ -279,8 +279,7 @@ std::unique_ptr<Node> TemporalPlanner::Impl::finishStart(const Node& n, Prepared
       child->has_infeasible = true;
     }
     for (size_t k = 0; k < indirect_vars_.size(); ++k) {
-      auto it = answer.values.find(indirect_names_[k]);
-      indirect[k] = it == answer.values.end() ? 0.0 : it->second;
+      indirect[k] = answer.values.get(indirect_names_[k]);
       if (indirect[k] < 0) metric_monotone_ = false;  // negative motion costs void the optimality proof
     }
     child->context = answer.successor;

@@ -1,5 +1,7 @@
 #include "mptp/task/table_attachment.h"
 
+#include "mptp/common/config_reader.h"
+
 namespace mptp {
 namespace task {
 
@@ -37,36 +39,48 @@ Status TableAttachment::configure(const YAML::Node& config, const std::string& s
   has_bounds_ = false;
   symmetric_ = false;
   door_triggers_ = {"expanded"};
+  ConfigReader r(source);
+  if (!config.IsDefined() || !config.IsMap()) {
+    r.fail(config, "", "expected a map with key 'costs', found " + ConfigReader::describe(config));
+    return r.status();
+  }
+  ConfigTable table;
+  table.accept("costs").required()  // the tables are read below
+      .accept("bounds")
+      .boolean("symmetric", &symmetric_)
+      .custom("infeasible",
+              [this](ConfigReader& rd, const YAML::Node& n, const std::string& key) {
+                if (!rd.expectList(n, key)) return;
+                for (size_t i = 0; i < n.size(); ++i) {
+                  const std::string k = ConfigReader::index(key, i);
+                  if (!n[i].IsSequence() || n[i].size() != 2) {
+                    rd.fail(n[i], k, "expected a [from, to] pair, found " + ConfigReader::describe(n[i]));
+                    return;
+                  }
+                  const auto from = rd.text(n[i][0], ConfigReader::index(k, 0));
+                  const auto to = rd.text(n[i][1], ConfigReader::index(k, 1));
+                  if (!from || !to) return;
+                  infeasible_.insert({*from, *to});
+                }
+              })
+      .custom("door_triggers", [this](ConfigReader& rd, const YAML::Node& n, const std::string& key) {
+        if (!rd.expectList(n, key)) return;
+        door_triggers_.clear();
+        for (size_t i = 0; i < n.size(); ++i) {
+          const auto t = rd.text(n[i], ConfigReader::index(key, i));
+          if (!t) return;
+          door_triggers_.insert(*t);
+        }
+      });
+  table.read(r, config);
+  if (!r.ok()) return r.status();
   try {
-    if (!config.IsMap()) return Status::inputError(source + ": expected a map with key 'costs'");
-    static const std::set<std::string> kKeys{"costs", "bounds", "symmetric", "infeasible", "door_triggers"};
-    for (const auto& kv : config) {
-      const std::string k = kv.first.as<std::string>();
-      if (!kKeys.count(k)) {
-        return Status::inputError(source + ": unknown key '" + k +
-                                  "' (expected costs, bounds, symmetric, infeasible, door_triggers)");
-      }
-    }
-    if (!config["costs"]) return Status::inputError(source + ": missing key 'costs'");
     Status s = readTable(config["costs"], "costs", source, &costs_);
     if (!s) return s;
-    if (config["bounds"]) {
+    if (!ConfigReader::absent(config["bounds"])) {
       has_bounds_ = true;
       s = readTable(config["bounds"], "bounds", source, &bounds_);
       if (!s) return s;
-    }
-    if (config["symmetric"]) symmetric_ = config["symmetric"].as<bool>();
-    if (config["infeasible"]) {
-      for (const auto& pair : config["infeasible"]) {
-        if (!pair.IsSequence() || pair.size() != 2) {
-          return Status::inputError(source + ": 'infeasible' entries must be [from, to] pairs");
-        }
-        infeasible_.insert({pair[0].as<std::string>(), pair[1].as<std::string>()});
-      }
-    }
-    if (config["door_triggers"]) {
-      door_triggers_.clear();
-      for (const auto& t : config["door_triggers"]) door_triggers_.insert(t.as<std::string>());
     }
   } catch (const YAML::Exception& e) {
     return Status::inputError(source + ": " + e.msg);
@@ -120,17 +134,17 @@ Result<AttachmentAnswer> TableAttachment::evaluate(const AttachmentQuery& query,
     }
     answer.successor.location = to;
     if (door_triggers_.count(t.function)) {
-      answer.successor.roadmap_edits.insert(to);
+      answer.successor.roadmap_edits.insert(RoadmapEdit::openDoor(to));
     } else {
       answer.successor.roadmap_edits.clear();
     }
   }
-  answer.values["external"] = external;
-  answer.values["bound"] = bound;
+  answer.values.external = external;
+  answer.values.bound = bound;
   return answer;
 }
 
-std::map<std::string, double> TableAttachment::lowerBound(const AttachmentQuery& query) const {
+AttachmentValues TableAttachment::lowerBound(const AttachmentQuery& query) const {
   // The table is exact and context-free, so the exact value is a lower bound;
   // unknown pairs give 0 (evaluate() reports them).
   double external = 0, bound = 0;
@@ -141,7 +155,10 @@ std::map<std::string, double> TableAttachment::lowerBound(const AttachmentQuery&
       if (const double* b = lookup(bounds_, t.args[0], t.args[1])) bound += *b;
     }
   }
-  return {{"external", external}, {"bound", bound}};
+  AttachmentValues lb;
+  lb.external = external;
+  lb.bound = bound;
+  return lb;
 }
 
 namespace detail {

@@ -198,7 +198,7 @@ Status TemporalPlanner::Impl::setup() {
   relaxed_end_pre_.resize(na);
   relaxed_end_add_.resize(na);
   // The attachment's lower bounds, in one batch.
-  std::vector<std::map<std::string, double>> lb_answers(na);
+  std::vector<AttachmentValues> lb_answers(na);
   if (attachment_ != nullptr) {
     std::vector<AttachmentQuery> qs;
     std::vector<size_t> which;
@@ -239,8 +239,7 @@ Status TemporalPlanner::Impl::setup() {
     if (ga.uses_attachment && a < lb_answers.size()) {
       const auto& lb = lb_answers[a];
       for (size_t k = 0; k < indirect_vars_.size(); ++k) {
-        auto it = lb.find(indirect_names_[k]);
-        lbvars[static_cast<size_t>(indirect_vars_[k])] = it == lb.end() ? 0.0 : std::max(0.0, it->second);
+        lbvars[static_cast<size_t>(indirect_vars_[k])] = std::max(0.0, lb.get(indirect_names_[k]));
       }
     }
     double c = 0.0;

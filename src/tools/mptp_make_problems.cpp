@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/common/status.h"
 #include "mptp/task/problem_generator.h"
@@ -37,14 +38,18 @@ bool makeDirs(const std::string& path) {
 int main(int argc, char** argv) {
   std::string source_dir = mptp::packageDirectory();
   bool check = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--source-dir" && i + 1 < argc) {
-      source_dir = argv[++i];
-    } else if (a == "--check") {
-      check = true;
-    } else {
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    mptp::Status s;
+    if (a == "--source-dir") s = mptp::assign(args.value(), &source_dir);
+    else if (a == "--check") check = true;
+    else {
       std::cerr << "usage: " << argv[0] << " [--source-dir DIR] [--check]\n";
+      return static_cast<int>(mptp::StatusCode::kInputError);
+    }
+    if (!s) {
+      std::cerr << "error: " << s.message() << "\n";
       return static_cast<int>(mptp::StatusCode::kInputError);
     }
   }

@@ -8,7 +8,6 @@
 // search statistics. Exit codes: 0 plan found, 2 no plan (proven unsolvable, or
 // no feasible plan on this roadmap), 3 input error, 4 time limit with no plan,
 // 5 memory limit with no plan.
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -33,6 +32,9 @@ int usage() {
                "                 [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]\n"
                "                 [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]\n"
                "                 [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]\n"
+               "                 [--strategy attachment_search|petlon_loop]\n"
+               "  --strategy petlon_loop plans as PETLON does: optimistic costs, motion-plan the plan, replan\n"
+               "                with the learned costs until the plan's costs are all learned (needs --attachment)\n"
                "  --set feasibility=prune|check_final chooses the feasibility policy\n"
                "  --seed N sets the attachment's roadmap seed and observation seed (seed=N, observation_seed=N)\n"
                "  --block X,Y,R keeps every motion clear of the disc at (X, Y), radius R [m, map frame]\n"
@@ -45,7 +47,13 @@ int inputError(const std::string& m) {
   return 3;
 }
 
-bool readNumber(const std::string& s, double* out) { return mptp::assign(mptp::parseNumber(s, ""), out).isOk(); }
+mptp::Status readHeuristic(const std::string& v, mptp::task::HeuristicKind* out) {
+  if (v == "lmcut") *out = mptp::task::HeuristicKind::kLmCut;
+  else if (v == "hmax") *out = mptp::task::HeuristicKind::kHmax;
+  else if (v == "blind") *out = mptp::task::HeuristicKind::kBlind;
+  else return mptp::Status::inputError("--heuristic expects lmcut, hmax or blind, found '" + v + "'");
+  return mptp::Status::ok();
+}
 
 std::string jsonEscape(const std::string& s) {
   std::string o;
@@ -65,6 +73,8 @@ void printStats(const PlanResult& r, std::ostream& os) {
      << ", transit moves pruned " << s.transit_pruned << "\n";
   os << "; attachment calls " << s.attachment_calls << " (" << s.attachment_seconds << " s), heuristic evaluations "
      << s.heuristic_evaluations << "\n";
+  if (s.loop_iterations > 0)
+    os << "; petlon_loop: " << s.loop_iterations << " task-planning rounds, " << s.motion_queries << " motion queries\n";
   os << "; first plan " << s.first_plan_seconds << " s, total time " << s.total_seconds << " s, peak memory "
      << std::setprecision(1) << s.peak_memory_mb << " MB\n";
 }
@@ -84,7 +94,8 @@ void writeJson(const PlanResult& r, const std::string& path) {
     if (!s.feasible) o << ", \"infeasible_reason\": \"" << jsonEscape(s.infeasible_reason) << "\"";
     o << ", \"attachment_values\": {";
     size_t k = 0;
-    for (const auto& [name, v] : s.attachment_values) o << (k++ ? ", " : "") << "\"" << name << "\": " << v;
+    if (s.attachment_called)
+      for (const auto& [name, v] : s.attachment_values.byName()) o << (k++ ? ", " : "") << "\"" << name << "\": " << v;
     o << "}, \"motion_plan\": [";
     for (size_t w = 0; w < s.motion_plan.size(); ++w) {
       const auto& wp = s.motion_plan[w];
@@ -104,7 +115,8 @@ void writeJson(const PlanResult& r, const std::string& path) {
     << ", \"infeasible_pruned\": " << st.infeasible_pruned << ", \"transit_pruned\": " << st.transit_pruned << ", \"attachment_calls\": " << st.attachment_calls
     << ", \"attachment_seconds\": " << st.attachment_seconds << ", \"heuristic_evaluations\": "
     << st.heuristic_evaluations << ", \"first_plan_seconds\": " << st.first_plan_seconds
-    << ", \"total_seconds\": " << st.total_seconds << ", \"peak_memory_mb\": " << st.peak_memory_mb << "}\n}\n";
+    << ", \"total_seconds\": " << st.total_seconds << ", \"peak_memory_mb\": " << st.peak_memory_mb
+    << ", \"loop_iterations\": " << st.loop_iterations << ", \"motion_queries\": " << st.motion_queries << "}\n}\n";
 }
 
 }  // namespace
@@ -115,67 +127,48 @@ int main(int argc, char** argv) {
   int seed = -1;
   std::string attachment_name, attachment_config, json_path;
   mptp::task::PlannerOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= argc) return false;
-      *out = argv[++i];
-      return true;
-    };
+  mptp::task::PlanStrategy strategy = mptp::task::PlanStrategy::kAttachmentSearch;
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
     std::string v;
-    if (a == "--attachment") {
-      if (!value(&attachment_name)) return usage();
-    } else if (a == "--attachment-config") {
-      if (!value(&attachment_config)) return usage();
-    } else if (a == "--set") {
-      if (!value(&v)) return usage();
-      overrides.push_back(v);
-    } else if (a == "--seed") {
-      if (!value(&v)) return usage();
-      double x = 0;
-      if (!readNumber(v, &x) || x < 0 || x != std::floor(x) || x > 2147483647.0)
-        return inputError("--seed expects a non-negative integer, found '" + v + "'");
-      seed = static_cast<int>(x);
-    } else if (a == "-n") {
-      options.mode = mptp::task::SearchMode::kAnytime;
-    } else if (a == "-t") {
-      if (!value(&v) || !readNumber(v, &options.time_limit) || !(options.time_limit > 0))
-        return inputError("-t expects a positive number of seconds, found '" + v + "'");
-    } else if (a == "--memory-limit") {
-      if (!value(&v) || !readNumber(v, &options.memory_limit_mb) || !(options.memory_limit_mb > 0))
-        return inputError("--memory-limit expects a positive number of MB, found '" + v + "'");
-    } else if (a == "--json") {
-      if (!value(&json_path)) return usage();
-    } else if (a == "--epsilon") {
-      if (!value(&v) || !readNumber(v, &options.epsilon) || !(options.epsilon > 0))
-        return inputError("--epsilon expects a positive number, found '" + v + "'");
-    } else if (a == "--heuristic") {
-      if (!value(&v)) return usage();
-      if (v == "lmcut") options.heuristic = mptp::task::HeuristicKind::kLmCut;
-      else if (v == "hmax") options.heuristic = mptp::task::HeuristicKind::kHmax;
-      else if (v == "blind") options.heuristic = mptp::task::HeuristicKind::kBlind;
-      else return inputError("--heuristic expects lmcut, hmax or blind, found '" + v + "'");
-    } else if (a == "--dominance-epsilon") {
-      if (!value(&v) || !readNumber(v, &options.dominance_epsilon) || !(options.dominance_epsilon >= 0))
-        return inputError("--dominance-epsilon expects a number >= 0, found '" + v + "'");
-    } else if (a == "--block") {
-      if (!value(&v)) return usage();
-      auto d = mptp::task::parseBlockedEdit(mptp::task::kBlockedEditPrefix + v);
-      if (!d) return inputError("--block " + v + ": " + d.status().message());
-      blocks.push_back(mptp::task::RoadmapEdit::blocked(*d));
-    } else if (a == "--no-transit-pruning") {
-      options.prune_transit = false;
-    } else if (a == "--no-dominance") {
-      options.dominance = false;
-    } else if (a == "-h" || a == "--help") {
-      usage();
-      return 0;
-    } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "error: unknown option '" << a << "'\n";
-      return usage();
-    } else {
-      positional.push_back(a);
-    }
+    mptp::Status s;
+    if (a == "--attachment") s = mptp::assign(args.value(), &attachment_name);
+    else if (a == "--attachment-config") s = mptp::assign(args.value(), &attachment_config);
+    else if (a == "--set") { s = mptp::assign(args.value(), &v); overrides.push_back(v); }
+    else if (a == "--seed") s = mptp::assign(args.integer(0, "a non-negative integer"), &seed);
+    else if (a == "-n") options.mode = mptp::task::SearchMode::kAnytime;
+    else if (a == "-t")
+      s = mptp::assign(args.number(0.0, false, "a positive number of seconds"), &options.time_limit);
+    else if (a == "--memory-limit")
+      s = mptp::assign(args.number(0.0, false, "a positive number of MB"), &options.memory_limit_mb);
+    else if (a == "--json") s = mptp::assign(args.value(), &json_path);
+    else if (a == "--epsilon") s = mptp::assign(args.number(0.0, false, "a positive number"), &options.epsilon);
+    else if (a == "--heuristic") {
+      s = mptp::assign(args.value(), &v);
+      if (s) s = readHeuristic(v, &options.heuristic);
+    } else if (a == "--dominance-epsilon")
+      s = mptp::assign(args.number(0.0, true, "a number >= 0"), &options.dominance_epsilon);
+    else if (a == "--block") {
+      s = mptp::assign(args.value(), &v);
+      if (s) {
+        auto d = mptp::task::parseBlockedEdit(mptp::task::kBlockedEditPrefix + v);
+        if (!d) return inputError("--block " + v + ": " + d.status().message());
+        blocks.push_back(mptp::task::RoadmapEdit::blocked(*d));
+      }
+    } else if (a == "--strategy") {
+      s = mptp::assign(args.value(), &v);
+      if (s) {
+        auto st = mptp::task::parsePlanStrategy(v);
+        if (!st) return inputError("--strategy: " + st.status().message());
+        strategy = *st;
+      }
+    } else if (a == "--no-transit-pruning") options.prune_transit = false;
+    else if (a == "--no-dominance") options.dominance = false;
+    else if (a == "-h" || a == "--help") { usage(); return 0; }
+    else if (!a.empty() && a[0] == '-') { std::cerr << "error: unknown option '" << a << "'\n"; return usage(); }
+    else positional.push_back(a);
+    if (!s) return inputError(s.message());
   }
   if (positional.size() != 2) return usage();
   if (attachment_name.empty() && (!attachment_config.empty() || !overrides.empty()))
@@ -205,6 +198,7 @@ int main(int argc, char** argv) {
   request.problem_path = positional[1];
   request.seed = seed;
   request.roadmap_edits = blocks;
+  request.strategy = strategy;
   const double eps = options.epsilon;
   if (options.mode == mptp::task::SearchMode::kAnytime) {
     options.on_plan = [eps](const PlanResult& r) {
@@ -224,9 +218,8 @@ int main(int argc, char** argv) {
     double length = 0;
     bool has_length = false;
     for (const auto& s : result.steps) {
-      auto it = s.attachment_values.find("length");
-      if (it != s.attachment_values.end()) {
-        length += it->second;
+      if (s.attachment_called && s.attachment_values.length) {
+        length += *s.attachment_values.length;
         has_length = true;
       }
     }

@@ -2,27 +2,29 @@
 // Renders a world (map, labelled regions, landmarks, doors, start) to PNG and
 // prints a summary of it.
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
+#include "mptp/common/cli.h"
 #include "mptp/world/render.h"
 
 int main(int argc, char** argv) {
   std::string world_path, out_path;
   mptp::world::RenderOptions opt;
   bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--scale" && i + 1 < argc) {
-      opt.pixels_per_metre = std::atof(argv[++i]);
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (world_path.empty()) {
-      world_path = a;
-    } else if (out_path.empty()) {
-      out_path = a;
-    } else {
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    mptp::Status s;
+    if (a == "--scale") s = mptp::assign(args.number(), &opt.pixels_per_metre);
+    else if (a == "--quiet") quiet = true;
+    else if (world_path.empty()) world_path = a;
+    else if (out_path.empty()) out_path = a;
+    else {
       std::fprintf(stderr, "mptp_render_world: unexpected argument '%s'\n", a.c_str());
+      return 3;
+    }
+    if (!s) {
+      std::fprintf(stderr, "mptp_render_world: %s\n", s.message().c_str());
       return 3;
     }
   }

@@ -3,12 +3,12 @@
 // Validates a temporal plan independently of any planner and prints the
 // metric. Exit codes (mptp/common/status.h): 0 valid, 1 invalid plan (the
 // first failing step and the reason are printed), 3 input error.
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "mptp/common/cli.h"
 #include "mptp/common/status.h"
 #include "mptp/pddl/parser.h"
 #include "mptp/pddl/plan.h"
@@ -36,38 +36,19 @@ int main(int argc, char** argv) {
   std::string attachment_name, attachment_config;
   std::vector<std::string> overrides;
   mptp::task::ValidatorOptions options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= argc) return false;
-      *out = argv[++i];
-      return true;
-    };
-    if (a == "--attachment") {
-      if (!value(&attachment_name)) return usage(argv[0]);
-    } else if (a == "--attachment-config") {
-      if (!value(&attachment_config)) return usage(argv[0]);
-    } else if (a == "--set") {
-      std::string kv;
-      if (!value(&kv)) return usage(argv[0]);
-      overrides.push_back(kv);
-    } else if (a == "--epsilon") {
-      std::string e;
-      if (!value(&e)) return usage(argv[0]);
-      char* end = nullptr;
-      options.epsilon = std::strtod(e.c_str(), &end);
-      if (end == e.c_str() || *end != '\0' || !(options.epsilon > 0)) {
-        return inputError(mptp::Status::inputError("--epsilon expects a positive number, found '" + e + "'"));
-      }
-    } else if (a == "-h" || a == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "error: unknown option '" << a << "'\n";
-      return usage(argv[0]);
-    } else {
-      positional.push_back(a);
-    }
+  mptp::ArgReader args(argc, argv);
+  while (args.next()) {
+    const std::string a = args.arg();
+    std::string v;
+    mptp::Status s;
+    if (a == "--attachment") s = mptp::assign(args.value(), &attachment_name);
+    else if (a == "--attachment-config") s = mptp::assign(args.value(), &attachment_config);
+    else if (a == "--set") { s = mptp::assign(args.value(), &v); overrides.push_back(v); }
+    else if (a == "--epsilon") s = mptp::assign(args.number(0.0, false, "a positive number"), &options.epsilon);
+    else if (a == "-h" || a == "--help") { usage(argv[0]); return 0; }
+    else if (!a.empty() && a[0] == '-') { std::cerr << "error: unknown option '" << a << "'\n"; return usage(argv[0]); }
+    else positional.push_back(a);
+    if (!s) return inputError(s);
   }
   if (positional.size() != 3) return usage(argv[0]);
   if (!attachment_config.empty() && attachment_name.empty()) {

@@ -1,5 +1,6 @@
 #include "mptp/world/occupancy_map.h"
 
+#include "mptp/common/config_reader.h"
 #include "mptp/common/yaml_file.h"
 
 #include <yaml-cpp/yaml.h>
@@ -33,37 +34,32 @@ Result<OccupancyMap> OccupancyMap::load(const std::string& yaml_path) {
   auto loaded = loadYamlFile(yaml_path, "map file");
   if (!loaded) return loaded.status();
   const YAML::Node root = *loaded;
-  auto need = [&](const char* key) -> Status {
-    if (!root[key]) return Status::inputError(yaml_path + ": missing key '" + key + "'");
-    return Status::ok();
-  };
-  for (const char* k : {"image", "resolution", "origin", "occupied_thresh", "free_thresh"}) {
-    Status s = need(k);
-    if (!s) return s;
-  }
+  // map_server's keys; others (e.g. mode) are map_server's business and ignored.
+  ConfigReader cfg(yaml_path);
   OccupancyMap m;
-  std::string image;
-  try {
-    image = root["image"].as<std::string>();
-    m.resolution_ = root["resolution"].as<double>();
-    const auto origin = root["origin"].as<std::vector<double>>();
-    if (origin.size() != 3)
-      return Status::inputError(yaml_path + ": key 'origin': expected [x, y, yaw], found " +
-                                std::to_string(origin.size()) + " values");
-    m.origin_ = Vec2(origin[0], origin[1]);
-    m.origin_yaw_ = origin[2];
-    m.negate_ = root["negate"] ? root["negate"].as<int>() != 0 : false;
-    m.occupied_thresh_ = root["occupied_thresh"].as<double>();
-    m.free_thresh_ = root["free_thresh"].as<double>();
-  } catch (const YAML::Exception& e) {
-    return Status::inputError(yaml_path + ":" + std::to_string(e.mark.line + 1) +
-                              ": wrong type: " + e.msg);
+  const auto image = cfg.text(cfg.child(root, "", "image", true), "image");
+  if (!image) return cfg.status();
+  const auto resolution = cfg.number(cfg.child(root, "", "resolution", true), "resolution", Range::above(0.0));
+  if (!resolution) return cfg.status();
+  m.resolution_ = *resolution;
+  const auto origin = cfg.numbers(cfg.child(root, "", "origin", true), "origin", 3);
+  if (!origin) return cfg.status();
+  m.origin_ = Vec2((*origin)[0], (*origin)[1]);
+  m.origin_yaw_ = (*origin)[2];
+  if (const YAML::Node negate = cfg.child(root, "", "negate", false)) {
+    const auto v = cfg.integer(negate, "negate");
+    if (!v) return cfg.status();
+    m.negate_ = *v != 0;
   }
-  if (!(m.resolution_ > 0))
-    return Status::inputError(yaml_path + ": key 'resolution': must be > 0");
+  const auto occupied = cfg.number(cfg.child(root, "", "occupied_thresh", true), "occupied_thresh");
+  if (!occupied) return cfg.status();
+  m.occupied_thresh_ = *occupied;
+  const auto free = cfg.number(cfg.child(root, "", "free_thresh", true), "free_thresh");
+  if (!free) return cfg.status();
+  m.free_thresh_ = *free;
   if (m.origin_yaw_ != 0.0)
     return Status::inputError(yaml_path + ": key 'origin': rotated maps (yaw != 0) are not supported");
-  const std::string image_path = resolveBeside(yaml_path, image);
+  const std::string image_path = resolveBeside(yaml_path, *image);
   cv::Mat img = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
   if (img.empty())
     return Status::inputError(yaml_path + ": key 'image': cannot read image '" + image_path + "'");

@@ -1,13 +1,16 @@
 #include "mptp/world/world.h"
 
-#include "mptp/common/yaml_file.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <sstream>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "mptp/common/config_reader.h"
+#include "mptp/common/yaml_file.h"
 
 namespace mptp {
 namespace world {
@@ -36,117 +39,96 @@ Result<RegionKind> parseRegionKind(const std::string& name) {
 
 namespace {
 
-/// Thrown inside the loader only; converted to a Status at its boundary.
-struct LoadError {
-  std::string message;
-};
+/// Thrown inside the loader only, once its ConfigReader holds the error;
+/// converted to that Status at the loader's boundary.
+struct LoadError {};
 
-/// Reads typed values from a YAML node and reports errors with the file, the
-/// line:column, the full key path and the reason.
+/// The world loader's layer on ConfigReader: every getter returns a value or
+/// throws LoadError (the reader then holds the error: file, line:column, the
+/// full key path and the reason), so loadSpec reads straight down; plus the
+/// world's own shapes (PDDL names, points, polygons).
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file) : r_(std::move(file)) {}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& why) const {
-    std::ostringstream os;
-    os << file_;
-    if (node.IsDefined() && node.Mark().line >= 0)
-      os << ":" << node.Mark().line + 1 << ":" << node.Mark().column + 1;
-    os << ": key '" << key << "': " << why;
-    throw LoadError{os.str()};
+  const Status& status() const { return r_.status(); }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& why) {
+    r_.fail(node, key, why);
+    throw LoadError{};
   }
 
   YAML::Node child(const YAML::Node& parent, const std::string& parent_key, const char* name,
-                   bool required = true) const {
-    const std::string key = parent_key.empty() ? name : parent_key + "." + name;
-    if (!parent.IsMap()) fail(parent, parent_key.empty() ? "<root>" : parent_key, "expected a map");
-    YAML::Node n = parent[name];
-    if (!n && required) fail(parent, key, "missing (required)");
+                   bool required = true) {
+    YAML::Node n = r_.child(parent, parent_key, name, required);
+    if (!r_.ok()) throw LoadError{};
     return n;
   }
 
-  static std::string describe(const YAML::Node& n) {
-    if (n.IsScalar()) return "'" + n.Scalar() + "'";
-    if (n.IsSequence()) return "a list";
-    if (n.IsMap()) return "a map";
-    return "nothing";
-  }
-
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a number, found " + describe(n));
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(n, key, "expected a finite number, found " + describe(n));
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(n, key, "expected a number, found " + describe(n));
-    }
-  }
-  double number(const YAML::Node& parent, const std::string& parent_key, const char* name) const {
-    return number(child(parent, parent_key, name), join(parent_key, name));
+  double number(const YAML::Node& n, const std::string& key, const Range& range = Range::any()) {
+    return need(r_.number(n, key, range));
   }
   double number(const YAML::Node& parent, const std::string& parent_key, const char* name,
-                double fallback) const {
+                const Range& range = Range::any()) {
+    return number(child(parent, parent_key, name), join(parent_key, name), range);
+  }
+  double numberOr(const YAML::Node& parent, const std::string& parent_key, const char* name, double fallback,
+                  const Range& range = Range::any()) {
     YAML::Node n = child(parent, parent_key, name, false);
-    return n ? number(n, join(parent_key, name)) : fallback;
+    return n ? number(n, join(parent_key, name), range) : fallback;
   }
-  int integer(const YAML::Node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (std::floor(v) != v) fail(n, key, "expected an integer, found " + describe(n));
-    return static_cast<int>(v);
+  int integer(const YAML::Node& n, const std::string& key) {
+    return static_cast<int>(
+        need(r_.integer(n, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max())));
   }
-  std::string string(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a string, found " + describe(n));
-    return n.Scalar();
-  }
-  std::string string(const YAML::Node& parent, const std::string& parent_key, const char* name) const {
-    return string(child(parent, parent_key, name), join(parent_key, name));
+  std::string string(const YAML::Node& parent, const std::string& parent_key, const char* name) {
+    return need(r_.text(child(parent, parent_key, name), join(parent_key, name)));
   }
   /// A name as PDDL problems use it: lower case letters, digits, '_' and '-'.
-  std::string name(const YAML::Node& parent, const std::string& parent_key, const char* key) const {
-    YAML::Node n = child(parent, parent_key, key);
-    const std::string s = string(n, join(parent_key, key));
+  std::string name(const YAML::Node& n, const std::string& key) {
+    const std::string s = need(r_.text(n, key));
     if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0])))
-      fail(n, join(parent_key, key), "a name must start with a letter, found '" + s + "'");
+      fail(n, key, "a name must start with a letter, found '" + s + "'");
     for (char c : s) {
       if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
             c == '_' || c == '-'))
-        fail(n, join(parent_key, key),
-             "names must be lower case (as PDDL problems name them), found '" + s + "'");
+        fail(n, key, "names must be lower case (as PDDL problems name them), found '" + s + "'");
     }
     return s;
   }
-  std::vector<double> numbers(const YAML::Node& n, const std::string& key, size_t count) const {
-    if (!n.IsSequence()) fail(n, key, "expected a list of " + std::to_string(count) + " numbers, found " + describe(n));
-    if (count != 0 && n.size() != count)
-      fail(n, key, "expected " + std::to_string(count) + " numbers, found " + std::to_string(n.size()));
-    std::vector<double> v;
-    for (size_t i = 0; i < n.size(); ++i) v.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
-    return v;
+  std::string name(const YAML::Node& parent, const std::string& parent_key, const char* key) {
+    return name(child(parent, parent_key, key), join(parent_key, key));
   }
-  Vec2 point(const YAML::Node& n, const std::string& key) const {
+  std::vector<double> numbers(const YAML::Node& n, const std::string& key, size_t count) {
+    return need(r_.numbers(n, key, count));
+  }
+  Vec2 point(const YAML::Node& n, const std::string& key) {
     const auto v = numbers(n, key, 2);
     return Vec2(v[0], v[1]);
   }
-  std::vector<Vec2> points(const YAML::Node& n, const std::string& key, size_t min_count) const {
-    if (!n.IsSequence()) fail(n, key, "expected a list of [x, y] points, found " + describe(n));
+  std::vector<Vec2> points(const YAML::Node& n, const std::string& key, size_t min_count) {
+    if (!n.IsDefined() || !n.IsSequence())
+      fail(n, key, "expected a list of [x, y] points, found " + ConfigReader::describe(n));
     if (n.size() < min_count)
       fail(n, key, "expected at least " + std::to_string(min_count) + " points, found " + std::to_string(n.size()));
     std::vector<Vec2> pts;
-    for (size_t i = 0; i < n.size(); ++i) pts.push_back(point(n[i], key + "[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < n.size(); ++i) pts.push_back(point(n[i], index(key, i)));
     return pts;
   }
-  void sequence(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence()) fail(n, key, "expected a list, found " + describe(n));
+  void sequence(const YAML::Node& n, const std::string& key) {
+    if (!r_.expectList(n, key)) throw LoadError{};
   }
-  static std::string join(const std::string& a, const char* b) { return a.empty() ? b : a + "." + b; }
-  static std::string index(const std::string& a, size_t i) { return a + "[" + std::to_string(i) + "]"; }
-
-  const std::string& file() const { return file_; }
+  static std::string join(const std::string& a, const char* b) { return ConfigReader::join(a, b); }
+  static std::string index(const std::string& a, size_t i) { return ConfigReader::index(a, i); }
 
  private:
-  std::string file_;
+  template <class T>
+  T need(std::optional<T> v) {
+    if (!v) throw LoadError{};
+    return std::move(*v);
+  }
+
+  ConfigReader r_;
 };
 
 bool insideMap(const Vec2& p, const MapSpec& m) {
@@ -272,24 +254,22 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
   World w;
   w.source_path_ = yaml_path;
   try {
-    if (!root.IsMap()) rd.fail(root, "<root>", "expected a map of world keys");
+    if (!root.IsDefined() || !root.IsMap())
+      rd.fail(root, "", "expected a map of world keys, found " + ConfigReader::describe(root));
     w.name_ = rd.name(root, "", "name");
 
     // map
     YAML::Node map = rd.child(root, "", "map");
-    w.map_spec_.width = rd.number(map, "map", "width");
-    w.map_spec_.height = rd.number(map, "map", "height");
-    w.map_spec_.resolution = rd.number(map, "map", "resolution", 0.05);
-    if (!(w.map_spec_.width > 0)) rd.fail(map["width"], "map.width", "must be > 0");
-    if (!(w.map_spec_.height > 0)) rd.fail(map["height"], "map.height", "must be > 0");
-    if (!(w.map_spec_.resolution > 0)) rd.fail(map["resolution"], "map.resolution", "must be > 0");
+    const Range positive = Range::above(0.0);
+    w.map_spec_.width = rd.number(map, "map", "width", positive);
+    w.map_spec_.height = rd.number(map, "map", "height", positive);
+    w.map_spec_.resolution = rd.numberOr(map, "map", "resolution", 0.05, positive);
     const std::string map_yaml = rd.string(map, "map", "yaml");
     w.map_spec_.yaml_path = resolveBeside(yaml_path, map_yaml);
 
     // robot
     YAML::Node robot = rd.child(root, "", "robot");
-    w.robot_.radius = rd.number(robot, "robot", "radius");
-    if (!(w.robot_.radius > 0)) rd.fail(robot["radius"], "robot.radius", "must be > 0");
+    w.robot_.radius = rd.number(robot, "robot", "radius", positive);
     {
       const auto s = rd.numbers(rd.child(robot, "robot", "start"), "robot.start", 3);
       w.robot_.start = Eigen::Vector3d(s[0], s[1], wrapAngle(s[2]));
@@ -313,16 +293,17 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
 
     // parameters
     if (YAML::Node params = rd.child(root, "", "parameters", false)) {
-      if (!params.IsMap()) rd.fail(params, "parameters", "expected a map of name: number");
+      if (!params.IsMap())
+        rd.fail(params, "parameters", "expected a map of name: number, found " + ConfigReader::describe(params));
       for (auto it = params.begin(); it != params.end(); ++it) {
-        const std::string key = it->first.as<std::string>();
+        const std::string key = it->first.Scalar();
         w.parameters_[key] = rd.number(it->second, "parameters." + key);
       }
     }
 
     // walls
     if (YAML::Node walls = rd.child(root, "", "walls", false)) {
-      w.walls_.thickness = rd.number(walls, "walls", "thickness", 0.15);
+      w.walls_.thickness = rd.numberOr(walls, "walls", "thickness", 0.15);
       if (YAML::Node segs = rd.child(walls, "walls", "segments", false)) {
         rd.sequence(segs, "walls.segments");
         for (size_t i = 0; i < segs.size(); ++i) {
@@ -393,8 +374,7 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
         l.z = rd.number(ln, key, "z");
         l.yaw = wrapAngle(rd.number(ln, key, "yaw"));
         l.tag_id = rd.integer(rd.child(ln, key, "tag_id"), key + ".tag_id");
-        l.tag_size = rd.number(ln, key, "tag_size");
-        if (!(l.tag_size > 0)) rd.fail(ln["tag_size"], key + ".tag_size", "must be > 0");
+        l.tag_size = rd.number(ln, key, "tag_size", positive);
         if (l.tag_id < 0 || l.tag_id >= 587)
           rd.fail(ln["tag_id"], key + ".tag_id", "tag36h11 ids are 0..586");
         if (!insideMap(Vec2(l.x, l.y), w.map_spec_))
@@ -427,12 +407,11 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
         Door d;
         d.name = rd.name(dn, key, "name");
         // `from` and `to` name regions; omitted, the side is free space.
-        if (dn.IsMap() && dn["from"]) d.from = rd.name(dn, key, "from");
-        if (dn.IsMap() && dn["to"]) d.to = rd.name(dn, key, "to");
+        if (YAML::Node from = rd.child(dn, key, "from", false)) d.from = rd.name(from, key + ".from");
+        if (YAML::Node to = rd.child(dn, key, "to", false)) d.to = rd.name(to, key + ".to");
         d.center = rd.point(rd.child(dn, key, "center"), key + ".center");
         d.yaw = wrapAngle(rd.number(dn, key, "yaw"));
-        d.width = rd.number(dn, key, "width");
-        if (!(d.width > 0)) rd.fail(dn["width"], key + ".width", "must be > 0");
+        d.width = rd.number(dn, key, "width", positive);
         const std::string opening = rd.string(dn, key, "opening");
         if (opening == "human") d.opening = Door::Opening::kHuman;
         else if (opening == "automatic") d.opening = Door::Opening::kAutomatic;
@@ -453,13 +432,10 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
         const std::string key = Reader::index("dynamic_obstacles", i);
         DynamicObstacle o;
         o.name = rd.name(dyn[i], key, "name");
-        o.radius = rd.number(dyn[i], key, "radius");
-        o.speed = rd.number(dyn[i], key, "speed");
+        o.radius = rd.number(dyn[i], key, "radius", positive);
+        o.speed = rd.number(dyn[i], key, "speed", Range::atLeast(0.0));
         o.path = rd.points(rd.child(dyn[i], key, "path"), key + ".path", 2);
-        o.park_duration = rd.number(dyn[i], key, "park_duration", 0.0);
-        if (!(o.park_duration >= 0)) rd.fail(dyn[i]["park_duration"], key + ".park_duration", "must be >= 0");
-        if (!(o.radius > 0)) rd.fail(dyn[i]["radius"], key + ".radius", "must be > 0");
-        if (!(o.speed >= 0)) rd.fail(dyn[i]["speed"], key + ".speed", "must be >= 0");
+        o.park_duration = rd.numberOr(dyn[i], key, "park_duration", 0.0, Range::atLeast(0.0));
         for (const auto& p : o.path)
           if (!insideMap(p, w.map_spec_)) rd.fail(dyn[i], key + ".path", "path leaves the map");
         w.dynamic_obstacles_.push_back(o);
@@ -468,8 +444,8 @@ Result<World> World::loadSpec(const std::string& yaml_path) {
 
     // the start region
     w.robot_.start_region = w.regionAt(Vec2(w.robot_.start.x(), w.robot_.start.y()));
-  } catch (const LoadError& e) {
-    return Status::inputError(e.message);
+  } catch (const LoadError&) {
+    return rd.status();
   }
   return w;
 }

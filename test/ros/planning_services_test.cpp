@@ -5,6 +5,8 @@
 //  - a plan requested from a given belief and set of achieved facts starts from them;
 //  - roadmap_edits in force from the start ("blocked:X,Y,R") keep every motion
 //    of the plan clear of the blocked area, over both transports;
+//  - the PETLON loop (strategy petlon_loop) plans what the attachment search
+//    does, with PETLON cost, over both transports;
 //  - bad requests get a non-success code and a message, and the node then
 //    answers a good request correctly.
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "mptp/pddl/parser.h"
 #include "mptp/pddl/plan.h"
@@ -47,13 +50,14 @@ std::string planText(const mptp::TaskMotionPlan& plan) {
 /// Validates a returned plan with the independent validator, replaying it
 /// through a fresh in-process belief_prm attachment.
 void expectValid(const std::string& world, const std::string& domain_path, const std::string& problem_path,
-                 const mptp::TaskMotionPlan& plan) {
+                 const mptp::TaskMotionPlan& plan, const std::string& cost_mode = "") {
   auto domain = mptp::pddl::loadDomain(kRoot + "/" + domain_path);
   ASSERT_TRUE(domain.isOk());
   auto problem = mptp::pddl::loadProblem(kRoot + "/" + problem_path, *domain);
   ASSERT_TRUE(problem.isOk());
-  auto att = mptp::task::makeAttachment("belief_prm", kRoot + "/config/belief_prm.yaml",
-                                        {"world_file=" + kRoot + "/config/worlds/" + world + ".yaml"});
+  std::vector<std::string> overrides{"world_file=" + kRoot + "/config/worlds/" + world + ".yaml"};
+  if (!cost_mode.empty()) overrides.push_back("cost_mode=" + cost_mode);
+  auto att = mptp::task::makeAttachment("belief_prm", kRoot + "/config/belief_prm.yaml", overrides);
   ASSERT_TRUE(att.isOk()) << att.status().message();
   auto p = mptp::pddl::parsePlan(planText(plan), "returned plan");
   ASSERT_TRUE(p.isOk()) << p.status().message();
@@ -222,8 +226,34 @@ TEST(PlanningServices, AStartBeliefInAWallStartsFromTheNearestFreePoseWithinThre
   EXPECT_NE(res.message.find("not in free space"), std::string::npos) << res.message;
 }
 
+TEST(PlanningServices, ThePetlonLoopPlansTheSearchsOptimumOverBothTransports) {
+  const std::string office = "pddl/office/problems/office_c2.pddl";
+  mptp::PlanTask::Request req = problemRequest(office);
+  req.cost_mode = "petlon";
+  auto search = call("/task_planner/plan", req);
+  ASSERT_EQ(search.status, 0) << search.message;
+  EXPECT_EQ(search.plan.statistics.loop_iterations, 0);
+  req.strategy = "petlon_loop";
+  for (const std::string service : {"/task_planner/plan", "/task_planner_remote/plan"}) {
+    auto loop = call(service, req);
+    ASSERT_EQ(loop.status, 0) << service << ": " << loop.message;
+    EXPECT_NEAR(loop.plan.total_cost, search.plan.total_cost, 1e-6 * search.plan.total_cost) << service;
+    EXPECT_GE(loop.plan.statistics.loop_iterations, 1) << service;
+    EXPECT_GE(loop.plan.statistics.motion_queries, 1) << service;
+    EXPECT_NE(loop.message.find("petlon_loop"), std::string::npos) << loop.message;
+    expectValid("office", "pddl/office/domain.pddl", office, loop.plan, "petlon");
+  }
+}
+
 TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {
   const std::string srv = "/task_planner/plan";
+  {
+    mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
+    r.strategy = "petlon";
+    auto res = call(srv, r);
+    EXPECT_EQ(res.status, 3);
+    EXPECT_NE(res.message.find("unknown strategy 'petlon'"), std::string::npos) << res.message;
+  }
   {
     mptp::PlanTask::Request r;
     r.goal_regions = {"c42"};

@@ -29,7 +29,7 @@ task::GeometricContext context() {
   c.roadmap_node = 42;
   c.mean = {1.5, -2.25, 0.75};
   c.covariance = {0.1, 0.02, 0, 0.02, 0.2, 0.01, 0, 0.01, 0.05};
-  c.roadmap_edits = {"a2", "blocked:1.5,4.9,0.35"};
+  c.roadmap_edits = {task::RoadmapEdit::openDoor("a2"), task::RoadmapEdit::blocked({1.5, 4.9, 0.35})};
   c.extension_key = "k";
   c.extension = {1.0, 2.0};
   return c;
@@ -64,9 +64,15 @@ TEST(MsgConversions, BeliefRoundTripsWrapped) {
 
 TEST(MsgConversions, GeometricContextRoundTripsExactly) {
   const task::GeometricContext c = context();
-  const task::GeometricContext back = fromMessage(toMessage(c));
-  EXPECT_EQ(back, c);
-  EXPECT_EQ(back.hash(), c.hash());
+  const Result<task::GeometricContext> back = fromMessage(toMessage(c));
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  EXPECT_EQ(*back, c);
+  EXPECT_EQ(back->hash(), c.hash());
+  mptp::GeometricContext bad = toMessage(c);
+  bad.roadmap_edits.push_back("blocked:1.5,4.9");
+  const Result<task::GeometricContext> refused = fromMessage(bad);
+  ASSERT_FALSE(refused.isOk());
+  EXPECT_NE(refused.status().message().find("blocked:1.5,4.9"), std::string::npos) << refused.status().message();
 }
 
 TEST(MsgConversions, MotionQueryRoundTrips) {
@@ -84,12 +90,15 @@ TEST(MsgConversions, MotionQueryRoundTrips) {
     EXPECT_EQ(back.triggers[i].args, q.triggers[i].args);
     EXPECT_EQ(back.triggers[i].value, q.triggers[i].value);
   }
-  EXPECT_EQ(fromMessage(msg.context), context());
+  EXPECT_EQ(fromMessage(msg.context).value(), context());
 }
 
 TEST(MsgConversions, MotionAnswerRoundTripsAndErrorsKeepTheirMessage) {
   task::AttachmentAnswer a;
-  a.values = {{"external", 21.093}, {"bound", 0.4}, {"length", 15.56}};
+  a.values.external = 21.093;
+  a.values.bound = 0.4;
+  a.values.length = 15.56;
+  a.values.extras["clearance"] = 0.3;
   a.feasible = false;
   a.reason = "tr(Sigma) 0.9 > eta 0.75";
   a.motion_plan = {waypoint(0, 0, 0), waypoint(1, 0.5, 0.3)};
@@ -124,7 +133,8 @@ TEST(MsgConversions, PlanAndPathCarryEveryStepAndWaypoint) {
   s.start = 0;
   s.duration = 100;
   s.cost = 21.093;
-  s.attachment_values = {{"external", 21.093}};
+  s.attachment_called = true;
+  s.attachment_values.external = 21.093;
   s.motion_plan = {waypoint(1, 1, 0), waypoint(2, 1, 0.1), waypoint(3, 2, 0.2)};
   r.steps.push_back(s);
   task::PlanStep c;

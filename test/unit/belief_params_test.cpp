@@ -152,7 +152,7 @@ TEST(BeliefParams, ErrorsNameFileAndKey) {
   expectError(std::string(kValid) + "extra: 1\n", "extra");
   expectError(std::string(kValid) + "sensing_override: {fov: 4.0}\n", "sensing_override.fov");
   expectError(std::string(kValid) + "sensing_override: {range_max: 0.1}\n", "range_max");
-  expectError("motion: [1, 2\n", "YAML syntax error");
+  expectError("motion: [1, 2\n", "invalid YAML");
   expectError("observation: {sigma_r0: 0.02, k_r: 0.01, sigma_phi: 0.0175}\n", "motion");
   expectError("- 1\n- 2\n", "expected a map");
 }

@@ -87,12 +87,17 @@ TEST(BlockedEdit, MalformedEditsAreInputErrorsSayingWhatAndWhy) {
 TEST(BlockedEdit, SplitAndJoinRoadmapEdits) {
   std::set<std::string> doors;
   std::set<BlockedDisc> blocked;
-  ASSERT_TRUE(mptp::motion::splitRoadmapEdits({"a1", "blocked:1.5,5,0.3"}, &doors, &blocked).isOk());
+  using mptp::task::RoadmapEdit;
+  const std::set<RoadmapEdit> edits{RoadmapEdit::openDoor("a1"), RoadmapEdit::blocked(disc(1.5, 5, 0.3))};
+  ASSERT_TRUE(mptp::motion::splitRoadmapEdits(edits, &doors, &blocked).isOk());
   EXPECT_EQ(doors, std::set<std::string>{"a1"});
   EXPECT_EQ(blocked, std::set<BlockedDisc>{disc(1.5, 5, 0.3)});
-  EXPECT_EQ(mptp::motion::joinRoadmapEdits(doors, blocked), (std::set<std::string>{"a1", "blocked:1.5,5,0.3"}));
-  EXPECT_EQ(mptp::motion::splitRoadmapEdits({"a1", "blocked:1.5,5"}, &doors, &blocked).code(),
-            StatusCode::kInputError);
+  EXPECT_EQ(mptp::motion::joinRoadmapEdits(doors, blocked), edits);
+  for (const RoadmapEdit& bad : {RoadmapEdit::blocked(disc(1.5, 5, 0.0)), RoadmapEdit::blocked(disc(NAN, 5, 0.3)),
+                                 RoadmapEdit::openDoor("")}) {
+    const mptp::Status s = mptp::motion::splitRoadmapEdits({RoadmapEdit::openDoor("a1"), bad}, &doors, &blocked);
+    EXPECT_EQ(s.code(), StatusCode::kInputError) << bad.toString();
+  }
 }
 
 TEST(BlockedEdit, ContextEqualityAndHashSeeTheDiscs) {
@@ -291,14 +296,14 @@ TEST(BlockedAttachment, EditsTravelThroughTheGeometricContext) {
   to_door.triggers.push_back({"expanded", {"r1", "a1"}, 1.0});
   // Malformed: an input error that names the edit.
   mptp::task::GeometricContext bad = ctx;
-  bad.roadmap_edits.insert("blocked:1.5,5");
+  bad.roadmap_edits.insert(mptp::task::RoadmapEdit::blocked(disc(1.5, 5, -0.3)));
   auto e = att.evaluate(to_door, bad);
   ASSERT_FALSE(e.isOk());
   EXPECT_EQ(e.status().code(), StatusCode::kInputError);
-  EXPECT_NE(e.status().message().find("blocked:1.5,5"), std::string::npos) << e.status().message();
+  EXPECT_NE(e.status().message().find("blocked:1.5,5,-0.3"), std::string::npos) << e.status().message();
   // A robot parked in a1: goto_door a1 is infeasible; goto_room r1 r2 goes
   // round, and its successor keeps the edit.
-  ctx.roadmap_edits.insert("blocked:1.5,5,0.3");
+  ctx.roadmap_edits.insert(mptp::task::RoadmapEdit::blocked(disc(1.5, 5, 0.3)));
   auto door = att.evaluate(to_door, ctx);
   ASSERT_TRUE(door.isOk()) << door.status().message();
   EXPECT_FALSE(door->feasible);
@@ -310,7 +315,7 @@ TEST(BlockedAttachment, EditsTravelThroughTheGeometricContext) {
   auto r = att.evaluate(room, ctx);
   ASSERT_TRUE(r.isOk()) << r.status().message();
   EXPECT_TRUE(r->feasible) << r->reason;
-  EXPECT_EQ(r->successor.roadmap_edits, std::set<std::string>{"blocked:1.5,5,0.3"});
+  EXPECT_EQ(r->successor.roadmap_edits, std::set<mptp::task::RoadmapEdit>{mptp::task::RoadmapEdit::blocked(disc(1.5, 5, 0.3))});
   for (const auto& w : r->motion_plan) EXPECT_GT(std::hypot(w.x - 1.5, w.y - 5.0), 0.3 + 0.18);
 }
 

@@ -162,8 +162,8 @@ TEST(MotionLowerBound, AttachmentBoundsNeverExceedEvaluate) {
     auto ans = att.evaluate(q, ctx);
     ASSERT_TRUE(ans.isOk()) << ans.status().message();
     const auto lb = att.lowerBound(q);
-    EXPECT_LE(lb.at("external"), ans->values.at("external") + 1e-9) << from << " -> " << to;
-    EXPECT_GT(lb.at("external"), 0.0) << from << " -> " << to;
+    EXPECT_LE(lb.external, ans->values.external + 1e-9) << from << " -> " << to;
+    EXPECT_GT(lb.external, 0.0) << from << " -> " << to;
     ctx = ans->successor;
   }
 }
@@ -202,17 +202,17 @@ TEST(MotionLowerBound, CorridorDoorBoundsThroughTheAttachment) {
   to_door.triggers.push_back({"expanded", {"r1", "a1"}, 1.0});
   auto a = att.evaluate(to_door, start);
   ASSERT_TRUE(a.isOk()) << a.status().message();
-  EXPECT_LE(att.lowerBound(to_door).at("external"), a->values.at("external") + 1e-9);
+  EXPECT_LE(att.lowerBound(to_door).external, a->values.external + 1e-9);
   // (0 is right here: the robot may already stand at a1's front node in r1.)
-  EXPECT_GE(att.lowerBound(to_door).at("external"), 0.0);
+  EXPECT_GE(att.lowerBound(to_door).external, 0.0);
   mptp::task::AttachmentQuery through;
   through.action = "goto_room_via_door";
   through.args = {"r1", "r2", "a1"};
   through.triggers.push_back({"triggered", {"a1", "r2"}, 1.0});
   auto b = att.evaluate(through, a->successor);
   ASSERT_TRUE(b.isOk()) << b.status().message();
-  EXPECT_LE(att.lowerBound(through).at("external"), b->values.at("external") + 1e-9);
-  EXPECT_GT(att.lowerBound(through).at("external"), 0.0);
+  EXPECT_LE(att.lowerBound(through).external, b->values.external + 1e-9);
+  EXPECT_GT(att.lowerBound(through).external, 0.0);
 }
 
 TEST(MotionLowerBound, LabelFloorNeverDecreasesWithoutLandmarks) {

@@ -40,7 +40,7 @@ TEST(GeometricContext, HashAndEqualityCoverEveryField) {
   variants[0].roadmap_node = 4;
   variants[1].mean[2] = 0.5;
   variants[2].covariance[4] = 0.1;
-  variants[3].roadmap_edits.insert("d1");
+  variants[3].roadmap_edits.insert(RoadmapEdit::openDoor("d1"));
   variants[4].extension_key = "k";
   variants[5].extension.push_back(1.0);
   std::unordered_set<std::size_t> hashes{a.hash()};
@@ -55,33 +55,51 @@ TEST(GeometricContext, HashAndEqualityCoverEveryField) {
   EXPECT_EQ(z.hash(), a.hash());
 }
 
+TEST(AttachmentValues, NamedFieldsAndExtrasAnswerByTheIndirectFunctionsName) {
+  AttachmentValues v;
+  EXPECT_TRUE(v.has("external"));
+  EXPECT_FALSE(v.has("length"));
+  EXPECT_EQ(v.get("length"), 0.0);  // indirect functions default to 0
+  v.set("external", 12.5);
+  v.set("length", 4.0);
+  v.set("clearance", 0.3);  // a domain's own extra
+  EXPECT_EQ(v.external, 12.5);
+  ASSERT_TRUE(v.length.has_value());
+  EXPECT_EQ(*v.length, 4.0);
+  EXPECT_EQ(v.extras.at("clearance"), 0.3);
+  EXPECT_EQ(v.get("clearance"), 0.3);
+  const std::map<std::string, double> names = v.byName();
+  EXPECT_EQ(names, (std::map<std::string, double>{{"bound", 0.0}, {"clearance", 0.3}, {"external", 12.5}, {"length", 4.0}}));
+  EXPECT_EQ(AttachmentValues::fromNames(names), v);
+}
+
 TEST(TableAttachment, LooksUpPairsSymmetricallyAndRecordsTheMove) {
   TableAttachment t;
   ASSERT_TRUE(t.configure(YAML::Load("{costs: {s: {c1: 3.5}, c1: {d1: 1}}, bounds: {s: {c1: 0.2}, c1: {d1: 0.1}}, symmetric: true}"),
                           "t.yaml").isOk());
   GeometricContext in;
   in.location = "s";
-  in.roadmap_edits.insert("d9");
+  in.roadmap_edits.insert(RoadmapEdit::openDoor("d9"));
   auto a = t.evaluate(query("triggered", "s", "c1"), in);
   ASSERT_TRUE(a.isOk()) << a.status().toString();
-  EXPECT_DOUBLE_EQ(a->values.at("external"), 3.5);
-  EXPECT_DOUBLE_EQ(a->values.at("bound"), 0.2);
+  EXPECT_DOUBLE_EQ(a->values.external, 3.5);
+  EXPECT_DOUBLE_EQ(a->values.bound, 0.2);
   EXPECT_TRUE(a->feasible);
   EXPECT_EQ(a->successor.location, "c1");
   EXPECT_TRUE(a->successor.roadmap_edits.empty());  // a move clears door edits
   auto back = t.evaluate(query("triggered", "c1", "s"), a->successor);  // symmetric
   ASSERT_TRUE(back.isOk());
-  EXPECT_DOUBLE_EQ(back->values.at("external"), 3.5);
+  EXPECT_DOUBLE_EQ(back->values.external, 3.5);
   auto door = t.evaluate(query("expanded", "c1", "d1"), a->successor);
   ASSERT_TRUE(door.isOk());
-  EXPECT_EQ(door->successor.roadmap_edits, (std::set<std::string>{"d1"}));
+  EXPECT_EQ(door->successor.roadmap_edits, (std::set<RoadmapEdit>{RoadmapEdit::openDoor("d1")}));
   // A zero-valued trigger contributes nothing.
   auto zero = t.evaluate(query("triggered", "s", "nowhere", 0.0), in);
   ASSERT_TRUE(zero.isOk());
-  EXPECT_DOUBLE_EQ(zero->values.at("external"), 0.0);
+  EXPECT_DOUBLE_EQ(zero->values.external, 0.0);
   EXPECT_EQ(zero->successor, in);
   // lowerBound never exceeds evaluate.
-  EXPECT_LE(t.lowerBound(query("triggered", "s", "c1")).at("external"), 3.5);
+  EXPECT_LE(t.lowerBound(query("triggered", "s", "c1")).external, 3.5);
 }
 
 TEST(TableAttachment, ErrorsNameThePairAndTheFile) {

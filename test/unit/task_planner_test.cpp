@@ -152,8 +152,8 @@ class HistoryAttachment : public task::SemanticAttachment {
     task::AttachmentAnswer a;
     const double* c = table_->cost(from, to);
     if (c == nullptr) return Status::notFound("no cost for " + from + " -> " + to);
-    a.values["external"] = *c;
-    a.values["bound"] = 0.0;
+    a.values.external = *c;
+    a.values.bound = 0.0;
     const bool visited = ("," + in.extension_key + ",").find("," + needs_first_ + ",") != std::string::npos;
     if (to == needs_to_ && !visited) {
       a.feasible = false;
@@ -165,11 +165,15 @@ class HistoryAttachment : public task::SemanticAttachment {
     a.successor.extension_key = in.extension_key + "," + to;
     return a;
   }
-  std::map<std::string, double> lowerBound(const task::AttachmentQuery& q) const override {
+  task::AttachmentValues lowerBound(const task::AttachmentQuery& q) const override {
+    task::AttachmentValues lb;
     for (const auto& t : q.triggers)
       if (t.args.size() == 2)
-        if (const double* c = table_->cost(t.args[0], t.args[1])) return {{"external", *c}, {"bound", 0.0}};
-    return {{"external", 0.0}, {"bound", 0.0}};
+        if (const double* c = table_->cost(t.args[0], t.args[1])) {
+          lb.external = *c;
+          return lb;
+        }
+    return lb;
   }
   int calls = 0;
   int violations = 0;

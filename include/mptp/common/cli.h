@@ -36,10 +36,12 @@ class ArgReader {
   std::string arg() const { return argv_[i_]; }
   /// @brief The value that follows the current option.
   Result<std::string> value();
-  /// @brief value() as a number > `above` (or >= it when `inclusive`).
-  Result<double> number(double above = -1e308, bool inclusive = true);
-  /// @brief value() as a whole number >= `min`.
-  Result<int> integer(int min = 0);
+  /// @brief value() as a number > `above` (or >= it when `inclusive`). A
+  ///        non-empty `expects` replaces the error's wording for a value that
+  ///        is no number or out of bounds: "-t expects <expects>, found 'x'".
+  Result<double> number(double above = -1e308, bool inclusive = true, const std::string& expects = "");
+  /// @brief value() as a whole number >= `min`; `expects` as for number().
+  Result<int> integer(int min = 0, const std::string& expects = "");
 
  private:
   int argc_;

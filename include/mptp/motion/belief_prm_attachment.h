@@ -44,7 +44,7 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
   Status configure(const YAML::Node& config, const std::string& source) override;
   Result<task::AttachmentAnswer> evaluate(const task::AttachmentQuery& query,
                                           const task::GeometricContext& in) override;
-  std::map<std::string, double> lowerBound(const task::AttachmentQuery& query) const override;
+  task::AttachmentValues lowerBound(const task::AttachmentQuery& query) const override;
   task::GeometricContext initialContext() const override;
   bool movesCompose() const override { return prm_ && prm_->options().moves_compose; }
   double beliefDominanceEpsilon() const override { return prm_ ? prm_->options().dominance_epsilon : 0.0; }

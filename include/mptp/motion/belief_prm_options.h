@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "mptp/common/config_reader.h"
 #include "mptp/common/status.h"
 #include "mptp/motion/cost.h"
 #include "mptp/motion/roadmap.h"
@@ -55,7 +56,16 @@ Result<BeliefPrmOptions> loadBeliefPrmOptions(const std::string& path,
 Result<BeliefPrmOptions> parseBeliefPrmOptions(const std::string& yaml_text, const std::string& source_name,
                                                const std::map<std::string, std::string>& overrides = {});
 
-/// @brief Sets one option from its textual value (the YAML/--set syntax).
+/**
+ * @brief The keys of a belief_prm file with `options` as their destinations
+ *        (ranges included), for ConfigTable::read and ConfigTable::set; a
+ *        reader of a larger map (BeliefPrmAttachment::configure) adds its own
+ *        keys to it. `options` must outlive the table.
+ */
+ConfigTable beliefPrmOptionTable(BeliefPrmOptions* options);
+
+/// @brief Sets one option from its textual value (the YAML/--set syntax);
+///        errors are "--set KEY=VALUE: key 'KEY': <why>".
 Status setBeliefPrmOption(BeliefPrmOptions* options, const std::string& key, const std::string& value);
 
 }  // namespace motion

@@ -36,6 +36,7 @@ using task::formatBlockedEdit;
 using task::isBlockedEdit;
 using task::kBlockedEditPrefix;
 using task::parseBlockedEdit;
+using task::RoadmapEdit;
 
 /// @brief Robot node, belief and open automatic doors of one search state.
 struct MotionContext {
@@ -57,13 +58,15 @@ struct MotionContext {
 
 /**
  * @brief Splits roadmap edits (task::GeometricContext::roadmap_edits) into
- *        door names and blocked discs; kInputError for a malformed "blocked:"
- *        edit (door names are checked by BeliefPrm against its world).
+ *        door names and blocked discs; kInputError for a door without a name
+ *        or a disc whose centre is not finite or whose radius is not finite
+ *        and > 0 (door names are checked by BeliefPrm against its world).
  */
-Status splitRoadmapEdits(const std::set<std::string>& edits, std::set<std::string>* doors,
+Status splitRoadmapEdits(const std::set<task::RoadmapEdit>& edits, std::set<std::string>* doors,
                          std::set<BlockedDisc>* blocked);
-/// @brief The inverse: door names plus formatBlockedEdit of every disc.
-std::set<std::string> joinRoadmapEdits(const std::set<std::string>& doors, const std::set<BlockedDisc>& blocked);
+/// @brief The inverse: one kOpenDoor edit per door, one kBlockedDisc per disc.
+std::set<task::RoadmapEdit> joinRoadmapEdits(const std::set<std::string>& doors,
+                                             const std::set<BlockedDisc>& blocked);
 
 /// @brief Hash functor for unordered containers.
 struct MotionContextHash {

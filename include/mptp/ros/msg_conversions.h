@@ -55,8 +55,10 @@ std::vector<execution::ExecutionStep> toExecutionSteps(const mptp::TaskMotionPla
 /// @brief The motion plans of all steps, concatenated, as a nav_msgs/Path.
 nav_msgs::Path toPath(const task::PlanResult& r, const std::string& frame_id);
 
+/// Contexts carry their roadmap edits as text (task::RoadmapEdit::toString);
+/// fromMessage parses them back: kInputError names an edit that does not parse.
 mptp::GeometricContext toMessage(const task::GeometricContext& c);
-task::GeometricContext fromMessage(const mptp::GeometricContext& m);
+Result<task::GeometricContext> fromMessage(const mptp::GeometricContext& m);
 mptp::MotionQuery toMessage(const task::AttachmentQuery& q, const task::GeometricContext& c);
 task::AttachmentQuery fromMessage(const mptp::MotionQuery& m);
 mptp::MotionAnswer toMessage(const Result<task::AttachmentAnswer>& a);

@@ -24,6 +24,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -38,11 +39,13 @@
 namespace mptp {
 namespace task {
 
-/// @brief How a request is planned. The semantic-attachment search (the
-///        paper's Algorithm 1) is the one strategy for now.
-enum class PlanStrategy { kAttachmentSearch };
+/// @brief How a request is planned: the semantic-attachment search (the
+///        paper's Algorithm 1), or the PETLON loop on the same attachment
+///        (task-plan with optimistic costs, motion-plan the plan, replan with
+///        the learned costs; petlon_loop.h).
+enum class PlanStrategy { kAttachmentSearch, kPetlonLoop };
 const char* planStrategyName(PlanStrategy s);
-/// @brief "attachment_search"; kInputError listing the known names otherwise.
+/// @brief "attachment_search", "petlon_loop"; kInputError listing the known names otherwise.
 Result<PlanStrategy> parsePlanStrategy(const std::string& name);
 
 /// @brief A ground fact, e.g. (collected c3).
@@ -117,11 +120,16 @@ class PlanningFacade {
   /// @brief Plans `request`; never throws. Bad input is a kInputError result
   ///        whose message says what, where and why; the facade serves the
   ///        next request as before. The facade's own decisions (start region,
-  ///        moved start) are in PlanResult::notes.
+  ///        moved start) are in PlanResult::notes. Thread-safe: concurrent
+  ///        calls (a service on several spinner threads) run one at a time,
+  ///        since the cached attachments keep state (memo, roadmap) that a
+  ///        search reads and writes.
   PlanResult plan(const PlanRequest& request);
 
   /// @brief The cached attachment for (cost mode, seed, density), made on
   ///        first use; nullptr value with an ok status when the setup has none.
+  ///        Thread-safe as plan(); the attachment itself is not: use it while
+  ///        no plan() runs.
   Result<SemanticAttachment*> attachment(const std::string& cost_mode = "", int seed = -1, double density = -1.0);
 
   /// @brief The world, or nullptr when the setup has none.
@@ -132,6 +140,9 @@ class PlanningFacade {
  private:
   explicit PlanningFacade(PlanningSetup setup) : setup_(std::move(setup)) {}
   Status startContext(const PlanRequest& req, GeometricContext* ctx, std::vector<std::string>* notes) const;
+  /// attachment() with mutex_ held.
+  Result<SemanticAttachment*> cachedAttachment(const std::string& cost_mode, int seed, double density);
+  PlanResult planLocked(const PlanRequest& request);
 
   PlanningSetup setup_;
   YAML::Node config_;  ///< the attachment configuration with the setup's overrides
@@ -139,6 +150,7 @@ class PlanningFacade {
   std::string world_file_;
   using Key = std::tuple<std::string, int, double>;
   std::map<Key, std::unique_ptr<SemanticAttachment>> cache_;
+  std::mutex mutex_;  ///< guards cache_ and every use of its attachments
 };
 
 }  // namespace task

@@ -2,9 +2,9 @@
  * @file roadmap_edit.h
  * @brief Roadmap edits as typed values: an automatic door opened, or a disc
  *        on the map that every motion must keep clear of (another robot parked
- *        on the way). A task::GeometricContext still stores them as strings
- *        (the door's name, "blocked:X,Y,R"); these are the one parser and the
- *        one formatter of that form.
+ *        on the way). A task::GeometricContext holds them typed; their text
+ *        form (the door's name, "blocked:X,Y,R") is what messages, the command
+ *        line and logs carry, and these are its one parser and formatter.
  */
 #ifndef MPTP_TASK_ROADMAP_EDIT_H
 #define MPTP_TASK_ROADMAP_EDIT_H
@@ -61,6 +61,13 @@ struct RoadmapEdit {
   /// @brief The context form: the door's name, or formatBlockedEdit(disc).
   std::string toString() const;
   bool operator==(const RoadmapEdit& o) const { return kind == o.kind && door == o.door && disc == o.disc; }
+  bool operator!=(const RoadmapEdit& o) const { return !(*this == o); }
+  /// @brief Doors before discs; doors by name, discs by (x, y, radius).
+  bool operator<(const RoadmapEdit& o) const {
+    if (kind != o.kind) return kind < o.kind;
+    if (door != o.door) return door < o.door;
+    return disc < o.disc;
+  }
 };
 
 /// @brief "blocked:X,Y,R" is a disc (parsed, errors as parseBlockedEdit); any

@@ -25,11 +25,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "mptp/common/status.h"
+#include "mptp/task/roadmap_edit.h"
 
 namespace mptp {
 namespace task {
@@ -43,10 +45,9 @@ struct GeometricContext {
   int roadmap_node = -1;     ///< roadmap node id, -1 = none
   std::array<double, 3> mean{{0.0, 0.0, 0.0}};        ///< x [m], y [m], theta [rad]
   std::array<double, 9> covariance{{0, 0, 0, 0, 0, 0, 0, 0, 0}};  ///< row-major 3x3
-  /// Sorted: opened door names / added edge ids, and areas blocked for the
-  /// whole plan as "blocked:X,Y,R" (centre, radius [m], map frame; the
-  /// belief_prm attachment's format, motion::parseBlockedEdit).
-  std::set<std::string> roadmap_edits;
+  /// Sorted: automatic doors opened (their edge added to the roadmap), and
+  /// discs blocked for the whole plan (task/roadmap_edit.h).
+  std::set<RoadmapEdit> roadmap_edits;
   /// Attachment-specific data; both fields take part in hash() and ==.
   std::string extension_key;
   std::vector<double> extension;
@@ -81,9 +82,39 @@ struct Waypoint {
   std::array<double, 9> covariance{{0, 0, 0, 0, 0, 0, 0, 0, 0}};
 };
 
+/**
+ * @brief The indirect values a module computes for one action: the ones every
+ *        motion module of the paper's domains gives, as named fields, and an
+ *        open map for a domain's own extras. The PDDL domain reads them by the
+ *        indirect function's name: `(external)` is `external`, `(bound)` is
+ *        `bound`, any other name an optional field or an extra.
+ */
+struct AttachmentValues {
+  double external = 0.0;              ///< (external): the action's cost
+  double bound = 0.0;                 ///< (bound): the uncertainty the domain checks (tr Σ at the goal)
+  std::optional<double> length;       ///< (length): path length [m]
+  std::optional<double> sum_trace;    ///< (sum_trace): Σ tr Σ over the path's beliefs
+  std::optional<double> goal_trace;   ///< (goal_trace): tr Σ at the goal
+  std::map<std::string, double> extras;  ///< any other indirect function, by name
+
+  /// @brief The value of indirect function `name`; 0 if the module gave none
+  ///        (indirect functions default to 0, DESIGN.md §3).
+  double get(const std::string& name) const;
+  /// @brief True if the module gave a value for `name` (external and bound always).
+  bool has(const std::string& name) const;
+  /// @brief Sets the field named `name`, or the extra `name`.
+  void set(const std::string& name, double value);
+  /// @brief Every value given, by name (messages, logs, the JSON plan).
+  std::map<std::string, double> byName() const;
+  /// @brief The inverse of byName().
+  static AttachmentValues fromNames(const std::map<std::string, double>& values);
+  bool operator==(const AttachmentValues& o) const;
+  bool operator!=(const AttachmentValues& o) const { return !(*this == o); }
+};
+
 /// @brief What the module answers.
 struct AttachmentAnswer {
-  std::map<std::string, double> values;  ///< indirect function name -> value
+  AttachmentValues values;
   bool feasible = true;
   std::string reason;                    ///< why infeasible (empty when feasible)
   std::vector<Waypoint> motion_plan;     ///< may be empty (e.g. `table`)
@@ -113,7 +144,7 @@ class SemanticAttachment {
   virtual std::vector<Result<AttachmentAnswer>> evaluateBatch(const std::vector<AttachmentQuery>& queries,
                                                               const GeometricContext& in);
   /// @brief lowerBound() for several queries; the default calls it for each.
-  virtual std::vector<std::map<std::string, double>> lowerBoundBatch(
+  virtual std::vector<AttachmentValues> lowerBoundBatch(
       const std::vector<AttachmentQuery>& queries) const;
   /// @brief The context of the initial state (e.g. the robot's start node and
   ///        belief); empty by default.
@@ -138,7 +169,7 @@ class SemanticAttachment {
   }
   /// @brief Context-free lower bounds on the indirect values (for heuristics);
   ///        must never overestimate what evaluate() can return.
-  virtual std::map<std::string, double> lowerBound(const AttachmentQuery& query) const = 0;
+  virtual AttachmentValues lowerBound(const AttachmentQuery& query) const = 0;
 };
 
 using AttachmentFactory = std::function<std::unique_ptr<SemanticAttachment>()>;

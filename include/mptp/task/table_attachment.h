@@ -47,7 +47,7 @@ class TableAttachment : public SemanticAttachment {
   Status configure(const YAML::Node& config, const std::string& source) override;
   Result<AttachmentAnswer> evaluate(const AttachmentQuery& query,
                                     const GeometricContext& in) override;
-  std::map<std::string, double> lowerBound(const AttachmentQuery& query) const override;
+  AttachmentValues lowerBound(const AttachmentQuery& query) const override;
 
   /// @brief Cost of (from, to), honouring `symmetric`; nullptr if unknown.
   const double* cost(const std::string& from, const std::string& to) const;

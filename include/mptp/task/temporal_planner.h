@@ -98,7 +98,7 @@ struct PlanStep {
   bool durative = true;
   double cost = 0.0;                ///< metric increase caused by this action
   bool attachment_called = false;
-  std::map<std::string, double> attachment_values;
+  AttachmentValues attachment_values;
   std::vector<Waypoint> motion_plan;
   bool feasible = true;
   std::string infeasible_reason;
@@ -117,6 +117,8 @@ struct SearchStats {
   long heuristic_evaluations = 0;
   long attachment_calls = 0;
   double attachment_seconds = 0.0;
+  long loop_iterations = 0;  ///< petlon_loop: task-planning rounds (0: the attachment search)
+  long motion_queries = 0;   ///< petlon_loop: motion plans of plan steps (the attachment's evaluations)
   double first_plan_seconds = -1.0;
   double total_seconds = 0.0;
   double peak_memory_mb = 0.0;

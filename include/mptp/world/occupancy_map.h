@@ -12,11 +12,24 @@
 #include <string>
 #include <vector>
 
+#include "mptp/common/geometry.h"
 #include "mptp/common/status.h"
-#include "mptp/world/geometry.h"
 
 namespace mptp {
 namespace world {
+
+/// The world model's geometry is the shared planar geometry of common/.
+using mptp::Box;
+using mptp::pointInPolygon;
+using mptp::pointSegmentDistance;
+using mptp::Polygon;
+using mptp::polygonBounds;
+using mptp::polygonCentroid;
+using mptp::polygonSignedArea;
+using mptp::Segment;
+using mptp::segmentSegmentDistance;
+using mptp::segmentsIntersect;
+using mptp::Vec2;
 
 /// @brief Grid cell index: column (x) and row (y), row 0 at the map origin
 ///        (the bottom of the image, as nav_msgs/OccupancyGrid orders its data).

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "mptp/common/status.h"
-#include "mptp/world/geometry.h"
+#include "mptp/common/geometry.h"
 #include "mptp/world/occupancy_map.h"
 
 namespace mptp {

@@ -1,10 +1,11 @@
 /**
  * @file geometry.h
- * @brief Planar geometry used by the world model: points, segments, boxes,
- *        polygons, and the distance / intersection / containment tests on them.
+ * @brief Planar geometry shared by the world model, the roadmap, the simulator
+ *        and the executor: points, segments, boxes, polygons, and the distance /
+ *        intersection / containment tests on them.
  */
-#ifndef MPTP_WORLD_GEOMETRY_H
-#define MPTP_WORLD_GEOMETRY_H
+#ifndef MPTP_COMMON_GEOMETRY_H
+#define MPTP_COMMON_GEOMETRY_H
 
 #include <Eigen/Core>
 #include <vector>
@@ -12,7 +13,6 @@
 #include "mptp/common/angles.h"  // wrapAngle
 
 namespace mptp {
-namespace world {
 
 using Vec2 = Eigen::Vector2d;
 using Polygon = std::vector<Vec2>;
@@ -48,7 +48,6 @@ bool segmentsIntersect(const Segment& s, const Segment& t);
 /// @brief Smallest distance between two segments (0 if they intersect).
 double segmentSegmentDistance(const Segment& s, const Segment& t);
 
-}  // namespace world
 }  // namespace mptp
 
-#endif  // MPTP_WORLD_GEOMETRY_H
+#endif  // MPTP_COMMON_GEOMETRY_H

@@ -1,10 +1,9 @@
-#include "mptp/world/geometry.h"
+#include "mptp/common/geometry.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace mptp {
-namespace world {
 
 bool pointInPolygon(const Vec2& p, const Polygon& poly) {
   bool inside = false;
@@ -102,5 +101,4 @@ double segmentSegmentDistance(const Segment& s, const Segment& t) {
                    pointSegmentDistance(t.a, s), pointSegmentDistance(t.b, s)});
 }
 
-}  // namespace world
 }  // namespace mptp
