@@ -94,7 +94,8 @@ struct Run {
   bool plan = false;      ///< a feasible plan was found
   bool timeout = false;   ///< hit the time limit
   double create_s = 0, plan_s = 0, cost = NAN;
-  long nodes = 0, edges = 0, ekf = 0, calls = 0, expanded = 0, memo_hits = 0;
+  long nodes = 0, edges = 0, ekf = 0, calls = 0, expanded = 0, memo_hits = 0, topped_up = 0;
+  double free_area = 0;
   std::string status;
 };
 
@@ -136,7 +137,7 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(std::filesystem::path(out_path).parent_path());
   std::ofstream csv(out_path);
   csv << "mode,d,c,seed,status,plan,timeout,create_s,plan_s,total_s,cost,nodes,edges,ekf_steps,attachment_calls,"
-         "memo_hits,expanded,peak_rss_mb\n";
+         "memo_hits,expanded,peak_rss_mb,free_area_m2,topped_up_regions\n";
 
   // Warm-up, untimed: the process's one-time costs (shared libraries' lazy
   // binding, first page faults of the allocator's arenas, the map image's
@@ -185,6 +186,8 @@ int main(int argc, char** argv) {
             const auto& m = bp->module();
             r.nodes = static_cast<long>(m.roadmap().nodes().size());
             r.edges = static_cast<long>(m.roadmap().edgeCount());
+            r.free_area = m.roadmap().freeArea();
+            r.topped_up = m.roadmap().toppedUpRegions();
             r.ekf = m.ekfPredicts() + m.ekfUpdates();
             r.memo_hits = m.memoHits();
           }
@@ -193,7 +196,7 @@ int main(int argc, char** argv) {
           csv << mode << "," << d << "," << c << "," << seed << "," << r.status << "," << (r.plan ? 1 : 0) << ","
               << (r.timeout ? 1 : 0) << "," << r.create_s << "," << r.plan_s << "," << r.create_s + r.plan_s << ","
               << r.cost << "," << r.nodes << "," << r.edges << "," << r.ekf << "," << r.calls << "," << r.memo_hits
-              << "," << r.expanded << "," << peakRssMb() << "\n";
+              << "," << r.expanded << "," << peakRssMb() << "," << r.free_area << "," << r.topped_up << "\n";
           csv.flush();
           if (r.timeout) timeouts.push_back(mode + " d=" + d + " c=" + c + " seed " + std::to_string(seed));
           runs.push_back(r);

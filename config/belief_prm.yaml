@@ -10,12 +10,15 @@
 # ---------------------------------------------------------------------------
 # Roadmap (motion::RoadmapOptions; paper §IV-B "Motion Planning").
 # ---------------------------------------------------------------------------
-# [samples/m²] pose instantiations per square metre inside each region (the
-# paper's d; Table 1 uses 1, 1.5, 2). Default 1.5.
+# [samples/m²] the paper's d: "an average of d samples per square metre",
+# drawn uniformly over the free space of the whole map (where the robot's
+# disc, radius + clearance_margin, fits); the samples inside a region are its
+# pose instantiations (Table 1 uses 1, 1.5, 2). Default 1.5.
 density: 1.5
-# [samples/m²] extra uniform samples over the whole map's free space, so that
-# the corridors between regions are covered. Default 1.0.
-free_density: 1.0
+# [-] not in the paper: a region that no uniform sample fell in (a small one
+# at a low d) gets this many samples inside it, so that the task planner can
+# go there; 0 leaves it without instantiations. Default 1.
+min_region_samples: 1
 # [m] nodes closer than this are candidate neighbours. Default 3.0.
 connection_radius: 3.0
 # [-] at most this many nearest candidates per node (0: no cap). Default 15.

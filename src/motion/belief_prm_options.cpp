@@ -15,7 +15,13 @@ ConfigTable beliefPrmOptionTable(BeliefPrmOptions* o) {
       .number("meuc", &o->weights.meuc, non_negative);
   ConfigTable t;
   t.number("density", &o->roadmap.density, positive)
-      .number("free_density", &o->roadmap.free_density, non_negative)
+      .integer("min_region_samples", &o->roadmap.min_region_samples, 0)
+      .text("free_density",
+            [](const std::string&) -> Status {
+              return Status::inputError(
+                  "no longer an option: density is now the paper's d, samples per m^2 of free space over the "
+                  "whole map (regions get the samples that fall in them); remove free_density");
+            })
       .number("connection_radius", &o->roadmap.connection_radius, positive)
       .integer("max_neighbours", &o->roadmap.max_neighbours, 0)
       .number("door_approach", &o->roadmap.door_approach, positive)

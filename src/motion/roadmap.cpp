@@ -112,7 +112,7 @@ int Roadmap::nearestNode(const Eigen::Vector2d& p) const {
 Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(opt.density > 0)) return Status::inputError("roadmap: density must be > 0 samples/m^2");
-  if (opt.free_density < 0) return Status::inputError("roadmap: free_density must be >= 0");
+  if (opt.min_region_samples < 0) return Status::inputError("roadmap: min_region_samples must be >= 0");
   if (!(opt.connection_radius > 0)) return Status::inputError("roadmap: connection_radius must be > 0");
   Roadmap rm;
   rm.options_ = opt;
@@ -138,18 +138,56 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
   // Node 0: the robot's start pose (the initial belief's mean, paper: q0).
   push(w.robot().start, RoadmapNode::Kind::kStart);
 
-  // Pose instantiations: uniform in each region's polygon at density d.
+  // The paper's d: an average of d samples per m² of free space, uniform over
+  // the whole map. Free space is where the robot's disc (radius + margin)
+  // fits, measured on the map's grid (cell centres). A sample's region, if
+  // any, makes it one of that region's pose instantiations.
+  const world::MapSpec& spec = w.mapSpec();
+  const double cell = spec.resolution;
+  long free_cells = 0;
+  const long cols = std::lround(spec.width / cell), rows = std::lround(spec.height / cell);
+  for (long r = 0; r < rows; ++r)
+    for (long c = 0; c < cols; ++c) {
+      se2->setXY((static_cast<double>(c) + 0.5) * cell, (static_cast<double>(r) + 0.5) * cell);
+      if (sp.si->isValid(state)) ++free_cells;
+    }
+  rm.free_area_ = static_cast<double>(free_cells) * cell * cell;
+  const long uniform = std::lround(opt.density * rm.free_area_);
+  const long max_attempts = std::max<long>(1000, 1000 * uniform);  // free space is > 0.1 % of the map
+  long attempts = 0;
+  for (long placed = 0; placed < uniform;) {
+    if (++attempts > max_attempts) {
+      sp.si->freeState(state);
+      return Status::inputError("roadmap: " + std::to_string(max_attempts) + " uniform samples over the map placed only " +
+                                std::to_string(placed) + " of " + std::to_string(uniform) + " collision-free poses");
+    }
+    se2->setXY(rng.uniformReal(0, spec.width), rng.uniformReal(0, spec.height));
+    se2->setYaw(rng.uniformReal(-M_PI, M_PI));
+    if (!sp.si->isValid(state)) continue;
+    const Eigen::Vector3d pose(se2->getX(), se2->getY(), se2->getYaw());
+    push(pose, w.regionAt(pose.head<2>()).empty() ? RoadmapNode::Kind::kFree : RoadmapNode::Kind::kRegion);
+    ++placed;
+  }
+
+  // A region that the uniform samples missed (small, at a low d) gets
+  // min_region_samples poses inside it: without one the task planner could
+  // not go there. Counted in topped_up_regions().
   for (const auto& region : w.regions()) {
+    const auto it = rm.region_nodes_.find(region.name);
+    int have = 0;
+    if (it != rm.region_nodes_.end())
+      for (int id : it->second) have += rm.nodes_[static_cast<size_t>(id)].kind == RoadmapNode::Kind::kRegion;
+    if (have >= opt.min_region_samples) continue;
+    ++rm.topped_up_regions_;
     const world::Box b = world::polygonBounds(region.polygon);
-    const double area = std::abs(world::polygonSignedArea(region.polygon));
-    const int count = std::max(1, static_cast<int>(std::lround(opt.density * area)));
-    for (int i = 0; i < count; ++i) {
+    for (int i = have; i < opt.min_region_samples; ++i) {
       bool placed = false;
       for (int attempt = 0; attempt < opt.max_attempts_per_sample && !placed; ++attempt) {
         se2->setXY(rng.uniformReal(b.xmin, b.xmax), rng.uniformReal(b.ymin, b.ymax));
         se2->setYaw(rng.uniformReal(-M_PI, M_PI));
         const world::Vec2 p(se2->getX(), se2->getY());
-        if (!world::pointInPolygon(p, region.polygon) || !sp.si->isValid(state)) continue;
+        if (!world::pointInPolygon(p, region.polygon) || !sp.si->isValid(state) || w.regionAt(p) != region.name)
+          continue;
         push(Eigen::Vector3d(se2->getX(), se2->getY(), se2->getYaw()), RoadmapNode::Kind::kRegion);
         placed = true;
       }
@@ -158,19 +196,6 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
         return Status::inputError("roadmap: no collision-free pose found in region '" + region.name +
                                   "' after " + std::to_string(opt.max_attempts_per_sample) + " attempts");
       }
-    }
-  }
-
-  // Free-space samples, uniform over the map (rejected where in collision).
-  const double map_area = w.mapSpec().width * w.mapSpec().height;
-  const int free_count = static_cast<int>(std::lround(opt.free_density * map_area));
-  for (int i = 0; i < free_count; ++i) {
-    for (int attempt = 0; attempt < opt.max_attempts_per_sample; ++attempt) {
-      se2->setXY(rng.uniformReal(0, w.mapSpec().width), rng.uniformReal(0, w.mapSpec().height));
-      se2->setYaw(rng.uniformReal(-M_PI, M_PI));
-      if (!sp.si->isValid(state)) continue;
-      push(Eigen::Vector3d(se2->getX(), se2->getY(), se2->getYaw()), RoadmapNode::Kind::kFree);
-      break;
     }
   }
 

@@ -137,6 +137,7 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
     return true;
   }
   res.plan = toMessage(result, opt_.frame_id);
+  res.notes = result.notes;
   res.status = result.exitCode();
   res.message = result.message;
   ROS_INFO("task_planner: %s, cost %.3f, %zu steps, %.3f s", task::planStatusName(result.status), result.cost,

@@ -215,8 +215,18 @@ TEST(PlanningServices, AStartBeliefInAWallStartsFromTheNearestFreePoseWithinThre
   ASSERT_EQ(res.status, 0) << res.message;
   ASSERT_FALSE(res.plan.steps.empty());
   ASSERT_FALSE(res.plan.steps.front().path.empty());
+  // The response says what the planner did with the mean, and how far it moved it.
+  std::string moved;
+  for (const auto& n : res.notes)
+    if (n.find("nearest free pose") != std::string::npos) moved = n;
+  ASSERT_FALSE(moved.empty()) << "no note on the moved start among " << res.notes.size() << " notes";
+  const size_t away = moved.find(" m away");
+  ASSERT_NE(away, std::string::npos) << moved;
+  const double distance = std::stod(moved.substr(moved.rfind(' ', away - 1) + 1));
+  EXPECT_GT(distance, 0.075) << moved;  // out of the wall's half thickness ...
+  EXPECT_LE(distance, 3.0 * std::sqrt(0.05) + 0.01) << moved;  // ... within 3 sigma (0.01: the note's rounding)
+  // The motion starts on the roadmap, outside the wall.
   const auto& p0 = res.plan.steps.front().path.front().pose.position;
-  EXPECT_LE(std::hypot(p0.x - 16.0, p0.y - 22.0), 3.0 * std::sqrt(0.05) + 1e-6);
   EXPECT_GT(std::abs(p0.x - 16.0), 0.075) << "the path starts in the wall";
 
   req.start_belief.covariance[0] = 1e-4;  // sigma 0.01 m: the wall is 0.15 m thick

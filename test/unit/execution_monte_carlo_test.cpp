@@ -32,16 +32,29 @@ class MonteCarloTest : public ::testing::Test {
     scenario_->name = "office_c3/petlon";
     scenario_->start = prm_->initialContext().belief;
     scenario_->legs.push_back(execution::legFromAnswer(*a, "goto_region"));
+    // A straight drive at the notice board's tag (7.92, 12.5), facing it
+    // from 4 m to 2 m: the camera must see it.
+    landmark_route_ = new execution::ExecutionScenario();
+    landmark_route_->name = "office/towards_notice_board";
+    landmark_route_->start.mean = Eigen::Vector3d(4.0, 12.5, 0.0);
+    landmark_route_->start.cov = Eigen::Vector3d(0.02, 0.02, 0.005).asDiagonal();
+    execution::PlanLeg leg;
+    leg.action = "goto_region";
+    leg.waypoints = {Eigen::Vector3d(4.0, 12.5, 0.0), Eigen::Vector3d(6.0, 12.5, 0.0)};
+    landmark_route_->legs.push_back(leg);
   }
   static void TearDownTestSuite() {
     delete scenario_;
+    delete landmark_route_;
     delete prm_;
   }
   static motion::BeliefPrm* prm_;
   static execution::ExecutionScenario* scenario_;
+  static execution::ExecutionScenario* landmark_route_;
 };
 motion::BeliefPrm* MonteCarloTest::prm_ = nullptr;
 execution::ExecutionScenario* MonteCarloTest::scenario_ = nullptr;
+execution::ExecutionScenario* MonteCarloTest::landmark_route_ = nullptr;
 
 TEST_F(MonteCarloTest, NoiseFreeRunFollowsThePathWithTruthEqualToEstimate) {
   execution::MonteCarloOptions o;
@@ -60,7 +73,6 @@ TEST_F(MonteCarloTest, NoiseFreeRunFollowsThePathWithTruthEqualToEstimate) {
   EXPECT_EQ(r->final_position_error, 0.0);
   // Reached the final waypoint within the follower's goal tolerance.
   EXPECT_LE(r->final_goal_error, o.follower.goal_tolerance + 1e-6);
-  EXPECT_GT(r->observations, 0);  // the route passes landmarks
   // The true trace stays near the planned polyline (within 0.3 m).
   const auto& w = scenario_->legs[0].waypoints;
   for (const auto& s : r->trace) {
@@ -73,6 +85,17 @@ TEST_F(MonteCarloTest, NoiseFreeRunFollowsThePathWithTruthEqualToEstimate) {
     }
     EXPECT_LT(best, 0.3) << "t = " << s.t;
   }
+}
+
+TEST_F(MonteCarloTest, NoiseFreeRunFacingATagObservesIt) {
+  execution::MonteCarloOptions o;
+  o.sample_start = o.motion_noise = o.observation_noise = false;
+  execution::MonteCarlo mc(prm_->world(), prm_->params(), o);
+  auto r = mc.run(*landmark_route_, 0);
+  ASSERT_TRUE(r) << r.status().toString();
+  EXPECT_TRUE(r->completed) << r->failure;
+  EXPECT_GT(r->observations, 0);
+  EXPECT_EQ(r->final_position_error, 0.0);
 }
 
 TEST_F(MonteCarloTest, RunsAreDeterministicPerSeed) {

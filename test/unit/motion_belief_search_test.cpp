@@ -457,6 +457,12 @@ TEST(BeliefPrmOptions, ShippedFileLoadsAndErrorsNameFileAndKey) {
   EXPECT_DOUBLE_EQ(defaults->weights.msigma, o->weights.msigma) << "file and struct defaults agree";
   EXPECT_DOUBLE_EQ(defaults->dominance_epsilon, o->dominance_epsilon);
   EXPECT_DOUBLE_EQ(defaults->roadmap.density, o->roadmap.density);
+  EXPECT_EQ(defaults->roadmap.min_region_samples, o->roadmap.min_region_samples);
+  // The old per-region density with extra free-space samples is gone: say so.
+  auto old = mptp::motion::parseBeliefPrmOptions("density: 1.5\nfree_density: 1.0\n", "old.yaml");
+  ASSERT_FALSE(old.isOk());
+  EXPECT_NE(old.status().message().find("old.yaml:2"), std::string::npos) << old.status().message();
+  EXPECT_NE(old.status().message().find("free space"), std::string::npos) << old.status().message();
 
   auto typo = mptp::motion::parseBeliefPrmOptions("density: 1\nweights:\n  msigmaa: 2\n", "x.yaml");
   ASSERT_FALSE(typo.isOk());

@@ -2,6 +2,7 @@
 // edges collision-free, doors closed until opened.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <queue>
 
 #include "mptp/motion/roadmap.h"
@@ -56,7 +57,9 @@ TEST(Roadmap, SameSeedSameRoadmapDifferentSeedDifferent) {
   EXPECT_NE(a->nodes()[1].pose, c->nodes()[1].pose);
 }
 
-TEST(Roadmap, RegionSamplesMatchDensityAndLieInsideFreeSpace) {
+TEST(Roadmap, SamplesAverageDPerSquareMetreOfFreeSpaceAndRegionsGetTheOnesInside) {
+  // The paper's d: "an average of d samples per square metre", over the whole
+  // map; a region's pose instantiations are the samples that fall inside it.
   World w = load("office");
   for (double d : {1.0, 1.5, 2.0}) {
     RoadmapOptions o;
@@ -64,17 +67,55 @@ TEST(Roadmap, RegionSamplesMatchDensityAndLieInsideFreeSpace) {
     auto rm = Roadmap::build(w, o);
     ASSERT_TRUE(rm.isOk()) << rm.status().message();
     EXPECT_EQ(rm->node(0).kind, RoadmapNode::Kind::kStart);
+    // The free area is the part of the map where the robot's disc fits.
+    const double map_area = w.mapSpec().width * w.mapSpec().height;
+    EXPECT_GT(rm->freeArea(), 0.2 * map_area);
+    EXPECT_LT(rm->freeArea(), map_area);
+    long uniform = 0, in_regions = 0;
+    for (const auto& n : rm->nodes()) {
+      if (n.kind == RoadmapNode::Kind::kFree) {
+        ++uniform;
+        EXPECT_EQ(n.region, "");
+      }
+      if (n.kind == RoadmapNode::Kind::kRegion) ++in_regions;
+      EXPECT_TRUE(w.isPointFree(n.pose.head<2>(), w.robot().radius + o.clearance_margin));
+    }
+    // Every uniform sample is a free-space or a region node; top-ups add at most
+    // min_region_samples per region they were needed in.
+    const long topped = static_cast<long>(rm->toppedUpRegions()) * o.min_region_samples;
+    EXPECT_EQ(uniform + in_regions, std::lround(d * rm->freeArea()) + topped) << "d=" << d;
+    // Each region holds its samples, and at least min_region_samples of them.
+    double region_area = 0;
     for (const auto& r : w.regions()) {
-      const double area = std::abs(mptp::world::polygonSignedArea(r.polygon));
+      region_area += std::abs(mptp::world::polygonSignedArea(r.polygon));
       int sampled = 0;
       for (int id : rm->regionNodes(r.name)) {
         EXPECT_EQ(w.regionAt(rm->node(id).pose.head<2>()), r.name);
         sampled += rm->node(id).kind == RoadmapNode::Kind::kRegion;
       }
-      EXPECT_EQ(sampled, std::max(1, static_cast<int>(std::lround(d * area)))) << r.name << " d=" << d;
+      EXPECT_GE(sampled, o.min_region_samples) << r.name << " d=" << d;
     }
-    for (const auto& n : rm->nodes()) EXPECT_TRUE(w.isPointFree(n.pose.head<2>(), w.robot().radius));
+    // Uniform sampling puts about d per m² into the regions too (their area is
+    // an upper bound on their free area): the count is at most d * area plus
+    // five standard deviations of a Poisson count, and the top-ups.
+    EXPECT_LE(static_cast<double>(in_regions), d * region_area + 5.0 * std::sqrt(d * region_area) + topped)
+        << "d=" << d;
   }
+}
+
+TEST(Roadmap, DensityScalesTheWholeRoadmap) {
+  World w = load("office");
+  RoadmapOptions o;
+  o.density = 1.0;
+  auto one = Roadmap::build(w, o);
+  o.density = 2.0;
+  auto two = Roadmap::build(w, o);
+  ASSERT_TRUE(one.isOk());
+  ASSERT_TRUE(two.isOk());
+  EXPECT_DOUBLE_EQ(one->freeArea(), two->freeArea());
+  const double ratio = static_cast<double>(two->nodes().size()) / static_cast<double>(one->nodes().size());
+  EXPECT_GT(ratio, 1.9);  // twice the samples, up to the few fixed nodes (start, door fronts, top-ups)
+  EXPECT_LT(ratio, 2.1);
 }
 
 class RoadmapOnWorld : public ::testing::TestWithParam<std::string> {};

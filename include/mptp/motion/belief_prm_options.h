@@ -28,7 +28,7 @@ enum class EtaAtGoal {
 };
 
 struct BeliefPrmOptions {
-  RoadmapOptions roadmap;                             ///< density, free_density, ... seed
+  RoadmapOptions roadmap;                             ///< density, min_region_samples, ... seed
   SearchAlgorithm search = SearchAlgorithm::kBestFirst;
   CostMode cost_mode = CostMode::kMptp;
   CostWeights weights;

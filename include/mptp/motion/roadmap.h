@@ -1,8 +1,9 @@
 /**
  * @file roadmap.h
  * @brief The belief-PRM's roadmap (paper §IV-B "Motion Planning"; Kavraki et
- *        al. 1996): pose instantiations sampled uniformly in each region at a
- *        density of d samples/m², plus free-space samples, joined by straight
+ *        al. 1996): samples drawn uniformly over the map's free space at an
+ *        average of d samples per m² (the paper's density), the ones inside a
+ *        region being its pose instantiations, joined by straight
  *        collision-free edges between near neighbours. Built with OMPL: an SE2
  *        state space, a state-validity checker on the world's occupancy map, a
  *        motion validator for the robot's disc, and OMPL's GNAT nearest-neighbour
@@ -33,8 +34,13 @@ namespace mptp {
 namespace motion {
 
 struct RoadmapOptions {
-  double density = 1.5;            ///< pose instantiations per m² in each region (paper: d)
-  double free_density = 1.0;       ///< extra samples per m² over the whole free space
+  /// [samples/m²] the paper's d: uniform samples per m² of free space over the
+  /// whole map (free: the robot's disc with clearance_margin fits); those in a
+  /// region are its pose instantiations.
+  double density = 1.5;
+  /// Not in the paper: a region that no uniform sample fell in gets this many
+  /// samples inside it, so that the task planner can go there (0: none).
+  int min_region_samples = 1;
   double connection_radius = 3.0;  ///< [m] join nodes closer than this ...
   int max_neighbours = 15;         ///< ... at most this many nearest ones (0: no cap)
   double door_approach = 0.6;      ///< [m] distance of the door-front nodes from the door
@@ -79,6 +85,10 @@ class Roadmap {
   int nearestNode(const Eigen::Vector2d& p) const;
   const RoadmapOptions& options() const { return options_; }
   double buildSeconds() const { return build_seconds_; }
+  /// @brief [m²] the free space the uniform samples were drawn over.
+  double freeArea() const { return free_area_; }
+  /// @brief Regions that got min_region_samples because no uniform sample fell in them.
+  int toppedUpRegions() const { return topped_up_regions_; }
 
   /// @brief Adds a node at `pose` (e.g. the robot's current belief mean) and
   ///        connects it like a sampled one; returns its id or an error if the
@@ -93,6 +103,8 @@ class Roadmap {
   std::map<std::pair<std::string, int>, int> door_fronts_;
   size_t edge_count_ = 0;
   double build_seconds_ = 0;
+  double free_area_ = 0;
+  int topped_up_regions_ = 0;
   double robot_radius_ = 0.18;
   void connect(const world::World& world, int id);
   void addEdge(int a, int b, double length);
