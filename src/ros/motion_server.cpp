@@ -111,7 +111,10 @@ bool MotionServer::motionCost(mptp::MotionCost::Request& req, mptp::MotionCost::
 bool MotionServer::describe(mptp::DescribeMotion::Request& req, mptp::DescribeMotion::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto att = attachmentFor(req.cost_mode);
-  if (!att) return false;
+  if (!att) {
+    res.error = att.status().message();
+    return true;
+  }
   res.name = (*att)->name();
   for (const auto& f : (*att)->indirectFunctions()) res.indirect_functions.push_back(f);
   for (const auto& f : (*att)->triggerFunctions()) res.trigger_functions.push_back(f);

@@ -27,6 +27,8 @@ class ServiceAttachment : public task::SemanticAttachment {
     mptp::DescribeMotion d;
     d.request.cost_mode = cost_mode_;
     if (!ros::service::call(describe, d)) return Status::notFound("call to '" + describe + "' failed");
+    if (!d.response.error.empty())
+      return Status::inputError("'" + describe + "' refused cost mode '" + cost_mode_ + "': " + d.response.error);
     name_ = d.response.name;
     indirect_.insert(d.response.indirect_functions.begin(), d.response.indirect_functions.end());
     triggers_.insert(d.response.trigger_functions.begin(), d.response.trigger_functions.end());

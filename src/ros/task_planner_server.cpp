@@ -3,6 +3,8 @@
 #include <mptp/TaskMotionPlan.h>
 #include <nav_msgs/Path.h>
 
+#include <cmath>
+#include <sstream>
 
 #include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
@@ -105,7 +107,18 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
     }
     pr.achieved.push_back(*atom);
   }
-  if (req.use_start_belief) pr.start_belief = fromPoseWithCovariance(req.start_belief);
+  if (req.use_start_belief) {
+    const auto& q = req.start_belief.pose.orientation;
+    const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    if (!std::isfinite(norm) || norm < 1e-6) {
+      std::ostringstream m;
+      m << "start_belief.pose.orientation (x " << q.x << ", y " << q.y << ", z " << q.z << ", w " << q.w
+        << ") is not a rotation: a quaternion needs a finite, non-zero norm (e.g. w: 1 for yaw 0)";
+      fail(res, mptp::PlanTask::Response::INPUT_ERROR, m.str());
+      return true;
+    }
+    pr.start_belief = fromPoseWithCovariance(req.start_belief);
+  }
   for (const auto& e : req.roadmap_edits) {
     auto edit = task::parseRoadmapEdit(e);
     if (!edit) {

@@ -1,6 +1,8 @@
 #include "mptp/common/resource_path.h"
 #include "mptp/task/plan_request.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -173,6 +175,21 @@ Status PlanningFacade::startContext(const PlanRequest& req, GeometricContext* ct
   const world::World& world = *world_;
   for (double c : w.covariance)
     if (!std::isfinite(c)) return Status::inputError("start_belief: the covariance has a non-finite entry");
+  {
+    // A covariance is symmetric and positive semi-definite; anything else is
+    // an input error, not a belief the planner could find no plan from.
+    Eigen::Matrix3d cov;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) cov(r, c) = w.covariance[static_cast<size_t>(r * 3 + c)];
+    const double scale = std::max(1e-300, cov.cwiseAbs().maxCoeff());
+    if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+      return Status::inputError("start_belief: the covariance is not symmetric (x-y-yaw block of the "
+                                "PoseWithCovariance, row-major)");
+    const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues()(0);
+    if (smallest < -1e-12 * scale)
+      return Status::inputError("start_belief: the covariance is not positive semi-definite (smallest eigenvalue " +
+                                std::to_string(smallest) + "): variances must be >= 0 and correlations within [-1, 1]");
+  }
   if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.theta))
     return Status::inputError("start_belief: the mean is not finite");
   if (!world.isPointFree(world::Vec2(w.x, w.y), 0.0)) {

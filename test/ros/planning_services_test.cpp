@@ -258,6 +258,31 @@ TEST(PlanningServices, ThePetlonLoopPlansTheSearchsOptimumOverBothTransports) {
 TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {
   const std::string srv = "/task_planner/plan";
   {
+    // Beliefs that are none: a zero quaternion, a negative variance.
+    mptp::PlanTask::Request r;
+    r.goal_regions = {"c2"};
+    r.use_start_belief = true;
+    r.start_belief.pose.position.x = 2.0;
+    r.start_belief.pose.position.y = 12.5;
+    r.start_belief.covariance[0] = r.start_belief.covariance[7] = 0.02;
+    r.start_belief.covariance[35] = 0.005;
+    auto res = call(srv, r);  // orientation (0, 0, 0, 0)
+    EXPECT_EQ(res.status, 3);
+    EXPECT_NE(res.message.find("is not a rotation"), std::string::npos) << res.message;
+    r.start_belief.pose.orientation.w = 1.0;
+    r.start_belief.covariance[0] = -0.02;
+    res = call(srv, r);
+    EXPECT_EQ(res.status, 3);
+    EXPECT_NE(res.message.find("not positive semi-definite"), std::string::npos) << res.message;
+  }
+  for (const std::string& service : {srv, std::string("/task_planner_remote/plan")}) {
+    mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
+    r.cost_mode = "fastest";
+    auto res = call(service, r);
+    EXPECT_EQ(res.status, 3) << service;
+    EXPECT_NE(res.message.find("'fastest'"), std::string::npos) << service << ": " << res.message;
+  }
+  {
     mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
     r.strategy = "petlon";
     auto res = call(srv, r);

@@ -138,7 +138,7 @@ TEST(PlanningFacade, AMeanInAWallIsMovedWithin3SigmaOrRefused) {
 
 TEST(PlanningFacade, BadRequestsAreRefusedAndTheNextOneIsServed) {
   auto facade = tableFacade();
-  std::vector<std::pair<task::PlanRequest, std::string>> bad(5);
+  std::vector<std::pair<task::PlanRequest, std::string>> bad(8);
   bad[0].first.goal_regions = {"c42"};
   bad[0].second = "c42";
   bad[1].first.goal_regions = {"c2"};
@@ -150,6 +150,20 @@ TEST(PlanningFacade, BadRequestsAreRefusedAndTheNextOneIsServed) {
   bad[3].first.search.time_limit = -1;
   bad[3].second = "time_limit";
   bad[4].second = "no problem";
+  // Covariances that are no covariance: a negative variance, an asymmetric
+  // matrix, a correlation above 1 (not positive semi-definite).
+  bad[5].first.goal_regions = {"c2"};
+  bad[5].first.start_belief = startBelief(2.0, 12.5, 0.1);
+  bad[5].first.start_belief->covariance[0] = -0.01;
+  bad[5].second = "not positive semi-definite";
+  bad[6].first.goal_regions = {"c2"};
+  bad[6].first.start_belief = startBelief(2.0, 12.5, 0.1);
+  bad[6].first.start_belief->covariance[1] = 0.005;  // (0, 1) without (1, 0)
+  bad[6].second = "not symmetric";
+  bad[7].first.goal_regions = {"c2"};
+  bad[7].first.start_belief = startBelief(2.0, 12.5, 0.1);
+  bad[7].first.start_belief->covariance[1] = bad[7].first.start_belief->covariance[3] = 0.02;  // |rho| = 2
+  bad[7].second = "not positive semi-definite";
   for (const auto& [req, what] : bad) {
     const task::PlanResult r = facade->plan(req);
     EXPECT_EQ(r.status, task::PlanStatus::kInputError) << what;
