@@ -19,6 +19,11 @@
 namespace mptp {
 namespace task {
 
+namespace {
+const char* const kPetlonNeedsAttachment =
+    "strategy petlon_loop needs an attachment (the motion planner whose costs it learns)";
+}  // namespace
+
 const char* planStrategyName(PlanStrategy s) {
   switch (s) {
     case PlanStrategy::kAttachmentSearch:
@@ -273,8 +278,10 @@ PlanResult PlanningFacade::plan(const PlanRequest& req) {
 
 PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
   try {
+    // Before the domain is read: without an attachment its indirect functions
+    // would be the first thing to fail, with a less helpful message.
     if (req.strategy == PlanStrategy::kPetlonLoop && setup_.attachment.name.empty())
-      return inputError("strategy petlon_loop needs an attachment (the motion planner whose costs it learns)");
+      return inputError(kPetlonNeedsAttachment);
     if (req.search.time_limit < 0)
       return inputError("time_limit must be >= 0 s (0 = none), got " + std::to_string(req.search.time_limit));
     // The domain.
@@ -368,7 +375,7 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
     }
     PlanResult result;
     if (req.strategy == PlanStrategy::kPetlonLoop) {
-      if (a == nullptr) return inputError("strategy petlon_loop needs an attachment (the motion planner whose costs it learns)");
+      if (a == nullptr) return inputError(kPetlonNeedsAttachment);
       result = planPetlonLoop(*gt, *a, po);
     } else {
       TemporalPlanner planner(*gt, a, po);
