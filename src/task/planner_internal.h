@@ -128,6 +128,33 @@ struct Running {
   }
 };
 
+/**
+ * @brief What the past of a partial plan can still impose on its future, when
+ *        actions are running: for each running action r and each "role" point
+ *        of the plan (the last change of a fact, its uses since then, the last
+ *        write of a variable, its reads since then, the start of a running
+ *        action), the longest path L from r's start to that point in the STN.
+ *
+ * A future happening is ordered only after role points (addStep), and the only
+ * constraints from the future back into the past are the pending ends' upper
+ * bounds t(end r) <= t(start r) + ub. A cycle through the past therefore runs
+ * from a running start to a role point, and the future of two states with the
+ * same facts, values and running actions is consistent in the same cases when
+ * their L agree; a state whose L are all no larger than another's accepts
+ * every future the other accepts. Without running actions nothing in the
+ * future constrains the past, and the signature is empty. Duplicate detection
+ * on facts alone (POPF's memoisation) merges states whose signatures differ,
+ * and loses plans in which one agent's action must fit inside another's.
+ */
+struct TemporalSignature {
+  std::vector<std::pair<int, double>> entries;  ///< (role id, L), sorted by role id; absent = -inf
+  /// @brief Whether every future consistent after `o` is consistent after this:
+  ///        each of this signature's entries is in `o` with an L no smaller.
+  bool noTighterThan(const TemporalSignature& o) const;
+  /// @brief Appends the entries' bytes to the key `k`.
+  void appendTo(std::string* k) const;
+};
+
 struct Node;
 
 /// @brief A start snap whose checks and attachment-free effects are done,
@@ -158,6 +185,8 @@ struct Node {
   double g = 0.0;   ///< metric so far
   double h = 0.0;
   bool has_infeasible = false;
+  bool superseded = false;  ///< a state with the same key, no larger g and a no tighter signature was admitted
+  TemporalSignature signature;  ///< set by the search when the node is admitted
   long id = 0;
 };
 
@@ -173,6 +202,7 @@ using planner_internal::setBit;
 using planner_internal::SnapFootprint;
 using planner_internal::SnapKind;
 using planner_internal::StepNode;
+using planner_internal::TemporalSignature;
 
 // ---------------------------------------------------------------------------
 // The planner
@@ -183,6 +213,15 @@ using planner_internal::StepNode;
 ///        file implements which member functions.
 class TemporalPlanner::Impl {
  public:
+  /// @brief Covariance dominance entries per key without belief: g, temporal
+  ///        signature, covariance.
+  struct DominanceEntry {
+    double g;
+    TemporalSignature signature;
+    std::array<double, 9> covariance;
+  };
+  using DominanceTable = std::unordered_map<std::string, std::vector<DominanceEntry>>;
+
   /// @brief Keeps the task and the attachment (not owned); solve() does the work.
   Impl(const GroundTask& task, SemanticAttachment* attachment, PlannerOptions options)
       : task_(task), attachment_(attachment), opt_(std::move(options)) {}
@@ -215,6 +254,7 @@ class TemporalPlanner::Impl {
   std::vector<std::vector<int>> relaxed_end_pre_, relaxed_end_add_;  ///< per action, for running ends
   std::unordered_map<std::string, double> h_cache_;
   bool unsafe_pruning_ = false;   ///< infeasible actions were pruned
+  std::string self_overlap_action_;  ///< an action whose self-overlap may matter (setup()); empty if none
   SearchStats stats_;
   std::string message_;
   bool out_of_time_ = false, out_of_memory_ = false;
@@ -282,6 +322,8 @@ class TemporalPlanner::Impl {
   ///        actions, the infeasibility flag and the context's discrete part;
   ///        with `with_belief`, also its mean, covariance and extension.
   std::string stateKey(const Node& n, bool with_belief) const;
+  /// @brief n's temporal signature (TemporalSignature); empty if nothing runs.
+  TemporalSignature temporalSignature(const Node& n) const;
   /// @brief n's running actions as the relaxed task's pending ends, each costed
   ///        by the metric increase its end will cause.
   std::vector<RelaxedRunningEnd> relaxedRunning(const Node& n) const;
@@ -291,10 +333,10 @@ class TemporalPlanner::Impl {
   /// @brief h^FF of n; fills its helpful actions and running ends if not null.
   double ffH(const Node& n, std::vector<int>* helpful, std::vector<int>* helpful_running);
   /// @brief Whether `table` holds, under n's key without belief, a state with no
-  ///        larger g and a covariance no larger than n's (up to
-  ///        dominance_epsilon_); records n if not. False when dominance is off
+  ///        larger g, a no tighter temporal signature and a covariance no
+  ///        larger than n's (up to dominance_epsilon_); records n if not. False when dominance is off
   ///        or n's covariance is zero.
-  bool dominated(const Node& n, std::unordered_map<std::string, std::vector<std::pair<double, std::array<double, 9>>>>& table);
+  bool dominated(const Node& n, DominanceTable& table);
 
   // searches (search_engines.cpp; makePlan, report: plan_extraction.cpp;
   // initialNode: search_node.cpp)

@@ -64,15 +64,17 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
     return a.id > b.id;  // FIFO among ties: deterministic
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(cmp)> open(cmp);
-  std::unordered_map<std::string, double> best_g;
-  std::unordered_map<std::string, std::vector<std::pair<double, std::array<double, 9>>>> dom;
+  // Per state key: the admitted nodes that no other admitted node supersedes
+  // (same key, no larger g, no tighter temporal signature).
+  std::unordered_map<std::string, std::vector<Node*>> admitted;
+  DominanceTable dom;
   long next_id = 0;
   init->h = admissibleH(*init);
   if (!std::isfinite(init->h)) return nullptr;
-  best_g[stateKey(*init, true)] = init->g;
   (void)dominated(*init, dom);
   init->id = next_id++;
   store.push_back(std::move(init));
+  admitted[stateKey(*store.back(), true)].push_back(store.back().get());
   open.push({store.back()->g + weight * store.back()->h, store.back()->h, store.back()->id, store.back().get()});
   const Node* goal = nullptr;
   double incumbent = bound;
@@ -87,20 +89,31 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
   // A fully evaluated successor: duplicate and dominance checks, heuristic,
   // bound pruning, then the open list.
   auto admit = [&](std::unique_ptr<Node> c) {
+    c->signature = temporalSignature(*c);
     const std::string key = stateKey(*c, true);
-    auto bg = best_g.find(key);
-    if (bg != best_g.end() && bg->second <= c->g + 1e-12) {
-      ++stats_.duplicates;
-      return;
-    }
+    std::vector<Node*>& same = admitted[key];
+    for (const Node* o : same)
+      if (o->g <= c->g + 1e-12 && o->signature.noTighterThan(c->signature)) {
+        ++stats_.duplicates;
+        return;
+      }
     if (dominated(*c, dom)) {
       ++stats_.dominated;
       return;
     }
     c->h = admissibleH(*c);
     if (!std::isfinite(c->h) || c->g + c->h >= incumbent - 1e-9) return;
-    best_g[key] = c->g;
+    // The new node supersedes those it is at least as good as.
+    for (auto it = same.begin(); it != same.end();) {
+      if (c->g <= (*it)->g + 1e-12 && c->signature.noTighterThan((*it)->signature)) {
+        (*it)->superseded = true;
+        it = same.erase(it);
+      } else {
+        ++it;
+      }
+    }
     enqueue(std::move(c));
+    same.push_back(store.back().get());
   };
   while (!open.empty()) {
     if (++since_check >= 64) {
@@ -116,8 +129,7 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
       if (std::unique_ptr<Node> c = evaluateDeferred(*n)) admit(std::move(c));
       continue;
     }
-    auto it = best_g.find(stateKey(*n, true));
-    if (it != best_g.end() && it->second < n->g - 1e-12) continue;  // stale
+    if (n->superseded) continue;                                     // stale
     if (n->g + n->h >= incumbent - 1e-9) continue;                   // cannot improve
     if (isGoal(*n)) {
       goal = n;
@@ -194,7 +206,9 @@ const Node* TemporalPlanner::Impl::gbfs(std::deque<std::unique_ptr<Node>>& store
     for (int k : helpful_running) help_ends.insert(n->running[static_cast<size_t>(k)].action);
     successors(*n, &succ);
     for (auto& c : succ) {
-      if (!seen.insert(stateKey(*c, true)).second) {
+      std::string key = stateKey(*c, true);
+      temporalSignature(*c).appendTo(&key);
+      if (!seen.insert(std::move(key)).second) {
         ++stats_.duplicates;
         continue;
       }

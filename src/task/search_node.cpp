@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -56,6 +57,82 @@ std::string TemporalPlanner::Impl::stateKey(const Node& n, bool with_belief) con
   return k;
 }
 
+bool TemporalSignature::noTighterThan(const TemporalSignature& o) const {
+  size_t j = 0;
+  for (const auto& [role, l] : entries) {
+    while (j < o.entries.size() && o.entries[j].first < role) ++j;
+    if (j == o.entries.size() || o.entries[j].first != role || o.entries[j].second < l - 1e-9) return false;
+  }
+  return true;
+}
+
+void TemporalSignature::appendTo(std::string* k) const {
+  for (const auto& [role, l] : entries) {
+    appendBytes(*k, &role, sizeof(int));
+    appendBytes(*k, &l, sizeof(double));
+  }
+}
+
+TemporalSignature TemporalPlanner::Impl::temporalSignature(const Node& n) const {
+  TemporalSignature sig;
+  if (n.running.empty()) return sig;
+  const int nf = num_facts_, nv = static_cast<int>(task_.variables.size());
+  const int nr = static_cast<int>(n.running.size());
+  // Role points, from the most recent happening back (as addStep walks).
+  std::vector<std::vector<int>> members(static_cast<size_t>(2 * nf + 2 * nv + nr));
+  std::vector<char> fact_done(static_cast<size_t>(nf), 0), var_done(static_cast<size_t>(nv), 0);
+  std::vector<StnEdge> edges;
+  for (const StepNode* s = n.last.get(); s != nullptr; s = s->parent.get()) {
+    edges.insert(edges.end(), s->edges.begin(), s->edges.end());
+    const SnapFootprint& sf =
+        s->kind == SnapKind::kEnd ? end_fp_[static_cast<size_t>(s->action)] : start_fp_[static_cast<size_t>(s->action)];
+    for (const std::vector<int>* needs : {&sf.need_pos, &sf.need_neg})
+      for (int f : *needs)
+        if (!fact_done[static_cast<size_t>(f)]) members[static_cast<size_t>(2 * f + 1)].push_back(s->point);
+    for (const std::vector<int>* changes : {&sf.add, &sf.del})
+      for (int f : *changes)
+        if (!fact_done[static_cast<size_t>(f)]) {
+          members[static_cast<size_t>(2 * f)].push_back(s->point);
+          fact_done[static_cast<size_t>(f)] = 1;
+        }
+    for (int v : sf.reads)
+      if (!var_done[static_cast<size_t>(v)]) members[static_cast<size_t>(2 * nf + 2 * v + 1)].push_back(s->point);
+    for (int v : sf.writes)
+      if (!var_done[static_cast<size_t>(v)]) {
+        members[static_cast<size_t>(2 * nf + 2 * v)].push_back(s->point);
+        var_done[static_cast<size_t>(v)] = 1;
+      }
+  }
+  for (int k = 0; k < nr; ++k) members[static_cast<size_t>(2 * nf + 2 * nv + k)].push_back(n.running[static_cast<size_t>(k)].start_point);
+  const int roles = static_cast<int>(members.size());
+  const double none = -std::numeric_limits<double>::infinity();
+  std::vector<double> longest(static_cast<size_t>(n.num_points));
+  for (int k = 0; k < nr; ++k) {
+    // Longest paths from the start of running action k (the past STN is consistent).
+    std::fill(longest.begin(), longest.end(), none);
+    longest[static_cast<size_t>(n.running[static_cast<size_t>(k)].start_point)] = 0.0;
+    for (int pass = 0; pass < n.num_points; ++pass) {
+      bool changed = false;
+      for (const auto& e : edges) {
+        const double from = longest[static_cast<size_t>(e.from)];
+        if (from == none) continue;
+        double& to = longest[static_cast<size_t>(e.to)];
+        if (from + e.weight > to + 1e-12) {
+          to = from + e.weight;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    for (int r = 0; r < roles; ++r) {
+      double l = none;
+      for (int p : members[static_cast<size_t>(r)]) l = std::max(l, longest[static_cast<size_t>(p)]);
+      if (l != none) sig.entries.push_back({k * roles + r, l});
+    }
+  }
+  return sig;
+}
+
 std::vector<RelaxedRunningEnd> TemporalPlanner::Impl::relaxedRunning(const Node& n) const {
   std::vector<RelaxedRunningEnd> out;
   for (const auto& r : n.running) {
@@ -98,8 +175,7 @@ double TemporalPlanner::Impl::ffH(const Node& n, std::vector<int>* helpful, std:
   return relaxed_.hff(n.facts, relaxedRunning(n), helpful, helpful_running);
 }
 
-bool TemporalPlanner::Impl::dominated(
-    const Node& n, std::unordered_map<std::string, std::vector<std::pair<double, std::array<double, 9>>>>& table) {
+bool TemporalPlanner::Impl::dominated(const Node& n, DominanceTable& table) {
   if (!opt_.dominance) return false;
   const auto& cov = n.context.covariance;
   bool any = false;
@@ -107,15 +183,15 @@ bool TemporalPlanner::Impl::dominated(
   if (!any) return false;
   auto& entries = table[stateKey(n, false)];
   Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> sn(cov.data());
-  for (const auto& [g, c] : entries) {
-    if (g > n.g + 1e-9) continue;
-    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> so(c.data());
+  for (const auto& e : entries) {
+    if (e.g > n.g + 1e-9 || !e.signature.noTighterThan(n.signature)) continue;
+    Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> so(e.covariance.data());
     // Must be PSD: the other's covariance is no larger (up to ε·I).
     const Eigen::Matrix3d d = sn - so + dominance_epsilon_ * Eigen::Matrix3d::Identity();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (d + d.transpose()), Eigen::EigenvaluesOnly);
     if (es.eigenvalues().minCoeff() >= -1e-12) return true;
   }
-  entries.push_back({n.g, cov});
+  entries.push_back({n.g, n.signature, cov});
   return false;
 }
 

@@ -184,7 +184,7 @@ bool TemporalPlanner::Impl::addStep(const Node& parent, Node* child, int action,
 bool TemporalPlanner::Impl::prepareStart(const Node& n, int a, PreparedStart* p) {
   const GroundAction& ga = task_.actions[static_cast<size_t>(a)];
   for (const auto& r : n.running)
-    if (r.action == a) return false;  // no self-overlap
+    if (r.action == a) return false;  // no self-overlap (TemporalPlanner::Impl::setup finds where that loses plans)
   if (!holds(ga.at_start, n.facts, n.vars, 0.0)) return false;
   // Duration bounds, in the state where it starts.
   double lb = 0.0, ub = std::numeric_limits<double>::infinity();

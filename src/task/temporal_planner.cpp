@@ -155,6 +155,40 @@ Status TemporalPlanner::Impl::setup() {
     stats_.transit_pruned = static_cast<long>(std::count(disabled_.begin(), disabled_.end(), 1));
   }
 
+  // The search never starts an action that is running (no self-overlap, as
+  // in POPF), while PDDL 2.1 and VAL allow it. Find an action for which that
+  // may lose a plan, so that the status does not claim more than it proves.
+  // An action is safe when its start blocks a second start, or when a second,
+  // overlapping instance can never help: it deletes nothing, no action
+  // deletes what it adds (the first instance added it earlier), it writes
+  // only metric accumulators, and it calls no attachment (whose context a
+  // second call would move). Dropping the second instance then leaves every
+  // fact and every value a condition reads unchanged, and the metric no larger.
+  self_overlap_action_.clear();
+  {
+    std::vector<char> deleted(static_cast<size_t>(num_facts_), 0);
+    for (const auto& a : task_.actions)
+      for (const GroundEffects* e : {&a.start_effects, &a.end_effects})
+        for (int f : e->del) deleted[static_cast<size_t>(f)] = 1;
+    for (const auto& a : task_.actions) {
+      if (!a.durative) continue;
+      bool blocks = false;
+      for (int f : a.at_start.positive) blocks |= contains(a.start_effects.del, f) && !contains(a.start_effects.add, f);
+      for (int f : a.at_start.negative) blocks |= contains(a.start_effects.add, f);
+      for (int f : a.over_all.negative) blocks |= contains(a.start_effects.add, f);
+      bool useless_twice = !a.uses_attachment;
+      for (const GroundEffects* e : {&a.start_effects, &a.end_effects}) {
+        useless_twice &= e->del.empty();
+        for (int f : e->add) useless_twice &= !deleted[static_cast<size_t>(f)];
+        for (const auto& ne : e->numeric) useless_twice &= metric_only_[static_cast<size_t>(ne.var)] != 0;
+      }
+      if (!blocks && !useless_twice) {
+        self_overlap_action_ = a.toString();
+        break;
+      }
+    }
+  }
+
   // Snap footprints for ordering.
   const size_t na = task_.actions.size();
   start_fp_.resize(na);
@@ -314,12 +348,19 @@ PlanResult TemporalPlanner::Impl::solve() {
   const bool exhausted = !out_of_time_ && !out_of_memory_;
   if (have_plan) {
     result = best;
-    const bool proof = exhausted && metric_monotone_;
+    const bool proof = exhausted && metric_monotone_ && !metric_uses_time_ && self_overlap_action_.empty();
     result.status = proof ? PlanStatus::kOptimal : PlanStatus::kBestFound;
     if (!exhausted)
       result.message = out_of_time_ ? "time limit reached: best plan found so far" : "memory limit reached: best plan found so far";
     else if (!metric_monotone_)
       result.message = "best found: the metric is not monotone (negative or non-additive cost changes), so optimality is not claimed";
+    else if (metric_uses_time_)
+      result.message =
+          "best found: the metric reads total-time, and states are merged on their facts and temporal constraints, "
+          "not on their schedules, so optimality is not claimed";
+    else if (!self_overlap_action_.empty())
+      result.message = "best found: optimal among plans in which no action overlaps itself; " + self_overlap_action_ +
+                       " could start again while it runs, so optimality over all plans is not claimed";
     else {
       std::ostringstream m;
       m << "optimal: cost-optimal for this attachment (search space exhausted with an admissible heuristic";

@@ -355,7 +355,10 @@ TEST(TemporalPlanner, SolvesPlainTemporalPddlThatNeedsConcurrency) {
     EXPECT_LT(st.start + st.duration, b.second);
   }
   EXPECT_EQ(mends, 2);
-  EXPECT_EQ(s.result.status, PlanStatus::kOptimal);
+  // The metric is total-time: states are merged on facts and temporal
+  // constraints, not on schedules, so no optimality is claimed.
+  EXPECT_EQ(s.result.status, PlanStatus::kBestFound) << s.result.message;
+  EXPECT_NE(s.result.message.find("total-time"), std::string::npos) << s.result.message;
 }
 
 TEST(TemporalPlanner, HandlesStrictSubtypesOfParameterTypes) {
@@ -469,7 +472,12 @@ TEST(TemporalPlanner, CorridorWithDoorsValidates) {
   for (const std::string p : {"corridor_r2_r3", "corridor_rooms_4"}) {
     Solved s = solve(readFile(kRoot + "/pddl/corridor/domain.pddl"),
                      readFile(kRoot + "/pddl/corridor/problems/" + p + ".pddl"), t.get());
-    ASSERT_EQ(s.result.status, PlanStatus::kOptimal) << p << ": " << s.result.message;
+    // goto_door needs the door closed at start and opens it only at its end,
+    // so a second goto_door may start while the first runs; the planner does
+    // not overlap an action with itself and says so instead of "optimal".
+    ASSERT_EQ(s.result.status, PlanStatus::kBestFound) << p << ": " << s.result.message;
+    EXPECT_NE(s.result.message.find("no action overlaps itself"), std::string::npos) << s.result.message;
+    EXPECT_NE(s.result.message.find("(goto_door"), std::string::npos) << s.result.message;
     EXPECT_TRUE(s.validated) << s.validation;
     EXPECT_NEAR(s.validated_metric, s.result.cost, 1e-6);
   }

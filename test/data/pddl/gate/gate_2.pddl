@@ -1,0 +1,8 @@
+(define (problem gate-2) (:domain gate)
+  (:objects west mid east booth - place k - courier h - helper g - gate x y - parcel)
+  (:init (at k west) (at h booth) (empty k) (parcel-at x west) (parcel-at y east)
+         (road west mid) (road mid west) (road mid east) (road east mid)
+         (= (len west mid) 20) (= (len mid west) 20) (= (len mid east) 20) (= (len east mid) 20)
+         (through west east g) (through east west g) (button booth g) (= (cost) 0))
+  (:goal (and (parcel-at x east) (parcel-at y west)))
+  (:metric minimize (cost)))

@@ -1,0 +1,234 @@
+// Soundness of the planner's search space on domains where one agent's action
+// must fit inside another's and a resource released at one action's end is
+// used again later (test/data/pddl/gate, test/data/pddl/crane): the planner's
+// optimum, with its heuristic and with blind search, against the brute force
+// of brute_force.h on generated instances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "brute_force.h"
+#include "mptp/pddl/grounding.h"
+#include "mptp/pddl/parser.h"
+#include "mptp/pddl/plan.h"
+#include "mptp/task/plan_validator.h"
+#include "mptp/task/temporal_planner.h"
+
+using namespace mptp;
+
+namespace {
+
+const std::string kRoot = MPTP_SOURCE_DIR;
+// The brute force's limit on prefixes per instance; an instance it cannot
+// decide within it fails the test (it proves nothing).
+constexpr long kMaxNodes = 20000000;
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+struct Compared {
+  bool brute_found = false;
+  bool brute_complete = true;
+  double brute = 0, planner = 0, blind = 0;
+  bool planner_found = false, blind_found = false;
+  task::PlanStatus status = task::PlanStatus::kUnsolvable;
+  bool planner_valid = false;
+  std::string detail;
+};
+
+// The planner's plan re-checked by the validator; its metric, or -1.
+double validatedMetric(const pddl::Domain& d, const pddl::Problem& p, const task::PlanResult& r, double eps,
+                       std::string* why) {
+  auto plan = pddl::parsePlan(task::formatPlan(r, eps, false), "plan");
+  if (!plan) {
+    *why = plan.status().message();
+    return -1;
+  }
+  auto report = task::validatePlan(d, p, *plan);
+  if (!report || !report->valid) {
+    *why = report ? report->toString() : report.status().message();
+    return -1;
+  }
+  return report->metric;
+}
+
+Compared compare(const std::string& domain_text, const std::string& problem_text, int max_happenings,
+                 int metric_limit) {
+  Compared c;
+  auto domain = pddl::parseDomain(domain_text, "domain.pddl");
+  EXPECT_TRUE(domain.isOk()) << domain.status().message();
+  if (!domain) return c;
+  auto problem = pddl::parseProblem(problem_text, "problem.pddl", *domain);
+  EXPECT_TRUE(problem.isOk()) << problem.status().message() << "\n" << problem_text;
+  if (!problem) return c;
+  auto gt = pddl::ground(*domain, *problem);
+  EXPECT_TRUE(gt.isOk()) << gt.status().message();
+  if (!gt) return c;
+  task::PlannerOptions opt;
+  task::TemporalPlanner planner(*gt, nullptr, opt);
+  const task::PlanResult r = planner.solve();
+  c.planner_found = r.hasPlan();
+  c.status = r.status;
+  c.planner = r.cost;
+  std::string why;
+  if (r.hasPlan()) {
+    const double m = validatedMetric(*domain, *problem, r, opt.epsilon, &why);
+    c.planner_valid = m >= 0 && std::abs(m - r.cost) < 1e-6;
+  }
+  task::PlannerOptions blind = opt;
+  blind.heuristic = task::HeuristicKind::kBlind;
+  task::TemporalPlanner blind_planner(*gt, nullptr, blind);
+  const task::PlanResult rb = blind_planner.solve();
+  c.blind_found = rb.hasPlan();
+  c.blind = rb.cost;
+  // With a valid plan of cost C, the optimum is C exactly when no order costs
+  // less than C (costs are whole numbers: below C - 0.5). Without one, the
+  // brute force deepens on the cost up to `metric_limit`.
+  bruteforce::BruteForce brute(*domain, *problem, *gt, bruteforce::BruteObjective::kMetric, max_happenings,
+                                 kMaxNodes);
+  bruteforce::BruteForceResult b;
+  if (c.planner_valid) {
+    b = brute.solveBelow(r.cost - 0.5);
+    c.brute_found = true;
+    c.brute = b.found ? b.value : r.cost;
+  } else {
+    b = brute.solveIntegerMetric(metric_limit);
+    c.brute_found = b.found;
+    c.brute = b.value;
+  }
+  c.brute_complete = b.complete;
+  c.detail = "brute force (" + std::to_string(b.nodes) + " prefixes, " + std::to_string(b.orders) + " orders):\n" + b.plan + "planner (" +
+             task::planStatusName(r.status) + "):\n" + task::formatPlan(r, opt.epsilon, false) + why + "\n" +
+             problem_text;
+  return c;
+}
+
+// A gate problem: places west, mid_1..mid_m, east on a road chain (lengths
+// 1-6: driving round may be cheaper than the gate's 4), a helper at the
+// booth, the courier at the west end; one parcel between the ends, either
+// way, or two parcels swapped between them.
+std::string gateProblem(std::mt19937& rng, int index) {
+  std::uniform_int_distribution<int> mids(1, 2), len(1, 6), scenario(0, 3);
+  const int m = mids(rng);
+  std::vector<std::string> chain = {"west"};
+  for (int i = 1; i <= m; ++i) chain.push_back("mid" + std::to_string(i));
+  chain.push_back("east");
+  std::vector<std::pair<std::string, std::string>> parcels;  // from, to
+  const int sc = scenario(rng);
+  if (sc == 0) parcels = {{"west", "east"}, {"east", "west"}};
+  else if (sc == 1) parcels = {{"west", "east"}};
+  else parcels = {{"east", "west"}};
+  std::ostringstream o;
+  o << "(define (problem gate-gen-" << index << ") (:domain gate)\n  (:objects";
+  for (const auto& p : chain) o << " " << p;
+  o << " booth - place k - courier h - helper g - gate";
+  for (size_t i = 0; i < parcels.size(); ++i) o << " x" << i;
+  o << " - parcel)\n  (:init (at k west) (at h booth) (empty k) (button booth g)\n"
+    << "    (through west east g) (through east west g) (= (cost) 0)\n";
+  for (size_t i = 0; i + 1 < chain.size(); ++i) {
+    const int l = len(rng);
+    o << "    (road " << chain[i] << " " << chain[i + 1] << ") (road " << chain[i + 1] << " " << chain[i] << ")"
+      << " (= (len " << chain[i] << " " << chain[i + 1] << ") " << l << ") (= (len " << chain[i + 1] << " "
+      << chain[i] << ") " << l << ")\n";
+  }
+  for (size_t i = 0; i < parcels.size(); ++i) o << "    (parcel-at x" << i << " " << parcels[i].first << ")\n";
+  o << "  )\n  (:goal (and";
+  for (size_t i = 0; i < parcels.size(); ++i) o << " (parcel-at x" << i << " " << parcels[i].second << ")";
+  o << "))\n  (:metric minimize (cost)))\n";
+  return o.str();
+}
+
+// A crane problem: 2 or 3 linked sites, a worker, one or two cranes whose
+// lifts last 3, 5 or 7 (a weld lasts 4), one or two beams.
+std::string craneProblem(std::mt19937& rng, int index) {
+  std::uniform_int_distribution<int> sites(2, 3), cranes(1, 2), beams(1, 2), dist(1, 4), hold(0, 2);
+  const int ns = sites(rng), nc = cranes(rng), nb = beams(rng);
+  std::uniform_int_distribution<int> site(1, ns);
+  std::ostringstream o;
+  o << "(define (problem crane-gen-" << index << ") (:domain crane)\n  (:objects";
+  for (int s = 1; s <= ns; ++s) o << " s" << s;
+  o << " - site w - worker";
+  for (int c = 0; c < nc; ++c) o << " c" << c;
+  o << " - crane";
+  for (int b = 0; b < nb; ++b) o << " b" << b;
+  o << " - beam)\n  (:init (at w s" << site(rng) << ") (idle w) (= (cost) 0)\n";
+  for (int c = 0; c < nc; ++c) {
+    // The last crane is long enough for a weld, so that most instances are solvable.
+    const int h = c == nc - 1 ? (hold(rng) == 0 ? 5 : 7) : 3 + 2 * hold(rng);
+    o << "    (at c" << c << " s" << site(rng) << ") (free c" << c << ") (= (hold c" << c << ") " << h << ")\n";
+  }
+  for (int s = 1; s < ns; ++s) {
+    const int d = dist(rng);
+    o << "    (link s" << s << " s" << s + 1 << ") (link s" << s + 1 << " s" << s << ") (= (dist s" << s << " s"
+      << s + 1 << ") " << d << ") (= (dist s" << s + 1 << " s" << s << ") " << d << ")\n";
+  }
+  for (int b = 0; b < nb; ++b) o << "    (beam-at b" << b << " s" << site(rng) << ")\n";
+  o << "  )\n  (:goal (and";
+  for (int b = 0; b < nb; ++b) o << " (welded b" << b << ")";
+  o << "))\n  (:metric minimize (cost)))\n";
+  return o.str();
+}
+
+void expectAgreement(const Compared& c, int* agreed) {
+  ASSERT_TRUE(c.planner_found) << c.detail;
+  ASSERT_TRUE(c.brute_complete) << "the brute force reached its node limit\n" << c.detail;
+  ASSERT_TRUE(c.brute_found) << "the brute force found no plan within its limits\n" << c.detail;
+  EXPECT_TRUE(c.planner_valid) << c.detail;
+  EXPECT_EQ(c.status, task::PlanStatus::kOptimal) << c.detail;
+  EXPECT_NEAR(c.planner, c.brute, 1e-6) << c.detail;
+  ASSERT_TRUE(c.blind_found) << c.detail;
+  EXPECT_NEAR(c.blind, c.brute, 1e-6) << c.detail;
+  if (std::abs(c.planner - c.brute) < 1e-6 && std::abs(c.blind - c.brute) < 1e-6) ++*agreed;
+}
+
+}  // namespace
+
+TEST(TemporalSoundness, GateNeedsTheSecondHold) {
+  const Compared c = compare(readFile(kRoot + "/test/data/pddl/gate/domain.pddl"),
+                             readFile(kRoot + "/test/data/pddl/gate/gate_2.pddl"), 40, 60);
+  int agreed = 0;
+  expectAgreement(c, &agreed);
+  // Two holds of the button (1 each), two passes (3 each), two picks and two
+  // drops (1 each): driving round (40) is dearer.
+  EXPECT_NEAR(c.planner, 12.0, 1e-9) << c.detail;
+}
+
+TEST(TemporalSoundness, CraneLiftsTwiceWithTheLongCrane) {
+  const Compared c = compare(readFile(kRoot + "/test/data/pddl/crane/domain.pddl"),
+                             readFile(kRoot + "/test/data/pddl/crane/crane_2.pddl"), 40, 40);
+  int agreed = 0;
+  expectAgreement(c, &agreed);
+  EXPECT_NEAR(c.planner, 11.0, 1e-9) << c.detail;  // move 5, two lifts 2 each, two welds 1 each
+}
+
+TEST(TemporalSoundness, GeneratedGateInstancesMatchTheBruteForce) {
+  const std::string domain = readFile(kRoot + "/test/data/pddl/gate/domain.pddl");
+  std::mt19937 rng(20261218);
+  int agreed = 0;
+  const int n = 16;
+  for (int i = 0; i < n; ++i) {
+    SCOPED_TRACE("gate instance " + std::to_string(i));
+    expectAgreement(compare(domain, gateProblem(rng, i), 40, 80), &agreed);
+  }
+  EXPECT_EQ(agreed, n);
+}
+
+TEST(TemporalSoundness, GeneratedCraneInstancesMatchTheBruteForce) {
+  const std::string domain = readFile(kRoot + "/test/data/pddl/crane/domain.pddl");
+  std::mt19937 rng(1218);
+  int agreed = 0;
+  const int n = 24;
+  for (int i = 0; i < n; ++i) {
+    SCOPED_TRACE("crane instance " + std::to_string(i));
+    expectAgreement(compare(domain, craneProblem(rng, i), 40, 60), &agreed);
+  }
+  EXPECT_EQ(agreed, n);
+}
