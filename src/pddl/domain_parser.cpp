@@ -1,5 +1,6 @@
 #include "mptp/pddl/parser.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <string>
@@ -19,12 +20,54 @@ namespace detail {
 
 Status Parser::parseTypes(Domain* d) {
   std::vector<TypedName> list;
-  MPTP_TRY(parseTypedList(false, ":types", &list));
-  for (const auto& t : list) {
+  MPTP_TRY(parseTypedListItems(false, ":types", &list));
+  // A type declared again adds its parents (multiple inheritance, as in
+  // IPC-2006 storage: "area - object ... area crate - surface").
+  std::vector<TypedName> merged;
+  std::map<std::string, std::size_t> index;
+  for (auto& t : list) {
     if (t.name == "object") return errorAt(t.loc, "type 'object' is predefined; expected a new type name, found 'object'");
+    auto it = index.find(t.name);
+    if (it == index.end()) {
+      index.emplace(t.name, merged.size());
+      merged.push_back(std::move(t));
+      continue;
+    }
+    TypedName& first = merged[it->second];
+    std::vector<std::string> parents = first.types;
+    for (const auto& p : t.types) {
+      if (std::find(parents.begin(), parents.end(), p) == parents.end()) parents.push_back(p);
+    }
+    // Every type is an object: "object" adds nothing beside another parent.
+    if (parents.size() > 1) parents.erase(std::remove(parents.begin(), parents.end(), "object"), parents.end());
+    std::string read_as;
+    for (std::size_t i = 0; i < parents.size(); ++i) {
+      read_as += (i == 0 ? "'" : i + 1 == parents.size() ? " and '" : ", '") + parents[i] + "'";
+    }
+    std::string added;
+    for (const auto& p : t.types) added += (added.empty() ? "'" : ", '") + p + "'";
+    warn(t.loc, "type '" + t.name + "' declared again with parent " + added + " (first declared at " +
+                    first.loc.toString() + "); read as a subtype of " + read_as +
+                    (parents.size() > 1 ? " (multiple inheritance)" : ""));
+    first.types = std::move(parents);
   }
-  d->types = list;
-  for (const auto& t : d->types) MPTP_TRY(checkTypesDefined(t.types, t.type_loc));
+  // A supertype used but never declared is declared, a subtype of object
+  // (IPC-2006 TPP: "(:types depot market - place ...)").
+  d->types = merged;
+  std::set<std::string> declared;
+  for (const auto& t : merged) declared.insert(t.name);
+  for (const auto& t : merged) {
+    for (const auto& parent : t.types) {
+      if (parent == "object" || !declared.insert(parent).second) continue;
+      TypedName implicit;
+      implicit.name = parent;
+      implicit.loc = t.type_loc;
+      implicit.type_loc = t.type_loc;
+      d->types.push_back(std::move(implicit));
+      warn(t.type_loc, "type '" + parent + "' is used as a supertype in :types but never declared; read as '" +
+                           parent + " - object'");
+    }
+  }
   // Reject cycles: a type may not be its own ancestor.
   for (const auto& t : d->types) {
     for (const auto& parent : t.types) {
@@ -64,6 +107,11 @@ Status Parser::parseFunctions(Domain* d) {
       (void)dash;
       continue;
     }
+    if (atSymbol("-number")) {
+      warn(peek().loc, "'-number' has '-' written against the type name; read as '- number'");
+      next();
+      continue;
+    }
     MPTP_TRY(expectOpen("a function declaration"));
     FunctionDecl f;
     Token name;
@@ -81,6 +129,7 @@ Status Parser::parseFunctions(Domain* d) {
 
 Status Parser::parseDomain(Domain* d) {
   domain_ = d;
+  warnings_ = &d->warnings;
   MPTP_TRY(expectOpen("the domain definition"));
   if (!atSymbol("define")) return error(peek(), "'define'");
   d->loc = next().loc;

@@ -196,6 +196,49 @@ class Grounder {
     return !fluent_functions_.count(f) && !isIndirect(f) && !isTrigger(f);
   }
 
+  // Functions that can never have a value: no init entry defines any
+  // instance, no effect changes them, no attachment declares them.
+  std::set<std::string> undefined_functions_;
+
+  // The first read of an undefined function in `e` (or nullptr).
+  const Expression* undefinedRead(const Expression& e) const {
+    if (e.kind == Expression::Kind::kFunction && undefined_functions_.count(e.function.name)) return &e;
+    for (const auto& o : e.operands) {
+      if (const Expression* r = undefinedRead(o)) return r;
+    }
+    return nullptr;
+  }
+  const Expression* undefinedRead(const Condition& c) const {
+    if (c.kind == Condition::Kind::kCompare) {
+      if (const Expression* r = undefinedRead(c.lhs)) return r;
+      if (const Expression* r = undefinedRead(c.rhs)) return r;
+    }
+    for (const auto& ch : c.children) {
+      if (const Expression* r = undefinedRead(ch)) return r;
+    }
+    return nullptr;
+  }
+  // The first read of an undefined function by a schema: in its conditions,
+  // numeric effects, then duration constraints.
+  const Expression* undefinedRead(const Action& a) const {
+    for (const auto& tc : a.conditions) {
+      if (const Expression* r = undefinedRead(tc.condition)) return r;
+    }
+    for (const auto& e : a.effects) {
+      if (e.kind != Effect::Kind::kNumeric) continue;
+      if (const Expression* r = undefinedRead(e.value)) return r;
+    }
+    for (const auto& dc : a.duration) {
+      if (const Expression* r = undefinedRead(dc.value)) return r;
+    }
+    return nullptr;
+  }
+  static Status undefinedFunctionError(const Expression& read) {
+    return Status::inputError(read.loc.toString() + ": function '" + read.function.name +
+                              "' has no initial value in the problem, no effect changes it and no "
+                              "semantic attachment declares it (is an attachment missing?)");
+  }
+
   int tmpFact(const std::string& name) {
     auto it = tmp_fact_index_.find(name);
     if (it != tmp_fact_index_.end()) return it->second;
@@ -318,6 +361,15 @@ class Grounder {
     if (!buildExpr(c.rhs, a, binding, &rhs, &i0)) return false;
     const std::vector<double> none;
     return compare(lhs.evaluate(none), toGround(c.comparison, l.negated), rhs.evaluate(none));
+  }
+
+  // Warns that every ground instance of `a`, which reads the undefined
+  // function of `read`, is ruled out by static facts.
+  void warnUnused(const Expression& read, const Action& a, GroundTask* task) const {
+    task->warnings.push_back(read.loc.toString() + ": function '" + read.function.name +
+                             "' has no initial value in the problem, no effect changes it and no "
+                             "semantic attachment declares it; static facts rule out every ground action '" +
+                             a.name + "' that reads it");
   }
 
   bool groundCondition(const std::vector<Literal>& lits, const Action* a, const std::vector<int>& binding,
@@ -484,35 +536,23 @@ Result<GroundTask> Grounder::run() {
     init_values_[key(v.function.name, args)] = v.value;
   }
   // A function that no init entry defines, no effect changes and no
-  // attachment declares can never have a value: report it instead of
-  // silently pruning every action that uses it.
+  // attachment declares can never have a value. A ground action that reads
+  // one and that static facts do not rule out is reported (below), not
+  // silently pruned; so are a goal and a metric that read one. Actions that
+  // static facts rule out anyway (IPC-2006 pathways: a reaction absent from
+  // the problem) only earn a warning.
   {
     std::set<std::string> defined;
     for (const auto& v : p_.init_values) defined.insert(v.function.name);
-    const Expression* bad = nullptr;
-    std::function<void(const Expression&)> walkE = [&](const Expression& e) {
-      if (bad) return;
-      if (e.kind == Expression::Kind::kFunction && isStaticFunction(e.function.name) &&
-          !defined.count(e.function.name)) {
-        bad = &e;
-        return;
-      }
-      for (const auto& o : e.operands) walkE(o);
-    };
-    std::function<void(const Condition&)> walkC = [&](const Condition& c) {
-      if (c.kind == Condition::Kind::kCompare) { walkE(c.lhs); walkE(c.rhs); }
-      for (const auto& ch : c.children) walkC(ch);
-    };
-    for (const auto& a : d_.actions) {
-      for (const auto& tc : a.conditions) walkC(tc.condition);
-      for (const auto& e : a.effects) if (e.kind == Effect::Kind::kNumeric) walkE(e.value);
-      for (const auto& dc : a.duration) walkE(dc.value);
+    for (const auto& f : d_.functions) {
+      if (isStaticFunction(f.name) && !defined.count(f.name)) undefined_functions_.insert(f.name);
     }
-    if (bad) {
-      return Status::inputError(bad->loc.toString() + ": function '" + bad->function.name +
-                                "' has no initial value in the problem, no effect changes it and no "
-                                "semantic attachment declares it (is an attachment missing?)");
-    }
+  }
+  if (p_.has_goal) {
+    if (const Expression* r = undefinedRead(p_.goal)) return undefinedFunctionError(*r);
+  }
+  if (p_.metric.present) {
+    if (const Expression* r = undefinedRead(p_.metric.expression)) return undefinedFunctionError(*r);
   }
   // Initial fluent facts get the first temporary ids.
   for (const auto& f : p_.init_facts) {
@@ -527,6 +567,7 @@ Result<GroundTask> Grounder::run() {
   std::vector<Candidate> cands;
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
     const Action& a = d_.actions[ai];
+    const Expression* undefined_read = undefinedRead(a);
     std::vector<Literal> lits;
     for (const auto& tc : a.conditions) flatten(tc.condition, tc.time, false, &a, &lits);
     // Candidate objects per parameter.
@@ -536,9 +577,13 @@ Result<GroundTask> Grounder::run() {
         if (d_.isCompatible(object_types_[oi], a.parameters[pi].types)) domains[pi].push_back(static_cast<int>(oi));
       }
     }
-    // Static literals checked as soon as their parameters are bound.
+    // Static literals checked as soon as their parameters are bound (not
+    // those reading an undefined function: they decide nothing, the error does).
     std::vector<std::vector<const Literal*>> checks(a.parameters.size() + 1);
-    for (const auto& l : lits) if (l.is_static) checks[static_cast<std::size_t>(l.depth)].push_back(&l);
+    for (const auto& l : lits) {
+      if (!l.is_static || (undefined_read && undefinedRead(*l.cond))) continue;
+      checks[static_cast<std::size_t>(l.depth)].push_back(&l);
+    }
     std::vector<int> binding(a.parameters.size(), -1);
     bool static_ok_at_root = true;
     for (const Literal* l : checks[0]) if (!staticHolds(*l, &a, binding)) static_ok_at_root = false;
@@ -547,10 +592,17 @@ Result<GroundTask> Grounder::run() {
     if (!static_ok_at_root) {
       task.stats.candidate_actions += leaf_count;
       task.stats.static_pruned += leaf_count;
+      if (undefined_read) warnUnused(*undefined_read, a, &task);
       continue;
     }
+    Status failure;
     std::function<void(std::size_t)> rec = [&](std::size_t depth) {
+      if (!failure.isOk()) return;
       if (depth == a.parameters.size()) {
+        if (undefined_read) {  // survived static pruning, yet can never be evaluated
+          failure = undefinedFunctionError(*undefined_read);
+          return;
+        }
         ++task.stats.candidate_actions;
         Candidate cand;
         cand.action.schema = static_cast<int>(ai);
@@ -588,6 +640,8 @@ Result<GroundTask> Grounder::run() {
       binding[depth] = -1;
     };
     rec(0);
+    if (!failure.isOk()) return failure;
+    if (undefined_read) warnUnused(*undefined_read, a, &task);
   }
 
   // Goal.

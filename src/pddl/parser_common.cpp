@@ -35,6 +35,11 @@ std::string typeText(const std::vector<std::string>& types) {
   return "(either " + join(types, " ") + ")";
 }
 
+/// True if both name the same types, in any order.
+bool sameTypes(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  return std::set<std::string>(a.begin(), a.end()) == std::set<std::string>(b.begin(), b.end());
+}
+
 }  // namespace
 
 namespace detail {
@@ -85,16 +90,28 @@ Status Parser::checkTypesDefined(const std::vector<std::string>& types, const So
   return Status::ok();
 }
 
-Status Parser::parseTypedList(bool variables, const std::string& what, std::vector<TypedName>* out) {
+Status Parser::parseTypedListItems(bool variables, const std::string& what, std::vector<TypedName>* out) {
   std::vector<TypedName> pending;
   while (!atClose()) {
     const Token& t = peek();
-    if (t.kind == Token::Kind::kSymbol && t.text == "-") {
+    // "-goods": the lexer reads a name, but no name begins with '-' (numbers
+    // such as -1 are lexed as numbers); VAL's lexer reads '-' as its own token.
+    const bool glued = t.kind == Token::Kind::kSymbol && t.text.size() > 1 && t.text[0] == '-';
+    if (t.kind == Token::Kind::kSymbol && (t.text == "-" || glued)) {
       const Token dash = next();
       if (pending.empty()) return error(dash, std::string(variables ? "a variable" : "a name") + " before '-'");
       std::vector<std::string> types;
-      const SourceLocation type_loc = peek().loc;
-      MPTP_TRY(parseTypeSpec(&types));
+      SourceLocation type_loc = peek().loc;
+      if (glued) {
+        const std::string type = dash.text.substr(1);
+        if (type[0] == '?' || type[0] == ':' || type[0] == '-') return error(dash, "a type name after '-'");
+        type_loc = dash.loc;
+        ++type_loc.column;
+        types.push_back(type);
+        warn(dash.loc, "'" + dash.text + "' has '-' written against the type name; read as '- " + type + "'");
+      } else {
+        MPTP_TRY(parseTypeSpec(&types));
+      }
       for (auto& p : pending) {
         p.types = types;
         p.type_loc = type_loc;
@@ -115,6 +132,11 @@ Status Parser::parseTypedList(bool variables, const std::string& what, std::vect
     next();
   }
   for (auto& p : pending) out->push_back(std::move(p));
+  return Status::ok();
+}
+
+Status Parser::parseTypedList(bool variables, const std::string& what, std::vector<TypedName>* out) {
+  MPTP_TRY(parseTypedListItems(variables, what, out));
   // Duplicates within one list.
   std::set<std::string> seen;
   for (const auto& n : *out) {
@@ -150,12 +172,53 @@ Status Parser::parseRequirements(std::vector<std::string>* reqs) {
 Status Parser::registerObjects(const std::vector<TypedName>& list, const char* kind) {
   for (const auto& o : list) {
     MPTP_TRY(checkTypesDefined(o.types, o.type_loc));
-    if (objects_.count(o.name)) {
-      return errorAt(o.loc, std::string("duplicate definition of ") + kind + " '" + o.name + "'");
+    auto it = objects_.find(o.name);
+    if (it != objects_.end()) {
+      std::string why;
+      if (domain_ != nullptr && std::string(kind) == "object") {
+        for (const auto& c : domain_->constants) {
+          if (c.name != o.name) continue;
+          why = " (the domain declares it as a constant of type " + typeText(c.types) + " at " +
+                c.loc.toString() + "; here it is of type " + typeText(o.types) + ")";
+        }
+      }
+      return errorAt(o.loc, std::string("duplicate definition of ") + kind + " '" + o.name + "'" + why);
     }
     objects_[o.name] = o.types;
   }
   return Status::ok();
+}
+
+void Parser::dropRepeatedConstants(std::vector<TypedName>* objects) {
+  std::vector<TypedName> kept;
+  kept.reserve(objects->size());
+  for (auto& o : *objects) {
+    const TypedName* constant = nullptr;
+    for (const auto& c : domain_->constants) {
+      if (c.name == o.name) { constant = &c; break; }
+    }
+    if (constant != nullptr && sameTypes(constant->types, o.types)) {
+      warn(o.loc, "object '" + o.name + "' repeats the domain's constant '" + o.name + "' (" +
+                      constant->loc.toString() + ") of the same type " + typeText(o.types) +
+                      "; read once, as the constant");
+      continue;
+    }
+    kept.push_back(std::move(o));
+  }
+  *objects = std::move(kept);
+}
+
+const FunctionDecl* Parser::bareZeroAryFunction(const Token& t) const {
+  if (t.kind != Token::Kind::kSymbol || t.text.empty() || t.text[0] == '?' || t.text[0] == ':') return nullptr;
+  const FunctionDecl* f = domain_->findFunction(t.text);
+  return f != nullptr && f->parameters.empty() ? f : nullptr;
+}
+
+void Parser::parseBareFunction(AtomicFormula* head) {
+  const Token t = next();
+  head->name = t.text;
+  head->loc = t.loc;
+  warn(t.loc, "0-ary function '" + t.text + "' written without parentheses; read as (" + t.text + ")");
 }
 
 // ---------------------------------------------------------------------------
@@ -250,6 +313,10 @@ Status Parser::parsePredicateAtom(const Scope& scope, AtomicFormula* atom) {
 }
 
 Status Parser::parseFunctionHead(const Scope& scope, AtomicFormula* head) {
+  if (!atOpen() && bareZeroAryFunction(peek())) {
+    parseBareFunction(head);
+    return Status::ok();
+  }
   if (!atOpen()) return error(peek(), "'(' to begin a function term such as (f ?x)");
   next();
   const Token& name = peek();
@@ -290,6 +357,11 @@ Status Parser::parseExpression(const Scope& scope, Expression* e) {
     if (t.text == "total-time" && scope.allow_total_time) {
       e->kind = Expression::Kind::kTotalTime;
       next();
+      return Status::ok();
+    }
+    if (bareZeroAryFunction(t)) {
+      e->kind = Expression::Kind::kFunction;
+      parseBareFunction(&e->function);
       return Status::ok();
     }
     if (t.text == "#t") return unsupported(t, "continuous effect (#t)");
@@ -403,8 +475,10 @@ Status Parser::parseConditionBody(const Scope& scope, const Token& open, Conditi
   if (cmp != kComparisons.end()) {
     next();
     const Token& a1 = peek();
-    // (= t1 t2) on terms is equality of objects; anything numeric is a comparison.
-    if (h == "=" && a1.kind == Token::Kind::kSymbol && a1.text != "?duration") {
+    // (= t1 t2) on terms is equality of objects; anything numeric is a
+    // comparison, also (= f 0) over a 0-ary function f written bare.
+    const bool bare_function = bareZeroAryFunction(a1) && !objects_.count(a1.text);
+    if (h == "=" && a1.kind == Token::Kind::kSymbol && a1.text != "?duration" && !bare_function) {
       c->kind = Condition::Kind::kEquality;
       c->atom.name = "=";
       c->atom.loc = head.loc;

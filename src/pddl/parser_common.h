@@ -67,6 +67,7 @@ class Parser {
   std::size_t pos_ = 0;
   const Domain* domain_;                       ///< domain being built or checked against
   std::map<std::string, std::vector<std::string>> objects_;  ///< constants + objects -> types
+  std::vector<std::string>* warnings_ = nullptr;  ///< Domain::warnings or Problem::warnings
 
   /// @brief The token `k` ahead of the cursor (the final kEnd past the end).
   const Token& peek(std::size_t k = 0) const {
@@ -101,6 +102,14 @@ class Parser {
   static Status unsupported(const Token& t, const std::string& what) {
     return Status::inputError(t.loc.toString() + ": unsupported " + what);
   }
+
+  /// @brief Records the warning "loc: <message>" (input read leniently).
+  void warn(const SourceLocation& loc, const std::string& message) {
+    if (warnings_) warnings_->push_back(loc.toString() + ": " + message);
+  }
+  /// @brief The declared 0-ary function named by the symbol `t`, if `t` is
+  ///        one written without parentheses, else nullptr.
+  const FunctionDecl* bareZeroAryFunction(const Token& t) const;
 
   /// @brief Consumes '(' or reports that it was expected to begin `what`.
   Status expectOpen(const std::string& what) {
@@ -138,7 +147,12 @@ class Parser {
 
   /// @brief Parses names (or ?variables) with optional "- type" up to the
   ///        closing ')' (not consumed); rejects duplicates within the list.
+  ///        A '-' written against the type ("-goods") is read as "- goods"
+  ///        with a warning.
   Status parseTypedList(bool variables, const std::string& what, std::vector<TypedName>* out);
+  /// @brief parseTypedList without the duplicate check (for :types, where a
+  ///        repeated type adds parents).
+  Status parseTypedListItems(bool variables, const std::string& what, std::vector<TypedName>* out);
   /// @brief Parses the type after '-': a name or (either t1 t2 ...).
   Status parseTypeSpec(std::vector<std::string>* types);
   /// @brief Reports the first of `types` that the domain does not declare.
@@ -151,10 +165,16 @@ class Parser {
   /// @brief Checks the types of constants or objects and records them; `kind`
   ///        ("constant" or "object") names them in duplicate errors.
   Status registerObjects(const std::vector<TypedName>& list, const char* kind);
+  /// @brief Drops from problem :objects each name that repeats a domain
+  ///        constant of the same type (with a warning); one of another type
+  ///        is kept, for registerObjects to report.
+  void dropRepeatedConstants(std::vector<TypedName>* objects);
 
   // Domain sections (domain_parser.cpp).
 
-  /// @brief Parses the :types section and rejects cyclic hierarchies.
+  /// @brief Parses the :types section and rejects cyclic hierarchies; merges
+  ///        the parents of a type declared more than once and declares
+  ///        undeclared supertypes (both with a warning).
   Status parseTypes(Domain* d);
   /// @brief Parses the :predicates section.
   Status parsePredicates(Domain* d);
@@ -173,10 +193,14 @@ class Parser {
                        const std::string& kind, AtomicFormula* atom);
   /// @brief Parses a predicate atom; the cursor is just after its '('.
   Status parsePredicateAtom(const Scope& scope, AtomicFormula* atom);
-  /// @brief Parses a function term (f ...); the cursor is at its '('.
+  /// @brief Parses a function term (f ...); the cursor is at its '(' (or at
+  ///        the bare name of a 0-ary function, read with a warning).
   Status parseFunctionHead(const Scope& scope, AtomicFormula* head);
+  /// @brief Reads the bare name of a 0-ary function at the cursor as (f), with a warning.
+  void parseBareFunction(AtomicFormula* head);
   /// @brief Parses a numeric expression (number, ?duration, total-time,
-  ///        function term or + - * / over them).
+  ///        function term or + - * / over them; a bare 0-ary function name
+  ///        is read as its term, with a warning).
   Status parseExpression(const Scope& scope, Expression* e);
   /// @brief Parses a parenthesised condition.
   Status parseCondition(const Scope& scope, Condition* c);

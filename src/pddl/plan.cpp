@@ -1,6 +1,8 @@
 #include "mptp/pddl/plan.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -13,14 +15,22 @@ std::string PlanStep::actionString() const {
   return s + ")";
 }
 
-std::string PlanStep::toString() const {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.3f: ", time);
-  std::string s = buf + actionString();
-  if (has_duration) {
-    std::snprintf(buf, sizeof(buf), " [%.3f]", duration);
-    s += buf;
+std::string printPlanNumber(double v, int decimals) {
+  char buf[400];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  if (!std::isfinite(v)) return buf;
+  // Rounding noise of sums of times, well inside the validator's duration
+  // tolerance (1e-6).
+  const double tolerance = std::min(1e-7, 1e-9 * std::max(1.0, std::fabs(v)));
+  for (int d = decimals; d <= 17 && std::fabs(std::strtod(buf, nullptr) - v) > tolerance; ++d) {
+    std::snprintf(buf, sizeof(buf), "%.*f", d + 1, v);
   }
+  return buf;
+}
+
+std::string PlanStep::toString() const {
+  std::string s = printPlanNumber(time) + ": " + actionString();
+  if (has_duration) s += " [" + printPlanNumber(duration) + "]";
   return s;
 }
 

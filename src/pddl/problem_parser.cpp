@@ -74,6 +74,7 @@ Status Parser::parseMetric(Problem* p) {
 }
 
 Status Parser::parseProblem(Problem* p) {
+  warnings_ = &p->warnings;
   for (const auto& c : domain_->constants) objects_[c.name] = c.types;
   MPTP_TRY(expectOpen("the problem definition"));
   if (!atSymbol("define")) return error(peek(), "'define'");
@@ -102,6 +103,7 @@ Status Parser::parseProblem(Problem* p) {
       MPTP_TRY(parseRequirements(&p->requirements));
     } else if (key.text == ":objects") {
       MPTP_TRY(parseTypedList(false, ":objects", &p->objects));
+      dropRepeatedConstants(&p->objects);
       MPTP_TRY(registerObjects(p->objects, "object"));
     } else if (key.text == ":init") {
       MPTP_TRY(parseInit(p));

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "mptp/pddl/plan.h"
+
 namespace mptp {
 namespace task {
 
@@ -101,8 +103,10 @@ std::string formatPlan(const PlanResult& result, double epsilon, bool with_step_
   std::ostringstream os;
   os << std::fixed;
   for (const auto& s : result.steps) {
-    os << std::setprecision(decimals) << s.start << ": " << s.actionString();
-    if (s.durative) os << " [" << std::setprecision(decimals) << s.duration << "]";
+    // More decimals where `decimals` would not read back as planned (e.g. a
+    // domain's (= ?duration 356.799988)).
+    os << pddl::printPlanNumber(s.start, decimals) << ": " << s.actionString();
+    if (s.durative) os << " [" << pddl::printPlanNumber(s.duration, decimals) << "]";
     if (with_step_comments) {
       os << " ; cost " << std::setprecision(3) << s.cost;
       if (s.attachment_values.length)

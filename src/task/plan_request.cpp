@@ -352,6 +352,9 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
     }
     auto gt = pddl::ground(*domain, *problem, gopt);
     if (!gt) return inputError(gt.status().message());
+    // Where the PDDL strays from the BNF but is read as VAL reads it.
+    for (const std::vector<std::string>* ws : {&domain->warnings, &problem->warnings, &gt->warnings})
+      for (const auto& w : *ws) notes.push_back("PDDL warning: " + w);
     PlannerOptions po = req.search;
     if (req.feasibility) {
       po.feasibility = *req.feasibility;

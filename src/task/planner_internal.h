@@ -264,6 +264,10 @@ class TemporalPlanner::Impl {
   ///        attachment's lower bounds; an input error if an action needs an
   ///        attachment and there is none (temporal_planner.cpp).
   Status setup();
+  /// @brief Gives h^FF the numeric conditions of the form x >= k on variables
+  ///        that only constant increases change (temporal_planner.cpp).
+  void setupNumericConditions();
+  bool numeric_goals_seen_ = false;  ///< h^FF sees some numeric condition
   /// @brief Seconds since solve() started.
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
   /// @brief Whether the time or memory limit is reached (sets out_of_time_ or

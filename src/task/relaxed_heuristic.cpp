@@ -1,6 +1,7 @@
 #include "mptp/task/relaxed_heuristic.h"
 
 #include <algorithm>
+#include <cmath>
 #include <queue>
 #include <utility>
 
@@ -223,13 +224,90 @@ double RelaxedHeuristic::lmcut(const std::vector<std::uint64_t>& facts,
   return h;
 }
 
+namespace {
+
+/// What a numeric condition costs in h^add terms and which increasing actions
+/// (with how many applications) cover it, the cheapest first.
+struct NumericSupport {
+  double cost = 0.0;
+  std::vector<std::pair<int, int>> uses;  // (action, applications)
+};
+
+constexpr double kInf = RelaxedHeuristic::kInfinity;
+
+NumericSupport supportNumeric(const RelaxedNumericCondition& c, const std::vector<double>& vars,
+                              const std::vector<double>& act_cost) {
+  NumericSupport out;
+  const double x = vars[static_cast<size_t>(c.var)];
+  const double k = c.threshold(vars);
+  if (!(std::isfinite(x) && std::isfinite(k))) {
+    out.cost = RelaxedHeuristic::kInfinity;
+    return out;
+  }
+  if (c.strict ? x > k : x >= k - 1e-9) return out;
+  double need = k - x;
+  std::vector<std::pair<double, int>> order;  // (cost, index into increasers)
+  for (size_t i = 0; i < c.increasers.size(); ++i) {
+    const double ac = act_cost[static_cast<size_t>(c.increasers[i].first)];
+    if (ac < RelaxedHeuristic::kInfinity) order.push_back({ac, static_cast<int>(i)});
+  }
+  if (order.empty()) {
+    out.cost = RelaxedHeuristic::kInfinity;
+    return out;
+  }
+  std::sort(order.begin(), order.end());
+  // Each distinct action once, cheapest first; then the cheapest per unit again.
+  auto covered = [&](double got) { return c.strict ? got > need : got >= need - 1e-9; };
+  double got = 0.0;
+  for (const auto& [ac, i] : order) {
+    if (covered(got)) break;
+    got += c.increasers[static_cast<size_t>(i)].second;
+    out.cost += ac;
+    out.uses.push_back({c.increasers[static_cast<size_t>(i)].first, 1});
+  }
+  if (!covered(got)) {
+    // The action with the lowest cost per unit of increase, applied again.
+    int best = order.front().second;
+    double best_ratio = kInf;
+    for (const auto& [ac, i] : order) {
+      const double ratio = ac / c.increasers[static_cast<size_t>(i)].second;
+      if (ratio < best_ratio) {
+        best_ratio = ratio;
+        best = i;
+      }
+    }
+    const auto& [action, amount] = c.increasers[static_cast<size_t>(best)];
+    const int more = static_cast<int>(std::ceil((need - got) / amount + (c.strict ? 1e-9 : -1e-9)));
+    out.cost += more * act_cost[static_cast<size_t>(action)];
+    bool listed = false;
+    for (auto& u : out.uses)
+      if (u.first == action) {
+        u.second += more;
+        listed = true;
+      }
+    if (!listed) out.uses.push_back({action, more});
+  }
+  return out;
+}
+
+}  // namespace
+
 double RelaxedHeuristic::hff(const std::vector<std::uint64_t>& facts,
-                             const std::vector<RelaxedRunningEnd>& running, std::vector<int>* helpful_actions,
-                             std::vector<int>* helpful_running) const {
+                             const std::vector<RelaxedRunningEnd>& running, const std::vector<double>* vars,
+                             std::vector<int>* helpful_actions, std::vector<int>* helpful_running) const {
   Graph g;
   buildGraph(facts, running, &g);
   const size_t na = g.pre.size();
   const size_t nf = static_cast<size_t>(g.num_facts);
+  const size_t base = pre_.size();
+  const bool numeric = vars != nullptr && !numeric_.empty();
+  // The numeric conditions of graph action a (base actions and the goal action).
+  auto numericOf = [&](size_t a) -> const std::vector<int>* {
+    if (!numeric) return nullptr;
+    if (a < base) return a < action_numeric_.size() ? &action_numeric_[a] : nullptr;
+    if (g.source[a] == kGoalAction) return &goal_numeric_;
+    return nullptr;
+  };
   // h^add with unit-plus-cost actions (LAMA's cost + 1), by label correction.
   std::vector<double> fc(nf, kInfinity);
   std::vector<int> best(nf, -1);
@@ -237,7 +315,7 @@ double RelaxedHeuristic::hff(const std::vector<std::uint64_t>& facts,
     if (g.in_state[f]) fc[f] = 0.0;
   std::vector<double> act_cost(na, kInfinity);
   bool changed = true;
-  for (int round = 0; changed && round < static_cast<int>(nf) + 2; ++round) {
+  for (int round = 0; changed && round < static_cast<int>(nf + numeric_.size()) + 2; ++round) {
     changed = false;
     for (size_t a = 0; a < na; ++a) {
       double s = 0.0;
@@ -247,8 +325,14 @@ double RelaxedHeuristic::hff(const std::vector<std::uint64_t>& facts,
         s += c;
       }
       if (s == kInfinity) continue;
+      if (const std::vector<int>* nc = numericOf(a))
+        for (int k : *nc) s += supportNumeric(numeric_[static_cast<size_t>(k)], *vars, act_cost).cost;
+      if (s == kInfinity) continue;
       const double c = s + g.cost[a] + (g.source[a] == kGoalAction ? 0.0 : 1.0);
-      act_cost[a] = c;
+      if (c + 1e-12 < act_cost[a]) {
+        act_cost[a] = c;
+        changed |= numeric;  // numeric conditions read act_cost
+      }
       for (int q : *g.add[a]) {
         if (c + 1e-12 < fc[static_cast<size_t>(q)]) {
           fc[static_cast<size_t>(q)] = c;
@@ -259,32 +343,49 @@ double RelaxedHeuristic::hff(const std::vector<std::uint64_t>& facts,
     }
   }
   if (fc[static_cast<size_t>(g.goal)] == kInfinity) return kInfinity;
-  // Relaxed plan: best supporters backwards from G.
+  // Relaxed plan: best supporters backwards from G, and for a numeric
+  // condition the increasing actions that cover it.
   std::vector<char> marked_fact(nf, 0), in_plan(na, 0);
-  std::vector<int> stack{g.goal};
-  marked_fact[static_cast<size_t>(g.goal)] = 1;
+  std::vector<int> stack;
   double h = 0.0;
-  while (!stack.empty()) {
-    const int f = stack.back();
-    stack.pop_back();
-    if (g.in_state[static_cast<size_t>(f)]) continue;
-    const int a = best[static_cast<size_t>(f)];
-    if (a < 0 || in_plan[static_cast<size_t>(a)]) continue;
-    in_plan[static_cast<size_t>(a)] = 1;
-    if (g.source[static_cast<size_t>(a)] != kGoalAction) h += 1.0 + g.cost[static_cast<size_t>(a)];
+  std::vector<std::pair<size_t, int>> use_stack;  // (action, applications)
+  auto use = [&](size_t a, int times) {
+    if (in_plan[a]) return;
+    in_plan[a] = 1;
+    if (g.source[a] != kGoalAction) h += times * (1.0 + g.cost[a]);
     bool applicable = true;
-    for (int p : *g.pre[static_cast<size_t>(a)]) {
+    for (int p : *g.pre[a]) {
       if (!g.in_state[static_cast<size_t>(p)]) applicable = false;
       if (!marked_fact[static_cast<size_t>(p)]) {
         marked_fact[static_cast<size_t>(p)] = 1;
         stack.push_back(p);
       }
     }
+    if (const std::vector<int>* nc = numericOf(a))
+      for (int k : *nc) {
+        const NumericSupport sup = supportNumeric(numeric_[static_cast<size_t>(k)], *vars, act_cost);
+        if (!sup.uses.empty()) applicable = false;
+        for (const auto& [b, n] : sup.uses) use_stack.push_back({static_cast<size_t>(b), n});
+      }
     if (applicable) {
-      const int src = g.source[static_cast<size_t>(a)];
+      const int src = g.source[a];
       if (src >= 0 && helpful_actions) helpful_actions->push_back(src);
       if (src < 0 && src != kGoalAction && helpful_running) helpful_running->push_back(-1 - src);
     }
+  };
+  use_stack.push_back({na - 1, 1});  // the goal action
+  while (!stack.empty() || !use_stack.empty()) {
+    if (!use_stack.empty()) {
+      const auto [a, n] = use_stack.back();
+      use_stack.pop_back();
+      use(a, n);
+      continue;
+    }
+    const int f = stack.back();
+    stack.pop_back();
+    if (g.in_state[static_cast<size_t>(f)]) continue;
+    const int a = best[static_cast<size_t>(f)];
+    if (a >= 0) use(static_cast<size_t>(a), 1);
   }
   return h;
 }

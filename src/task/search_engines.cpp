@@ -184,7 +184,13 @@ const Node* TemporalPlanner::Impl::gbfs(std::deque<std::unique_ptr<Node>>& store
   std::vector<std::unique_ptr<Node>> succ;
   long since_check = 0;
   int turn = 0;
+  double best_h = store.back()->h;
+  long since_progress = 0;
   while (!open.empty() || !preferred.empty()) {
+    if (opt_.greedy_stall_expansions > 0 && since_progress >= opt_.greedy_stall_expansions) {
+      stats_.greedy_stalled_after = stats_.expanded;
+      return nullptr;
+    }
     if (++since_check >= 64) {
       since_check = 0;
       if (limitsReached()) return nullptr;
@@ -198,6 +204,12 @@ const Node* TemporalPlanner::Impl::gbfs(std::deque<std::unique_ptr<Node>>& store
       return n;
     }
     ++stats_.expanded;
+    if (n->h < best_h - 1e-9) {
+      best_h = n->h;
+      since_progress = 0;
+    } else {
+      ++since_progress;
+    }
     helpful.clear();
     helpful_running.clear();
     (void)ffH(*n, &helpful, &helpful_running);

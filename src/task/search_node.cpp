@@ -172,7 +172,15 @@ double TemporalPlanner::Impl::admissibleH(const Node& n) {
 
 double TemporalPlanner::Impl::ffH(const Node& n, std::vector<int>* helpful, std::vector<int>* helpful_running) {
   ++stats_.heuristic_evaluations;
-  return relaxed_.hff(n.facts, relaxedRunning(n), helpful, helpful_running);
+  if (!numeric_goals_seen_) return relaxed_.hff(n.facts, relaxedRunning(n), helpful, helpful_running);
+  // Numeric conditions are judged on the values once the running actions end.
+  Node after;
+  after.facts = n.facts;
+  after.vars = n.vars;
+  for (const auto& r : n.running)
+    applyEffects(task_.actions[static_cast<size_t>(r.action)].end_effects, withIndirect(after.vars, r.indirect),
+                 r.duration, &after);
+  return relaxed_.hff(n.facts, relaxedRunning(n), &after.vars, helpful, helpful_running);
 }
 
 bool TemporalPlanner::Impl::dominated(const Node& n, DominanceTable& table) {

@@ -290,7 +290,71 @@ Status TemporalPlanner::Impl::setup() {
   }
   action_lb_ = cost;
   relaxed_ = RelaxedHeuristic(num_facts_, pre, add, cost, task_.goal.positive);
+  setupNumericConditions();
   return Status::ok();
+}
+
+void TemporalPlanner::Impl::setupNumericConditions() {
+  // Variables only constant positive increases change, and by which actions.
+  const size_t nv = task_.variables.size();
+  std::vector<char> written(nv, 0), monotone(nv, 1);
+  for (const auto& a : task_.actions)
+    for (const GroundEffects* e : {&a.start_effects, &a.end_effects})
+      for (const auto& ne : e->numeric) written[static_cast<size_t>(ne.var)] = 1;
+  std::vector<std::vector<std::pair<int, double>>> increasers(nv);
+  for (size_t ai = 0; ai < task_.actions.size(); ++ai) {
+    const GroundAction& a = task_.actions[ai];
+    for (const GroundEffects* e : {&a.start_effects, &a.end_effects})
+      for (const auto& ne : e->numeric) {
+        const size_t v = static_cast<size_t>(ne.var);
+        bool constant = ne.op == pddl::AssignOp::kIncrease && !ne.uses_indirect;
+        for (int r : ne.value.variables()) constant &= !written[static_cast<size_t>(r)];
+        const double amount = constant ? ne.value.evaluate(task_.initial_values, 0.0) : 0.0;
+        if (!constant || !std::isfinite(amount) || amount < 0) monotone[v] = 0;
+        else if (amount > 0) increasers[v].push_back({static_cast<int>(ai), amount});
+      }
+  }
+  std::vector<RelaxedNumericCondition> conds;
+  auto convert = [&](const GroundCondition& c) {
+    std::vector<int> ids;
+    for (const auto& nc : c.numeric) {
+      const NumericExpr* x = nullptr;
+      const NumericExpr* k = nullptr;
+      bool strict = false;
+      const auto single = [](const NumericExpr& e) { return e.nodes.size() == 1 && e.nodes[0].op == NumericExpr::Op::kVar; };
+      using C = pddl::GroundComparison;
+      if (single(nc.lhs) && (nc.comparison == C::kGreaterEqual || nc.comparison == C::kGreater)) {
+        x = &nc.lhs;
+        k = &nc.rhs;
+        strict = nc.comparison == C::kGreater;
+      } else if (single(nc.rhs) && (nc.comparison == C::kLessEqual || nc.comparison == C::kLess)) {
+        x = &nc.rhs;
+        k = &nc.lhs;
+        strict = nc.comparison == C::kLess;
+      }
+      if (x == nullptr) continue;
+      const int var = x->nodes[0].var;
+      if (!monotone[static_cast<size_t>(var)] || !written[static_cast<size_t>(var)]) continue;
+      RelaxedNumericCondition r;
+      r.var = var;
+      r.strict = strict;
+      const NumericExpr threshold = *k;
+      r.threshold = [threshold](const std::vector<double>& vars) { return threshold.evaluate(vars, 0.0); };
+      r.increasers = increasers[static_cast<size_t>(var)];
+      ids.push_back(static_cast<int>(conds.size()));
+      conds.push_back(std::move(r));
+    }
+    return ids;
+  };
+  std::vector<std::vector<int>> per_action(task_.actions.size());
+  for (size_t ai = 0; ai < task_.actions.size(); ++ai) {
+    const GroundAction& a = task_.actions[ai];
+    for (const GroundCondition* c : {&a.at_start, &a.over_all, &a.at_end})
+      for (int id : convert(*c)) per_action[ai].push_back(id);
+  }
+  std::vector<int> goal = convert(task_.goal);
+  numeric_goals_seen_ = !conds.empty();
+  relaxed_.setNumericConditions(std::move(conds), std::move(per_action), std::move(goal));
 }
 
 PlanResult TemporalPlanner::Impl::solve() {
@@ -336,7 +400,11 @@ PlanResult TemporalPlanner::Impl::solve() {
     if (!out_of_time_ && !out_of_memory_) {
       store.clear();
       PlanResult improved;
-      const Node* g = astar(store, initialNode(), opt_.anytime_weight, bound, true, &improved);
+      // Improve with weighted A*; if the greedy phase found nothing (it gave
+      // up on a plateau, or its space is exhausted), the first plan comes
+      // from the admissible A*, as in the default mode.
+      const double weight = first != nullptr ? opt_.anytime_weight : 1.0;
+      const Node* g = astar(store, initialNode(), weight, bound, true, &improved);
       if (g != nullptr) {
         const auto prev = best.improvements;
         best = improved;

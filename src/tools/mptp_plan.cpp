@@ -7,7 +7,9 @@
 // temporal format (as mptp_validate and VAL read it), then "; cost", then the
 // search statistics. Exit codes: 0 plan found, 2 no plan (proven unsolvable, or
 // no feasible plan on this roadmap), 3 input error, 4 time limit with no plan,
-// 5 memory limit with no plan.
+// 5 memory limit with no plan. The planner's notes come first as "; note: "
+// lines, among them "PDDL warning: file:line:col: ..." where the domain or
+// problem strays from the PDDL BNF but is read as VAL reads it (pddl/parser.h).
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -47,6 +49,9 @@ int inputError(const std::string& m) {
   return 3;
 }
 
+/// Prints "warning: file:line:col: ..." to stderr wherever the domain or
+/// problem strays from the PDDL BNF but is read leniently. Input errors are
+/// left to the planning facade, which reports them as before.
 mptp::Status readHeuristic(const std::string& v, mptp::task::HeuristicKind* out) {
   if (v == "lmcut") *out = mptp::task::HeuristicKind::kLmCut;
   else if (v == "hmax") *out = mptp::task::HeuristicKind::kHmax;
@@ -73,6 +78,9 @@ void printStats(const PlanResult& r, std::ostream& os) {
      << ", transit moves pruned " << s.transit_pruned << "\n";
   os << "; attachment calls " << s.attachment_calls << " (" << s.attachment_seconds << " s), heuristic evaluations "
      << s.heuristic_evaluations << "\n";
+  if (s.greedy_stalled_after > 0)
+    os << "; anytime: the greedy phase found no lower h^FF for " << s.greedy_stalled_after
+       << " expansions and gave up; the admissible A* found the first plan\n";
   if (s.loop_iterations > 0)
     os << "; petlon_loop: " << s.loop_iterations << " task-planning rounds, " << s.motion_queries << " motion queries\n";
   os << "; first plan " << s.first_plan_seconds << " s, total time " << s.total_seconds << " s, peak memory "
@@ -211,6 +219,7 @@ int main(int argc, char** argv) {
   const PlanResult result = (*facade)->plan(request);
   if (result.ground_counts.empty()) return inputError(result.message);  // refused before the search
   std::cout << "; " << result.ground_counts << "\n";
+  for (const auto& n : result.notes) std::cout << "; note: " << n << "\n";
   std::cout << "; status: " << mptp::task::planStatusName(result.status) << " — " << result.message << "\n";
   if (result.hasPlan() || result.status == mptp::task::PlanStatus::kNoFeasiblePlan) {
     if (!result.hasPlan()) std::cout << "; the rejected plan:\n";

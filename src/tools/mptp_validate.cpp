@@ -2,7 +2,9 @@
 //
 // Validates a temporal plan independently of any planner and prints the
 // metric. Exit codes (mptp/common/status.h): 0 valid, 1 invalid plan (the
-// first failing step and the reason are printed), 3 input error.
+// first failing step and the reason are printed), 3 input error. Where the
+// domain or problem strays from the PDDL BNF but is read as VAL reads it
+// (pddl/parser.h), "warning: file:line:col: ..." goes to stderr.
 #include <iostream>
 #include <memory>
 #include <string>
@@ -27,6 +29,11 @@ int usage(const char* argv0) {
 int inputError(const mptp::Status& s) {
   std::cerr << "error: " << s.message() << "\n";
   return static_cast<int>(mptp::StatusCode::kInputError);
+}
+
+/// Where the input strays from the PDDL BNF but was read leniently.
+void printWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
 }
 
 }  // namespace
@@ -57,8 +64,10 @@ int main(int argc, char** argv) {
 
   auto domain = mptp::pddl::loadDomain(positional[0]);
   if (!domain) return inputError(domain.status());
+  printWarnings(domain->warnings);
   auto problem = mptp::pddl::loadProblem(positional[1], *domain);
   if (!problem) return inputError(problem.status());
+  printWarnings(problem->warnings);
   auto plan = mptp::pddl::loadPlan(positional[2]);
   if (!plan) return inputError(plan.status());
 

@@ -567,3 +567,71 @@ TEST(TransitPruning, OffForAModuleThatDoesNotClaimComposition) {
   ASSERT_EQ(s.result.status, PlanStatus::kOptimal) << s.result.message;
   EXPECT_EQ(s.result.stats.transit_pruned, 0);
 }
+
+// ---------------------------------------------------------------------------
+// Anytime mode on numeric goals
+// ---------------------------------------------------------------------------
+
+// Willow: "collect any k of 9 objects, then deliver"; the goal and deliver's
+// precondition are (>= (collected-count) k). h^FF sees them (collect_object
+// increases the count by 1), so the greedy phase finds a first plan, and the
+// anytime search ends with the default mode's optimum.
+TEST(TemporalPlanner, AnytimeFindsPlansOnNumericGoals) {
+  auto t = std::make_unique<task::TableAttachment>();
+  const std::string path = kRoot + "/pddl/willow/tables/willow.yaml";
+  ASSERT_TRUE(t->configure(YAML::LoadFile(path), path).isOk());
+  const std::string domain = readFile(kRoot + "/pddl/willow/domain.pddl");
+  for (const std::string k : {"2", "3", "4"}) {
+    const std::string problem = readFile(kRoot + "/pddl/willow/problems/willow_k" + k + ".pddl");
+    Solved optimal = solve(domain, problem, t.get());
+    ASSERT_EQ(optimal.result.status, PlanStatus::kOptimal) << optimal.result.message;
+    PlannerOptions o;
+    o.mode = task::SearchMode::kAnytime;
+    o.memory_limit_mb = 2000;
+    Solved anytime = solve(domain, problem, t.get(), o);
+    ASSERT_TRUE(anytime.result.hasPlan()) << "k = " << k << ": " << anytime.result.message;
+    EXPECT_TRUE(anytime.validated) << anytime.validation;
+    EXPECT_EQ(anytime.result.stats.greedy_stalled_after, 0) << "k = " << k << ": the greedy phase found the first plan";
+    EXPECT_EQ(anytime.result.status, PlanStatus::kOptimal) << anytime.result.message;
+    EXPECT_NEAR(anytime.result.cost, optimal.result.cost, 1e-6) << "k = " << k;
+  }
+}
+
+// A numeric goal h^FF cannot see ((count) grows by (step), a value another
+// action assigns): the greedy phase finds no lower h and gives up, and the
+// admissible A* finds the first plan, as the default mode does.
+TEST(TemporalPlanner, AnytimeFallsBackToAStarWhenTheGreedyPhaseStalls) {
+  const std::string domain = R"(
+(define (domain counter)
+  (:requirements :typing :durative-actions :numeric-fluents)
+  (:types slot)
+  (:predicates (ready ?s - slot))
+  (:functions (count) (step) (cost))
+  (:durative-action set-step :parameters (?s - slot) :duration (= ?duration 1)
+    :condition (at start (ready ?s))
+    :effect (and (at start (not (ready ?s))) (at end (ready ?s)) (at end (assign (step) 2))
+                 (at end (increase (cost) 3))))
+  (:durative-action bump :parameters (?s - slot) :duration (= ?duration 1)
+    :condition (at start (ready ?s))
+    :effect (and (at start (not (ready ?s))) (at end (ready ?s)) (at end (increase (count) (step)))
+                 (at end (increase (cost) 1)))))
+)";
+  const std::string problem = R"(
+(define (problem counter-1) (:domain counter)
+  (:objects a b c - slot)
+  (:init (ready a) (ready b) (ready c) (= (count) 0) (= (step) 1) (= (cost) 0))
+  (:goal (>= (count) 6))
+  (:metric minimize (cost)))
+)";
+  Solved optimal = solve(domain, problem, nullptr);
+  ASSERT_EQ(optimal.result.status, PlanStatus::kOptimal) << optimal.result.message;
+  PlannerOptions o;
+  o.mode = task::SearchMode::kAnytime;
+  o.greedy_stall_expansions = 5;
+  Solved anytime = solve(domain, problem, nullptr, o);
+  ASSERT_TRUE(anytime.result.hasPlan()) << anytime.result.message;
+  EXPECT_TRUE(anytime.validated) << anytime.validation;
+  EXPECT_GT(anytime.result.stats.greedy_stalled_after, 0);
+  EXPECT_EQ(anytime.result.status, PlanStatus::kOptimal) << anytime.result.message;
+  EXPECT_NEAR(anytime.result.cost, optimal.result.cost, 1e-6);
+}

@@ -4,8 +4,8 @@
  *        typed STRIPS with negative preconditions and equality, durative
  *        actions with duration inequalities, numeric fluents and metrics.
  *
- * Equality operators compare content and ignore source locations, so that
- * parse -> print -> parse can be checked for equal results.
+ * Equality operators compare content and ignore source locations and
+ * warnings, so that parse -> print -> parse can be checked for equal results.
  */
 #ifndef MPTP_PDDL_AST_H
 #define MPTP_PDDL_AST_H
@@ -136,17 +136,25 @@ bool operator==(const FunctionDecl& a, const FunctionDecl& b);
 struct Domain {
   std::string name;
   std::vector<std::string> requirements;  ///< as written, e.g. ":typing"
-  std::vector<TypedName> types;           ///< name with parent type(s)
+  /// Each type once, with its parent type(s): several parents where the
+  /// type was declared more than once (multiple inheritance) or with
+  /// (either ...); implicitly declared supertypes follow the declared types.
+  std::vector<TypedName> types;
   std::vector<TypedName> constants;
   std::vector<PredicateDecl> predicates;
   std::vector<FunctionDecl> functions;
   std::vector<Action> actions;
   SourceLocation loc;
+  /// "file:line:col: message" for each place where the text strays from the
+  /// PDDL 2.1 BNF but was read as VAL and the published domains read it
+  /// (e.g. a 0-ary function written without parentheses).
+  std::vector<std::string> warnings;
 
   const PredicateDecl* findPredicate(const std::string& name) const;
   const FunctionDecl* findFunction(const std::string& name) const;
   const Action* findAction(const std::string& name) const;
-  /// @brief True if `sub` equals `super` or inherits from it (transitively).
+  /// @brief True if `sub` equals `super` or inherits from it (transitively,
+  ///        through every parent of a type with several).
   bool isSubtype(const std::string& sub, const std::string& super) const;
   /// @brief True if some alternative of `super` accepts every alternative of `sub`.
   bool isCompatible(const std::vector<std::string>& sub, const std::vector<std::string>& super) const;
@@ -180,6 +188,8 @@ struct Problem {
   Condition goal;
   Metric metric;
   SourceLocation loc;
+  /// "file:line:col: message" where the text strays from the BNF (see Domain::warnings).
+  std::vector<std::string> warnings;
 };
 bool operator==(const Problem& a, const Problem& b);
 

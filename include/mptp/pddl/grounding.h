@@ -15,6 +15,12 @@
  * Functions declared by a semantic attachment (GroundingOptions) get the role
  * kIndirect or kTrigger, default to 0 in every ground instance, and are never
  * folded into constants.
+ *
+ * A function that no init entry defines, no effect changes and no attachment
+ * declares can never have a value: it is an input error if the goal, the
+ * metric or a ground action that survives static pruning reads it (an
+ * attachment is probably missing), and a warning (GroundTask::warnings) if
+ * static facts rule out every ground action that reads it.
  */
 #ifndef MPTP_PDDL_GROUNDING_H
 #define MPTP_PDDL_GROUNDING_H
@@ -153,6 +159,9 @@ struct GroundTask {
   bool goal_relaxed_reachable = true;   ///< false: no plan can exist
   GroundMetric metric;
   GroundingStats stats;
+  /// "file:line:col: message": e.g. a function that can never have a value,
+  /// read only by actions that static facts rule out (not an error).
+  std::vector<std::string> warnings;
 
   std::unordered_map<std::string, int> fact_index;    ///< name -> id
   std::unordered_map<std::string, int> var_index;     ///< name -> id

@@ -17,6 +17,21 @@
  * what was found; undefined predicates, functions, types, objects, variables,
  * arity and type mismatches and duplicate definitions are reported the same way.
  *
+ * Leniencies: what the published IPC temporal domains (2002-2008) write and
+ * VAL accepts, though the BNF does not, is read with a warning
+ * ("file:line:column: ...", in Domain::warnings / Problem::warnings):
+ * - a 0-ary function written without parentheses as a term or effect head,
+ *   `(increase total-fuel-used 1)`, read as (total-fuel-used);
+ * - a supertype in :types that is never declared itself,
+ *   `(:types depot market - place)`, read as declared with parent object;
+ * - '-' written against the type in a typed list, `?g -goods`, read as `- goods`;
+ * - a type declared more than once with different parents, read as a subtype
+ *   of each (multiple inheritance; "object" is dropped when another parent
+ *   is given);
+ * - problem :objects repeating a domain constant with the same type (the
+ *   repetition is dropped; with a different type it stays an error).
+ * Undefined types elsewhere (parameters, constants, objects) stay errors.
+ *
  * Implemented in src/pddl/: domain_parser.cpp (parseDomain, loadDomain),
  * problem_parser.cpp (parseProblem, loadProblem) and parser_common.cpp (the
  * shared parser machinery of parser_common.h, and isSupportedRequirement).

@@ -25,13 +25,20 @@ struct PlanStep {
   SourceLocation loc;              ///< where the step starts in the plan file
   /// @brief "(goto_region r s c1)".
   std::string actionString() const;
-  /// @brief "0.000: (goto_region r s c1) [100.000]".
+  /// @brief "0.000: (goto_region r s c1) [100.000]" (numbers as printPlanNumber).
   std::string toString() const;
 };
 
 struct Plan {
   std::vector<PlanStep> steps;
 };
+
+/// @brief A time or duration of a plan with `decimals` decimals if that reads
+///        back as `v` (to within min(1e-7, 1e-9 * max(1, |v|)), the rounding
+///        noise of sums of times), else with the fewest more decimals that do, so that
+///        the printed plan reads back as planned: 100 -> "100.000",
+///        356.799988 -> "356.799988".
+std::string printPlanNumber(double v, int decimals = 3);
 
 /// @brief Parses plan text; errors read "file:line:col: expected ..., found ...".
 Result<Plan> parsePlan(const std::string& text, const std::string& file);

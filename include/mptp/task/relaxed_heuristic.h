@@ -17,7 +17,9 @@
 #define MPTP_TASK_RELAXED_HEURISTIC_H
 
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace mptp {
@@ -30,6 +32,18 @@ struct RelaxedRunningEnd {
   std::vector<int> pre;
   std::vector<int> add;
   double cost = 0.0;
+};
+
+/// @brief A numeric condition h^FF sees, in the form x >= k (x > k if
+///        `strict`): x is a variable that only constant positive increases
+///        change, k is the threshold in the current state. As Metric-FF does
+///        for monotone increases, reaching it takes enough applications of
+///        the increasing actions to cover k - x.
+struct RelaxedNumericCondition {
+  int var = -1;
+  bool strict = false;
+  std::function<double(const std::vector<double>&)> threshold;
+  std::vector<std::pair<int, double>> increasers;  ///< (base action, its increase of var), increase > 0
 };
 
 class RelaxedHeuristic {
@@ -53,7 +67,24 @@ class RelaxedHeuristic {
   ///        and running ends (index into `running`) of the relaxed plan whose
   ///        preconditions hold now: the helpful actions.
   double hff(const std::vector<std::uint64_t>& facts, const std::vector<RelaxedRunningEnd>& running,
-             std::vector<int>* helpful_actions, std::vector<int>* helpful_running) const;
+             std::vector<int>* helpful_actions, std::vector<int>* helpful_running) const {
+    return hff(facts, running, nullptr, helpful_actions, helpful_running);
+  }
+  /// @brief h^FF that also sees the numeric conditions given to
+  ///        setNumericConditions(), evaluated on `vars` (the values once the
+  ///        running actions have ended); without `vars`, as above.
+  double hff(const std::vector<std::uint64_t>& facts, const std::vector<RelaxedRunningEnd>& running,
+             const std::vector<double>* vars, std::vector<int>* helpful_actions,
+             std::vector<int>* helpful_running) const;
+  /// @brief The numeric conditions h^FF sees: `conditions`, the ones each base
+  ///        action needs (indices into `conditions`), and the goal's. LM-cut
+  ///        and h^max ignore them (which keeps them admissible).
+  void setNumericConditions(std::vector<RelaxedNumericCondition> conditions,
+                            std::vector<std::vector<int>> action_conditions, std::vector<int> goal_conditions) {
+    numeric_ = std::move(conditions);
+    action_numeric_ = std::move(action_conditions);
+    goal_numeric_ = std::move(goal_conditions);
+  }
 
   int numActions() const { return static_cast<int>(pre_.size()); }
 
@@ -67,6 +98,9 @@ class RelaxedHeuristic {
   std::vector<double> cost_;
   std::vector<int> goal_;
   std::vector<std::vector<int>> pre_of_;  ///< fact -> base actions with it as a precondition
+  std::vector<RelaxedNumericCondition> numeric_;
+  std::vector<std::vector<int>> action_numeric_;  ///< base action -> its numeric conditions
+  std::vector<int> goal_numeric_;
 };
 
 }  // namespace task

@@ -79,6 +79,10 @@ struct PlannerOptions {
   bool prune_transit = true;
   HeuristicKind heuristic = HeuristicKind::kLmCut;  ///< admissible heuristic of A* / the bound
   double anytime_weight = 2.0;    ///< weight of the anytime phase's weighted A*
+  /// Anytime mode: the greedy first phase gives up after this many expansions
+  /// without a lower h^FF, and the admissible A* finds the first plan instead;
+  /// 0 = never give up.
+  long greedy_stall_expansions = 1000;
   /// A*: call the attachment for a successor only when it is popped (its key
   /// until then uses the attachment's lower bound); saves the calls of
   /// successors that are never expanded. Batches a state's calls otherwise.
@@ -120,6 +124,7 @@ struct SearchStats {
   long loop_iterations = 0;  ///< petlon_loop: task-planning rounds (0: the attachment search)
   long motion_queries = 0;   ///< petlon_loop: motion plans of plan steps (the attachment's evaluations)
   double first_plan_seconds = -1.0;
+  long greedy_stalled_after = 0;  ///< anytime: expansions after which the greedy phase gave up (0: it did not)
   double total_seconds = 0.0;
   double peak_memory_mb = 0.0;
 };
