@@ -2,6 +2,7 @@
 //           [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]
 //           [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]
 //           [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]
+//           [--greedy-stall N]
 //
 // Plans with the POPF-style temporal planner. Prints the plan in the common
 // temporal format (as mptp_validate and VAL read it), then "; cost", then the
@@ -34,9 +35,12 @@ int usage() {
                "                 [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]\n"
                "                 [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]\n"
                "                 [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]\n"
+               "                 [--greedy-stall N]\n"
                "                 [--strategy attachment_search|petlon_loop]\n"
                "  --strategy petlon_loop plans as PETLON does: optimistic costs, motion-plan the plan, replan\n"
                "                with the learned costs until the plan's costs are all learned (needs --attachment)\n"
+               "  --greedy-stall N  -n: the greedy phase gives up after N expansions without a lower h^FF\n"
+               "                (default 30; 0 = never) and A* finds the first plan\n"
                "  --set feasibility=prune|check_final chooses the feasibility policy\n"
                "  --seed N sets the attachment's roadmap seed and observation seed (seed=N, observation_seed=N)\n"
                "  --block X,Y,R keeps every motion clear of the disc at (X, Y), radius R [m, map frame]\n"
@@ -157,6 +161,11 @@ int main(int argc, char** argv) {
       if (s) s = readHeuristic(v, &options.heuristic);
     } else if (a == "--dominance-epsilon")
       s = mptp::assign(args.number(0.0, true, "a number >= 0"), &options.dominance_epsilon);
+    else if (a == "--greedy-stall") {
+      int n = 0;
+      s = mptp::assign(args.integer(0), &n);
+      options.greedy_stall_expansions = n;
+    }
     else if (a == "--block") {
       s = mptp::assign(args.value(), &v);
       if (s) {

@@ -82,7 +82,7 @@ struct PlannerOptions {
   /// Anytime mode: the greedy first phase gives up after this many expansions
   /// without a lower h^FF, and the admissible A* finds the first plan instead;
   /// 0 = never give up.
-  long greedy_stall_expansions = 1000;
+  long greedy_stall_expansions = 30;
   /// A*: call the attachment for a successor only when it is popped (its key
   /// until then uses the attachment's lower bound); saves the calls of
   /// successors that are never expanded. Batches a state's calls otherwise.
