@@ -181,7 +181,9 @@ class TemporalPlanner {
 };
 
 /// @brief The plan in the common temporal format ("0.000: (a x) [10.000]"),
-///        with times printed with enough decimals for `epsilon`.
+///        with times and durations printed with enough decimals for `epsilon`
+///        and more where needed to read back exactly (pddl::printPlanNumber:
+///        a duration of 356.799988 prints as such, not as 356.800).
 std::string formatPlan(const PlanResult& result, double epsilon, bool with_step_comments = true);
 
 }  // namespace task
