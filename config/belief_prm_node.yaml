@@ -26,3 +26,7 @@ density: -1
 #   applied after the ones above (as mptp_plan --set), e.g.
 #   [clearance_margin=0.1] for the executed demos. (list of strings, default [])
 attachment_set: []
+# publish_views: publish the map, the world and roadmap markers and the plan's
+#   belief ellipses; false for the extra motion workers of a task planner
+#   (launch: workers:=N), which only serve ~motion_cost. (bool, default true)
+publish_views: true

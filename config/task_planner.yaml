@@ -18,6 +18,17 @@ attachment_transport: in_process
 # motion_service: belief_prm_node's batch query service, for the service
 #   transport; its sibling <namespace>/describe must exist too. (string)
 motion_service: /belief_prm/motion_cost
+# motion_workers: with the service transport, the number of belief_prm_node
+#   workers a batch of motion queries is spread over: motion_service itself
+#   and the same service of the nodes named <node>_1 .. <node>_(N-1) (e.g.
+#   /belief_prm_1/motion_cost), each started with the same world,
+#   configuration, seed and density (launch: workers:=N). Plans are the same
+#   for any N. (int, default 1)
+motion_workers: 1
+# threads: with the in_process transport, the number of motion queries
+#   evaluated at once on a thread pool; 0 = the number of cores, 1 = one at
+#   a time. Plans are the same for any value. (int, default 0)
+threads: 0
 # cost_mode: euclidean | sigma_euclidean | petlon | mptp; "" keeps the
 #   attachment configuration's. A request's cost_mode overrides it. (string)
 cost_mode: ""

@@ -326,8 +326,11 @@ MotionAnswer BeliefPrm::assemble(const MotionContext& ctx, const MotionQuery& q,
   a.goal_node = o.goal_node;
   a.ekf_predicts = o.predicts;
   a.ekf_updates = o.updates;
-  ekf_predicts_ += o.predicts;
-  ekf_updates_ += o.updates;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ekf_predicts_ += o.predicts;
+    ekf_updates_ += o.updates;
+  }
   a.labels_expanded = o.labels_expanded;
   a.labels_generated = o.labels_generated;
   a.label_limit_reached = o.limit_reached;
@@ -354,16 +357,19 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   if (!ok) return ok;
   const MotionQuery q = resolve(raw);
   const std::string key = memoKey(ctx, q);
-  if (options_.memoise) {
-    auto it = memo_.find(key);
-    if (it != memo_.end()) {
-      ++memo_hits_;
-      MotionAnswer a = it->second;
-      a.memo_hit = true;
-      return a;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (options_.memoise) {
+      auto it = memo_.find(key);
+      if (it != memo_.end()) {
+        ++memo_hits_;
+        MotionAnswer a = it->second;
+        a.memo_hit = true;
+        return a;
+      }
     }
+    ++memo_misses_;
   }
-  ++memo_misses_;
   const std::vector<KeepOut> keep_out = keepOut(ctx.blocked);
   auto goals = reachableGoals(ctx, q, keep_out);
   if (!goals) {
@@ -399,8 +405,41 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   else if (*q.search == SearchAlgorithm::kGreedy) o = search_->greedy(p);
   else o = search_->bestFirst(p);
   MotionAnswer a = assemble(ctx, q, o, p.noise_seed);
-  if (options_.memoise) memo_.emplace(key, a);
+  if (options_.memoise) {
+    // A query computed by two threads at once gives the same answer twice; the first is kept.
+    std::lock_guard<std::mutex> lock(mutex_);
+    memo_.emplace(key, a);
+  }
   return a;
+}
+
+long BeliefPrm::memoHits() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return memo_hits_;
+}
+long BeliefPrm::memoMisses() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return memo_misses_;
+}
+long BeliefPrm::queries() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return memo_hits_ + memo_misses_;
+}
+long BeliefPrm::ekfPredicts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return ekf_predicts_;
+}
+long BeliefPrm::ekfUpdates() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return ekf_updates_;
+}
+size_t BeliefPrm::memoSize() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return memo_.size();
+}
+void BeliefPrm::clearMemo() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  memo_.clear();
 }
 
 double BeliefPrm::lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode,

@@ -4,7 +4,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <limits>
+#include <sstream>
+
+#include "mptp/common/stable_hash.h"
 
 namespace mptp {
 namespace motion {
@@ -31,6 +36,32 @@ Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::strin
   auto prm = BeliefPrm::create(std::move(world).value(), std::move(params).value(), std::move(options));
   if (!prm) return Status(prm.status().code(), source + ": " + prm.status().message());
   prm_ = std::move(prm).value();
+  // The fingerprint: the configuration (without the file paths, which differ
+  // between hosts), the belief model's text, and the roadmap built.
+  StableHasher h;
+  if (config.IsMap())
+    for (const auto& kv : config) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "world_file" || key == "belief_file") continue;
+      YAML::Emitter e;
+      e << kv.second;
+      h.str(key).str(e.c_str());
+    }
+  {
+    std::ifstream in(resolveResource(belief_file));
+    std::ostringstream text;
+    text << in.rdbuf();
+    h.str(text.str());
+  }
+  const Roadmap& rm = prm_->roadmap();
+  h.u64(rm.nodes().size());
+  for (const auto& n : rm.nodes()) {
+    h.matrix(n.pose).str(n.region).i64(static_cast<int>(n.kind)).str(n.door).i64(n.door_side);
+    for (const auto& e : rm.edges(n.id)) h.i64(e.to).f64(e.length);
+  }
+  std::ostringstream hex;
+  hex << std::hex << std::setw(16) << std::setfill('0') << h.value();
+  fingerprint_ = hex.str();
   return Status::ok();
 }
 
@@ -169,6 +200,7 @@ Result<std::unique_ptr<task::SemanticAttachment>> BeliefPrmAttachment::withCostM
   a->prm_ = prm_;
   a->mode_ = *m;
   a->source_ = source_;
+  a->fingerprint_ = fingerprint_;
   return std::unique_ptr<task::SemanticAttachment>(std::move(a));
 }
 

@@ -104,35 +104,25 @@ Result<belief::Belief> BeliefPropagator::propagateEdge(const belief::Belief& fro
 
 NodeVisibility::NodeVisibility(const BeliefPropagator& propagator, const Roadmap& roadmap)
     : propagator_(propagator), roadmap_(roadmap) {
-  clear();
-}
-
-void NodeVisibility::clear() {
-  closed_.assign(roadmap_.nodes().size(), {});
-  state_.assign(roadmap_.nodes().size(), 0);
-  sensitive_.clear();
-}
-
-void NodeVisibility::compute(int id) {
-  const auto& pose = roadmap_.node(id).pose;
-  closed_[static_cast<size_t>(id)] = propagator_.observableLandmarks(pose, world::DoorState{});
+  const size_t n = roadmap_.nodes().size();
+  closed_.resize(n);
+  sensitive_node_.assign(n, 0);
   world::DoorState all_open;
   for (const auto& d : propagator_.world().doors())
     if (d.opening == world::Door::Opening::kAutomatic) all_open.open.insert(d.name);
-  const bool same = all_open.open.empty() ||
-                    propagator_.observableLandmarks(pose, all_open) == closed_[static_cast<size_t>(id)];
-  state_[static_cast<size_t>(id)] = same ? 1 : 2;
+  for (size_t id = 0; id < n; ++id) {
+    const auto& pose = roadmap_.node(static_cast<int>(id)).pose;
+    closed_[id] = propagator_.observableLandmarks(pose, world::DoorState{});
+    sensitive_node_[id] = !all_open.open.empty() && propagator_.observableLandmarks(pose, all_open) != closed_[id];
+  }
 }
 
-const std::vector<int>& NodeVisibility::observable(int id, const std::set<std::string>& open_doors) {
-  if (static_cast<size_t>(id) >= state_.size()) {
-    closed_.resize(roadmap_.nodes().size());
-    state_.resize(roadmap_.nodes().size(), 0);
-  }
-  if (state_[static_cast<size_t>(id)] == 0) compute(id);
-  if (state_[static_cast<size_t>(id)] == 1 || open_doors.empty()) return closed_[static_cast<size_t>(id)];
+const std::vector<int>& NodeVisibility::observable(int id, const std::set<std::string>& open_doors) const {
+  const size_t i = static_cast<size_t>(id);
+  if (!sensitive_node_[i] || open_doors.empty()) return closed_[i];
   std::string key;
   for (const auto& d : open_doors) key += d + '\n';
+  std::lock_guard<std::mutex> lock(mutex_);
   auto it = sensitive_.find({id, key});
   if (it != sensitive_.end()) return it->second;
   world::DoorState doors;

@@ -42,12 +42,11 @@ bool psdLessEqual(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 }
 
 BeliefSearch::BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propagator,
-                           NodeVisibility& visibility)
+                           const NodeVisibility& visibility)
     : roadmap_(roadmap),
       propagator_(propagator),
       visibility_(visibility),
-      floor_(std::make_unique<TraceFloor>(roadmap, propagator)),
-      storage_(std::make_unique<CacheStorage>()) {}
+      floor_(std::make_unique<TraceFloor>(roadmap, propagator)) {}
 
 BeliefSearch::~BeliefSearch() = default;
 
@@ -106,6 +105,28 @@ struct BeliefSearch::CacheStorage {
   std::vector<Entry> entries;
 };
 
+/// One query's buffers: a spare set if there is one, else a new one; given
+/// back when the query ends.
+struct BeliefSearch::StorageLease {
+  const BeliefSearch& search;
+  std::unique_ptr<CacheStorage> storage;
+  explicit StorageLease(const BeliefSearch& s) : search(s) {
+    std::lock_guard<std::mutex> lock(s.storage_mutex_);
+    if (!s.spare_storage_.empty()) {
+      storage = std::move(s.spare_storage_.back());
+      s.spare_storage_.pop_back();
+    }
+    if (!storage) storage = std::make_unique<CacheStorage>();
+  }
+  ~StorageLease() {
+    std::lock_guard<std::mutex> lock(search.storage_mutex_);
+    search.spare_storage_.push_back(std::move(storage));
+  }
+  StorageLease(const StorageLease&) = delete;
+  StorageLease& operator=(const StorageLease&) = delete;
+  CacheStorage& operator*() const { return *storage; }
+};
+
 /// Beliefs of path prefixes from the start of one query, as a tree: entry 0 is
 /// the start; child(parent, node) propagates entry `parent` onto `node` once
 /// (later calls find it among the parent's children). A prefix's belief
@@ -118,8 +139,8 @@ struct BeliefSearch::PrefixCache {
   std::vector<Entry>& entries;
   PropagationCounters counters;
 
-  PrefixCache(const BeliefSearch& s, const SearchProblem& problem)
-      : search(s), p(problem), entries(s.storage_->entries) {
+  PrefixCache(const BeliefSearch& s, const SearchProblem& problem, CacheStorage& storage)
+      : search(s), p(problem), entries(storage.entries) {
     entries.clear();
     entries.push_back({problem.start_belief, problem.start_node});
   }
@@ -179,9 +200,15 @@ const CostToGo& BeliefSearch::costToGo(const std::vector<int>& goals, const std:
       put(&k.radius, sizeof k.radius);
     }
   }
-  auto it = tables_.find(key);
-  if (it != tables_.end()) return *it->second;
+  {
+    std::lock_guard<std::mutex> lock(tables_mutex_);
+    auto it = tables_.find(key);
+    if (it != tables_.end()) return *it->second;
+  }
+  // Built outside the lock; if another query built the same table meanwhile,
+  // its copy (identical) is kept.
   auto t = std::make_unique<CostToGo>(CostToGo::build(roadmap_, *floor_, goals, extra, wlen, wsig, keep_out));
+  std::lock_guard<std::mutex> lock(tables_mutex_);
   return *tables_.emplace(std::move(key), std::move(t)).first->second;
 }
 
@@ -430,7 +457,8 @@ SearchOutcome BeliefSearch::greedyWith(const SearchProblem& p, PrefixCache* cach
 }
 
 SearchOutcome BeliefSearch::greedy(const SearchProblem& p) const {
-  PrefixCache cache(*this, p);
+  StorageLease lease(*this);
+  PrefixCache cache(*this, p, *lease);
   return greedyWith(p, &cache, std::numeric_limits<double>::infinity());
 }
 
@@ -473,11 +501,13 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     SearchOutcome o;
     if (shortestPath(p, &o)) return o;
   }
-  PrefixCache cache(*this, p);
+  StorageLease lease(*this);
+  CacheStorage& st = *lease;
+  PrefixCache cache(*this, p, st);
   const size_t n = roadmap_.nodes().size();
-  if (storage_->is_goal.size() != n) storage_->is_goal.assign(n, 0);
-  if (storage_->on_path.size() != n) storage_->on_path.assign(n, 0);
-  std::vector<char>& is_goal = storage_->is_goal;  // reset before returning
+  if (st.is_goal.size() != n) st.is_goal.assign(n, 0);
+  if (st.on_path.size() != n) st.on_path.assign(n, 0);
+  std::vector<char>& is_goal = st.is_goal;  // reset before returning
   for (int g : p.goal_nodes) is_goal[static_cast<size_t>(g)] = 1;
   const auto& start_pose = roadmap_.node(p.start_node).pose;
 
@@ -498,7 +528,6 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
   const Eigen::Matrix3d eps_i = eps * Eigen::Matrix3d::Identity();
   const double eps_g = p.mode == CostMode::kPetlon ? 0.0 : p.weights.msigma * eps;
   // Buffers kept between queries (CacheStorage); cleared here, capacity kept.
-  CacheStorage& st = *storage_;
   std::vector<Label>& labels = st.labels;
   labels.clear();
   if (st.at.size() != n) st.at.assign(n, {});
@@ -553,7 +582,7 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     finish(p, &o);
     return o;
   };
-  std::vector<char>& on_path = storage_->on_path;  // all 0 between expansions
+  std::vector<char>& on_path = st.on_path;  // all 0 between expansions
   std::vector<Neighbour> nbs;
 
   // A child is queued at its lower bound f_lb and propagated only when popped

@@ -23,6 +23,7 @@ MotionServer::MotionServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   readParam(pnh_, "seed", opt_.seed);
   readParam(pnh_, "density", opt_.density);
   readParam(pnh_, "attachment_set", opt_.attachment_set);
+  readParam(pnh_, "publish_views", opt_.publish_views);
 }
 
 Status MotionServer::start() {
@@ -32,16 +33,18 @@ Status MotionServer::start() {
   world_ = std::move(w).value();
   auto a = attachmentFor("");
   if (!a) return a.status();
-  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-  world_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
-  roadmap_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("roadmap", 1, true);
-  ellipses_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("belief_ellipses", 1, true);
-  nav_msgs::OccupancyGrid grid = toOccupancyGrid(world_.map(), opt_.frame_id);
-  grid.header.stamp = ros::Time::now();
-  map_pub_.publish(grid);
-  world_pub_.publish(worldMarkers(world_, opt_.frame_id));
-  roadmap_pub_.publish(roadmapMarkers(**a, opt_.frame_id));
-  plan_sub_ = nh_.subscribe(opt_.plan_topic, 1, &MotionServer::onPlan, this);
+  if (opt_.publish_views) {
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+    world_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
+    roadmap_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("roadmap", 1, true);
+    ellipses_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("belief_ellipses", 1, true);
+    nav_msgs::OccupancyGrid grid = toOccupancyGrid(world_.map(), opt_.frame_id);
+    grid.header.stamp = ros::Time::now();
+    map_pub_.publish(grid);
+    world_pub_.publish(worldMarkers(world_, opt_.frame_id));
+    roadmap_pub_.publish(roadmapMarkers(**a, opt_.frame_id));
+    plan_sub_ = nh_.subscribe(opt_.plan_topic, 1, &MotionServer::onPlan, this);
+  }
   cost_srv_ = pnh_.advertiseService("motion_cost", &MotionServer::motionCost, this);
   describe_srv_ = pnh_.advertiseService("describe", &MotionServer::describe, this);
   ROS_INFO("belief_prm: attachment '%s' on world '%s', serving %s", opt_.attachment.c_str(), world_.name().c_str(),
@@ -121,6 +124,7 @@ bool MotionServer::describe(mptp::DescribeMotion::Request& req, mptp::DescribeMo
   res.initial_context = toMessage((*att)->initialContext());
   res.moves_compose = (*att)->movesCompose();
   res.dominance_epsilon = (*att)->beliefDominanceEpsilon();
+  res.fingerprint = (*att)->fingerprint();
   return true;
 }
 

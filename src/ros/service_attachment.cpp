@@ -3,6 +3,10 @@
 #include <mptp/DescribeMotion.h>
 #include <mptp/MotionCost.h>
 
+#include <algorithm>
+#include <mutex>
+
+#include "mptp/common/thread_pool.h"
 #include "mptp/ros/msg_conversions.h"
 
 namespace mptp {
@@ -10,43 +14,77 @@ namespace ros_adapter {
 
 namespace {
 
+/// One remote module: its ~motion_cost service and a persistent client,
+/// used by one thread at a time.
+struct Worker {
+  std::string service;
+  ros::ServiceClient client;
+};
+
 class ServiceAttachment : public task::SemanticAttachment {
  public:
-  ServiceAttachment(ros::NodeHandle nh, std::string service, std::string cost_mode)
-      : nh_(nh), service_(std::move(service)), cost_mode_(std::move(cost_mode)) {}
+  ServiceAttachment(ros::NodeHandle nh, std::vector<std::string> services, std::string cost_mode)
+      : nh_(nh), cost_mode_(std::move(cost_mode)) {
+    for (auto& s : services) workers_.push_back({std::move(s), ros::ServiceClient()});
+  }
 
   Status connect(double wait_seconds) {
-    if (!ros::service::waitForService(service_, ros::Duration(wait_seconds)))
-      return Status::notFound("motion service '" + service_ + "' is not available (waited " +
-                              std::to_string(wait_seconds) + " s): is belief_prm_node running?");
-    const std::string base = service_.substr(0, service_.find_last_of('/'));
-    const std::string describe = base + "/describe";
-    if (!ros::service::waitForService(describe, ros::Duration(wait_seconds)))
-      return Status::notFound("service '" + describe + "' is not available");
-    client_ = nh_.serviceClient<mptp::MotionCost>(service_, /*persistent=*/true);
-    mptp::DescribeMotion d;
-    d.request.cost_mode = cost_mode_;
-    if (!ros::service::call(describe, d)) return Status::notFound("call to '" + describe + "' failed");
-    if (!d.response.error.empty())
-      return Status::inputError("'" + describe + "' refused cost mode '" + cost_mode_ + "': " + d.response.error);
-    name_ = d.response.name;
-    indirect_.insert(d.response.indirect_functions.begin(), d.response.indirect_functions.end());
-    triggers_.insert(d.response.trigger_functions.begin(), d.response.trigger_functions.end());
-    auto initial = fromMessage(d.response.initial_context);
-    if (!initial) return Status::inputError("'" + describe + "' answered a bad initial context: " + initial.status().message());
-    initial_ = std::move(initial).value();
-    moves_compose_ = d.response.moves_compose;
-    dominance_epsilon_ = d.response.dominance_epsilon;
+    for (size_t k = 0; k < workers_.size(); ++k) {
+      Worker& w = workers_[k];
+      if (!ros::service::waitForService(w.service, ros::Duration(wait_seconds)))
+        return Status::notFound("motion service '" + w.service + "' is not available (waited " +
+                                std::to_string(wait_seconds) + " s): is belief_prm_node running" +
+                                (k > 0 ? " (worker " + std::to_string(k) + " of " + std::to_string(workers_.size()) + ")" : "") + "?");
+      const std::string describe = w.service.substr(0, w.service.find_last_of('/')) + "/describe";
+      if (!ros::service::waitForService(describe, ros::Duration(wait_seconds)))
+        return Status::notFound("service '" + describe + "' is not available");
+      w.client = nh_.serviceClient<mptp::MotionCost>(w.service, /*persistent=*/true);
+      mptp::DescribeMotion d;
+      d.request.cost_mode = cost_mode_;
+      if (!ros::service::call(describe, d)) return Status::notFound("call to '" + describe + "' failed");
+      if (!d.response.error.empty())
+        return Status::inputError("'" + describe + "' refused cost mode '" + cost_mode_ + "': " + d.response.error);
+      auto initial = fromMessage(d.response.initial_context);
+      if (!initial) return Status::inputError("'" + describe + "' answered a bad initial context: " + initial.status().message());
+      if (k == 0) {
+        name_ = d.response.name;
+        indirect_.insert(d.response.indirect_functions.begin(), d.response.indirect_functions.end());
+        triggers_.insert(d.response.trigger_functions.begin(), d.response.trigger_functions.end());
+        initial_ = std::move(initial).value();
+        moves_compose_ = d.response.moves_compose;
+        dominance_epsilon_ = d.response.dominance_epsilon;
+        fingerprint_ = d.response.fingerprint;
+        continue;
+      }
+      // Every worker must be the same module on the same roadmap: the plan
+      // may not depend on which worker answers a query.
+      const std::set<std::string> ind(d.response.indirect_functions.begin(), d.response.indirect_functions.end());
+      const std::set<std::string> trg(d.response.trigger_functions.begin(), d.response.trigger_functions.end());
+      std::string differs;
+      if (d.response.name != name_) differs = "module '" + d.response.name + "' (worker 0: '" + name_ + "')";
+      else if (ind != indirect_ || trg != triggers_) differs = "indirect or trigger functions";
+      else if (d.response.fingerprint != fingerprint_)
+        differs = "roadmap or configuration (fingerprint " + d.response.fingerprint + ", worker 0: " + fingerprint_ + ")";
+      else if (*initial != initial_) differs = "initial context (roadmap node or start belief)";
+      else if (d.response.moves_compose != moves_compose_ || d.response.dominance_epsilon != dominance_epsilon_)
+        differs = "options (moves_compose, dominance_epsilon)";
+      if (!differs.empty())
+        return Status::inputError("motion worker '" + w.service + "' differs from '" + workers_[0].service + "' in its " +
+                                  differs + ": start every worker with the same world, configuration, seed and density");
+    }
+    if (workers_.size() > 1) pool_ = std::make_unique<ThreadPool>(static_cast<int>(workers_.size()));
     return Status::ok();
   }
 
-  std::string name() const override { return name_ + "@" + service_; }
+  std::string name() const override { return name_ + "@" + workers_.front().service; }
   std::set<std::string> indirectFunctions() const override { return indirect_; }
   std::set<std::string> triggerFunctions() const override { return triggers_; }
   Status configure(const YAML::Node&, const std::string&) override { return Status::ok(); }
   task::GeometricContext initialContext() const override { return initial_; }
   bool movesCompose() const override { return moves_compose_; }
   double beliefDominanceEpsilon() const override { return dominance_epsilon_; }
+  std::string fingerprint() const override { return fingerprint_; }
+  int batchParallelism() const override { return static_cast<int>(workers_.size()); }
 
   Result<task::AttachmentAnswer> evaluate(const task::AttachmentQuery& q, const task::GeometricContext& in) override {
     auto all = evaluateBatch({q}, in);
@@ -55,16 +93,49 @@ class ServiceAttachment : public task::SemanticAttachment {
 
   std::vector<Result<task::AttachmentAnswer>> evaluateBatch(const std::vector<task::AttachmentQuery>& queries,
                                                             const task::GeometricContext& in) override {
-    mptp::MotionCost srv;
-    srv.request.cost_mode = cost_mode_;
-    for (const auto& q : queries) srv.request.queries.push_back(toMessage(q, in));
-    std::vector<Result<task::AttachmentAnswer>> out;
-    if (!call(srv) || srv.response.answers.size() != queries.size()) {
-      for (size_t i = 0; i < queries.size(); ++i)
-        out.emplace_back(Status::notFound("motion service '" + service_ + "' did not answer"));
-      return out;
+    return evaluateEach(queries, std::vector<const task::GeometricContext*>(queries.size(), &in));
+  }
+
+  /// Spreads the queries over the workers: each takes the next chunk of
+  /// queries (a few per worker, for balance) and sends it as one request.
+  std::vector<Result<task::AttachmentAnswer>> evaluateEach(
+      const std::vector<task::AttachmentQuery>& queries,
+      const std::vector<const task::GeometricContext*>& contexts) override {
+    const size_t n = std::min(queries.size(), contexts.size());
+    std::vector<std::unique_ptr<Result<task::AttachmentAnswer>>> slots(n);
+    auto send = [&](Worker& w, size_t begin, size_t end) {
+      mptp::MotionCost srv;
+      srv.request.cost_mode = cost_mode_;
+      for (size_t i = begin; i < end; ++i) srv.request.queries.push_back(toMessage(queries[i], *contexts[i]));
+      const bool ok = call(w, srv) && srv.response.answers.size() == end - begin;
+      for (size_t i = begin; i < end; ++i)
+        slots[i] = std::make_unique<Result<task::AttachmentAnswer>>(
+            ok ? fromMessage(srv.response.answers[i - begin])
+               : Result<task::AttachmentAnswer>(Status::notFound("motion service '" + w.service + "' did not answer")));
+    };
+    if (pool_ == nullptr || n < 2) {
+      if (n > 0) send(workers_.front(), 0, n);
+    } else {
+      const size_t k = workers_.size();
+      const size_t chunk = std::max<size_t>(1, n / (4 * k));
+      std::mutex m;
+      size_t next = 0;
+      pool_->run(k, [&](size_t wi) {
+        for (;;) {
+          size_t b = 0;
+          {
+            std::lock_guard<std::mutex> lock(m);
+            if (next >= n) return;
+            b = next;
+            next = std::min(n, next + chunk);
+          }
+          send(workers_[wi], b, std::min(n, b + chunk));
+        }
+      });
     }
-    for (const auto& a : srv.response.answers) out.push_back(fromMessage(a));
+    std::vector<Result<task::AttachmentAnswer>> out;
+    out.reserve(n);
+    for (auto& s : slots) out.push_back(std::move(*s));
     return out;
   }
 
@@ -79,7 +150,7 @@ class ServiceAttachment : public task::SemanticAttachment {
     srv.request.lower_bounds_only = true;
     for (const auto& q : queries) srv.request.queries.push_back(toMessage(q, initial_));
     std::vector<task::AttachmentValues> out(queries.size());
-    if (!call(srv) || srv.response.answers.size() != queries.size()) return out;  // zeros: still admissible
+    if (!call(workers_.front(), srv) || srv.response.answers.size() != queries.size()) return out;  // zeros: still admissible
     for (size_t i = 0; i < queries.size(); ++i) {
       const auto& a = srv.response.answers[i];
       for (size_t k = 0; k < a.value_names.size() && k < a.values.size(); ++k) out[i].set(a.value_names[k], a.values[k]);
@@ -88,29 +159,40 @@ class ServiceAttachment : public task::SemanticAttachment {
   }
 
  private:
-  bool call(mptp::MotionCost& srv) const {
-    if (!client_.isValid()) client_ = nh_.serviceClient<mptp::MotionCost>(service_, true);
-    if (client_.call(srv)) return true;
+  bool call(Worker& w, mptp::MotionCost& srv) const {
+    if (!w.client.isValid()) w.client = nh_.serviceClient<mptp::MotionCost>(w.service, true);
+    if (w.client.call(srv)) return true;
     // One retry on a fresh connection (the server may have restarted).
-    client_ = nh_.serviceClient<mptp::MotionCost>(service_, true);
-    return client_.call(srv);
+    w.client = nh_.serviceClient<mptp::MotionCost>(w.service, true);
+    return w.client.call(srv);
   }
   mutable ros::NodeHandle nh_;
-  std::string service_, cost_mode_, name_;
+  std::string cost_mode_, name_;
+  mutable std::vector<Worker> workers_;
+  std::unique_ptr<ThreadPool> pool_;
   std::set<std::string> indirect_, triggers_;
   task::GeometricContext initial_;
   bool moves_compose_ = false;
   double dominance_epsilon_ = 0.0;
-  mutable ros::ServiceClient client_;
+  std::string fingerprint_;
 };
 
 }  // namespace
 
+std::vector<std::string> workerServices(const std::string& motion_service, int workers) {
+  std::vector<std::string> out{motion_service};
+  const size_t slash = motion_service.find_last_of('/');
+  const std::string node = slash == std::string::npos ? "" : motion_service.substr(0, slash);
+  const std::string leaf = slash == std::string::npos ? motion_service : motion_service.substr(slash + 1);
+  for (int k = 1; k < workers; ++k) out.push_back(node + "_" + std::to_string(k) + "/" + leaf);
+  return out;
+}
+
 Result<std::unique_ptr<task::SemanticAttachment>> makeServiceAttachment(
-    ros::NodeHandle nh, const std::string& motion_service, const std::string& /*attachment_name*/,
-    const std::string& /*config_path*/, const std::vector<std::string>& /*overrides*/, const std::string& cost_mode,
+    ros::NodeHandle nh, const std::vector<std::string>& motion_services, const std::string& cost_mode,
     double wait_seconds) {
-  auto a = std::make_unique<ServiceAttachment>(nh, motion_service, cost_mode);
+  if (motion_services.empty()) return Status::inputError("no motion service given");
+  auto a = std::make_unique<ServiceAttachment>(nh, motion_services, cost_mode);
   Status s = a->connect(wait_seconds);
   if (!s) return s;
   return std::unique_ptr<task::SemanticAttachment>(std::move(a));

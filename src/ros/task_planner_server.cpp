@@ -22,6 +22,8 @@ TaskPlannerOptions readTaskPlannerOptions(const ros::NodeHandle& pnh) {
   readParam(pnh, "attachment_config", o.attachment_config);
   readParam(pnh, "attachment_transport", o.attachment_transport);
   readParam(pnh, "motion_service", o.motion_service);
+  readParam(pnh, "motion_workers", o.motion_workers);
+  readParam(pnh, "threads", o.threads);
   readParam(pnh, "cost_mode", o.cost_mode);
   readParam(pnh, "frame_id", o.frame_id);
   readParam(pnh, "time_limit", o.time_limit);
@@ -42,6 +44,10 @@ Status TaskPlannerServer::start() {
   if (opt_.attachment_transport != "in_process" && opt_.attachment_transport != "service")
     return Status::inputError("~attachment_transport must be in_process or service, found '" +
                               opt_.attachment_transport + "'");
+  if (opt_.motion_workers < 1)
+    return Status::inputError("~motion_workers must be >= 1, found " + std::to_string(opt_.motion_workers));
+  if (opt_.threads < 0)
+    return Status::inputError("~threads must be >= 0 (0: the number of cores), found " + std::to_string(opt_.threads));
   if (opt_.feasibility != "prune" && opt_.feasibility != "check_final")
     return Status::inputError("~feasibility must be prune or check_final, found '" + opt_.feasibility + "'");
   task::PlanningSetup setup;
@@ -54,7 +60,8 @@ Status TaskPlannerServer::start() {
                                     opt_.attachment_set.end());
   if (opt_.attachment_transport == "service") {
     setup.maker = [this](const task::AttachmentSpec& spec, const std::string& mode) {
-      return makeServiceAttachment(nh_, opt_.motion_service, spec.name, spec.config_file, spec.overrides, mode);
+      (void)spec;  // the workers hold the module and its configuration
+      return makeServiceAttachment(nh_, workerServices(opt_.motion_service, opt_.motion_workers), mode);
     };
   }
   auto facade = task::PlanningFacade::create(std::move(setup));
@@ -66,9 +73,13 @@ Status TaskPlannerServer::start() {
   plan_pub_ = pnh_.advertise<mptp::TaskMotionPlan>("last_plan", 1, /*latch=*/true);
   path_pub_ = pnh_.advertise<nav_msgs::Path>("plan_path", 1, /*latch=*/true);
   service_ = pnh_.advertiseService("plan", &TaskPlannerServer::plan, this);
+  const std::string transport =
+      opt_.attachment_transport == "service"
+          ? "service, " + std::to_string(opt_.motion_workers) + " worker" + (opt_.motion_workers == 1 ? "" : "s")
+          : "in_process, " + (opt_.threads == 0 ? std::string("threads = cores") : std::to_string(opt_.threads) + " threads");
   ROS_INFO("task_planner: world '%s', domain %s, attachment '%s' (%s), serving %s",
-           facade_->world()->name().c_str(), opt_.domain_file.c_str(), opt_.attachment.c_str(),
-           opt_.attachment_transport.c_str(), service_.getService().c_str());
+           facade_->world()->name().c_str(), opt_.domain_file.c_str(), opt_.attachment.c_str(), transport.c_str(),
+           service_.getService().c_str());
   return Status::ok();
 }
 
@@ -141,6 +152,7 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
   pr.search.memory_limit_mb = opt_.memory_limit_mb;
   pr.search.epsilon = opt_.epsilon;
   pr.search.defer_attachment_calls = opt_.defer_attachment_calls;
+  pr.search.threads = opt_.threads;
   pr.feasibility = opt_.feasibility == "check_final" ? task::FeasibilityPolicy::kCheckFinal
                                                      : task::FeasibilityPolicy::kPrune;
   const task::PlanResult result = facade_->plan(pr);

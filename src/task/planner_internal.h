@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "mptp/common/status.h"
+#include "mptp/common/thread_pool.h"
 #include "mptp/pddl/grounding.h"
 #include "mptp/task/relaxed_heuristic.h"
 #include "mptp/task/semantic_attachment.h"
@@ -165,7 +166,11 @@ struct PreparedStart {
   double lb = 0, ub = 0;
   GroundEffects indirect_effects;
   AttachmentQuery query;
+  /// Deferred: its answer once computed, possibly before it is popped (a
+  /// parallel batch, evaluateDeferred).
+  std::unique_ptr<Result<AttachmentAnswer>> answer;
 };
+
 
 /// @brief A search state (facts, numeric values, running actions, geometric
 ///        context, the partial plan and its STN's earliest schedule), its
@@ -258,6 +263,17 @@ class TemporalPlanner::Impl {
   SearchStats stats_;
   std::string message_;
   bool out_of_time_ = false, out_of_memory_ = false;
+  /// In-process parallel evaluation (PlannerOptions::threads), when the
+  /// attachment allows concurrent calls; null otherwise.
+  std::unique_ptr<ThreadPool> pool_;
+  int parallel_calls_ = 1;  ///< attachment calls one batch runs at once (pool or remote workers)
+  /// @brief The attachment's answers to `queries` from `context`, in order:
+  ///        on the pool if there is one, else one evaluateBatch().
+  std::vector<Result<AttachmentAnswer>> evaluateAll(const std::vector<AttachmentQuery>& queries,
+                                                    const GeometricContext& context);
+  /// @brief As evaluateAll, query i from *contexts[i].
+  std::vector<Result<AttachmentAnswer>> evaluateEach(const std::vector<AttachmentQuery>& queries,
+                                                     const std::vector<const GeometricContext*>& contexts);
 
   /// @brief Analyses the task (metric coefficients, accumulators, monotonicity,
   ///        transit moves, snap footprints) and builds the relaxed task with the
@@ -298,9 +314,11 @@ class TemporalPlanner::Impl {
   ///        with `defer`, a start that calls the attachment becomes a deferred
   ///        node whose call waits until evaluateDeferred().
   void successors(const Node& n, std::vector<std::unique_ptr<Node>>* out, bool defer = false);
-  /// @brief Calls the attachment for the deferred node `d`; the successor it
-  ///        stands for, or nullptr if that is pruned.
-  std::unique_ptr<Node> evaluateDeferred(Node& d);
+  /// @brief Calls the attachment for the deferred node `d` (unless a parallel
+  ///        batch already did), in the same batch for the deferred nodes
+  ///        `ahead` too; the successor `d` stands for, or nullptr if that is
+  ///        pruned.
+  std::unique_ptr<Node> evaluateDeferred(Node& d, const std::vector<Node*>& ahead);
   std::vector<double> action_lb_;  ///< per action: lower bound on its metric increase
   /// @brief Checks that action `a` can start in n and applies, into `p`, its
   ///        effects that do not read attachment values; fills the attachment

@@ -79,6 +79,8 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
   const Node* goal = nullptr;
   double incumbent = bound;
   std::vector<std::unique_ptr<Node>> succ;
+  std::vector<Node*> ahead;
+  std::vector<Entry> held;
   long since_check = 0;
   auto enqueue = [&](std::unique_ptr<Node> c) {
     c->id = next_id++;
@@ -126,7 +128,28 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
     if (n->deferred) {
       // Evaluate the attachment now, and queue the real successor.
       if (n->g + n->h >= incumbent - 1e-9) continue;
-      if (std::unique_ptr<Node> c = evaluateDeferred(*n)) admit(std::move(c));
+      // With parallel calls, the next deferred entries of the open list are
+      // evaluated in the same batch (popped and pushed back: the order is a
+      // strict total order, so the search goes on exactly as before). Motion
+      // queries vary in cost by two orders of magnitude, so a batch holds
+      // several per thread for the pool to balance (kBatchPerThread); nearly
+      // all are popped later (the statistics count those made ahead).
+      ahead.clear();
+      if (parallel_calls_ > 1 && n->deferred->answer == nullptr) {
+        constexpr int kBatchPerThread = 8, kLookPerThread = 64;
+        const size_t batch = static_cast<size_t>(kBatchPerThread * parallel_calls_);
+        const size_t look = static_cast<size_t>(kLookPerThread * parallel_calls_);
+        held.clear();
+        while (!open.empty() && held.size() < look && ahead.size() + 1 < batch) {
+          held.push_back(open.top());
+          open.pop();
+          Node* m = held.back().node;
+          if (m->deferred != nullptr && m->deferred->answer == nullptr && m->g + m->h < incumbent - 1e-9)
+            ahead.push_back(m);
+        }
+        for (const Entry& x : held) open.push(x);
+      }
+      if (std::unique_ptr<Node> c = evaluateDeferred(*n, ahead)) admit(std::move(c));
       continue;
     }
     if (n->superseded) continue;                                     // stale

@@ -51,6 +51,24 @@ std::vector<Result<AttachmentAnswer>> SemanticAttachment::evaluateBatch(const st
   return out;
 }
 
+std::vector<Result<AttachmentAnswer>> SemanticAttachment::evaluateEach(
+    const std::vector<AttachmentQuery>& queries, const std::vector<const GeometricContext*>& contexts) {
+  std::vector<Result<AttachmentAnswer>> out;
+  out.reserve(queries.size());
+  for (size_t i = 0; i < queries.size() && i < contexts.size();) {
+    size_t j = i + 1;
+    while (j < queries.size() && j < contexts.size() && contexts[j] == contexts[i]) ++j;
+    const std::vector<AttachmentQuery> part(queries.begin() + static_cast<long>(i),
+                                            queries.begin() + static_cast<long>(j));
+    std::vector<Result<AttachmentAnswer>> ans = evaluateBatch(part, *contexts[i]);
+    for (size_t k = 0; k < part.size(); ++k)
+      out.push_back(k < ans.size() ? std::move(ans[k])
+                                   : Result<AttachmentAnswer>(Status::internal(name() + ": no answer to a batched query")));
+    i = j;
+  }
+  return out;
+}
+
 double AttachmentValues::get(const std::string& name) const {
   if (name == "external") return external;
   if (name == "bound") return bound;

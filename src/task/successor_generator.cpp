@@ -352,7 +352,8 @@ void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_pt
     PreparedStart p;
     if (!prepareStart(n, static_cast<int>(a), &p)) continue;
     if (defer && task_.actions[a].uses_attachment && attachment_ != nullptr) {
-      // Deferred: the attachment is called only if this successor is popped.
+      // Deferred: the attachment is called only if this successor is popped
+      // (or, with parallel calls, just before; evaluateDeferred).
       auto d = std::make_unique<Node>();
       d->parent = &n;
       d->g = n.g + action_lb_[a];
@@ -373,7 +374,7 @@ void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_pt
   std::vector<Result<AttachmentAnswer>> answers;
   if (!queries.empty() && attachment_ != nullptr) {
     const auto c0 = Clock::now();
-    answers = attachment_->evaluateBatch(queries, n.context);
+    answers = evaluateAll(queries, n.context);
     stats_.attachment_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
     stats_.attachment_calls += static_cast<long>(queries.size());
   }
@@ -386,12 +387,51 @@ void TemporalPlanner::Impl::successors(const Node& n, std::vector<std::unique_pt
   stats_.generated += static_cast<long>(out->size());
 }
 
-std::unique_ptr<Node> TemporalPlanner::Impl::evaluateDeferred(Node& d) {
-  const auto c0 = Clock::now();
-  std::vector<Result<AttachmentAnswer>> ans = attachment_->evaluateBatch({d.deferred->query}, d.parent->context);
-  stats_.attachment_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
-  ++stats_.attachment_calls;
-  auto child = finishStart(*d.parent, *d.deferred, ans.empty() ? nullptr : &ans.front());
+std::vector<Result<AttachmentAnswer>> TemporalPlanner::Impl::evaluateAll(const std::vector<AttachmentQuery>& queries,
+                                                                        const GeometricContext& context) {
+  if (pool_ == nullptr || queries.size() < 2) return attachment_->evaluateBatch(queries, context);
+  std::vector<const GeometricContext*> contexts(queries.size(), &context);
+  return evaluateEach(queries, contexts);
+}
+
+std::vector<Result<AttachmentAnswer>> TemporalPlanner::Impl::evaluateEach(
+    const std::vector<AttachmentQuery>& queries, const std::vector<const GeometricContext*>& contexts) {
+  if (pool_ != nullptr && queries.size() > 1) {
+    std::vector<std::unique_ptr<Result<AttachmentAnswer>>> slots(queries.size());
+    pool_->run(queries.size(), [&](size_t i) {
+      slots[i] = std::make_unique<Result<AttachmentAnswer>>(attachment_->evaluate(queries[i], *contexts[i]));
+    });
+    std::vector<Result<AttachmentAnswer>> out;
+    out.reserve(queries.size());
+    for (auto& s : slots) out.push_back(std::move(*s));
+    return out;
+  }
+  return attachment_->evaluateEach(queries, contexts);
+}
+
+std::unique_ptr<Node> TemporalPlanner::Impl::evaluateDeferred(Node& d, const std::vector<Node*>& ahead) {
+  PreparedStart& p = *d.deferred;
+  if (p.answer == nullptr) {
+    // This one and the deferred successors `ahead` (the next ones the open
+    // list holds) in one parallel batch; their answers wait in their
+    // PreparedStart until they are popped.
+    std::vector<Node*> batch{&d};
+    for (Node* a : ahead)
+      if (a != &d && a->deferred != nullptr && a->deferred->answer == nullptr) batch.push_back(a);
+    std::vector<AttachmentQuery> queries;
+    std::vector<const GeometricContext*> contexts;
+    for (const Node* b : batch) {
+      queries.push_back(b->deferred->query);
+      contexts.push_back(&b->parent->context);
+    }
+    const auto c0 = Clock::now();
+    std::vector<Result<AttachmentAnswer>> ans = evaluateEach(queries, contexts);
+    stats_.attachment_seconds += std::chrono::duration<double>(Clock::now() - c0).count();
+    stats_.attachment_calls += static_cast<long>(queries.size());
+    stats_.attachment_calls_ahead += static_cast<long>(queries.size()) - 1;
+    for (size_t i = 0; i < batch.size(); ++i) batch[i]->deferred->answer = std::make_unique<Result<AttachmentAnswer>>(std::move(ans[i]));
+  }
+  auto child = finishStart(*d.parent, p, p.answer.get());
   d.deferred.reset();
   return child;
 }

@@ -51,6 +51,16 @@ Status TemporalPlanner::Impl::setup() {
     return Status::inputError(
         "the domain's actions use semantic-attachment functions (e.g. (external)), but no attachment was "
         "given: pass --attachment NAME (e.g. table or belief_prm)");
+  // Parallel attachment calls: a pool when the module allows concurrent
+  // calls, else as many as the module answers at once.
+  if (attachment_ != nullptr && needs_attachment) {
+    if (attachment_->concurrentEvaluate()) {
+      parallel_calls_ = opt_.threads <= 0 ? ThreadPool::cores() : opt_.threads;
+      if (parallel_calls_ > 1) pool_ = std::make_unique<ThreadPool>(parallel_calls_);
+    } else {
+      parallel_calls_ = std::max(1, attachment_->batchParallelism());
+    }
+  }
 
   // The metric: linear coefficients by finite differences, and whether it reads total-time.
   minimize_ = !task_.metric.present || task_.metric.minimize;

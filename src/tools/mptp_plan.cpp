@@ -2,7 +2,7 @@
 //           [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]
 //           [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]
 //           [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]
-//           [--greedy-stall N]
+//           [--greedy-stall N] [--threads N]
 //
 // Plans with the POPF-style temporal planner. Prints the plan in the common
 // temporal format (as mptp_validate and VAL read it), then "; cost", then the
@@ -35,12 +35,14 @@ int usage() {
                "                 [--set KEY=VALUE ...] [--seed N] [-n] [-t SECONDS] [--memory-limit MB]\n"
                "                 [--json FILE] [--epsilon E] [--heuristic lmcut|hmax|blind] [--no-dominance]\n"
                "                 [--dominance-epsilon E] [--no-transit-pruning] [--block X,Y,R ...]\n"
-               "                 [--greedy-stall N]\n"
+               "                 [--greedy-stall N] [--threads N]\n"
                "                 [--strategy attachment_search|petlon_loop]\n"
                "  --strategy petlon_loop plans as PETLON does: optimistic costs, motion-plan the plan, replan\n"
                "                with the learned costs until the plan's costs are all learned (needs --attachment)\n"
                "  --greedy-stall N  -n: the greedy phase gives up after N expansions without a lower h^FF\n"
                "                (default 30; 0 = never) and A* finds the first plan\n"
+               "  --threads N   attachment calls evaluated at once, in-process (default 0: the number of cores;\n"
+               "                1 = one at a time); the plan is the same for every N\n"
                "  --set feasibility=prune|check_final chooses the feasibility policy\n"
                "  --seed N sets the attachment's roadmap seed and observation seed (seed=N, observation_seed=N)\n"
                "  --block X,Y,R keeps every motion clear of the disc at (X, Y), radius R [m, map frame]\n"
@@ -80,8 +82,9 @@ void printStats(const PlanResult& r, std::ostream& os) {
   os << "; states expanded " << s.expanded << ", generated " << s.generated << ", duplicates " << s.duplicates
      << ", dominated " << s.dominated << ", infeasible pruned " << s.infeasible_pruned
      << ", transit moves pruned " << s.transit_pruned << "\n";
-  os << "; attachment calls " << s.attachment_calls << " (" << s.attachment_seconds << " s), heuristic evaluations "
-     << s.heuristic_evaluations << "\n";
+  os << "; attachment calls " << s.attachment_calls;
+  if (s.attachment_calls_ahead > 0) os << " (" << s.attachment_calls_ahead << " made ahead in parallel batches)";
+  os << " (" << s.attachment_seconds << " s), heuristic evaluations " << s.heuristic_evaluations << "\n";
   if (s.greedy_stalled_after > 0)
     os << "; anytime: the greedy phase found no lower h^FF for " << s.greedy_stalled_after
        << " expansions and gave up; the admissible A* found the first plan\n";
@@ -125,6 +128,7 @@ void writeJson(const PlanResult& r, const std::string& path) {
   o << "],\n  \"statistics\": {\"expanded\": " << st.expanded << ", \"generated\": " << st.generated
     << ", \"duplicates\": " << st.duplicates << ", \"dominated\": " << st.dominated
     << ", \"infeasible_pruned\": " << st.infeasible_pruned << ", \"transit_pruned\": " << st.transit_pruned << ", \"attachment_calls\": " << st.attachment_calls
+    << ", \"attachment_calls_ahead\": " << st.attachment_calls_ahead
     << ", \"attachment_seconds\": " << st.attachment_seconds << ", \"heuristic_evaluations\": "
     << st.heuristic_evaluations << ", \"first_plan_seconds\": " << st.first_plan_seconds
     << ", \"total_seconds\": " << st.total_seconds << ", \"peak_memory_mb\": " << st.peak_memory_mb
@@ -165,6 +169,8 @@ int main(int argc, char** argv) {
       int n = 0;
       s = mptp::assign(args.integer(0), &n);
       options.greedy_stall_expansions = n;
+    } else if (a == "--threads") {
+      s = mptp::assign(args.integer(0, "a non-negative integer (0: the number of cores)"), &options.threads);
     }
     else if (a == "--block") {
       s = mptp::assign(args.value(), &v);

@@ -29,6 +29,9 @@
  * hash of the query's inputs (query kind, start node, belief bits, target,
  * cost mode, open doors, blocked discs, observation_seed), and answers are memoised on
  * everything that determines them.
+ * Thread-safe: query() and the lower bounds may be called from several threads
+ * at once (the planner's --threads); an answer does not depend on which
+ * thread computes it or on what was asked before, only on its inputs.
  */
 #ifndef MPTP_MOTION_BELIEF_PRM_H
 #define MPTP_MOTION_BELIEF_PRM_H
@@ -36,6 +39,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -187,15 +191,15 @@ class BeliefPrm {
   /// @brief Whether η is checked at region goals by default.
   bool etaAtRegionGoals() const { return eta_at_goal_; }
 
-  long memoHits() const { return memo_hits_; }
+  long memoHits() const;
   /// @brief EKF predictions and updates done by all (non-memoised) queries so far.
-  long ekfPredicts() const { return ekf_predicts_; }
-  long ekfUpdates() const { return ekf_updates_; }
+  long ekfPredicts() const;
+  long ekfUpdates() const;
   /// @brief Queries answered (memo hits included).
-  long queries() const { return memo_hits_ + memo_misses_; }
-  long memoMisses() const { return memo_misses_; }
-  size_t memoSize() const { return memo_.size(); }
-  void clearMemo() { memo_.clear(); }
+  long queries() const;
+  long memoMisses() const;
+  size_t memoSize() const;
+  void clearMemo();
 
  private:
   BeliefPrm(world::World world, belief::BeliefParams params, BeliefPrmOptions options, Roadmap roadmap);
@@ -205,10 +209,11 @@ class BeliefPrm {
   BeliefPrmOptions options_;
   Roadmap roadmap_;
   std::unique_ptr<BeliefPropagator> propagator_;
-  mutable std::unique_ptr<NodeVisibility> visibility_;
+  std::unique_ptr<NodeVisibility> visibility_;
   std::unique_ptr<BeliefSearch> search_;
   double eta_;
   bool eta_at_goal_;
+  mutable std::mutex mutex_;  ///< guards the memo and the counters
   std::map<std::string, MotionAnswer> memo_;
   long memo_hits_ = 0, memo_misses_ = 0;
   long ekf_predicts_ = 0, ekf_updates_ = 0;

@@ -46,6 +46,12 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
                                           const task::GeometricContext& in) override;
   task::AttachmentValues lowerBound(const task::AttachmentQuery& query) const override;
   task::GeometricContext initialContext() const override;
+  /// @brief Hex digest of the roadmap (node poses, kinds, regions, edges) and
+  ///        of the configuration's keys other than world_file and belief_file,
+  ///        with the belief model file's text.
+  std::string fingerprint() const override { return fingerprint_; }
+  /// @brief BeliefPrm is thread-safe (belief_prm.h).
+  bool concurrentEvaluate() const override { return true; }
   bool movesCompose() const override { return prm_ && prm_->options().moves_compose; }
   double beliefDominanceEpsilon() const override { return prm_ ? prm_->options().dominance_epsilon : 0.0; }
   /// @brief Shares this attachment's BeliefPrm (roadmap, memo, statistics)
@@ -69,6 +75,7 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
   std::shared_ptr<BeliefPrm> prm_;
   std::optional<CostMode> mode_;  ///< unset: the module's cost_mode option
   std::string source_;
+  std::string fingerprint_;
 };
 
 }  // namespace motion

@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <set>
 #include <string>
 #include <utility>
@@ -104,27 +105,28 @@ class BeliefPropagator {
 };
 
 /**
- * @brief The detectable landmarks of every roadmap node, computed once per
- *        node for the static door state (automatic doors closed) and, for the
- *        few nodes whose view an automatic door can change, per set of open
- *        automatic doors. Caches lazily; not thread-safe.
+ * @brief The detectable landmarks of every roadmap node: computed for every
+ *        node at construction for the static door state (automatic doors
+ *        closed) and, for the few nodes whose view an automatic door can
+ *        change, per set of open automatic doors when first asked.
+ *        observable() is thread-safe: the static lists are read-only after
+ *        construction, the door-dependent ones are cached under a lock.
  */
 class NodeVisibility {
  public:
   NodeVisibility(const BeliefPropagator& propagator, const Roadmap& roadmap);
   /// @brief Landmarks detectable from node `id` when the automatic doors in
-  ///        `open_doors` are open (human-opened doors count as open).
-  const std::vector<int>& observable(int id, const std::set<std::string>& open_doors);
-  /// @brief Drops all cached lists (after the roadmap grew).
-  void clear();
+  ///        `open_doors` are open (human-opened doors count as open). The
+  ///        reference stays valid for the object's lifetime.
+  const std::vector<int>& observable(int id, const std::set<std::string>& open_doors) const;
 
  private:
   const BeliefPropagator& propagator_;
   const Roadmap& roadmap_;
   std::vector<std::vector<int>> closed_;     ///< per node, automatic doors closed
-  std::vector<signed char> state_;           ///< 0 unknown, 1 door-independent, 2 door-sensitive
-  std::map<std::pair<int, std::string>, std::vector<int>> sensitive_;
-  void compute(int id);
+  std::vector<char> sensitive_node_;         ///< per node: an automatic door can change its view
+  mutable std::mutex mutex_;                 ///< guards sensitive_
+  mutable std::map<std::pair<int, std::string>, std::vector<int>> sensitive_;
 };
 
 }  // namespace motion

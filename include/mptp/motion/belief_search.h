@@ -53,6 +53,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -128,10 +129,12 @@ bool isBetter(const SearchOutcome& a, const SearchOutcome& b);
 ///        to a tolerance relative to the matrices' scale.
 bool psdLessEqual(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
-/// @brief The searches; holds references to the roadmap, propagator and visibility cache.
+/// @brief The searches; holds references to the roadmap, propagator and
+///        visibility cache. Thread-safe: concurrent queries each take their
+///        own buffers, and the cost-to-go tables are cached under a lock.
 class BeliefSearch {
  public:
-  BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propagator, NodeVisibility& visibility);
+  BeliefSearch(const Roadmap& roadmap, const BeliefPropagator& propagator, const NodeVisibility& visibility);
   ~BeliefSearch();
 
   /// @brief Algorithm 2 toward every goal node; the best run.
@@ -149,7 +152,7 @@ class BeliefSearch {
    * @brief The cost-to-go table toward `goals` with the extra edges `extra`
    *        for `mode` (kMptp: Mu, MΣ; kPetlon: Mu, 0; kSigmaEuclidean: 0, MΣ;
    *        kEuclidean: 0, 0), without the moves into `keep_out`, cached per
-   *        arguments (not thread-safe).
+   *        arguments (the reference stays valid for the object's lifetime).
    */
   const CostToGo& costToGo(const std::vector<int>& goals, const std::vector<ExtraEdge>& extra, CostMode mode,
                            const CostWeights& weights, const std::vector<KeepOut>& keep_out = {}) const;
@@ -157,8 +160,9 @@ class BeliefSearch {
  private:
   const Roadmap& roadmap_;
   const BeliefPropagator& propagator_;
-  NodeVisibility& visibility_;
+  const NodeVisibility& visibility_;
   std::unique_ptr<TraceFloor> floor_;
+  mutable std::mutex tables_mutex_;
   mutable std::map<std::string, std::unique_ptr<CostToGo>> tables_;
 
   struct Neighbour {
@@ -168,7 +172,11 @@ class BeliefSearch {
   };
   struct PrefixCache;
   struct CacheStorage;
-  std::unique_ptr<CacheStorage> storage_;  ///< reused by every query (not thread-safe)
+  struct StorageLease;
+  /// Buffers of finished queries, reused by the next ones (a query holds one
+  /// set while it runs; concurrent queries hold different sets).
+  mutable std::mutex storage_mutex_;
+  mutable std::vector<std::unique_ptr<CacheStorage>> spare_storage_;
   std::vector<Neighbour> neighbours(const SearchProblem& p, int node) const;
   void neighbours(const SearchProblem& p, int node, std::vector<Neighbour>* out) const;
   /// One greedy run; abandoned (not found) once its cost provably reaches `ub`.

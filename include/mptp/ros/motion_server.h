@@ -39,6 +39,9 @@ struct MotionServerOptions {
   /// Extra KEY=VALUE overrides of the attachment's configuration, applied
   /// last (e.g. clearance_margin=0.1 for execution on the robot).
   std::vector<std::string> attachment_set;
+  /// Publish the map, world and roadmap markers and the plan's belief
+  /// ellipses; false for the extra workers of a task planner (they only serve).
+  bool publish_views = true;
 };
 
 class MotionServer {

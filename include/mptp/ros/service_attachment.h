@@ -3,7 +3,12 @@
  * @brief A semantic attachment that forwards every query to a remote motion
  *        module (belief_prm_node's ~motion_cost and ~describe services), so the
  *        motion planner can run on another machine of the ROS graph. A search
- *        state's queries travel in one batch.
+ *        state's queries travel in one batch. With several workers (the same
+ *        module, started with the same world, configuration and seed, each
+ *        its own belief_prm_node) a batch is spread over them, a chunk per
+ *        request, from one thread per worker; answers keep the batch's order,
+ *        and since an answer depends only on its query, the plan is the same
+ *        for any number of workers.
  */
 #ifndef MPTP_ROS_SERVICE_ATTACHMENT_H
 #define MPTP_ROS_SERVICE_ATTACHMENT_H
@@ -20,11 +25,16 @@
 namespace mptp {
 namespace ros_adapter {
 
-/// @brief Connects to `motion_service` (waiting up to `wait_seconds`) and its
-///        sibling ".../describe" service.
+/// @brief The services of `workers` motion workers: `motion_service` itself
+///        (e.g. /belief_prm/motion_cost), then the same service of the nodes
+///        named with the suffixes _1 .. _(workers-1) (/belief_prm_1/motion_cost, ...).
+std::vector<std::string> workerServices(const std::string& motion_service, int workers);
+
+/// @brief Connects to every service of `motion_services` (waiting up to
+///        `wait_seconds` for each) and its sibling ".../describe" service; an
+///        input error if the workers do not describe the same module.
 Result<std::unique_ptr<task::SemanticAttachment>> makeServiceAttachment(
-    ros::NodeHandle nh, const std::string& motion_service, const std::string& attachment_name,
-    const std::string& config_path, const std::vector<std::string>& overrides, const std::string& cost_mode,
+    ros::NodeHandle nh, const std::vector<std::string>& motion_services, const std::string& cost_mode,
     double wait_seconds = 30.0);
 
 }  // namespace ros_adapter

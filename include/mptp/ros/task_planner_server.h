@@ -31,6 +31,8 @@ struct TaskPlannerOptions {
   std::string attachment_config = "config/belief_prm.yaml";
   std::string attachment_transport = "in_process";  ///< in_process | service
   std::string motion_service = "/belief_prm/motion_cost";
+  int motion_workers = 1;  ///< service transport: workers (service_attachment.h workerServices)
+  int threads = 0;         ///< in_process transport: PlannerOptions::threads
   std::string cost_mode;  ///< "" = the attachment configuration's
   std::string frame_id = "map";
   double time_limit = 60.0;

@@ -143,6 +143,21 @@ class SemanticAttachment {
   ///        The default calls evaluate() for each.
   virtual std::vector<Result<AttachmentAnswer>> evaluateBatch(const std::vector<AttachmentQuery>& queries,
                                                               const GeometricContext& in);
+  /// @brief Evaluates query i from *contexts[i] (a parallel batch of the
+  ///        planner, from several states). The default calls evaluateBatch()
+  ///        once per run of queries from the same context.
+  virtual std::vector<Result<AttachmentAnswer>> evaluateEach(const std::vector<AttachmentQuery>& queries,
+                                                             const std::vector<const GeometricContext*>& contexts);
+  /// @brief A digest of everything that determines the module's answers
+  ///        (e.g. its roadmap and configuration), so that two instances can be
+  ///        checked to be the same module (remote workers); "" = unknown.
+  virtual std::string fingerprint() const { return ""; }
+  /// @brief True if evaluate() may run on several threads at once (the
+  ///        planner's thread pool); false by default.
+  virtual bool concurrentEvaluate() const { return false; }
+  /// @brief How many queries of one evaluateBatch() the module answers at
+  ///        once (e.g. remote workers); 1 by default.
+  virtual int batchParallelism() const { return 1; }
   /// @brief lowerBound() for several queries; the default calls it for each.
   virtual std::vector<AttachmentValues> lowerBoundBatch(
       const std::vector<AttachmentQuery>& queries) const;

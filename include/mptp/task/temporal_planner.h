@@ -87,6 +87,13 @@ struct PlannerOptions {
   /// until then uses the attachment's lower bound); saves the calls of
   /// successors that are never expanded. Batches a state's calls otherwise.
   bool defer_attachment_calls = true;
+  /// Attachment calls evaluated at once: an expansion's batch, or a popped
+  /// deferred successor with its cheapest unevaluated siblings. In-process
+  /// on this many threads (0 = the number of cores) when the attachment allows
+  /// concurrent calls (SemanticAttachment::concurrentEvaluate); a remote
+  /// module with several workers sets its own (batchParallelism). The plan is
+  /// the same for every value: an answer depends only on its query.
+  int threads = 0;
   GeometricContext initial_context;
   /// Called with every improved plan in anytime mode (and the final plan).
   std::function<void(const struct PlanResult&)> on_plan;
@@ -120,6 +127,7 @@ struct SearchStats {
   long stn_rejected = 0;
   long heuristic_evaluations = 0;
   long attachment_calls = 0;
+  long attachment_calls_ahead = 0;  ///< of those, made for a deferred successor before it was popped (parallel batches)
   double attachment_seconds = 0.0;
   long loop_iterations = 0;  ///< petlon_loop: task-planning rounds (0: the attachment search)
   long motion_queries = 0;   ///< petlon_loop: motion plans of plan steps (the attachment's evaluations)
