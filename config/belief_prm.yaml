@@ -85,12 +85,16 @@ observation_seed: 1
 # Memoise answers on everything that determines them. Default true.
 memoise: true
 # Tell the planner that move costs compose (SemanticAttachment::movesCompose):
-# a region's search ranges over every roadmap path, including those through
-# any intermediate region, so a direct goto is never costlier than a detour
-# through a region where nothing is done, up to the simulated observation
-# noise, which each query draws afresh. The planner then skips moves into
-# such transit regions (task/transit_pruning.h), e.g. cubicles without a
-# document. false: every move is searched, as POPF does. Default true.
+# a direct goto is never costlier than a detour through a region where
+# nothing is done, so the planner skips moves into such transit regions
+# (task/transit_pruning.h), e.g. cubicles without a document. Claimed only
+# for the petlon and euclidean cost modes, whose answers are exact shortest
+# roadmap paths and straight lines. Not for mptp and sigma_euclidean: their
+# answers come from a bounded label search with dominance_epsilon and
+# per-query observations, and a direct move can cost far more than a detour
+# (office, seed 2, s -> c3: 155.6 direct, 101.8 through another region;
+# test/unit/task_optimality_labels_test.cpp). false: every move is searched
+# in every mode, as POPF does. Default true.
 moves_compose: true
 weights:
   # [1/m] Mu, weight of the control usage cu (path length). Default 1.0.

@@ -192,6 +192,29 @@ task::AttachmentValues BeliefPrmAttachment::lowerBound(const task::AttachmentQue
   return lb;
 }
 
+std::string BeliefPrmAttachment::lowerBoundAssumption() const {
+  if (!prm_) return "";
+  const CostMode m = costMode();
+  if (m != CostMode::kMptp && m != CostMode::kSigmaEuclidean) return "";
+  std::ostringstream os;
+  os << "the motion module's lower bounds take the prior-independent trace floor at nominal poses rather than at the "
+        "EKF means, scaled by "
+     << TraceFloor::kDefaultSafety << " (cost_to_go.h)";
+  return os.str();
+}
+
+bool BeliefPrmAttachment::movesCompose() const {
+  if (!prm_ || !prm_->options().moves_compose) return false;
+  const CostMode m = costMode();
+  return m == CostMode::kPetlon || m == CostMode::kEuclidean;
+}
+
+std::string BeliefPrmAttachment::movesComposeAssumption() const {
+  // Exact where movesCompose() holds: shortest roadmap paths and straight
+  // lines obey the triangle inequality.
+  return "";
+}
+
 Result<std::unique_ptr<task::SemanticAttachment>> BeliefPrmAttachment::withCostMode(const std::string& mode) {
   if (!prm_) return Status::internal("belief_prm: not configured");
   auto m = parseCostMode(mode);

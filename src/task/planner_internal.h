@@ -320,6 +320,8 @@ class TemporalPlanner::Impl {
   ///        pruned.
   std::unique_ptr<Node> evaluateDeferred(Node& d, const std::vector<Node*>& ahead);
   std::vector<double> action_lb_;  ///< per action: lower bound on its metric increase
+  std::vector<AttachmentValues> lb_values_;  ///< per action: the attachment's lower bounds (setup())
+  std::string lb_violation_;       ///< the first answer below its lower bound, described
   /// @brief Checks that action `a` can start in n and applies, into `p`, its
   ///        effects that do not read attachment values; fills the attachment
   ///        query. False if it cannot start.

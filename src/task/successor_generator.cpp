@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -281,6 +282,18 @@ std::unique_ptr<Node> TemporalPlanner::Impl::finishStart(const Node& n, Prepared
     for (size_t k = 0; k < indirect_vars_.size(); ++k) {
       indirect[k] = answer.values.get(indirect_names_[k]);
       if (indirect[k] < 0) metric_monotone_ = false;  // negative motion costs void the optimality proof
+      // The heuristic and the deferred keys rest on the attachment's lower
+      // bounds: check each answer against its own (relative 1e-9 for rounding).
+      const double lbv = static_cast<size_t>(a) < lb_values_.size() ? lb_values_[static_cast<size_t>(a)].get(indirect_names_[k]) : 0.0;
+      if (indirect[k] < lbv - 1e-9 * std::max(1.0, std::fabs(lbv))) {
+        ++stats_.lower_bound_violations;
+        if (lb_violation_.empty()) {
+          std::ostringstream os;
+          os << "the attachment answered (" << indirect_names_[k] << ") = " << indirect[k] << " for " << ga.toString()
+             << ", below its lower bound " << lbv;
+          lb_violation_ = os.str();
+        }
+      }
     }
     child->context = answer.successor;
   }

@@ -299,6 +299,7 @@ Status TemporalPlanner::Impl::setup() {
     cost[a] = metric_monotone_ ? std::max(0.0, c) : 0.0;
   }
   action_lb_ = cost;
+  lb_values_ = std::move(lb_answers);
   relaxed_ = RelaxedHeuristic(num_facts_, pre, add, cost, task_.goal.positive);
   setupNumericConditions();
   return Status::ok();
@@ -426,7 +427,11 @@ PlanResult TemporalPlanner::Impl::solve() {
   const bool exhausted = !out_of_time_ && !out_of_memory_;
   if (have_plan) {
     result = best;
-    const bool proof = exhausted && metric_monotone_ && !metric_uses_time_ && self_overlap_action_.empty();
+    // The lower bounds steer the search where a heuristic or deferred calls use them.
+    const bool bounds_used = attachment_ != nullptr && (opt_.heuristic != HeuristicKind::kBlind || opt_.defer_attachment_calls);
+    const bool bounds_hold = !bounds_used || stats_.lower_bound_violations == 0;
+    const bool proof =
+        exhausted && metric_monotone_ && !metric_uses_time_ && self_overlap_action_.empty() && bounds_hold;
     result.status = proof ? PlanStatus::kOptimal : PlanStatus::kBestFound;
     if (!exhausted)
       result.message = out_of_time_ ? "time limit reached: best plan found so far" : "memory limit reached: best plan found so far";
@@ -436,14 +441,24 @@ PlanResult TemporalPlanner::Impl::solve() {
       result.message =
           "best found: the metric reads total-time, and states are merged on their facts and temporal constraints, "
           "not on their schedules, so optimality is not claimed";
+    else if (!bounds_hold)
+      result.message = "best found: " + lb_violation_ + " (" + std::to_string(stats_.lower_bound_violations) +
+                       " answers below their bounds), so the heuristic is not admissible and optimality is not claimed";
     else if (!self_overlap_action_.empty())
       result.message = "best found: optimal among plans in which no action overlaps itself; " + self_overlap_action_ +
                        " could start again while it runs, so optimality over all plans is not claimed";
     else {
+      // What the proof rests on beyond exact argument, each named.
       std::ostringstream m;
       m << "optimal: cost-optimal for this attachment (search space exhausted with an admissible heuristic";
       if (dominance_epsilon_ > 0)
         m << "; states whose beliefs differ by less than " << dominance_epsilon_ << " m^2 + rad^2 are merged";
+      const std::string lb = bounds_used ? attachment_->lowerBoundAssumption() : "";
+      if (!lb.empty())
+        m << "; admissible if " << lb << ": no answer of this search fell below its bound";
+      const std::string compose = stats_.transit_pruned > 0 ? attachment_->movesComposeAssumption() : "";
+      if (!compose.empty())
+        m << "; " << stats_.transit_pruned << " moves into transit regions skipped, as " << compose;
       result.message = m.str() + ")";
     }
     if (opt_.feasibility == FeasibilityPolicy::kCheckFinal) {

@@ -85,6 +85,8 @@ void printStats(const PlanResult& r, std::ostream& os) {
   os << "; attachment calls " << s.attachment_calls;
   if (s.attachment_calls_ahead > 0) os << " (" << s.attachment_calls_ahead << " made ahead in parallel batches)";
   os << " (" << s.attachment_seconds << " s), heuristic evaluations " << s.heuristic_evaluations << "\n";
+  if (s.lower_bound_violations > 0)
+    os << "; " << s.lower_bound_violations << " attachment answers fell below their lower bounds\n";
   if (s.greedy_stalled_after > 0)
     os << "; anytime: the greedy phase found no lower h^FF for " << s.greedy_stalled_after
        << " expansions and gave up; the admissible A* found the first plan\n";

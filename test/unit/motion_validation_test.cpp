@@ -128,15 +128,20 @@ TEST(MotionValidation, TheEuclideanPlanRecostedIsNoCheaperThanTheSigmaEuclideanO
 }  // namespace
 
 
-// The belief-PRM claims that its move costs compose (moves_compose: true), so
-// the planner skips moves into cubicles without a document; on the shipped
-// roadmap the optimum is the same as when every move is searched.
-TEST(MotionValidation, TransitPruningKeepsTheBeliefSpaceOptimum) {
-  const Planned w = plan("office_c2", {}, true);
-  const Planned wo = plan("office_c2", {}, false);
+// With PETLON cost the belief-PRM's move costs compose (shortest roadmap
+// paths), so the planner skips moves into cubicles without a document, and
+// the optimum is the same as when every move is searched. With MPTP cost they
+// do not (task_optimality_labels_test measures a direct move 53% costlier than
+// a detour), and nothing is skipped.
+TEST(MotionValidation, TransitPruningKeepsTheOptimumWhereMovesCompose) {
+  const Planned w = plan("office_c2", {"cost_mode=petlon"}, true);
+  const Planned wo = plan("office_c2", {"cost_mode=petlon"}, false);
   const task::PlanResult& with = w.result;
   const task::PlanResult& without = wo.result;
   EXPECT_TRUE(w.attachment->movesCompose());
+  const Planned m = plan("office_c2", {"cost_mode=mptp"}, true);
+  EXPECT_FALSE(m.attachment->movesCompose());
+  EXPECT_EQ(m.result.stats.transit_pruned, 0);
   ASSERT_EQ(with.status, task::PlanStatus::kOptimal) << with.message;
   ASSERT_EQ(without.status, task::PlanStatus::kOptimal) << without.message;
   EXPECT_GT(with.stats.transit_pruned, 0);

@@ -50,9 +50,21 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
   ///        of the configuration's keys other than world_file and belief_file,
   ///        with the belief model file's text.
   std::string fingerprint() const override { return fingerprint_; }
+  /// @brief For the cost modes that weigh Σ (mptp, sigma_euclidean): the
+  ///        trace floor's safety factor (cost_to_go.h); "" for petlon and euclidean.
+  std::string lowerBoundAssumption() const override;
+  /// @brief "": where movesCompose() holds it is exact.
+  std::string movesComposeAssumption() const override;
   /// @brief BeliefPrm is thread-safe (belief_prm.h).
   bool concurrentEvaluate() const override { return true; }
-  bool movesCompose() const override { return prm_ && prm_->options().moves_compose; }
+  /// @brief moves_compose, for the cost modes whose answers are exact
+  ///        shortest paths (petlon: Dijkstra on the roadmap; euclidean: the
+  ///        straight line). Not for mptp and sigma_euclidean: their answers come
+  ///        from a bounded label search with ε-dominance and per-query
+  ///        observations, and a direct move can cost far more than a detour
+  ///        (office, seed 2, s -> c3: 155.6 direct, 101.8 through another
+  ///        region; task_optimality_labels_test).
+  bool movesCompose() const override;
   double beliefDominanceEpsilon() const override { return prm_ ? prm_->options().dominance_epsilon : 0.0; }
   /// @brief Shares this attachment's BeliefPrm (roadmap, memo, statistics)
   ///        and answers under `mode`.

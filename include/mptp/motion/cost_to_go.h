@@ -71,8 +71,10 @@ bool entersKeepOut(const std::vector<KeepOut>& keep_out, const Eigen::Vector2d& 
 /// @brief Per-node lower bounds on tr(Σ) valid for any prior, and landmark flags.
 class TraceFloor {
  public:
+  /// The factor that scales the nominal floors (see the file comment).
+  static constexpr double kDefaultSafety = 0.25;
   /// @brief Computes the floors of every node of `roadmap` (all automatic doors open).
-  TraceFloor(const Roadmap& roadmap, const BeliefPropagator& propagator, double safety = 0.25);
+  TraceFloor(const Roadmap& roadmap, const BeliefPropagator& propagator, double safety = kDefaultSafety);
 
   /// @brief Lower bound on tr(Σ) on arrival at node `id` over any edge from any prior.
   double nodeTrace(int id) const { return node_trace_[static_cast<size_t>(id)]; }

@@ -148,6 +148,13 @@ class SemanticAttachment {
   ///        once per run of queries from the same context.
   virtual std::vector<Result<AttachmentAnswer>> evaluateEach(const std::vector<AttachmentQuery>& queries,
                                                              const std::vector<const GeometricContext*>& contexts);
+  /// @brief What the admissibility of lowerBound() rests on, beyond exact
+  ///        argument, e.g. "its trace floor takes the Jacobians at nominal
+  ///        poses, scaled by 0.25"; "" = nothing (a proof). The planner names
+  ///        it in an "optimal" status and checks every answer against its bound.
+  virtual std::string lowerBoundAssumption() const { return ""; }
+  /// @brief What movesCompose() rests on beyond exact argument; "" = nothing.
+  virtual std::string movesComposeAssumption() const { return ""; }
   /// @brief A digest of everything that determines the module's answers
   ///        (e.g. its roadmap and configuration), so that two instances can be
   ///        checked to be the same module (remote workers); "" = unknown.

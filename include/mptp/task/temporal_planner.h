@@ -127,7 +127,11 @@ struct SearchStats {
   long stn_rejected = 0;
   long heuristic_evaluations = 0;
   long attachment_calls = 0;
-  long attachment_calls_ahead = 0;  ///< of those, made for a deferred successor before it was popped (parallel batches)
+  long attachment_calls_ahead = 0;
+  /// Answers whose indirect values fell below the attachment's context-free
+  /// lower bound (SemanticAttachment::lowerBound): its heuristic is then not
+  /// admissible, and "optimal" is not claimed.
+  long lower_bound_violations = 0;  ///< of those, made for a deferred successor before it was popped (parallel batches)
   double attachment_seconds = 0.0;
   long loop_iterations = 0;  ///< petlon_loop: task-planning rounds (0: the attachment search)
   long motion_queries = 0;   ///< petlon_loop: motion plans of plan steps (the attachment's evaluations)
