@@ -149,6 +149,20 @@ struct Running {
  */
 struct TemporalSignature {
   std::vector<std::pair<int, double>> entries;  ///< (role id, L), sorted by role id; absent = -inf
+  /// With a total-time metric (`timed`), what the past can still impose on
+  /// the makespan: the earliest time of every role point (role id, E; absent
+  /// = 0, the origin) — a future happening is ordered only after role points —
+  /// and per running action k, the longest path from its start to any point
+  /// (a late end pushes its start, and that path, later). A state whose E,
+  /// reach and makespan are all no larger accepts every future with no larger
+  /// makespan: earliest times are longest paths, monotone in these values.
+  /// The makespan so far and the metric's other part (g without the
+  /// total-time term) are compared apart: a lower sum alone does not make a
+  /// state better once the future can raise the makespan.
+  bool timed = false;
+  std::vector<std::pair<int, double>> times;
+  std::vector<double> reach;
+  double makespan = 0.0, rest = 0.0;
   /// @brief Whether every future consistent after `o` is consistent after this:
   ///        each of this signature's entries is in `o` with an L no smaller.
   bool noTighterThan(const TemporalSignature& o) const;
@@ -284,6 +298,15 @@ class TemporalPlanner::Impl {
   ///        that only constant increases change (temporal_planner.cpp).
   void setupNumericConditions();
   bool numeric_goals_seen_ = false;  ///< h^FF sees some numeric condition
+  /// @brief The time relaxation of a total-time metric (relaxed_time_).
+  void setupTimeRelaxation();
+  double time_coef_ = 0.0;          ///< the metric's coefficient of total-time (minimisation sign)
+  RelaxedHeuristic relaxed_time_;   ///< actions split into start (cost 0) and end (cost: duration lower bound)
+  bool time_relaxation_ = false;
+  /// @brief A lower bound on the rest of the metric's total-time term from n:
+  ///        time_coef_ × max(0, T − makespan), T the relaxed earliest time of
+  ///        the goals and of the running actions' ends.
+  double timeH(const Node& n) const;
   /// @brief Seconds since solve() started.
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
   /// @brief Whether the time or memory limit is reached (sets out_of_time_ or

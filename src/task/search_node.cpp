@@ -63,6 +63,18 @@ bool TemporalSignature::noTighterThan(const TemporalSignature& o) const {
     while (j < o.entries.size() && o.entries[j].first < role) ++j;
     if (j == o.entries.size() || o.entries[j].first != role || o.entries[j].second < l - 1e-9) return false;
   }
+  if (!timed) return true;
+  if (!o.timed || reach.size() != o.reach.size()) return false;
+  if (makespan > o.makespan + 1e-9 || rest > o.rest + 1e-9) return false;
+  for (size_t k = 0; k < reach.size(); ++k)
+    if (reach[k] > o.reach[k] + 1e-9) return false;
+  // Each of this one's role times no later than o's (absent = 0).
+  j = 0;
+  for (const auto& [role, e] : times) {
+    while (j < o.times.size() && o.times[j].first < role) ++j;
+    const double oe = j < o.times.size() && o.times[j].first == role ? o.times[j].second : 0.0;
+    if (e > oe + 1e-9) return false;
+  }
   return true;
 }
 
@@ -75,7 +87,12 @@ void TemporalSignature::appendTo(std::string* k) const {
 
 TemporalSignature TemporalPlanner::Impl::temporalSignature(const Node& n) const {
   TemporalSignature sig;
-  if (n.running.empty()) return sig;
+  sig.timed = time_relaxation_;
+  if (n.running.empty() && !sig.timed) return sig;
+  if (sig.timed) {
+    for (double t : n.earliest) sig.makespan = std::max(sig.makespan, t);
+    sig.rest = metricValue(n.vars, 0.0);
+  }
   const int nf = num_facts_, nv = static_cast<int>(task_.variables.size());
   const int nr = static_cast<int>(n.running.size());
   // Role points, from the most recent happening back (as addStep walks).
@@ -107,6 +124,16 @@ TemporalSignature TemporalPlanner::Impl::temporalSignature(const Node& n) const 
   const int roles = static_cast<int>(members.size());
   const double none = -std::numeric_limits<double>::infinity();
   std::vector<double> longest(static_cast<size_t>(n.num_points));
+  if (sig.timed)
+    for (int r = 0; r < roles; ++r) {
+      double e = 0.0;
+      bool any = false;
+      for (int p : members[static_cast<size_t>(r)]) {
+        e = std::max(e, n.earliest[static_cast<size_t>(p)]);
+        any = true;
+      }
+      if (any && e > 0.0) sig.times.push_back({r, e});
+    }
   for (int k = 0; k < nr; ++k) {
     // Longest paths from the start of running action k (the past STN is consistent).
     std::fill(longest.begin(), longest.end(), none);
@@ -129,8 +156,34 @@ TemporalSignature TemporalPlanner::Impl::temporalSignature(const Node& n) const 
       for (int p : members[static_cast<size_t>(r)]) l = std::max(l, longest[static_cast<size_t>(p)]);
       if (l != none) sig.entries.push_back({k * roles + r, l});
     }
+    if (sig.timed) {
+      double reach = 0.0;
+      for (double l : longest) reach = std::max(reach, l);
+      sig.reach.push_back(reach);
+    }
   }
   return sig;
+}
+
+double TemporalPlanner::Impl::timeH(const Node& n) const {
+  if (!time_relaxation_) return 0.0;
+  double makespan = 0.0;
+  for (double t : n.earliest) makespan = std::max(makespan, t);
+  // Running ends: available at their earliest possible time, without
+  // conditions (fewer conditions only lower the bound).
+  std::vector<RelaxedRunningEnd> running;
+  double t = 0.0;
+  for (const auto& r : n.running) {
+    RelaxedRunningEnd e;
+    e.ground_action = r.action;
+    e.add = relaxed_end_add_[static_cast<size_t>(r.action)];
+    e.cost = n.earliest[static_cast<size_t>(r.start_point)] + r.duration_lb;
+    t = std::max(t, e.cost);
+    running.push_back(std::move(e));
+  }
+  const double goals = relaxed_time_.hmax(n.facts, running);
+  if (!std::isfinite(goals)) return goals;
+  return time_coef_ * std::max(0.0, std::max(t, goals) - makespan);
 }
 
 std::vector<RelaxedRunningEnd> TemporalPlanner::Impl::relaxedRunning(const Node& n) const {
@@ -161,13 +214,16 @@ double TemporalPlanner::Impl::admissibleH(const Node& n) {
     appendBytes(key, &r.ground_action, sizeof(int));
     appendBytes(key, &r.cost, sizeof(double));
   }
+  // The total-time term's bound adds to the cost part's: they bound
+  // different parts of the metric (time_coef_ × makespan and the rest).
+  const double ht = timeH(n);
   auto it = h_cache_.find(key);
-  if (it != h_cache_.end()) return it->second;
+  if (it != h_cache_.end()) return it->second + ht;
   ++stats_.heuristic_evaluations;
   const double h =
       opt_.heuristic == HeuristicKind::kLmCut ? relaxed_.lmcut(n.facts, running) : relaxed_.hmax(n.facts, running);
   if (h_cache_.size() < 2000000) h_cache_.emplace(std::move(key), h);
-  return h;
+  return h + ht;
 }
 
 double TemporalPlanner::Impl::ffH(const Node& n, std::vector<int>* helpful, std::vector<int>* helpful_running) {

@@ -80,6 +80,13 @@ Status TemporalPlanner::Impl::setup() {
       if (std::abs(d2 - 2 * d1) > 1e-9) metric_linear_ = false;
       metric_coef_[static_cast<size_t>(v)] = sign * d1;
     }
+    if (metric_uses_time_) {
+      // The coefficient of total-time, and whether the metric is linear in it.
+      const double t1 = task_.metric.expression.evaluate(zero, 0.0, 1.0) - m0;
+      const double t2 = task_.metric.expression.evaluate(zero, 0.0, 2.0) - m0;
+      if (std::abs(t2 - 2 * t1) > 1e-9) metric_linear_ = false;
+      time_coef_ = sign * t1;
+    }
   }
   // Accumulators: variables read by nothing but the metric and their own
   // commuting increase/decrease effects (e.g. act-cost, goal-trace). They
@@ -301,8 +308,54 @@ Status TemporalPlanner::Impl::setup() {
   action_lb_ = cost;
   lb_values_ = std::move(lb_answers);
   relaxed_ = RelaxedHeuristic(num_facts_, pre, add, cost, task_.goal.positive);
+  if (metric_uses_time_ && time_coef_ > 0) setupTimeRelaxation();
   setupNumericConditions();
   return Status::ok();
+}
+
+void TemporalPlanner::Impl::setupTimeRelaxation() {
+  // Each action as two relaxed actions, so that its start effects are not
+  // charged its duration: the start (cost 0, its at-start condition, its
+  // start adds) and the end (cost: a lower bound on the duration that holds
+  // in every state; needs the at-start, over-all and at-end conditions).
+  // h^max over these costs is then the earliest time at which the goals can
+  // hold, with every fact true now available at time 0 (relaxed_time_).
+  std::vector<std::vector<int>> pre, add;
+  std::vector<double> cost;
+  std::vector<char> written(task_.variables.size(), 0);
+  for (const auto& a : task_.actions)
+    for (const GroundEffects* e : {&a.start_effects, &a.end_effects})
+      for (const auto& ne : e->numeric) written[static_cast<size_t>(ne.var)] = 1;
+  for (const auto& ga : task_.actions) {
+    pre.push_back(ga.at_start.positive);
+    std::vector<int> a = ga.start_effects.add;
+    if (!ga.durative)
+      for (int f : ga.end_effects.add)
+        if (!contains(a, f)) a.push_back(f);
+    add.push_back(a);
+    cost.push_back(0.0);
+    if (!ga.durative) continue;
+    double lb = 0.0;
+    for (const auto& d : ga.duration) {
+      if (d.comparison != pddl::GroundComparison::kEqual && d.comparison != pddl::GroundComparison::kGreaterEqual &&
+          d.comparison != pddl::GroundComparison::kGreater)
+        continue;
+      bool fixed = true;  // reads only variables that nothing changes
+      for (int v : d.value.variables()) fixed &= !written[static_cast<size_t>(v)];
+      if (!fixed) continue;
+      const double v = d.value.evaluate(task_.initial_values, 0.0);
+      if (std::isfinite(v)) lb = std::max(lb, v);
+    }
+    std::vector<int> p = ga.at_start.positive;
+    for (const GroundCondition* c : {&ga.over_all, &ga.at_end})
+      for (int f : c->positive)
+        if (!contains(p, f)) p.push_back(f);
+    pre.push_back(p);
+    add.push_back(ga.end_effects.add);
+    cost.push_back(lb);
+  }
+  relaxed_time_ = RelaxedHeuristic(num_facts_, pre, add, cost, task_.goal.positive);
+  time_relaxation_ = true;
 }
 
 void TemporalPlanner::Impl::setupNumericConditions() {
@@ -430,17 +483,21 @@ PlanResult TemporalPlanner::Impl::solve() {
     // The lower bounds steer the search where a heuristic or deferred calls use them.
     const bool bounds_used = attachment_ != nullptr && (opt_.heuristic != HeuristicKind::kBlind || opt_.defer_attachment_calls);
     const bool bounds_hold = !bounds_used || stats_.lower_bound_violations == 0;
-    const bool proof =
-        exhausted && metric_monotone_ && !metric_uses_time_ && self_overlap_action_.empty() && bounds_hold;
+    // A total-time metric is optimised when it is linear in total-time with a
+    // non-negative coefficient: g is then the schedule's makespan term, states
+    // merge only when their role points are no later (TemporalSignature), and
+    // the time relaxation bounds the rest.
+    const bool time_ok = !metric_uses_time_ || (metric_linear_ && time_coef_ >= 0);
+    const bool proof = exhausted && metric_monotone_ && time_ok && self_overlap_action_.empty() && bounds_hold;
     result.status = proof ? PlanStatus::kOptimal : PlanStatus::kBestFound;
     if (!exhausted)
       result.message = out_of_time_ ? "time limit reached: best plan found so far" : "memory limit reached: best plan found so far";
     else if (!metric_monotone_)
       result.message = "best found: the metric is not monotone (negative or non-additive cost changes), so optimality is not claimed";
-    else if (metric_uses_time_)
+    else if (!time_ok)
       result.message =
-          "best found: the metric reads total-time, and states are merged on their facts and temporal constraints, "
-          "not on their schedules, so optimality is not claimed";
+          "best found: the metric is not linear in total-time with a non-negative coefficient, so optimality is not "
+          "claimed";
     else if (!bounds_hold)
       result.message = "best found: " + lb_violation_ + " (" + std::to_string(stats_.lower_bound_violations) +
                        " answers below their bounds), so the heuristic is not admissible and optimality is not claimed";
@@ -453,6 +510,9 @@ PlanResult TemporalPlanner::Impl::solve() {
       m << "optimal: cost-optimal for this attachment (search space exhausted with an admissible heuristic";
       if (dominance_epsilon_ > 0)
         m << "; states whose beliefs differ by less than " << dominance_epsilon_ << " m^2 + rad^2 are merged";
+      if (metric_uses_time_)
+        m << "; total-time is the makespan of the earliest schedule, with " << opt_.epsilon
+          << " s between dependent happenings";
       const std::string lb = bounds_used ? attachment_->lowerBoundAssumption() : "";
       if (!lb.empty())
         m << "; admissible if " << lb << ": no answer of this search fell below its bound";

@@ -7,17 +7,18 @@
 // condition checked in each state between (it keeps its own fact set and
 // numeric values over the ground task). No state is ever merged with another
 // or pruned by a heuristic. Each order is scheduled with the STN (happening
-// k+1 at least epsilon after happening k, each end exactly a duration after
-// its start) and pruned when that STN is inconsistent or when its cost or
-// makespan so far cannot beat the best complete plan. A complete order is
-// written as a plan and must pass the independent plan validator, whose
-// metric or makespan is the value compared.
+// k+1 no earlier than happening k, and at least epsilon after every earlier
+// happening it interferes with — PDDL 2.1's mutex: one's effects touch the
+// other's conditions or effects, or one writes a variable the other reads
+// or writes —, each end exactly a duration after its start) and pruned when
+// that STN is inconsistent or when its cost or makespan so far cannot beat
+// the best complete plan. A complete order is written as a plan and must pass
+// the independent plan validator, whose metric or makespan is the value
+// compared.
 //
-// Total orders separated by epsilon are PDDL 2.1 plans, so the value found is
-// an upper bound on the optimum, and it is the optimum whenever an optimal
-// plan's happenings can be ordered with epsilon between consecutive ones
-// (always, for costs that do not depend on time). For the makespan it may
-// exceed the optimum by up to (happenings - 1) * epsilon.
+// Every PDDL 2.1 plan with epsilon between interfering happenings orders its
+// happenings this way, so the value found is the optimum over such plans,
+// for costs and for the makespan.
 #ifndef MPTP_TEST_UNIT_BRUTE_FORCE_H
 #define MPTP_TEST_UNIT_BRUTE_FORCE_H
 
@@ -119,6 +120,11 @@ class BruteForce {
   std::vector<std::vector<double>> saved_;    // per happening: times_ before a reschedule, or empty
   std::vector<std::pair<std::vector<char>, std::vector<double>>> path_;  // states of this order with nothing running
   std::vector<char> metric_vars_;             // variables the metric reads
+  std::vector<char> read_any_;                // variables some condition, duration, effect or the goal reads
+  struct Footprint {
+    std::vector<int> need, change, reads, writes;
+  };
+  std::vector<Footprint> fp_start_, fp_end_;  // per action: what its start and end need and change
   BruteForceResult result_;
 
   void reset() {
@@ -153,6 +159,14 @@ class BruteForce {
         for (const auto& ne : e->numeric) unmark(ne.value);
     }
     result_ = BruteForceResult();
+    read_any_.assign(vars_.size(), 0);
+    for (size_t v = 0; v < vars_.size(); ++v) read_any_[v] = computeReadAnywhere(static_cast<int>(v)) ? 1 : 0;
+    fp_start_.clear();
+    fp_end_.clear();
+    for (size_t a = 0; a < task_.actions.size(); ++a) {
+      fp_start_.push_back(makeFootprint({static_cast<int>(a), false, -1, 0.0}));
+      fp_end_.push_back(makeFootprint({static_cast<int>(a), true, -1, 0.0}));
+    }
   }
 
   bool holds(const pddl::GroundCondition& c, const std::vector<double>& vars, double duration) const {
@@ -194,12 +208,80 @@ class BruteForce {
     return true;
   }
 
+  // What a happening needs and changes (facts; variables read and written).
+  const Footprint& footprint(const Happening& h) const {
+    return (h.end ? fp_end_ : fp_start_)[static_cast<size_t>(h.action)];
+  }
+  Footprint makeFootprint(const Happening& h) const {
+    const pddl::GroundAction& ga = task_.actions[static_cast<size_t>(h.action)];
+    const pddl::GroundEffects& e = h.end ? ga.end_effects : ga.start_effects;
+    Footprint f;
+    // The over-all condition counts at both ends, as POPF orders it.
+    for (const pddl::GroundCondition* c : {h.end ? &ga.at_end : &ga.at_start, &ga.over_all}) {
+      f.need.insert(f.need.end(), c->positive.begin(), c->positive.end());
+      f.need.insert(f.need.end(), c->negative.begin(), c->negative.end());
+      for (const auto& nc : c->numeric)
+        for (const pddl::NumericExpr* x : {&nc.lhs, &nc.rhs})
+          for (int v : x->variables()) f.reads.push_back(v);
+    }
+    f.change = e.add;
+    f.change.insert(f.change.end(), e.del.begin(), e.del.end());
+    for (const auto& ne : e.numeric) {
+      // Increases of a variable nothing reads (a cost accumulator) commute.
+      const bool commuting = (ne.op == pddl::AssignOp::kIncrease || ne.op == pddl::AssignOp::kDecrease) &&
+                             !readAnywhere(ne.var);
+      if (!commuting) f.writes.push_back(ne.var);
+      for (int v : ne.value.variables()) f.reads.push_back(v);
+    }
+    for (const auto& d : ga.duration)
+      for (int v : d.value.variables()) f.reads.push_back(v);
+    return f;
+  }
+  bool readAnywhere(int v) const { return read_any_[static_cast<size_t>(v)] != 0; }
+  // Whether any condition, duration, effect value or the goal reads v.
+  bool computeReadAnywhere(int v) const {
+    auto in = [&](const pddl::NumericExpr& x) {
+      const auto vs = x.variables();
+      return std::find(vs.begin(), vs.end(), v) != vs.end();
+    };
+    auto cond = [&](const pddl::GroundCondition& c) {
+      for (const auto& nc : c.numeric)
+        if (in(nc.lhs) || in(nc.rhs)) return true;
+      return false;
+    };
+    if (cond(task_.goal)) return true;
+    for (const auto& ga : task_.actions) {
+      if (cond(ga.at_start) || cond(ga.over_all) || cond(ga.at_end)) return true;
+      for (const auto& d : ga.duration)
+        if (in(d.value)) return true;
+      for (const auto* e : {&ga.start_effects, &ga.end_effects})
+        for (const auto& ne : e->numeric)
+          if (in(ne.value)) return true;
+    }
+    return false;
+  }
+  static bool meets(const std::vector<int>& a, const std::vector<int>& b) {
+    for (int x : a)
+      if (std::find(b.begin(), b.end(), x) != b.end()) return true;
+    return false;
+  }
+  bool interfere(const Happening& a, const Happening& b) const {
+    const Footprint& fa = footprint(a);
+    const Footprint& fb = footprint(b);
+    return meets(fa.change, fb.need) || meets(fa.change, fb.change) || meets(fb.change, fa.need) ||
+           meets(fa.writes, fb.reads) || meets(fa.writes, fb.writes) || meets(fb.writes, fa.reads);
+  }
+
   // The earliest schedule of seq_ (times of its happenings), or false if the
   // STN is inconsistent.
   bool schedule(std::vector<double>* times) const {
     const int n = static_cast<int>(seq_.size());
     std::vector<task::StnEdge> edges;
-    for (int k = 1; k < n; ++k) edges.push_back(task::minDistance(k, k + 1, eps_));
+    for (int k = 1; k < n; ++k) edges.push_back(task::minDistance(k, k + 1, 0.0));
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < j; ++i)
+        if (interfere(seq_[static_cast<size_t>(i)], seq_[static_cast<size_t>(j)]))
+          edges.push_back(task::minDistance(i + 1, j + 1, eps_));
     for (int k = 0; k < n; ++k)
       if (seq_[static_cast<size_t>(k)].end) {
         const int s = seq_[static_cast<size_t>(k)].start_index + 1;
@@ -233,7 +315,8 @@ class BruteForce {
       }
       return m;
     }
-    double m = t.empty() ? 0.0 : t.back();
+    double m = 0.0;
+    for (double x : t) m = std::max(m, x);
     for (const auto& r : running_) m = std::max(m, t[static_cast<size_t>(r.start_index)] + r.duration);
     return m;
   }
@@ -243,7 +326,9 @@ class BruteForce {
   // its start (the whole STN is rescheduled when that pushes the start).
   // False, with nothing appended, if the STN becomes inconsistent.
   bool push(const Happening& h) {
-    const double after = times_.empty() ? 0.0 : times_.back() + eps_;
+    double after = times_.empty() ? 0.0 : times_.back();
+    for (size_t i = 0; i < seq_.size(); ++i)
+      if (interfere(seq_[i], h)) after = std::max(after, times_[i] + eps_);
     seq_.push_back(h);
     saved_.push_back({});
     if (!h.end) {
@@ -312,26 +397,29 @@ class BruteForce {
     if (bound() >= result_.value - 1e-9) return;
     if (running_.empty() && holds(task_.goal, vars_, 0.0)) {
       leaf();
-      return;  // a longer plan through a goal state costs no less (increases are >= 0)
+      return;  // a longer plan through a goal state costs no less (increases are >= 0), nor ends sooner
     }
     if (static_cast<int>(seq_.size()) >= max_) return;
     // A return, with nothing running, to facts and values (other than the
-    // metric's) that this order had before with nothing running: the loop
-    // between only adds cost, and with nothing running the past does not
-    // constrain the future, so the order without the loop is as good.
-    if (running_.empty() && objective_ == BruteObjective::kMetric) {
+    // metric's, or for the makespan other than those nothing reads) that
+    // this order had before with nothing running: the loop between only adds
+    // cost, and only adds ordering constraints (the happenings after it can
+    // be no earlier with it than without it), and with nothing running the
+    // past constrains the future only through those orderings, so the order
+    // without the loop is as good.
+    if (running_.empty()) {
       const std::pair<std::vector<char>, std::vector<double>> here{facts_, nonMetricValues()};
       if (std::find(path_.begin(), path_.end(), here) != path_.end()) return;
       path_.push_back(here);
     }
     expand();
-    if (running_.empty() && objective_ == BruteObjective::kMetric) path_.pop_back();
+    if (running_.empty()) path_.pop_back();
   }
 
   std::vector<double> nonMetricValues() const {
     std::vector<double> v = vars_;
     for (size_t i = 0; i < v.size(); ++i)
-      if (metric_vars_[i]) v[i] = 0.0;
+      if (objective_ == BruteObjective::kMetric ? metric_vars_[i] != 0 : read_any_[i] == 0) v[i] = 0.0;
     return v;
   }
 

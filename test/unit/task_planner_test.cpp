@@ -355,10 +355,11 @@ TEST(TemporalPlanner, SolvesPlainTemporalPddlThatNeedsConcurrency) {
     EXPECT_LT(st.start + st.duration, b.second);
   }
   EXPECT_EQ(mends, 2);
-  // The metric is total-time: states are merged on facts and temporal
-  // constraints, not on schedules, so no optimality is claimed.
-  EXPECT_EQ(s.result.status, PlanStatus::kBestFound) << s.result.message;
-  EXPECT_NE(s.result.message.find("total-time"), std::string::npos) << s.result.message;
+  // The metric is total-time: states merge only when their role points are
+  // no later (TemporalSignature), and the makespan is proven optimal.
+  EXPECT_EQ(s.result.status, PlanStatus::kOptimal) << s.result.message;
+  EXPECT_NE(s.result.message.find("total-time is the makespan"), std::string::npos) << s.result.message;
+  EXPECT_NEAR(s.result.cost, s.result.makespan, 1e-9);
 }
 
 TEST(TemporalPlanner, HandlesStrictSubtypesOfParameterTypes) {

@@ -2,7 +2,8 @@
 // must fit inside another's and a resource released at one action's end is
 // used again later (test/data/pddl/gate, test/data/pddl/crane): the planner's
 // optimum, with its heuristic and with blind search, against the brute force
-// of brute_force.h on generated instances.
+// of brute_force.h on generated instances — for their cost metric, and for
+// the makespan ((:metric minimize (total-time)), issue 14 item 4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,7 +62,7 @@ double validatedMetric(const pddl::Domain& d, const pddl::Problem& p, const task
 }
 
 Compared compare(const std::string& domain_text, const std::string& problem_text, int max_happenings,
-                 int metric_limit) {
+                 int metric_limit, bruteforce::BruteObjective objective = bruteforce::BruteObjective::kMetric) {
   Compared c;
   auto domain = pddl::parseDomain(domain_text, "domain.pddl");
   EXPECT_TRUE(domain.isOk()) << domain.status().message();
@@ -92,10 +93,14 @@ Compared compare(const std::string& domain_text, const std::string& problem_text
   // With a valid plan of cost C, the optimum is C exactly when no order costs
   // less than C (costs are whole numbers: below C - 0.5). Without one, the
   // brute force deepens on the cost up to `metric_limit`.
-  bruteforce::BruteForce brute(*domain, *problem, *gt, bruteforce::BruteObjective::kMetric, max_happenings,
-                                 kMaxNodes);
+  bruteforce::BruteForce brute(*domain, *problem, *gt, objective, max_happenings, kMaxNodes);
   bruteforce::BruteForceResult b;
-  if (c.planner_valid) {
+  if (c.planner_valid && objective == bruteforce::BruteObjective::kMakespan) {
+    // Makespans are sums of whole durations and multiples of epsilon.
+    b = brute.solveBelow(r.cost - 0.5 * opt.epsilon);
+    c.brute_found = true;
+    c.brute = b.found ? b.value : r.cost;
+  } else if (c.planner_valid) {
     b = brute.solveBelow(r.cost - 0.5);
     c.brute_found = true;
     c.brute = b.found ? b.value : r.cost;
@@ -229,6 +234,51 @@ TEST(TemporalSoundness, GeneratedCraneInstancesMatchTheBruteForce) {
   for (int i = 0; i < n; ++i) {
     SCOPED_TRACE("crane instance " + std::to_string(i));
     expectAgreement(compare(domain, craneProblem(rng, i), 40, 60), &agreed);
+  }
+  EXPECT_EQ(agreed, n);
+}
+
+namespace {
+std::string withMakespanMetric(std::string problem) {
+  const std::string from = "(:metric minimize (cost))";
+  const size_t at = problem.find(from);
+  if (at != std::string::npos) problem.replace(at, from.size(), "(:metric minimize (total-time))");
+  return problem;
+}
+}  // namespace
+
+TEST(TemporalSoundness, MakespanOptimaMatchTheBruteForce) {
+  int agreed = 0, n = 0;
+  {
+    const std::string domain = readFile(kRoot + "/test/data/pddl/gate/domain.pddl");
+    const Compared c = compare(domain, withMakespanMetric(readFile(kRoot + "/test/data/pddl/gate/gate_2.pddl")), 24, 0,
+                               bruteforce::BruteObjective::kMakespan);
+    ++n;
+    SCOPED_TRACE("gate_2, makespan");
+    expectAgreement(c, &agreed);
+  }
+  const std::string gate = readFile(kRoot + "/test/data/pddl/gate/domain.pddl");
+  std::mt19937 rng(20261219);
+  for (int i = 0; i < 10; ++i) {
+    SCOPED_TRACE("gate instance " + std::to_string(i) + ", makespan");
+    ++n;
+    expectAgreement(compare(gate, withMakespanMetric(gateProblem(rng, i)), 24, 0, bruteforce::BruteObjective::kMakespan),
+                    &agreed);
+  }
+  // Crane instances with one beam, and orders of at most 14 happenings: the
+  // cranes can move in parallel, and the orders of independent happenings
+  // within a makespan bound multiply beyond the brute force's node limit
+  // otherwise. The brute force's optima are then those over plans of up to 7
+  // actions, and the planner's (over all plans) must equal them.
+  const std::string crane = readFile(kRoot + "/test/data/pddl/crane/domain.pddl");
+  std::mt19937 rng2(1219);
+  for (int i = 0, made = 0; made < 10; ++i) {
+    const std::string p = craneProblem(rng2, i);
+    if (p.find(" b1 ") != std::string::npos || p.find(" b1)") != std::string::npos) continue;
+    ++made;
+    SCOPED_TRACE("crane instance " + std::to_string(i) + ", makespan");
+    ++n;
+    expectAgreement(compare(crane, withMakespanMetric(p), 14, 0, bruteforce::BruteObjective::kMakespan), &agreed);
   }
   EXPECT_EQ(agreed, n);
 }
