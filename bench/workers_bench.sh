@@ -12,7 +12,7 @@ export ROS_MASTER_URI=http://localhost:11432
 WORKERS=${WORKERS:-"1 2"}
 printf "%-12s %7s %10s %12s %10s %12s\n" problem workers wall_s planner_s calls cost
 for n in $WORKERS; do
-  roslaunch -p 11432 mptp office_planning.launch transport:=service workers:="$n" \
+  roslaunch -p 11432 "$MPTP_REPO/launch/office_planning.launch" transport:=service workers:="$n" \
     > "/tmp/mptp_workers_bench_$n.log" 2>&1 &
   LAUNCH=$!
   trap 'kill $LAUNCH 2>/dev/null || true' EXIT
