@@ -42,7 +42,7 @@ if [ "${MPTP_DEMO_EXECUTE:-1}" != 0 ]; then
   [ "${MPTP_DEMO_RVIZ:-0}" = 1 ] && rviz=true
   # roslaunch exits 0 whatever the mission's outcome: the mission client's
   # last lines say it.
-  roslaunch mptp office_demo.launch rviz:="$rviz" 2>&1 | tee "$OUT/office_execution.log" | grep -a --line-buffered "mission: \|executor: " || true
+  roslaunch "$MPTP_REPO/launch/office_demo.launch" rviz:="$rviz" 2>&1 | tee "$OUT/office_execution.log" | grep -a --line-buffered "mission: \|executor: " || true
   if grep -aq "mission: mission complete" "$OUT/office_execution.log"; then
     echo "office mission executed: complete (log: $OUT/office_execution.log)"
   else

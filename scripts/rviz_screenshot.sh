@@ -16,7 +16,7 @@ Xvfb "$DISPLAY_NUM" -screen 0 1280x800x24 >/dev/null 2>&1 &
 XVFB=$!
 export DISPLAY=$DISPLAY_NUM
 export ROS_MASTER_URI=http://localhost:11390
-roslaunch -p 11390 mptp office_planning.launch rviz:=true > /tmp/mptp_rviz_launch.log 2>&1 &
+roslaunch -p 11390 "$MPTP_REPO/launch/office_planning.launch" rviz:=true > /tmp/mptp_rviz_launch.log 2>&1 &
 LAUNCH=$!
 cleanup() { kill "$LAUNCH" 2>/dev/null || true; sleep 2; kill "$XVFB" 2>/dev/null || true; }
 trap cleanup EXIT
