@@ -7,8 +7,6 @@
 // mode plans on it: time to the first plan, whether the greedy phase gave
 // up, the final status and cost, and the process's peak resident memory.
 // Medians over the seeds (seed = roadmap and observation seed).
-#include <sys/utsname.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_machine.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/common/statistics.h"
@@ -27,11 +26,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string machine() {
-  struct utsname u {};
-  uname(&u);
-  return std::string(u.nodename) + " " + u.sysname + " " + u.release + " " + u.machine;
-}
+using mptp::bench::machine;
 
 struct Run {
   double roadmap_s = 0, first_s = NAN, total_s = 0, cost = NAN, peak_mb = 0;

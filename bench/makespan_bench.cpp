@@ -8,8 +8,6 @@
 // mode's first plan (makespan, time), and the brute force of
 // test/unit/brute_force.h (the optimum over plans of up to 24 happenings for
 // gate and 14 for crane, found without the planner's search; its time).
-#include <sys/utsname.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +19,7 @@
 
 #include "../test/unit/brute_force.h"
 #include "../test/unit/temporal_instances.h"
+#include "bench_machine.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/pddl/parser.h"
@@ -30,11 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string machine() {
-  struct utsname u {};
-  uname(&u);
-  return std::string(u.nodename) + " " + u.sysname + " " + u.release + " " + u.machine;
-}
+using mptp::bench::machine;
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);

@@ -10,8 +10,6 @@
 // the first thread count (same steps, same cost). Speed-up: median search
 // time with the first thread count over the median with this one. Medians
 // over the seeds (seed = roadmap and observation seed).
-#include <sys/utsname.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_machine.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/common/statistics.h"
@@ -29,11 +28,7 @@
 
 namespace {
 
-std::string machine() {
-  struct utsname u {};
-  uname(&u);
-  return std::string(u.nodename) + " " + u.sysname + " " + u.release + " " + u.machine;
-}
+using mptp::bench::machine;
 
 std::string planKey(const mptp::task::PlanResult& r) {
   std::ostringstream os;

@@ -13,8 +13,6 @@
 //
 //   petlon_loop_bench [--seeds N] [--problems willow_k2,office_c2,...]
 //                     [--modes petlon,mptp] [--time-limit S] [--out PATH]
-#include <sys/utsname.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_machine.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/common/statistics.h"
@@ -36,11 +35,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string machine() {
-  struct utsname u {};
-  uname(&u);
-  return std::string(u.nodename) + " " + u.sysname + " " + u.release + " " + u.machine;
-}
+using mptp::bench::machine;
 
 /// "willow_k2" -> "willow".
 std::string domainOf(const std::string& problem) { return problem.substr(0, problem.find('_')); }

@@ -209,12 +209,6 @@ bool BeliefPrmAttachment::movesCompose() const {
   return m == CostMode::kPetlon || m == CostMode::kEuclidean;
 }
 
-std::string BeliefPrmAttachment::movesComposeAssumption() const {
-  // Exact where movesCompose() holds: shortest roadmap paths and straight
-  // lines obey the triangle inequality.
-  return "";
-}
-
 Result<std::unique_ptr<task::SemanticAttachment>> BeliefPrmAttachment::withCostMode(const std::string& mode) {
   if (!prm_) return Status::internal("belief_prm: not configured");
   auto m = parseCostMode(mode);

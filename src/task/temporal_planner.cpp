@@ -516,9 +516,6 @@ PlanResult TemporalPlanner::Impl::solve() {
       const std::string lb = bounds_used ? attachment_->lowerBoundAssumption() : "";
       if (!lb.empty())
         m << "; admissible if " << lb << ": no answer of this search fell below its bound";
-      const std::string compose = stats_.transit_pruned > 0 ? attachment_->movesComposeAssumption() : "";
-      if (!compose.empty())
-        m << "; " << stats_.transit_pruned << " moves into transit regions skipped, as " << compose;
       result.message = m.str() + ")";
     }
     if (opt_.feasibility == FeasibilityPolicy::kCheckFinal) {

@@ -53,8 +53,6 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
   /// @brief For the cost modes that weigh Σ (mptp, sigma_euclidean): the
   ///        trace floor's safety factor (cost_to_go.h); "" for petlon and euclidean.
   std::string lowerBoundAssumption() const override;
-  /// @brief "": where movesCompose() holds it is exact.
-  std::string movesComposeAssumption() const override;
   /// @brief BeliefPrm is thread-safe (belief_prm.h).
   bool concurrentEvaluate() const override { return true; }
   /// @brief moves_compose, for the cost modes whose answers are exact

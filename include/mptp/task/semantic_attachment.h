@@ -153,8 +153,6 @@ class SemanticAttachment {
   ///        poses, scaled by 0.25"; "" = nothing (a proof). The planner names
   ///        it in an "optimal" status and checks every answer against its bound.
   virtual std::string lowerBoundAssumption() const { return ""; }
-  /// @brief What movesCompose() rests on beyond exact argument; "" = nothing.
-  virtual std::string movesComposeAssumption() const { return ""; }
   /// @brief A digest of everything that determines the module's answers
   ///        (e.g. its roadmap and configuration), so that two instances can be
   ///        checked to be the same module (remote workers); "" = unknown.
