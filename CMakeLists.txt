@@ -92,6 +92,11 @@ target_link_libraries(mptp_core PUBLIC
 include(cmake/check_core_boundary.cmake)
 mptp_check_core_boundary(mptp_core "${MPTP_CORE_MODULES}"
   "${CMAKE_CURRENT_SOURCE_DIR}/include;${MPTP_CORE_THIRD_PARTY_INCLUDES}")
+# The simulator is the world, not the planner's model (issue 12): fail
+# configuration if the simulator or the sim node reaches a belief model header
+# or reads belief.yaml.
+include(cmake/check_sim_boundary.cmake)
+mptp_check_sim_boundary()
 
 # ---------------------------------------------------------------------------
 # mptp_ros: adapters between the core and ROS (conversions, markers, params,

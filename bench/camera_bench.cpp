@@ -10,10 +10,11 @@
 // a least-squares fit sigma_r(r) = sigma_r0 + k_r r and the pooled bearing std
 // over the detectable cells, to compare with belief.yaml's Q.
 //
-// Usage: camera_bench [--tag-size M] [--trials N] [--seed S] [--gated]
+// Usage: camera_bench [--tag-size M] [--trials N] [--seed S]
 //                     [--camera config/camera.yaml] [--belief config/belief.yaml]
 //                     [--csv out.csv]
-// Tags are drawn ungated (the detector alone decides) unless --gated.
+// The camera draws every tag in view and the detector alone decides; the
+// planner's model (belief.yaml) is read only to compare with it.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -60,7 +61,6 @@ int main(int argc, char** argv) {
   double tag_size = 0.2;  // the worlds' tags
   int trials = 30;
   unsigned long long seed = 1;
-  bool gated = false;
   mptp::ArgReader args(argc, argv);
   while (args.next()) {
     const std::string a = args.arg();
@@ -68,7 +68,6 @@ int main(int argc, char** argv) {
     if (a == "--tag-size") s = mptp::assign(args.number(0.0, false), &tag_size);
     else if (a == "--trials") s = mptp::assign(args.integer(1), &trials);
     else if (a == "--seed") s = mptp::assign(args.integer(0), &seed);
-    else if (a == "--gated") gated = true;
     else if (a == "--camera") s = mptp::assign(args.value(), &camera_yaml);
     else if (a == "--belief") s = mptp::assign(args.value(), &belief_yaml);
     else if (a == "--csv") s = mptp::assign(args.value(), &csv_path);
@@ -81,7 +80,7 @@ int main(int argc, char** argv) {
       return 3;
     }
   }
-  auto config = sim::loadCameraConfig(camera_yaml, belief_yaml);
+  auto config = sim::loadCameraConfig(camera_yaml);
   if (!config) {
     std::fprintf(stderr, "%s\n", config.status().toString().c_str());
     return 3;
@@ -91,23 +90,24 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", belief.status().toString().c_str());
     return 3;
   }
-  config->gate_with_sensing_limits = gated;
   auto camera = sim::AprilTagCamera::create(*config);
   if (!camera) {
     std::fprintf(stderr, "%s\n", camera.status().toString().c_str());
     return 3;
   }
-  const belief::SensingLimits limits = camera->limitsFor(tag_size);
+  belief::CameraParams planner_camera = belief->camera;
+  planner_camera.tag_size = tag_size;
+  const belief::SensingLimits limits = belief::deriveSensingLimits(planner_camera);
   const belief::ObservationNoise& q = belief->observation;
   mptp::Random rng(seed);
 
   std::printf("# camera_bench seed=%llu trials=%d tag_size=%.3f m fx=%.1f %dx%d noise_sigma=%.1f "
-              "blur_sigma=%.2f supersampling=%d quad_decimate=%.1f %s\n",
-              seed, trials, tag_size, config->camera.fx, config->camera.image_width,
-              config->camera.image_height, config->render.noise_sigma, config->render.blur_sigma,
-              config->render.supersampling, config->detector.quad_decimate,
-              gated ? "gated" : "ungated");
-  std::printf("# derived limits for this tag: range_max=%.3f m (x cos(psi)), fov=%.2f deg, "
+              "blur_sigma=%.2f exposure_jitter=%.2f supersampling=%d quad_decimate=%.1f\n",
+              seed, trials, tag_size, config->intrinsics.fx, config->intrinsics.width,
+              config->intrinsics.height, config->render.noise_sigma, config->render.blur_sigma,
+              config->render.exposure_jitter, config->render.supersampling,
+              config->detector.quad_decimate);
+  std::printf("# the planner's limits (belief.yaml) for this tag: range_max=%.3f m (x cos(psi)), fov=%.2f deg, "
               "max_viewing_angle=%.1f deg\n",
               limits.range_max, mptp::radToDeg(limits.fov),
               mptp::radToDeg(limits.max_viewing_angle));
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
         }
       }
       const double rate = static_cast<double>(detected) / trials;
-      const double edge = config->camera.fx * tag_size / r;
+      const double edge = config->intrinsics.fx * tag_size / r;
       if (limits_ok) {
         ++limit_cells;
         limit_trials += trials;

@@ -1,15 +1,26 @@
-# camera.yaml — the simulated AprilTag camera (mptp::sim::AprilTagCameraConfig).
-#
-# The intrinsics (image_width, image_height, fx) and the tag-size thresholds
-# (min_tag_pixels, min_foreshortening) are NOT here: they are the `camera`
-# section of config/belief.yaml, from which the planner derives its sensing
-# limits, so the camera renders with exactly the camera the planner assumes.
-# Load both with sim::loadCameraConfig("config/camera.yaml", "config/belief.yaml").
-# fy = fx (square pixels), principal point at the image centre ((w-1)/2, (h-1)/2),
-# no lens distortion.
+# camera.yaml — the simulated AprilTag camera (mptp::sim::AprilTagCameraConfig),
+# loaded with sim::loadCameraConfig("config/camera.yaml"). This is the robot's
+# camera, not the planner's model of it: it draws every tag in its frustum that
+# nothing hides, and libapriltag decides what is detected. The planner's
+# sensing limits (config/belief.yaml `camera`, `sensing_override`) are fitted to
+# this camera's detections by calibration; nothing here is read by the planner,
+# and nothing of the planner's is read here.
 #
 # Every key is optional (default shown); unknown keys are rejected.
 # Units follow REP-103: metres, radians; gray levels are 0..255.
+
+# ---------------------------------------------------------------------------
+# Pinhole intrinsics [px], no lens distortion: the standard Kinect/Xtion RGB
+# calibration at VGA (ROS openni/freenect default camera_info: fx = fy = 525,
+# principal point at the image centre).
+# ---------------------------------------------------------------------------
+intrinsics:
+  width: 640
+  height: 480
+  fx: 525.0
+  fy: 525.0
+  cx: 319.5
+  cy: 239.5
 
 # ---------------------------------------------------------------------------
 # Mounting of the optical centre on the robot (base_link: x forward, y left,
@@ -31,7 +42,8 @@ mount:
 # ---------------------------------------------------------------------------
 # Image formation. Tags are drawn with a perspective warp on a canvas
 # `supersampling` times finer than the image, box-filtered down (anti-aliasing:
-# edge positions are resolved to 1/supersampling px), optionally blurred, then
+# edge positions are resolved to 1/supersampling px); the frame is scaled by its
+# exposure, smeared by the camera's yaw during the exposure, blurred, then
 # Gaussian noise is added (seeded, reproducible).
 # ---------------------------------------------------------------------------
 render:
@@ -43,19 +55,22 @@ render:
                           # VGA sensor shows ~1-3); 0 = noise-free
   blur_sigma: 1.0         # [px] Gaussian blur std before noise; 0 = none. A
                           # Kinect-class VGA image (Bayer demosaicing, cheap
-                          # lens) is soft: with 1.0 the detection rate falls
-                          # off below ~2.5 px per cell (bench/camera_bench), just
-                          # under belief.yaml's min_tag_pixels = 24 (3 px/cell);
-                          # with 0.0 tags are found down to ~2 px per cell.
+                          # lens) is soft: about a pixel.
   margin_cells: 1         # [cells] white paper around the pattern's own 1-cell
                           # white border (one cell = tag_size / 8)
+  exposure_time: 0.0167   # [s] 1/60 s: half the 30 Hz frame period, the auto
+                          # exposure of a consumer VGA sensor under office light
+                          # (300-500 lux). Turning at w rad/s smears the image by
+                          # fx w exposure_time px (9 px at 1 rad/s).
+  exposure_jitter: 0.05   # [-] frame-to-frame exposure variation (auto-exposure
+                          # hunting, mains flicker): 5 % of every level
 
 # ---------------------------------------------------------------------------
 # libapriltag detector (apriltag_detector_t), family tag36h11.
 # ---------------------------------------------------------------------------
 detector:
-  quad_decimate: 1.0        # [-] >= 1; 2 doubles speed but needs ~2x min_tag_pixels
-                            # in belief.yaml (see its comment)
+  quad_decimate: 1.0        # [-] >= 1; 2 doubles speed but halves the range at which
+                            # tags are found
   quad_sigma: 0.0           # [px] blur before quad detection
   nthreads: 1               # [-] 1 keeps the detector's work order deterministic
   refine_edges: true        # snap quad edges to image gradients (sub-pixel corners)
@@ -64,14 +79,11 @@ detector:
   min_decision_margin: 0.0  # [-] drop weaker decodes; 0 keeps everything decoded
 
 # ---------------------------------------------------------------------------
-# Which tags are drawn at all (then the detector decides what it finds).
+# Which tags are drawn: every tag in the frustum, printed side towards the
+# camera, not hidden by a wall, door or other robot (Bullet ray tests).
 # ---------------------------------------------------------------------------
-gating:
-  # Draw only tags the planner's sensing model (belief::SensingLimits derived
-  # from belief.yaml's camera with the landmark's own tag_size) says are
-  # detectable: range, field of view, viewing angle. false: draw every tag in
-  # front of the camera within max_range.
-  gate_with_sensing_limits: true
-  max_range: 20.0      # [m] never draw tags farther than this from the camera
-  tag_clearance: 0.15  # [m] default occlusion test (World::hasLineOfSight) ignores
-                       # the last tag_clearance metres before the tag (its carrier)
+drawing:
+  max_range: 20.0      # [m] not drawn beyond (a cost cut: a 0.2 m tag is then
+                       # 5 px wide, under a pixel per cell; none is detected)
+  tag_clearance: 0.15  # [m] the occlusion test ignores the last tag_clearance
+                       # metres before the tag (its carrier)

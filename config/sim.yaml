@@ -2,9 +2,8 @@
 # sim::loadSimOptions(). Every key is optional (the value shown is the default);
 # unknown keys are rejected. Units: REP-103 (m, rad, s).
 #
-# The odometry error alphas are NOT set here: the simulator takes them from
-# config/belief.yaml (`motion`), so the simulated robot is the EKF's model;
-# `odometry.noise_scale` makes it deliberately better or worse.
+# Nothing here comes from the planner's models (config/belief.yaml): the
+# simulated robot is the world, and the planner's models are calibrated from it.
 
 time_step: 0.01              # [s] fixed physics step
 real_time_factor: 1.0        # [-] sim seconds per wall second (SimClock); <= 0 runs free
@@ -13,19 +12,24 @@ obstacle_height: 0.45        # [m] the other robots (TurtleBot 2 with plates and
 collision_margin: 0.005      # [m] Bullet margin, kept inside every shape
 contact_tolerance: 0.002     # [m] gaps up to this are reported as contact events
 penetration_tolerance: 0.0005  # [m] deepest accepted penetration of the robot
-max_substep_translation: 0.02  # [m] robot motion is collision-checked in chunks of this
+physics_rate: 500.0          # [Hz] fixed physics steps inside each time_step (200-1000 Hz)
+obstacle_mass: 2.4           # [kg] the other robots: Kobuki bases like ours (kobuki.urdf.xacro)
 obstacle_clearance: 0.5      # [m] other robots pause rather than come closer to ours: they
                              #     yield at a safety distance that leaves ours room to steer
                              #     around them (at 0.02 a head-on meeting deadlocks: neither
                              #     can pass)
 obstacle_turn_back: 3.0      # [s] an other robot that has waited this long for ours turns
                              #     back along its path (<= 0, the default: it waits forever)
+obstacle_max_lag: 0.1        # [m] an other robot held back further than this from its path
+                             #     point (a closed door, a push) waits for its body to catch
+                             #     up instead of being dragged on (about half its radius)
 dynamic_obstacles: true      # simulate the world's `dynamic_obstacles`
-seed: 1                      # odometry noise seed (report it with results)
+seed: 1                      # gyro noise and bias seed (report it with results)
 
 robot:                       # collision body: cylinder, radius = the world's robot.radius
   height: 0.2                # [m] Kobuki base
-  mass: 6.0                  # [kg] informative: the body is kinematic
+  wall_friction: 0.3         # [-] bumper on walls, doors, other robots (hard plastic, 0.2-0.4);
+                             #     mass and inertia: `base`
 
 drive:                       # TurtleBot 2 (Kobuki) limits
   max_linear_speed: 0.5      # [m/s]
@@ -46,23 +50,19 @@ doors:
   auto_close_delay: 2.0        # [s] beyond the close distance before it closes
                                #     (never onto the robot or another robot)
 
-odometry:                    # segment-exact noise, see include/mptp/sim/odometry.h
-  path_tolerance: 0.1        # [m] cut a segment when path length - straight distance exceeds this
-  rotation_tolerance: 0.3    # [rad] cut when sum|dtheta| - (|drot1|+|drot2|) exceeds this
-  max_segment_length: 0.0    # [m] cut longer straight segments; 0 = never
-  noise_scale: 1.0           # [-] multiplies alpha1..alpha4 of config/belief.yaml
-
 # The base's physics and the Kobuki driver's odometry (issue 12 items 1-2;
 # include/mptp/sim/wheel_base.h, base_odometry.h). Defaults are published
 # TurtleBot 2 / Kobuki values, cited in those headers, committed before any
-# calibration run. Not yet used by the simulator, whose robot is still the
-# kinematic body with the segment odometry above; loaded and validated.
+# calibration run. The robot is a dynamic Bullet body driven by `base`; its
+# odometry is `encoders` (ticks, the driver's nominal constants, the gyro).
 base:
   wheel_radius: 0.035        # [m] kobuki_driver "Kobuki Parameters": 35 mm
   wheel_separation: 0.23     # [m] same: wheelbase 230 mm
-  left_radius_error: 0.002   # [-] physical = nominal * (1 + error): the calibration error the
-  right_radius_error: -0.002 #     driver does not know (orders from Borenstein & Feng 1996,
-  separation_error: 0.01     #     "Measurement and correction of systematic odometry errors")
+  # [-] physical = nominal * (1 + error): the calibration error the driver
+  # does not know (wheel_base.h; orders from Borenstein & Feng 1996).
+  left_radius_error: 0.002
+  right_radius_error: -0.002
+  separation_error: 0.01
   mass: 2.4                  # [kg] kobuki.urdf.xacro (small battery)
   yaw_inertia: 0.0380208     # [kg m^2] cylinder r 0.178 m, m r^2 / 2 (as kobuki.urdf.xacro)
   wheel_inertia: 6.125e-06   # [kg m^2] the xacro's 0.01 kg wheel as a cylinder of r 35 mm

@@ -1,12 +1,15 @@
 # sim_node parameters (mptp::ros_adapter::SimServerOptions). The simulator
-# core's own parameters are in config/sim.yaml, the odometry alphas and the
-# camera intrinsics in config/belief.yaml, the rest of the camera in
-# config/camera.yaml. Relative paths are taken from the mptp package's source
-# directory. Units: REP-103 (m, rad, s); rates are per second of SIM time.
+# core's own parameters (the base, its encoders and gyro) are in config/sim.yaml,
+# the camera in config/camera.yaml. It reads nothing of the planner's models
+# (config/belief.yaml): those are calibrated from it. Relative paths are taken
+# from the mptp package's source directory. Units: REP-103 (m, rad, s); rates are per second of SIM time.
 #
 # Topics: publishes /clock (rosgraph_msgs/Clock), odom (nav_msgs/Odometry,
-# odom -> base_link, noisy wheel odometry), ground_truth (nav_msgs/Odometry,
-# map frame), tag_detections (mptp/TagDetectionArray), camera/image
+# odom -> base_link, the base driver's encoder and gyro odometry),
+# ground_truth (nav_msgs/Odometry,
+# map frame), joint_states (sensor_msgs/JointState: wheel_left_joint,
+# wheel_right_joint angle, rate, motor torque; at odom_rate, for
+# robot_state_publisher), tag_detections (mptp/TagDetectionArray), camera/image
 # (sensor_msgs/Image mono8, if publish_image), scan (sensor_msgs/LaserScan),
 # collisions (mptp/Collision), door_states (mptp/DoorStateArray, latched),
 # sim_markers (visualization_msgs/MarkerArray), TF odom -> base_link.
@@ -18,16 +21,14 @@
 world_file: config/worlds/office.yaml
 # sim_config: simulator core parameters (sim::SimOptions). (string)
 sim_config: config/sim.yaml
-# belief_config: odometry alphas (motion) and camera intrinsics (camera). (string)
-belief_config: config/belief.yaml
-# camera_config: camera mount, rendering and detector. (string)
+# camera_config: the camera: intrinsics, mount, rendering and detector. (string)
 camera_config: config/camera.yaml
 
 # real_time_factor: sim seconds per wall second; overrides sim.yaml's value.
 # <= 0 runs as fast as possible (other nodes then see time in big jumps).
 # (double, default: sim.yaml's real_time_factor, 1.0)
 real_time_factor: 1.0
-# seed: odometry noise seed; overrides sim.yaml's `seed` if set. (int, default: sim.yaml)
+# seed: gyro noise and bias seed; overrides sim.yaml's `seed` if set. (int, default: sim.yaml)
 # seed: 1
 # dynamic_obstacles: simulate the world's other robots; overrides sim.yaml. (bool, default: sim.yaml)
 # dynamic_obstacles: true

@@ -1,7 +1,7 @@
-// The ROS conversions of msg_conversions.h for the simulator and sensors:
+// The ROS conversions of sensor_conversions.h for the simulator and sensors:
 // orientations, odometry, contacts, doors, tag detections, camera images and
 // the occupancy grid (the planning ones are in msg_conversions.cpp).
-#include "mptp/ros/msg_conversions.h"
+#include "mptp/ros/sensor_conversions.h"
 
 #include <tf2/LinearMath/Quaternion.h>
 

@@ -7,6 +7,7 @@
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
@@ -16,9 +17,8 @@
 #include <cmath>
 #include <limits>
 
-#include "mptp/belief/params.h"
 #include "mptp/ros/markers.h"
-#include "mptp/ros/msg_conversions.h"
+#include "mptp/ros/sensor_conversions.h"
 #include "mptp/ros/params.h"
 #include "mptp/sim/sim_clock.h"
 #include "mptp/sim/sim_hold.h"
@@ -40,7 +40,6 @@ SimServerOptions readSimServerOptions(const ros::NodeHandle& nh) {
   SimServerOptions o;
   readParam(nh, "world_file", o.world_file);
   readParam(nh, "sim_config", o.sim_config);
-  readParam(nh, "belief_config", o.belief_config);
   readParam(nh, "camera_config", o.camera_config);
   readOptional(nh, "real_time_factor", o.real_time_factor);
   readOptional(nh, "seed", o.seed);
@@ -84,10 +83,6 @@ Status SimServer::start() {
   auto sim_options = sim::loadSimOptions(resolvePackagePath(options_.sim_config));
   if (!sim_options) return sim_options.status();
   sim_options_ = *sim_options;
-  auto belief = belief::loadBeliefParams(resolvePackagePath(options_.belief_config));
-  if (!belief) return belief.status();
-  // The simulated robot is the planner's model: odometry alphas from belief.yaml.
-  sim_options_.odometry_noise = belief->motion;
   if (options_.real_time_factor) sim_options_.real_time_factor = *options_.real_time_factor;
   if (options_.seed) sim_options_.seed = static_cast<std::uint64_t>(*options_.seed);
   if (options_.dynamic_obstacles) sim_options_.dynamic_obstacles = *options_.dynamic_obstacles;
@@ -98,8 +93,7 @@ Status SimServer::start() {
   sim_ = std::move(sim).value();
 
   if (options_.camera_rate > 0.0) {
-    auto camera_config = sim::loadCameraConfig(resolvePackagePath(options_.camera_config),
-                                               resolvePackagePath(options_.belief_config));
+    auto camera_config = sim::loadCameraConfig(resolvePackagePath(options_.camera_config));
     if (!camera_config) return camera_config.status();
     auto camera = sim::AprilTagCamera::create(*camera_config);
     if (!camera) return camera.status();
@@ -118,6 +112,7 @@ Status SimServer::start() {
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 50);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 50);
+  joints_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 50);
   detections_pub_ = nh_.advertise<mptp::TagDetectionArray>("tag_detections", 10);
   if (options_.publish_image) image_pub_ = nh_.advertise<sensor_msgs::Image>("camera/image", 2);
   if (scan_every_ > 0) scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
@@ -134,7 +129,7 @@ Status SimServer::start() {
   publishDoorsIfChanged(/*force=*/true);
   ROS_INFO(
       "sim_node: world '%s', %d wall boxes, %zu doors, %zu other robots; dt %.3f s, real-time "
-      "factor %.2f, odometry seed %llu; camera %s at %.1f Hz",
+      "factor %.2f, gyro seed %llu; camera %s at %.1f Hz",
       world_.name().c_str(), sim_->wallBoxCount(), sim_->doorStates().size(),
       sim_->obstacleStates().size(), dt, sim_options_.real_time_factor,
       static_cast<unsigned long long>(sim_options_.seed), camera_ ? "on" : "off",
@@ -201,6 +196,16 @@ void SimServer::publishOdometry() {
   odom_pub_.publish(msg);
   truth_pub_.publish(
       toOdometry(sim_->groundTruth(), sim_->velocity().v, sim_->velocity().w, t, options_.map_frame, options_.base_frame));
+  // The drive wheels (urdf/turtlebot.urdf's continuous joints), for
+  // robot_state_publisher: angle [rad], rate [rad/s], motor torque [N m].
+  sensor_msgs::JointState joints;
+  joints.header.stamp = t;
+  joints.name = {"wheel_left_joint", "wheel_right_joint"};
+  const sim::WheelBase& wheels = sim_->wheels();
+  joints.position = {wheels.left().angle, wheels.right().angle};
+  joints.velocity = {wheels.left().rate, wheels.right().rate};
+  joints.effort = {wheels.left().torque, wheels.right().torque};
+  joints_pub_.publish(joints);
   if (tf_) {
     geometry_msgs::TransformStamped tf;
     tf.header = msg.header;
@@ -216,7 +221,8 @@ void SimServer::publishCamera() {
   const bool want_image = options_.publish_image && image_pub_.getNumSubscribers() > 0;
   cv::Mat image;
   const std::vector<sim::Detection> detections =
-      camera_->capture(sim_->groundTruth(), world_, *camera_rng_, want_image ? &image : nullptr);
+      camera_->capture(sim_->groundTruth(), world_, *camera_rng_, want_image ? &image : nullptr,
+                       sim_->velocity().w);
   mptp::TagDetectionArray msg;
   msg.header.stamp = stamp();
   msg.header.frame_id = options_.base_frame;

@@ -4,7 +4,6 @@
 #include <map>
 #include <utility>
 
-#include "mptp/belief/observation_model.h"
 #include "mptp/common/angles.h"
 #include "mptp/common/config_reader.h"
 
@@ -12,9 +11,17 @@ namespace mptp {
 namespace sim {
 
 Status validateCameraConfig(const AprilTagCameraConfig& c) {
-  Status s = belief::validateCamera(c.camera);
-  if (!s) return s;
-  s = validateRenderOptions(c.render);
+  const Intrinsics& k = c.intrinsics;
+  if (k.width < 16 || k.height < 16 || k.width > 8192 || k.height > 8192) {
+    return Status::inputError("intrinsics.width and intrinsics.height must be in [16, 8192] px");
+  }
+  if (!(k.fx > 0.0) || !(k.fy > 0.0) || !std::isfinite(k.fx) || !std::isfinite(k.fy)) {
+    return Status::inputError("intrinsics.fx and intrinsics.fy must be > 0");
+  }
+  if (!(k.cx >= -0.5 && k.cx <= k.width - 0.5) || !(k.cy >= -0.5 && k.cy <= k.height - 0.5)) {
+    return Status::inputError("intrinsics.cx, cy must lie inside the image");
+  }
+  Status s = validateRenderOptions(c.render);
   if (!s) return s;
   s = validateDetectorOptions(c.detector);
   if (!s) return s;
@@ -27,21 +34,26 @@ Status validateCameraConfig(const AprilTagCameraConfig& c) {
     return Status::inputError("mount.pitch must be in (-pi/2, pi/2)");
   }
   if (!(c.max_range > 0.0) || !std::isfinite(c.max_range)) {
-    return Status::inputError("gating.max_range must be > 0");
+    return Status::inputError("drawing.max_range must be > 0");
   }
   if (!(c.tag_clearance >= 0.0) || !std::isfinite(c.tag_clearance)) {
-    return Status::inputError("gating.tag_clearance must be >= 0");
+    return Status::inputError("drawing.tag_clearance must be >= 0");
   }
   return Status::ok();
 }
 
 Result<AprilTagCameraConfig> parseCameraConfig(const std::string& yaml_text,
-                                               const std::string& source,
-                                               const belief::CameraParams& camera) {
+                                               const std::string& source) {
   auto root = parseYamlText(yaml_text, source);
   if (!root) return root.status();
   AprilTagCameraConfig c;
-  c.camera = camera;
+  ConfigTable intrinsics;
+  intrinsics.integer("width", &c.intrinsics.width)
+      .integer("height", &c.intrinsics.height)
+      .number("fx", &c.intrinsics.fx)
+      .number("fy", &c.intrinsics.fy)
+      .number("cx", &c.intrinsics.cx)
+      .number("cy", &c.intrinsics.cy);
   ConfigTable mount;
   mount.number("x", &c.mount.x)
       .number("y", &c.mount.y)
@@ -55,7 +67,9 @@ Result<AprilTagCameraConfig> parseCameraConfig(const std::string& yaml_text,
       .number("black_level", &c.render.black_level)
       .number("noise_sigma", &c.render.noise_sigma)
       .number("blur_sigma", &c.render.blur_sigma)
-      .integer("margin_cells", &c.render.margin_cells);
+      .integer("margin_cells", &c.render.margin_cells)
+      .number("exposure_time", &c.render.exposure_time)
+      .number("exposure_jitter", &c.render.exposure_jitter);
   ConfigTable detector;
   detector.number("quad_decimate", &c.detector.quad_decimate)
       .number("quad_sigma", &c.detector.quad_sigma)
@@ -64,15 +78,14 @@ Result<AprilTagCameraConfig> parseCameraConfig(const std::string& yaml_text,
       .number("decode_sharpening", &c.detector.decode_sharpening)
       .integer("max_hamming", &c.detector.max_hamming)
       .number("min_decision_margin", &c.detector.min_decision_margin);
-  ConfigTable gating;
-  gating.boolean("gate_with_sensing_limits", &c.gate_with_sensing_limits)
-      .number("max_range", &c.max_range)
-      .number("tag_clearance", &c.tag_clearance);
+  ConfigTable drawing;
+  drawing.number("max_range", &c.max_range).number("tag_clearance", &c.tag_clearance);
   ConfigTable table;
-  table.section("mount", std::move(mount))
+  table.section("intrinsics", std::move(intrinsics))
+      .section("mount", std::move(mount))
       .section("render", std::move(render))
       .section("detector", std::move(detector))
-      .section("gating", std::move(gating));
+      .section("drawing", std::move(drawing));
   ConfigReader r(source);
   table.read(r, *root);
   if (!r.ok()) return r.status();
@@ -81,13 +94,17 @@ Result<AprilTagCameraConfig> parseCameraConfig(const std::string& yaml_text,
   return c;
 }
 
-Result<AprilTagCameraConfig> loadCameraConfig(const std::string& camera_yaml_path,
-                                              const std::string& belief_yaml_path) {
-  Result<belief::BeliefParams> belief = belief::loadBeliefParams(belief_yaml_path);
-  if (!belief) return belief.status();
+Result<AprilTagCameraConfig> loadCameraConfig(const std::string& camera_yaml_path) {
   auto text = readTextFile(camera_yaml_path, "camera config file");
   if (!text) return text.status();
-  return parseCameraConfig(*text, camera_yaml_path, belief->camera);
+  return parseCameraConfig(*text, camera_yaml_path);
+}
+
+Eigen::Vector3d tagGeometry(const Eigen::Vector3d& robot, const world::Landmark& lm) {
+  const Eigen::Vector2d d(lm.x - robot(0), lm.y - robot(1));
+  const double bearing = mptp::wrapAngle(std::atan2(d.y(), d.x()) - robot(2));
+  const double viewing = std::abs(mptp::wrapAngle(std::atan2(-d.y(), -d.x()) - lm.yaw));
+  return Eigen::Vector3d(d.norm(), bearing, viewing);
 }
 
 Result<AprilTagCamera> AprilTagCamera::create(const AprilTagCameraConfig& config) {
@@ -103,7 +120,7 @@ Result<AprilTagCamera> AprilTagCamera::create(const AprilTagCameraConfig& config
 AprilTagCamera::AprilTagCamera(const AprilTagCameraConfig& config, TagRenderer renderer,
                                TagDetector detector)
     : config_(config),
-      pinhole_(Intrinsics::fromCamera(config.camera), config.mount),
+      pinhole_(config.intrinsics, config.mount),
       renderer_(std::move(renderer)),
       detector_(std::move(detector)) {}
 
@@ -115,12 +132,6 @@ Status AprilTagCamera::configure(const AprilTagCameraConfig& config) {
   renderer_ = std::move(fresh->renderer_);
   detector_ = std::move(fresh->detector_);
   return Status::ok();
-}
-
-belief::SensingLimits AprilTagCamera::limitsFor(double tag_size) const {
-  belief::CameraParams c = config_.camera;
-  c.tag_size = tag_size;
-  return belief::deriveSensingLimits(c);
 }
 
 AprilTagCamera::Occlusion AprilTagCamera::occlusionFor(const world::World* world) const {
@@ -163,12 +174,7 @@ std::vector<RenderedTag> AprilTagCamera::visible(const Eigen::Vector3d& truth,
     if (!renderer_.hasTagId(lm.tag_id) || !(lm.tag_size > 0.0)) continue;
     const Eigen::Vector3d centre(lm.x, lm.y, lm.z);
     if (!((centre - eye).norm() <= config_.max_range)) continue;
-    const Eigen::Vector2d tag_xy(lm.x, lm.y);
-    const Eigen::Vector2d z = belief::ObservationModel::observe(truth, tag_xy);
-    const double psi = belief::viewingAngle(truth.head<2>(), tag_xy, lm.yaw);
-    if (config_.gate_with_sensing_limits && !limitsFor(lm.tag_size).canDetect(z(0), z(1), psi)) {
-      continue;
-    }
+    const Eigen::Vector3d g = tagGeometry(truth, lm);
     std::optional<TagProjection> proj = renderer_.project(pinhole_, map_from_optical, lm);
     if (!proj) continue;
     // At least part of the black square inside the image.
@@ -186,9 +192,9 @@ std::vector<RenderedTag> AprilTagCamera::visible(const Eigen::Vector3d& truth,
     t.tag_id = lm.tag_id;
     t.landmark = lm.id;
     t.projection = *proj;
-    t.range = z(0);
-    t.bearing = z(1);
-    t.viewing_angle = psi;
+    t.range = g(0);
+    t.bearing = g(1);
+    t.viewing_angle = g(2);
     out.push_back(std::move(t));
   }
   return out;
@@ -196,20 +202,20 @@ std::vector<RenderedTag> AprilTagCamera::visible(const Eigen::Vector3d& truth,
 
 Result<CaptureResult> AprilTagCamera::captureDetailed(const Eigen::Vector3d& truth,
                                                       const world::World& world,
-                                                      mptp::Random& rng) {
-  return captureWith(truth, world.landmarks(), occlusionFor(&world), rng);
+                                                      mptp::Random& rng, double yaw_rate) {
+  return captureWith(truth, world.landmarks(), occlusionFor(&world), rng, yaw_rate);
 }
 
 Result<CaptureResult> AprilTagCamera::captureDetailed(
     const Eigen::Vector3d& truth, const std::vector<world::Landmark>& landmarks,
-    mptp::Random& rng) {
-  return captureWith(truth, landmarks, occlusionFor(nullptr), rng);
+    mptp::Random& rng, double yaw_rate) {
+  return captureWith(truth, landmarks, occlusionFor(nullptr), rng, yaw_rate);
 }
 
 Result<CaptureResult> AprilTagCamera::captureWith(const Eigen::Vector3d& truth,
                                                   const std::vector<world::Landmark>& landmarks,
                                                   const Occlusion& clear_of,
-                                                  mptp::Random& rng) {
+                                                  mptp::Random& rng, double yaw_rate) {
   CaptureResult result;
   result.rendered = visible(truth, landmarks, clear_of);
   std::vector<const world::Landmark*> drawn;
@@ -222,7 +228,7 @@ Result<CaptureResult> AprilTagCamera::captureWith(const Eigen::Vector3d& truth,
     }
   }
   const Eigen::Isometry3d map_from_optical = pinhole_.mapFromOptical(truth);
-  result.image = renderer_.render(pinhole_, map_from_optical, drawn, rng);
+  result.image = renderer_.render(pinhole_, map_from_optical, drawn, rng, yaw_rate);
 
   // tag id -> landmark (the first one carrying it).
   std::map<int, const world::Landmark*> by_tag;
@@ -255,8 +261,8 @@ Result<CaptureResult> AprilTagCamera::captureWith(const Eigen::Vector3d& truth,
 
 std::vector<Detection> AprilTagCamera::capture(const Eigen::Vector3d& truth,
                                                const world::World& world, mptp::Random& rng,
-                                               cv::Mat* image_out) {
-  Result<CaptureResult> r = captureDetailed(truth, world, rng);
+                                               cv::Mat* image_out, double yaw_rate) {
+  Result<CaptureResult> r = captureDetailed(truth, world, rng, yaw_rate);
   if (!r) {
     if (image_out != nullptr) *image_out = cv::Mat();
     return {};

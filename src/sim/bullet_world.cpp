@@ -23,6 +23,9 @@ constexpr int kGroupDoor = 1 << 8;
 constexpr int kGroupObstacle = 1 << 9;
 constexpr int kGroupRay = 1 << 10;
 constexpr int kMaskOthers = kGroupWall | kGroupDoor | kGroupObstacle;
+// Static walls and door leaves meet only what moves and the rays (a pair of
+// static objects would cost a compound-box test every physics step).
+constexpr int kMaskStatic = kGroupRobot | kGroupObstacle | kGroupRay;
 
 /// What a Bullet object is, reachable through its user pointer.
 struct BodyInfo {
@@ -169,6 +172,10 @@ struct BulletWorld::Impl {
     if (walls) dynamics.removeCollisionObject(walls.get());
   }
 
+  static Eigen::Vector2d bodyPosition(const ObstacleRt& o) {
+    const btVector3 p = o.body->getWorldTransform().getOrigin();
+    return Eigen::Vector2d(p.x(), p.y());
+  }
   static double perimeter(const ObstacleRt& o) {
     return o.cumulative.empty() ? 0.0 : o.cumulative.back();
   }
@@ -193,7 +200,8 @@ BulletWorld::BulletWorld(const world::World& world, const SimOptions& options)
     : world_(world),
       options_(options),
       drive_(options.drive),
-      odometry_(options.odometry_noise, options.odometry, options.seed),
+      base_(options.base),
+      odometry_(options.encoders, options.seed),
       impl_(std::make_unique<Impl>()) {}
 
 BulletWorld::~BulletWorld() = default;
@@ -235,7 +243,8 @@ Status BulletWorld::build() {
   im.walls->setCollisionShape(im.wall_shape.get());
   im.walls->setWorldTransform(planarTransform(0, 0, 0, 0));
   im.walls->setUserPointer(im.addInfo(BodyKind::kWall, "walls"));
-  im.dynamics.addCollisionObject(im.walls.get(), kGroupWall, btBroadphaseProxy::AllFilter);
+  im.walls->setFriction(1.0);  // Bullet multiplies the two frictions: the robot's decides
+  im.dynamics.addCollisionObject(im.walls.get(), kGroupWall, kMaskStatic);
 
   // Door leaves.
   for (const world::Door& d : world_.doors()) {
@@ -252,30 +261,42 @@ Status BulletWorld::build() {
       rt.leaf->setWorldTransform(
           planarTransform(d.center.x(), d.center.y(), 0.5 * h, d.yaw + 0.5 * mptp::kPi));
       rt.leaf->setUserPointer(im.addInfo(BodyKind::kDoor, d.name));
+      rt.leaf->setFriction(1.0);
       im.shapes.push_back(std::move(box));
-      im.dynamics.addCollisionObject(rt.leaf.get(), kGroupDoor, btBroadphaseProxy::AllFilter);
+      im.dynamics.addCollisionObject(rt.leaf.get(), kGroupDoor, kMaskStatic);
       rt.in_world = true;
     }
     im.doors.push_back(std::move(rt));
   }
 
-  // The robot.
+  // The robot: a dynamic planar body, moved only by its wheels and contacts.
   const double rr = world_.robot().radius;
   auto cyl = std::make_unique<btCylinderShapeZ>(
       btVector3(btScalar(rr), btScalar(rr), btScalar(0.5 * options_.robot.height)));
   cyl->setMargin(btScalar(margin));
-  btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, cyl.get());
+  const WheelBaseParams& bp = options_.base;
+  // Only yaw rotates (angular factor z): the x/y inertia entries are unused.
+  btRigidBody::btRigidBodyConstructionInfo ci(btScalar(bp.mass), nullptr, cyl.get(),
+                                              btVector3(1, 1, btScalar(bp.yaw_inertia)));
+  ci.m_friction = btScalar(options_.robot.wall_friction);
+  ci.m_restitution = 0;
+  ci.m_linearDamping = 0;
+  ci.m_angularDamping = 0;
   im.robot = std::make_unique<btRigidBody>(ci);
-  im.robot->setCollisionFlags(im.robot->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  im.robot->setLinearFactor(btVector3(1, 1, 0));
+  im.robot->setAngularFactor(btVector3(0, 0, 1));
   im.robot->setActivationState(DISABLE_DEACTIVATION);
   im.robot->setUserPointer(im.addInfo(BodyKind::kObstacle, "robot"));
   im.shapes.push_back(std::move(cyl));
   im.dynamics.addRigidBody(im.robot.get(), kGroupRobot, kMaskOthers);
+  im.robot->setGravity(btVector3(0, 0, 0));  // planar: the floor's support is in WheelBase's normal loads
   im.probe_shape = std::make_unique<btSphereShape>(btScalar(rr));
   im.probe = std::make_unique<btCollisionObject>();
   im.probe->setCollisionShape(im.probe_shape.get());
   im.probe->setUserPointer(im.robot->getUserPointer());
 
+  const Eigen::Vector3d start = world_.robot().start;
+  pose_ = start;  // addObstacle's door test reads it
   if (options_.dynamic_obstacles) {
     for (const auto& o : world_.dynamicObstacles()) {
       Status s = addObstacle(o);
@@ -283,12 +304,11 @@ Status BulletWorld::build() {
     }
   }
 
-  const Eigen::Vector3d start = world_.robot().start;
   placeRobot(start);
   if (penetrationAt(start) > options_.penetration_tolerance)
     return Status::inputError("world '" + world_.name() + "': the robot's start pose is in collision");
   pose_ = start;
-  odometry_.reset(start);
+  odometry_.reset(base_.left().angle, base_.right().angle);
   return Status::ok();
 }
 
@@ -308,9 +328,15 @@ Status BulletWorld::addObstacle(const world::DynamicObstacle& o) {
   auto cyl = std::make_unique<btCylinderShapeZ>(btVector3(
       btScalar(o.radius), btScalar(o.radius), btScalar(0.5 * options_.obstacle_height)));
   cyl->setMargin(btScalar(options_.collision_margin));
-  btRigidBody::btRigidBodyConstructionInfo ci(0, nullptr, cyl.get());
+  // A dynamic planar body that does not rotate (a TurtleBot's yaw does not
+  // change what it touches: it is round).
+  btRigidBody::btRigidBodyConstructionInfo ci(btScalar(options_.obstacle_mass), nullptr, cyl.get(),
+                                              btVector3(1, 1, 1));
+  ci.m_friction = btScalar(options_.robot.wall_friction);
+  ci.m_restitution = 0;
   rt.body = std::make_unique<btRigidBody>(ci);
-  rt.body->setCollisionFlags(rt.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  rt.body->setLinearFactor(btVector3(1, 1, 0));
+  rt.body->setAngularFactor(btVector3(0, 0, 0));
   rt.body->setActivationState(DISABLE_DEACTIVATION);
   rt.body->setUserPointer(im.addInfo(BodyKind::kObstacle, o.name));
   rt.parked_left = o.park_duration;
@@ -318,13 +344,25 @@ Status BulletWorld::addObstacle(const world::DynamicObstacle& o) {
   rt.body->setWorldTransform(planarTransform(p.x(), p.y(), 0.5 * options_.obstacle_height, 0));
   im.shapes.push_back(std::move(cyl));
   im.dynamics.addRigidBody(rt.body.get(), kGroupObstacle, btBroadphaseProxy::AllFilter);
+  rt.body->setGravity(btVector3(0, 0, 0));
   im.obstacles.push_back(std::move(rt));
+  // A door never holds a body inside its leaf (it closes only onto a clear
+  // doorway): one placed in a closed door's doorway, as a robot parked in it,
+  // holds that door open. Bullet would otherwise push it out of the leaf.
+  for (size_t i = 0; i < im.doors.size(); ++i) {
+    const Impl::DoorRt& d = im.doors[i];
+    if (d.leaf && !d.open && !leafClear(i)) openDoor(i);
+  }
   return Status::ok();
 }
 
 void BulletWorld::placeRobot(const Eigen::Vector3d& pose) {
-  impl_->robot->setWorldTransform(
-      planarTransform(pose(0), pose(1), 0.5 * options_.robot.height, pose(2)));
+  const btTransform t = planarTransform(pose(0), pose(1), 0.5 * options_.robot.height, pose(2));
+  impl_->robot->setWorldTransform(t);
+  impl_->robot->setInterpolationWorldTransform(t);
+  impl_->robot->setLinearVelocity(btVector3(0, 0, 0));
+  impl_->robot->setAngularVelocity(btVector3(0, 0, 0));
+  impl_->robot->clearForces();
   impl_->dynamics.updateSingleAabb(impl_->robot.get());
   impl_->probe->setWorldTransform(
       planarTransform(pose(0), pose(1), 0.5 * options_.robot.height, pose(2)));
@@ -363,7 +401,9 @@ Status BulletWorld::setRobotPose(const Eigen::Vector3d& pose) {
   pose_(2) = mptp::wrapAngle(pose_(2));
   placeRobot(pose_);
   drive_.reset();
-  odometry_.reset(pose_);
+  base_.stop();
+  measured_ = Twist{};
+  odometry_.reset(base_.left().angle, base_.right().angle);
   return Status::ok();
 }
 
@@ -381,75 +421,91 @@ void BulletWorld::step(double dt) {
   if (options_.drive.command_timeout > 0.0 &&
       time_ - last_command_time_ >= options_.drive.command_timeout)
     drive_.setCommand(Twist{});
-  time_ += dt;
-  moveObstacles(dt);
-  moveRobot(dt);
-  updateDoors(dt);
-  // Kinematic bodies only: this updates AABBs, pairs and manifolds.
-  impl_->dynamics.stepSimulation(btScalar(dt), 0);
-  odometry_.update(pose_);
+  // Fixed physics steps of (nearly) 1 / physics_rate inside dt.
+  const int n = std::max(1, static_cast<int>(std::lround(dt * options_.physics_rate)));
+  const double h = dt / n;
+  bool slipping = false;
+  for (int k = 0; k < n; ++k) {
+    driveRobot(h);
+    slipping = slipping || base_.left().slipping || base_.right().slipping;
+    moveObstacles(h);
+    impl_->dynamics.stepSimulation(btScalar(h), 0);  // exactly h
+    time_ += h;
+    readRobot();
+    updateDoors(h);
+    odometry_.update(h, measured_.w, base_.left().angle, base_.right().angle);
+  }
+  // Blocked: touching something while the tyres slip (pushing against it).
+  reportContacts(slipping);
+}
+
+void BulletWorld::driveRobot(double dt) {
+  btRigidBody& body = *impl_->robot;
+  const Twist set = drive_.updateVelocity(dt);
+  const auto wheel_set = base_.setpoints(set.v, set.w);
+  const double c = std::cos(pose_(2)), s = std::sin(pose_(2));
+  const btVector3 lin = body.getLinearVelocity();
+  const double u = c * lin.x() + s * lin.y(), lat = -s * lin.x() + c * lin.y();
+  const double w = body.getAngularVelocity().z();
+  const BaseImpulse j = base_.step(dt, wheel_set[0], wheel_set[1], u, lat, w);
+  body.applyCentralImpulse(btVector3(btScalar(c * j.forward - s * j.lateral), btScalar(s * j.forward + c * j.lateral), 0));
+  body.applyTorqueImpulse(btVector3(0, 0, btScalar(j.yaw)));
+}
+
+void BulletWorld::readRobot() {
+  const btRigidBody& body = *impl_->robot;
+  const btTransform& t = body.getWorldTransform();
+  btScalar yaw, pitch, roll;
+  t.getBasis().getEulerZYX(yaw, pitch, roll);
+  pose_ = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), mptp::wrapAngle(yaw));
+  impl_->probe->setWorldTransform(planarTransform(pose_(0), pose_(1), 0.5 * options_.robot.height, pose_(2)));
+  const btVector3 lin = body.getLinearVelocity();
+  measured_.v = std::cos(pose_(2)) * lin.x() + std::sin(pose_(2)) * lin.y();
+  measured_.w = body.getAngularVelocity().z();
 }
 
 void BulletWorld::moveObstacles(double dt) {
   const Eigen::Vector2d robot = pose_.head<2>();
+  // A friction-limited velocity servo: traction μ·m·g at most, as a wheeled base.
+  const double max_impulse = options_.base.friction * options_.obstacle_mass * options_.base.gravity * dt;
   for (auto& o : impl_->obstacles) {
+    btRigidBody& body = *o.body;
+    const btVector3 at = body.getWorldTransform().getOrigin();
+    const Eigen::Vector2d pos(at.x(), at.y());
+    Eigen::Vector2d want(0, 0);  // desired velocity [m/s]
     if (o.parked_left > 0.0) {
       o.parked_left -= dt;
-      continue;
-    }
-    const Eigen::Vector2d now = Impl::positionAt(o, o.s);
-    const double s_next = o.s + o.direction * o.spec.speed * dt;
-    const Eigen::Vector2d next = Impl::positionAt(o, s_next);
-    const double keep = o.spec.radius + world_.robot().radius + options_.obstacle_clearance;
-    const double d_next = (next - robot).norm();
-    o.waiting = d_next < keep && d_next < (now - robot).norm();
-    if (o.waiting) {
-      // Yield; after obstacle_turn_back seconds give way by turning back.
-      o.waited += dt;
-      if (options_.obstacle_turn_back > 0.0 && o.waited >= options_.obstacle_turn_back) {
-        o.direction = -o.direction;
+    } else {
+      const Eigen::Vector2d now = Impl::positionAt(o, o.s);
+      // Held back (a closed door, a wall it was pushed to): it waits for its
+      // body to catch up with its path point instead of being dragged on.
+      const bool held = (now - pos).norm() > options_.obstacle_max_lag;
+      const double s_next = o.s + (held ? 0.0 : o.direction * o.spec.speed * dt);
+      const Eigen::Vector2d next = Impl::positionAt(o, s_next);
+      const double keep = o.spec.radius + world_.robot().radius + options_.obstacle_clearance;
+      const double d_next = (next - robot).norm();
+      o.waiting = d_next < keep && d_next < (now - robot).norm();
+      if (o.waiting) {
+        // Yield; after obstacle_turn_back seconds give way by turning back.
+        o.waited += dt;
+        if (options_.obstacle_turn_back > 0.0 && o.waited >= options_.obstacle_turn_back) {
+          o.direction = -o.direction;
+          o.waited = 0.0;
+        }
+      } else {
         o.waited = 0.0;
+        o.s = s_next;
       }
-      continue;
+      // Toward the path point of its arc length: the path's velocity, and the
+      // gap closed in about a tenth of a second.
+      const Eigen::Vector2d target = Impl::positionAt(o, o.s);
+      want = (o.waiting || held ? Eigen::Vector2d(0, 0) : Eigen::Vector2d((next - now) / dt)) + (target - pos) / 0.1;
     }
-    o.waited = 0.0;
-    o.s = s_next;
-    o.body->setWorldTransform(planarTransform(next.x(), next.y(), 0.5 * options_.obstacle_height, 0));
-    impl_->dynamics.updateSingleAabb(o.body.get());
+    const btVector3 v = body.getLinearVelocity();
+    Eigen::Vector2d j = options_.obstacle_mass * (want - Eigen::Vector2d(v.x(), v.y()));
+    if (j.norm() > max_impulse) j *= max_impulse / j.norm();
+    body.applyCentralImpulse(btVector3(btScalar(j.x()), btScalar(j.y()), 0));
   }
-}
-
-void BulletWorld::moveRobot(double dt) {
-  const Twist vel = drive_.updateVelocity(dt);
-  const Eigen::Vector3d target = DiffDrive::integrate(pose_, vel.v, vel.w, dt);
-  const double trans = (target.head<2>() - pose_.head<2>()).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(trans / options_.max_substep_translation)));
-  // Never accept more penetration than the robot already has (it may have been
-  // closed in by a door); moves that reduce it are always allowed.
-  const double allowed = std::max(options_.penetration_tolerance, penetrationAt(pose_));
-  Eigen::Vector3d cur = pose_;
-  bool blocked = false;
-  for (int i = 1; i <= n && !blocked; ++i) {
-    const Eigen::Vector3d cand = DiffDrive::integrate(pose_, vel.v, vel.w, dt * i / n);
-    if (penetrationAt(cand) <= allowed) {
-      cur = cand;
-      continue;
-    }
-    double lo = 0.0, hi = 1.0;
-    for (int k = 0; k < 14; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      Eigen::Vector3d p = cand;
-      p.head<2>() = cur.head<2>() + mid * (cand.head<2>() - cur.head<2>());
-      (penetrationAt(p) <= allowed ? lo : hi) = mid;
-    }
-    cur.head<2>() = cur.head<2>() + lo * (cand.head<2>() - cur.head<2>());
-    blocked = true;
-  }
-  cur(2) = target(2);  // turning in place sweeps nothing
-  if (blocked) drive_.stopLinear();
-  pose_ = cur;
-  placeRobot(pose_);
-  reportContacts(blocked);
 }
 
 void BulletWorld::reportContacts(bool blocked) {
@@ -485,16 +541,49 @@ std::vector<ContactEvent> BulletWorld::takeContacts() {
   return out;
 }
 
+bool BulletWorld::leafClear(size_t door) const {
+  const Impl::DoorRt& d = impl_->doors[door];
+  const world::Segment leaf = d.door.leaf();
+  const double keep = 0.5 * world_.walls().thickness + 0.01;
+  bool clear = world::pointSegmentDistance(pose_.head<2>(), leaf) > world_.robot().radius + keep;
+  for (const auto& o : impl_->obstacles)
+    clear = clear && world::pointSegmentDistance(Impl::bodyPosition(o), leaf) > o.spec.radius + keep;
+  return clear;
+}
+
+void BulletWorld::openDoor(size_t door) {
+  Impl::DoorRt& d = impl_->doors[door];
+  if (d.in_world) impl_->dynamics.removeCollisionObject(d.leaf.get());
+  d.in_world = false;
+  d.open = true;
+  d.far_time = 0.0;
+}
+
 void BulletWorld::updateDoors(double dt) {
   const DoorOptions& opt = options_.doors;
-  const Eigen::Vector2d robot = pose_.head<2>();
-  const Twist vel = drive_.velocity();
-  const bool stopped =
-      std::abs(vel.v) <= opt.human_stop_speed && std::abs(vel.w) <= opt.human_stop_turn_rate;
-  const double thickness = world_.walls().thickness;
-  for (auto& d : impl_->doors) {
+  // Doors treat every robot alike: ours and the others (an automatic door's
+  // sensor sees any of them; a person opens for any robot waiting in front).
+  struct Near {
+    Eigen::Vector2d at;
+    bool stopped;
+  };
+  std::vector<Near> robots;
+  robots.push_back({pose_.head<2>(), std::abs(measured_.v) <= opt.human_stop_speed &&
+                                         std::abs(measured_.w) <= opt.human_stop_turn_rate});
+  for (const auto& o : impl_->obstacles) {
+    const btVector3 v = o.body->getLinearVelocity();
+    robots.push_back({Impl::bodyPosition(o), std::hypot(v.x(), v.y()) <= opt.human_stop_speed});
+  }
+  for (size_t i = 0; i < impl_->doors.size(); ++i) {
+    Impl::DoorRt& d = impl_->doors[i];
     if (!d.leaf) continue;
-    const double dist = (robot - d.door.center).norm();
+    double dist = std::numeric_limits<double>::infinity();  // nearest robot
+    bool waiting_in_front = false;
+    for (const Near& r : robots) {
+      const double e = (r.at - d.door.center).norm();
+      dist = std::min(dist, e);
+      waiting_in_front = waiting_in_front || (e <= opt.human_trigger_distance && r.stopped);
+    }
     bool want_open = d.open;
     if (d.override_mode == DoorOverride::kForceOpen) {
       want_open = true;
@@ -504,7 +593,7 @@ void BulletWorld::updateDoors(double dt) {
       const bool human = d.door.opening == world::Door::Opening::kHuman;
       // Opening.
       if (human) {
-        d.waited = (dist <= opt.human_trigger_distance && stopped) ? d.waited + dt : 0.0;
+        d.waited = waiting_in_front ? d.waited + dt : 0.0;
         if (!d.open && d.waited >= opt.human_wait_time) want_open = true;
       } else {
         d.near_time = dist <= opt.auto_trigger_distance ? d.near_time + dt : 0.0;
@@ -520,23 +609,14 @@ void BulletWorld::updateDoors(double dt) {
     if (want_open == d.open) continue;
     if (!want_open) {
       // Close only onto a clear doorway.
-      const world::Segment leaf = d.door.leaf();
-      const double keep = 0.5 * thickness + 0.01;
-      bool clear = world::pointSegmentDistance(robot, leaf) > world_.robot().radius + keep;
-      for (const auto& o : impl_->obstacles)
-        clear = clear && world::pointSegmentDistance(Impl::positionAt(o, o.s), leaf) >
-                             o.spec.radius + keep;
-      if (!clear) continue;
-      impl_->dynamics.addCollisionObject(d.leaf.get(), kGroupDoor, btBroadphaseProxy::AllFilter);
+      if (!leafClear(i)) continue;
+      impl_->dynamics.addCollisionObject(d.leaf.get(), kGroupDoor, kMaskStatic);
       d.in_world = true;
       d.open = false;
       d.waited = 0.0;
       d.near_time = 0.0;
     } else {
-      impl_->dynamics.removeCollisionObject(d.leaf.get());
-      d.in_world = false;
-      d.open = true;
-      d.far_time = 0.0;
+      openDoor(i);
     }
   }
 }
@@ -625,7 +705,7 @@ world::DoorState BulletWorld::doorState() const {
 std::vector<ObstacleStatus> BulletWorld::obstacleStates() const {
   std::vector<ObstacleStatus> out;
   for (const auto& o : impl_->obstacles)
-    out.push_back(ObstacleStatus{o.spec.name, Impl::positionAt(o, o.s), o.spec.radius, o.s, o.waiting});
+    out.push_back(ObstacleStatus{o.spec.name, Impl::bodyPosition(o), o.spec.radius, o.s, o.waiting});
   return out;
 }
 

@@ -5,17 +5,6 @@
 namespace mptp {
 namespace sim {
 
-Intrinsics Intrinsics::fromCamera(const belief::CameraParams& camera) {
-  Intrinsics k;
-  k.width = camera.image_width;
-  k.height = camera.image_height;
-  k.fx = camera.fx;
-  k.fy = camera.fx;
-  k.cx = 0.5 * (static_cast<double>(camera.image_width) - 1.0);
-  k.cy = 0.5 * (static_cast<double>(camera.image_height) - 1.0);
-  return k;
-}
-
 Eigen::Matrix3d Intrinsics::matrix() const {
   Eigen::Matrix3d k;
   k << fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0;

@@ -18,9 +18,10 @@ Status validateSimOptions(const SimOptions& o) {
         positive(o.collision_margin, "collision_margin"),
         nonNegative(o.contact_tolerance, "contact_tolerance"),
         nonNegative(o.penetration_tolerance, "penetration_tolerance"),
-        positive(o.max_substep_translation, "max_substep_translation"),
+        positive(o.physics_rate, "physics_rate"), positive(o.obstacle_mass, "obstacle_mass"),
         nonNegative(o.obstacle_clearance, "obstacle_clearance"),
-        positive(o.robot.height, "robot.height"), positive(o.robot.mass, "robot.mass"),
+        positive(o.obstacle_max_lag, "obstacle_max_lag"),
+        positive(o.robot.height, "robot.height"), nonNegative(o.robot.wall_friction, "robot.wall_friction"),
         positive(o.drive.max_linear_speed, "drive.max_linear_speed"),
         positive(o.drive.max_angular_speed, "drive.max_angular_speed"),
         positive(o.drive.max_linear_accel, "drive.max_linear_accel"),
@@ -34,13 +35,6 @@ Status validateSimOptions(const SimOptions& o) {
         nonNegative(o.doors.auto_open_delay, "doors.auto_open_delay"),
         nonNegative(o.doors.auto_close_distance, "doors.auto_close_distance"),
         nonNegative(o.doors.auto_close_delay, "doors.auto_close_delay"),
-        nonNegative(o.odometry.path_tolerance, "odometry.path_tolerance"),
-        nonNegative(o.odometry.rotation_tolerance, "odometry.rotation_tolerance"),
-        nonNegative(o.odometry.max_segment_length, "odometry.max_segment_length"),
-        nonNegative(o.odometry.noise_scale, "odometry.noise_scale"),
-        nonNegative(o.odometry_noise.alpha1, "alpha1"), nonNegative(o.odometry_noise.alpha2, "alpha2"),
-        nonNegative(o.odometry_noise.alpha3, "alpha3"),
-        nonNegative(o.odometry_noise.alpha4, "alpha4"),
         positive(o.base.wheel_radius, "base.wheel_radius"),
         positive(o.base.wheel_separation, "base.wheel_separation"), positive(o.base.mass, "base.mass"),
         positive(o.base.yaw_inertia, "base.yaw_inertia"), positive(o.base.wheel_inertia, "base.wheel_inertia"),
@@ -70,7 +64,7 @@ Result<SimOptions> parseSimOptions(const std::string& yaml_text, const std::stri
   if (!root) return root.status();
   SimOptions o;
   ConfigTable robot;
-  robot.number("height", &o.robot.height).number("mass", &o.robot.mass);
+  robot.number("height", &o.robot.height).number("wall_friction", &o.robot.wall_friction);
   ConfigTable drive;
   drive.number("max_linear_speed", &o.drive.max_linear_speed)
       .number("max_angular_speed", &o.drive.max_angular_speed)
@@ -87,11 +81,6 @@ Result<SimOptions> parseSimOptions(const std::string& yaml_text, const std::stri
       .number("auto_open_delay", &o.doors.auto_open_delay)
       .number("auto_close_distance", &o.doors.auto_close_distance)
       .number("auto_close_delay", &o.doors.auto_close_delay);
-  ConfigTable odometry;
-  odometry.number("path_tolerance", &o.odometry.path_tolerance)
-      .number("rotation_tolerance", &o.odometry.rotation_tolerance)
-      .number("max_segment_length", &o.odometry.max_segment_length)
-      .number("noise_scale", &o.odometry.noise_scale);
   ConfigTable base;
   base.number("wheel_radius", &o.base.wheel_radius)
       .number("wheel_separation", &o.base.wheel_separation)
@@ -124,15 +113,16 @@ Result<SimOptions> parseSimOptions(const std::string& yaml_text, const std::stri
       .number("collision_margin", &o.collision_margin)
       .number("contact_tolerance", &o.contact_tolerance)
       .number("penetration_tolerance", &o.penetration_tolerance)
-      .number("max_substep_translation", &o.max_substep_translation)
+      .number("physics_rate", &o.physics_rate)
+      .number("obstacle_mass", &o.obstacle_mass)
       .number("obstacle_clearance", &o.obstacle_clearance)
       .number("obstacle_turn_back", &o.obstacle_turn_back)
+      .number("obstacle_max_lag", &o.obstacle_max_lag)
       .boolean("dynamic_obstacles", &o.dynamic_obstacles)
       .integer("seed", &o.seed, 0)
       .section("robot", std::move(robot))
       .section("drive", std::move(drive))
       .section("doors", std::move(doors))
-      .section("odometry", std::move(odometry))
       .section("base", std::move(base))
       .section("encoders", std::move(encoders));
   ConfigReader r(source);

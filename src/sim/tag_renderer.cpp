@@ -34,6 +34,12 @@ Status validateRenderOptions(const RenderOptions& o) {
   if (!(o.blur_sigma >= 0.0) || !std::isfinite(o.blur_sigma)) {
     return Status::inputError("render.blur_sigma must be >= 0");
   }
+  if (!(o.exposure_time >= 0.0) || !std::isfinite(o.exposure_time)) {
+    return Status::inputError("render.exposure_time must be >= 0");
+  }
+  if (!(o.exposure_jitter >= 0.0) || !(o.exposure_jitter < 0.5)) {
+    return Status::inputError("render.exposure_jitter must be in [0, 0.5)");
+  }
   if (o.margin_cells < 0 || o.margin_cells > 20) {
     return Status::inputError("render.margin_cells must be in [0, 20]");
   }
@@ -122,7 +128,7 @@ std::optional<TagProjection> TagRenderer::project(const PinholeCamera& camera,
 
 cv::Mat TagRenderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& map_from_optical,
                             const std::vector<const world::Landmark*>& landmarks,
-                            mptp::Random& rng) {
+                            mptp::Random& rng, double yaw_rate) {
   const Intrinsics& k = camera.intrinsics();
   const int s = options_.supersampling;
   cv::Mat image(k.height, k.width, CV_32F, cv::Scalar(options_.background_level));
@@ -186,6 +192,25 @@ cv::Mat TagRenderer::render(const PinholeCamera& camera, const Eigen::Isometry3d
     }
   }
 
+  // Exposure: this frame's gain on every level.
+  if (options_.exposure_jitter > 0.0) {
+    const double gain = std::clamp(rng.normal(1.0, options_.exposure_jitter), 0.5, 1.5);
+    image *= gain;
+  }
+  // Motion blur: while the shutter is open the camera turns by |w| T, which
+  // moves the image horizontally by fx |w| T px near the optical axis; the
+  // pixel integrates a box of that length.
+  const double smear = k.fx * std::abs(yaw_rate) * options_.exposure_time;
+  if (smear > 1e-3) {
+    const int half = static_cast<int>(std::ceil(0.5 * smear));
+    cv::Mat kernel(1, 2 * half + 1, CV_32F, cv::Scalar(0.0f));
+    for (int i = -half; i <= half; ++i) {
+      // Overlap of the texel [i - 0.5, i + 0.5] with the box [-L/2, L/2].
+      const double lo = std::max(i - 0.5, -0.5 * smear), hi = std::min(i + 0.5, 0.5 * smear);
+      kernel.at<float>(0, i + half) = static_cast<float>(std::max(0.0, hi - lo) / smear);
+    }
+    cv::filter2D(image, image, -1, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+  }
   if (options_.blur_sigma > 0.0) {
     cv::GaussianBlur(image, image, cv::Size(0, 0), options_.blur_sigma, options_.blur_sigma,
                      cv::BORDER_REPLICATE);

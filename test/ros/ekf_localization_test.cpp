@@ -31,11 +31,13 @@
 #include "mptp/common/angles.h"
 #include "mptp/ros/ekf_localization.h"
 #include "mptp/ros/msg_conversions.h"
+#include "mptp/sim/sim_options.h"
 #include "mptp/world/world.h"
 
 namespace {
 
 std::string g_world_file;
+std::string g_sim_config;
 std::string g_csv;  // optional: write the samples here (t, truth, mean, covariance diagonal, NEES)
 
 struct Sample {
@@ -230,6 +232,16 @@ bool latestBeliefAfter(Recorder& rec, const ros::Time& after, mptp::belief::Beli
   if (ok) *out = rec.beliefs.rbegin()->second;
   return ok;
 }
+
+/// [rad] How far the odometry heading of a robot standing still may drift in
+/// `seconds`: its gyro's bias (4 sigma of sim.yaml's residual bias) and the
+/// base's heading unit. Its position does not move: the wheels stand.
+double stillHeadingDrift(double seconds) {
+  auto sim = mptp::sim::loadSimOptions(g_sim_config);
+  EXPECT_TRUE(sim.isOk()) << sim.status().toString();
+  if (!sim.isOk()) return 0.0;
+  return 4.0 * sim->encoders.gyro_bias_stddev * seconds + 4.0 * sim->encoders.heading_resolution + 1e-6;
+}
 }  // namespace
 
 // Runs after the loop: the robot stands still. With the sim's detections
@@ -275,15 +287,23 @@ TEST(EkfLocalization, GatesOutliersAndFusesPlausibleDetections) {
   ASSERT_TRUE(rec.drive(0.0, 0.0, 1.0));
   mptp::belief::Belief after_outlier;
   ASSERT_TRUE(latestBeliefAfter(rec, rec.clock, &after_outlier));
-  EXPECT_LT((after_outlier.mean - before.mean).norm(), 1e-9);
-  EXPECT_NEAR(after_outlier.cov.trace(), before.cov.trace(), 1e-12);
+  // Rejected: only the odometry moved it (its gyro heading, the robot standing).
+  // (no encoder tick: one moves it 85 um; an outlier fused, centimetres)
+  EXPECT_LT((after_outlier.mean - before.mean).head<2>().norm(), 1e-6);
+  EXPECT_NEAR(mptp::wrapAngle(after_outlier.mean(2) - before.mean(2)), 0.0, stillHeadingDrift(1.5));
+  // Not fused: Sigma did not shrink; it grew only by the drift's motion noise.
+  EXPECT_GE(after_outlier.cov.trace(), before.cov.trace() - 1e-12);
+  EXPECT_LT(after_outlier.cov.trace() - before.cov.trace(), 1e-6);
 
   // A measurement equal to the prediction: fused, the mean stays, Sigma shrinks.
   send(h(0), h(1));
   ASSERT_TRUE(rec.drive(0.0, 0.0, 1.0));
   mptp::belief::Belief after_fused;
   ASSERT_TRUE(latestBeliefAfter(rec, rec.clock, &after_fused));
-  EXPECT_LT((after_fused.mean - before.mean).norm(), 1e-6);
+  // The prediction was computed before the gyro drifted on: the innovation is
+  // that drift (a milliradian), which moves the mean by millimetres at most.
+  EXPECT_LT((after_fused.mean - before.mean).head<2>().norm(), 0.01);
+  EXPECT_NEAR(mptp::wrapAngle(after_fused.mean(2) - before.mean(2)), 0.0, stillHeadingDrift(3.0));
   EXPECT_LT(after_fused.cov.trace(), before.cov.trace());
   std::printf("gate test: tr(Sigma) %.6f -> %.6f after one fused detection\n",
               before.cov.trace(), after_fused.cov.trace());
@@ -319,7 +339,7 @@ TEST(EkfLocalization, InitialPoseResetsTheBelief) {
   ASSERT_TRUE(latestBeliefAfter(rec, rec.clock, &b));
   EXPECT_NEAR(b.mean(0), 4.0, 1e-6);
   EXPECT_NEAR(b.mean(1), 12.0, 1e-6);
-  EXPECT_NEAR(b.mean(2), 0.5, 1e-6);
+  EXPECT_NEAR(b.mean(2), 0.5, stillHeadingDrift(1.0));  // the gyro's drift since the reset
   EXPECT_NEAR(b.cov(0, 0), 0.04, 1e-9);
   EXPECT_NEAR(b.cov(1, 1), 0.09, 1e-9);
   EXPECT_NEAR(b.cov(2, 2), 0.01, 1e-9);
@@ -331,5 +351,6 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   pnh.getParam("world_file", g_world_file);
   pnh.getParam("csv", g_csv);
+  pnh.getParam("sim_config", g_sim_config);
   return RUN_ALL_TESTS();
 }

@@ -27,14 +27,14 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/params.h"
 #include "mptp/common/angles.h"
 #include "mptp/sim/apriltag_camera.h"
+#include "mptp/sim/sim_options.h"
 #include "mptp/world/world.h"
 
 namespace {
 
-std::string g_world_file, g_belief_config, g_camera_config;
+std::string g_world_file, g_camera_config, g_sim_config;
 
 /// Subscriptions shared by the tests (callbacks run in spinOnce of the waits).
 struct Probe {
@@ -137,7 +137,7 @@ TEST(SimNode, ClockAdvances) {
 }
 
 TEST(SimNode, UrdfCameraLinkMatchesTheCameraMount) {
-  auto config = mptp::sim::loadCameraConfig(g_camera_config, g_belief_config);
+  auto config = mptp::sim::loadCameraConfig(g_camera_config);
   ASSERT_TRUE(config.isOk()) << config.status().toString();
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
@@ -165,30 +165,39 @@ TEST(SimNode, ForwardCommandMovesTheRobotAndOdometryFollows) {
   Probe& p = *g_probe;
   auto world = mptp::world::World::load(g_world_file);
   ASSERT_TRUE(world.isOk());
-  auto belief = mptp::belief::loadBeliefParams(g_belief_config);
-  ASSERT_TRUE(belief.isOk());
+  auto sim = mptp::sim::loadSimOptions(g_sim_config);
+  ASSERT_TRUE(sim.isOk()) << sim.status().toString();
   const Eigen::Vector3d start = world->robot().start;
   ASSERT_TRUE(p.teleport(start.x(), start.y(), start.z()));
+  const double t0 = ros::Time::now().toSec();
   const Eigen::Vector3d truth0 = poseOf(*p.truth), odom0 = poseOf(*p.odom);
   EXPECT_EQ(p.odom->header.frame_id, "odom");
   EXPECT_EQ(p.odom->child_frame_id, "base_link");
   EXPECT_EQ(p.truth->header.frame_id, "map");
   EXPECT_NEAR(truth0.x(), start.x(), 1e-6);
-  EXPECT_NEAR(odom0.norm(), 0.0, 1e-6) << "odometry restarts at the odom origin";
+  EXPECT_NEAR(odom0.head<2>().norm(), 0.0, 1e-6) << "odometry restarts at the odom origin";
+  // Its heading is the gyro's: it drifts at the gyro's bias from the restart.
+  EXPECT_NEAR(mptp::wrapAngle(odom0.z()), 0.0, 0.01);
 
   ASSERT_TRUE(p.drive(0.3, 0.0, 4.0));
   ASSERT_TRUE(p.waitSim(1.0));  // stop (command timeout and braking)
   const Eigen::Vector3d truth1 = poseOf(*p.truth), odom1 = poseOf(*p.odom);
-  const double moved = truth1.x() - truth0.x();
-  EXPECT_GT(moved, 0.8) << "ground truth x must increase (about 1.1 m commanded)";
-  EXPECT_NEAR(truth1.y(), truth0.y(), 1e-3);
-  EXPECT_NEAR(truth1.z(), truth0.z(), 1e-3);
-  // Odometry follows within 4 sigma of the paper's W for this straight control
-  // (sigma_trans = sqrt(alpha3) d, sigma_rot = sqrt(alpha2) d).
-  const double sd_trans = std::sqrt(belief->motion.alpha3) * moved;
-  const double sd_rot = std::sqrt(belief->motion.alpha2) * moved;
-  EXPECT_NEAR((odom1 - odom0).head<2>().norm(), moved, 4.0 * sd_trans + 1e-3);
-  EXPECT_NEAR(mptp::wrapAngle(odom1.z() - odom0.z()), 0.0, 8.0 * sd_rot + 1e-3);
+  const double elapsed = ros::Time::now().toSec() - t0;
+  const double moved = (truth1 - truth0).head<2>().norm();
+  EXPECT_GT(truth1.x() - truth0.x(), 0.8) << "ground truth x must increase (about 1.1 m commanded)";
+  // Open loop, the true wheels' calibration error curves the drive: yaw
+  // change = distance x (right - left radius error) / true separation.
+  const auto& b = sim->base;
+  const double curve =
+      moved * (b.right_radius_error - b.left_radius_error) / (b.wheel_separation * (1.0 + b.separation_error));
+  EXPECT_NEAR(mptp::wrapAngle(truth1.z() - truth0.z()), curve, 0.3 * std::abs(curve) + 2e-3);
+  // The odometry follows: its distance is the encoders' (the radius errors'
+  // mean is its scale error, plus slip and ticks), its heading the gyro's
+  // (its bias over the elapsed time, 4 sigma, plus the 0.01 deg unit).
+  const double scale = 0.5 * (b.left_radius_error + b.right_radius_error);
+  EXPECT_NEAR((odom1 - odom0).head<2>().norm(), moved / (1.0 + scale), 0.005 * moved + 1e-3);
+  const double gyro = 4.0 * sim->encoders.gyro_bias_stddev * elapsed + 2e-3;
+  EXPECT_NEAR(mptp::wrapAngle((odom1.z() - odom0.z()) - (truth1.z() - truth0.z())), 0.0, gyro);
   EXPECT_GT(odom1.x() - odom0.x(), 0.0);
 }
 
@@ -334,8 +343,8 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_node_test");
   ros::NodeHandle pnh("~");
   pnh.getParam("world_file", g_world_file);
-  pnh.getParam("belief_config", g_belief_config);
   pnh.getParam("camera_config", g_camera_config);
+  pnh.getParam("sim_config", g_sim_config);
   g_probe = std::make_unique<Probe>();
   ros::service::waitForService("/sim/set_pose", ros::Duration(30.0));
   const int result = RUN_ALL_TESTS();

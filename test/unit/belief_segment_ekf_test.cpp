@@ -1,7 +1,7 @@
 // Tests of belief::OdometrySegmentEkf (the localisation EKF of
 // ekf_localization_node): exactness against eq:predict without measurements,
 // late measurements, and consistency (NEES) against the simulator's wheel
-// odometry (sim::WheelOdometry) with measurements inside long segments.
+// odometry (belief::ModelOdometry) with measurements inside long segments.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -16,7 +16,7 @@
 #include "mptp/belief/segment_ekf.h"
 #include "mptp/common/angles.h"
 #include "mptp/common/random.h"
-#include "mptp/sim/odometry.h"
+#include "mptp/belief/model_odometry.h"
 
 namespace mptp {
 namespace belief {
@@ -95,7 +95,7 @@ TEST(OdometrySegmentEkf, AverageNeesOverMonteCarloRunsIsConsistent) {
     // The true start is drawn from the start belief.
     Eigen::Vector3d truth = b0.mean + Eigen::Vector3d(0.1 * rng.normal(), 0.1 * rng.normal(),
                                                       std::sqrt(0.005) * rng.normal());
-    sim::WheelOdometry odometry(kMotion, sim::OdometryOptions{}, 7 + run);
+    belief::ModelOdometry odometry(kMotion, belief::ModelOdometryOptions{}, 7 + run);
     odometry.reset(truth);
     OdometrySegmentEkf filter(ekf, SegmentOptions{});
     filter.reset(b0, 0.0, odometry.pose());
@@ -164,7 +164,7 @@ double averageNeesAfterAWidePrior(double sigma_xy, double sigma_theta, int itera
     const Eigen::Vector3d truth0 =
         b0.mean + Eigen::Vector3d(sigma_xy * rng.normal(), sigma_xy * rng.normal(), sigma_theta * rng.normal());
     Eigen::Vector3d truth = truth0;
-    sim::WheelOdometry odometry(kMotion, sim::OdometryOptions{}, 90 + run);
+    belief::ModelOdometry odometry(kMotion, belief::ModelOdometryOptions{}, 90 + run);
     odometry.reset(truth);
     OdometrySegmentEkf filter(ekf, options);
     filter.reset(b0, 0.0, odometry.pose());

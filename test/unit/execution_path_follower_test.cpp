@@ -92,8 +92,8 @@ TEST(PathFollower, ReachesWaypointsInTheOfficeWithoutCollisionAndStops) {
     (*sim)->setCommand(sim::Twist{c.v, c.w});
     (*sim)->step(0.01);
   }
-  EXPECT_EQ((*sim)->velocity().v, 0.0);
-  EXPECT_EQ((*sim)->velocity().w, 0.0);
+  EXPECT_NEAR((*sim)->velocity().v, 0.0, 1e-6);
+  EXPECT_NEAR((*sim)->velocity().w, 0.0, 1e-6);
   EXPECT_LE(((*sim)->groundTruth().head<2>() - end.head<2>()).norm(), 0.01);
 }
 

@@ -1,7 +1,6 @@
 // Tests of the simulator core: the Bullet world built from the occupancy map,
-// contacts and no penetration, doors, ray tests, other robots, wheel odometry
-// noise (rate independence, exactness, agreement with the paper's W) and the
-// simulation clock.
+// contacts and no penetration, doors, ray tests, other robots, the Kobuki
+// driver's odometry from the wheels and the gyro, and the simulation clock.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,10 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/motion_model.h"
 #include "mptp/common/angles.h"
 #include "mptp/sim/bullet_world.h"
-#include "mptp/sim/odometry.h"
 #include "mptp/sim/sim_clock.h"
 #include "mptp/sim/sim_options.h"
 #include "mptp/world/world.h"
@@ -100,7 +97,8 @@ TEST(SimBullet, DrivingIntoAWallStopsWithContactAndNoPenetration) {
   EXPECT_GT(contacts.back().normal.x(), 0.9);  // pushes the robot back east
   EXPECT_LT(contacts.back().point_on_robot.x(), sim->groundTruth().x());
   EXPECT_TRUE(sim->inContact());
-  EXPECT_DOUBLE_EQ(sim->velocity().v, 0.0);
+  EXPECT_NEAR(sim->velocity().v, 0.0, 1e-3);  // the wall holds the body, the tyres slip
+  EXPECT_TRUE(sim->wheels().left().slipping);
   const Eigen::Vector2d p = sim->groundTruth().head<2>();
   const double gap = distanceToBlocked(w.map(), p, 1.0) - w.robot().radius;
   EXPECT_GT(gap, -0.003) << "penetration";
@@ -113,14 +111,56 @@ TEST(SimBullet, DrivingIntoAWallStopsWithContactAndNoPenetration) {
   EXPECT_GT(distanceToBlocked(w.map(), sim->groundTruth().head<2>(), 1.0), w.robot().radius + 0.2);
 }
 
+/// Options whose wheels are exactly the nominal ones (no calibration error).
+SimOptions exactWheels() {
+  SimOptions o;
+  o.base.left_radius_error = o.base.right_radius_error = o.base.separation_error = 0.0;
+  return o;
+}
+
 TEST(SimBullet, FreeCorridorHasNoContact) {
   const world::World w = loadWorld("office");
-  auto sim = makeSim(w);
+  auto sim = makeSim(w, exactWheels());
   ASSERT_TRUE(sim->setRobotPose(Eigen::Vector3d(5.0, 16.0, 0.0)).isOk());
   drive(*sim, 0.5, 0.0, 40.0);
   EXPECT_EQ(sim->contactCount(), 0);
+  // The setpoint ramps at 1 m/s^2; the wheel loops' integral makes the body
+  // catch up with it (no rolling resistance): the ramp's distance, to the
+  // float precision of Bullet's integration.
   EXPECT_NEAR(sim->groundTruth().x(), 5.0 + 0.5 * 40.0 - 0.5 * 0.5 * 0.5 / 1.0, 0.01);
-  EXPECT_NEAR(sim->groundTruth().y(), 16.0, 1e-9);
+  EXPECT_NEAR(sim->groundTruth().y(), 16.0, 1e-4);
+  EXPECT_NEAR(sim->groundTruth().z(), 0.0, 1e-5);
+}
+
+TEST(SimBullet, MismatchedWheelsCurveAnOpenLoopDrive) {
+  // The physical left wheel is 0.2 % larger and the right 0.2 % smaller than
+  // the nominal ones the firmware uses (the shipped calibration error): equal
+  // wheel rates veer right at v·(r_R − r_L)/(r_nominal·separation).
+  const world::World w = loadWorld("office");
+  SimOptions o;
+  auto sim = makeSim(w, o);
+  ASSERT_TRUE(sim->setRobotPose(Eigen::Vector3d(5.0, 16.0, 0.0)).isOk());
+  drive(*sim, 0.3, 0.0, 5.0);
+  const WheelBase& b = sim->wheels();
+  const double rate = 0.3 / o.base.wheel_radius;
+  EXPECT_NEAR(sim->velocity().w, rate * (b.rightRadius() - b.leftRadius()) / b.separation(), 1e-4);
+  EXPECT_LT(sim->velocity().w, 0.0);
+  EXPECT_LT(sim->groundTruth().y(), 16.0);
+}
+
+TEST(SimBullet, ScriptedRunsAreDeterministic) {
+  const world::World w = loadWorld("office");
+  auto a = makeSim(w), b = makeSim(w);
+  for (auto* sim : {a.get(), b.get()}) {
+    ASSERT_TRUE(sim->setRobotPose(Eigen::Vector3d(5.0, 16.0, 0.0)).isOk());
+    drive(*sim, 0.4, 0.3, 6.0);
+    drive(*sim, 0.5, -0.8, 4.0);
+    drive(*sim, 0.0, 1.5, 2.0);
+  }
+  EXPECT_EQ(a->groundTruth(), b->groundTruth());
+  EXPECT_EQ(a->odometry(), b->odometry());
+  EXPECT_EQ(a->wheels().left().angle, b->wheels().left().angle);
+  EXPECT_EQ(a->obstacleStates().front().position, b->obstacleStates().front().position);
 }
 
 TEST(SimBullet, VelocityAndAccelerationLimits) {
@@ -131,12 +171,17 @@ TEST(SimBullet, VelocityAndAccelerationLimits) {
   EXPECT_DOUBLE_EQ(sim->command().v, 0.5);
   EXPECT_DOUBLE_EQ(sim->command().w, 1.9);
   sim->step(0.1);
-  EXPECT_NEAR(sim->velocity().v, 0.1, 1e-12);  // 1 m/s^2
-  EXPECT_NEAR(sim->velocity().w, 0.3, 1e-12);  // 3 rad/s^2
+  // The firmware's setpoint ramps at the acceleration limits; the body follows it.
+  EXPECT_NEAR(sim->setpoint().v, 0.1, 1e-12);  // 1 m/s^2
+  EXPECT_NEAR(sim->setpoint().w, 0.3, 1e-12);  // 3 rad/s^2
+  EXPECT_GT(sim->velocity().v, 0.0);
+  EXPECT_LT(sim->velocity().v, 0.1);
   // Command timeout: without new commands the base stops.
   sim->run(200);
-  EXPECT_DOUBLE_EQ(sim->velocity().v, 0.0);
-  EXPECT_DOUBLE_EQ(sim->velocity().w, 0.0);
+  EXPECT_DOUBLE_EQ(sim->setpoint().v, 0.0);
+  EXPECT_DOUBLE_EQ(sim->setpoint().w, 0.0);
+  EXPECT_NEAR(sim->velocity().v, 0.0, 1e-6);
+  EXPECT_NEAR(sim->velocity().w, 0.0, 1e-6);
 }
 
 TEST(SimBullet, AutomaticDoorOpensWhenApproachedAndBlocksWhenClosed) {
@@ -211,6 +256,62 @@ TEST(SimBullet, DoorOverrides) {
   EXPECT_FALSE(sim2->setDoorOverride("c1_door", DoorOverride::kForceClosed).isOk());
 }
 
+TEST(SimBullet, ARobotParkedInAClosedDoorwayHoldsTheDoorOpenAndStaysPut) {
+  const world::World w = loadWorld("corridor");
+  SimOptions o;
+  o.dynamic_obstacles = false;
+  auto sim = makeSim(w, o);
+  ASSERT_FALSE(*sim->doorOpen("a1"));
+  world::DynamicObstacle parked;
+  parked.name = "parked";
+  parked.radius = 0.18;
+  parked.speed = 0.2;
+  parked.park_duration = 60.0;
+  parked.path = {Eigen::Vector2d(1.5, 5.0), Eigen::Vector2d(1.5, 7.0)};  // in door a1
+  ASSERT_TRUE(sim->addObstacle(parked).isOk());
+  EXPECT_TRUE(*sim->doorOpen("a1"));
+  // The robot is far away: the door would close after its delay, but not onto
+  // the parked robot, which Bullet would otherwise have pushed out of the leaf.
+  sim->run(1000);  // 10 s
+  EXPECT_TRUE(*sim->doorOpen("a1"));
+  const auto st = sim->obstacleStates().front();
+  EXPECT_NEAR(st.position.x(), 1.5, 1e-3);
+  EXPECT_NEAR(st.position.y(), 5.0, 1e-3);
+  // A closed door elsewhere stays closed.
+  EXPECT_FALSE(*sim->doorOpen("a2"));
+}
+
+TEST(SimBullet, OtherRobotsOpenDoorsAndWaitAtClosedOnes) {
+  const world::World w = loadWorld("corridor");
+  SimOptions o;
+  o.dynamic_obstacles = false;
+  auto sim = makeSim(w, o);  // our robot stays in r1, at (2.25, 2.5)
+  world::DynamicObstacle rover;
+  rover.name = "rover";
+  rover.radius = 0.18;
+  rover.speed = 0.2;
+  rover.path = {Eigen::Vector2d(1.5, 7.0), Eigen::Vector2d(1.5, 12.0)};  // r2 -> r3 through a2 at (1.5, 10)
+  ASSERT_TRUE(sim->addObstacle(rover).isOk());
+  // Held closed: the rover stops at the leaf, and does not advance along its path.
+  ASSERT_TRUE(sim->setDoorOverride("a2", DoorOverride::kForceClosed).isOk());
+  sim->run(2500);  // 25 s: 5 m of path if it were dragged on
+  auto st = sim->obstacleStates().front();
+  EXPECT_LT(st.position.y(), 10.0 - 0.075 - 0.17);
+  EXPECT_NEAR(st.position.x(), 1.5, 1e-3);
+  EXPECT_LT(st.arc_length, 10.0 - 0.075 - 7.0);
+  // Released: the automatic door opens for it, and it passes into r3.
+  ASSERT_TRUE(sim->setDoorOverride("a2", DoorOverride::kNone).isOk());
+  bool opened = false;
+  for (int i = 0; i < 1000; ++i) {
+    sim->run(1);
+    opened = opened || *sim->doorOpen("a2");
+  }
+  EXPECT_TRUE(opened);
+  st = sim->obstacleStates().front();
+  EXPECT_GT(st.position.y(), 10.5);
+  EXPECT_EQ(sim->contactCount(), 0);
+}
+
 TEST(SimBullet, DynamicObstacleLoopsAtItsSpeedAndBlocksRays) {
   const world::World w = loadWorld("office");
   auto sim = makeSim(w);
@@ -219,8 +320,9 @@ TEST(SimBullet, DynamicObstacleLoopsAtItsSpeedAndBlocksRays) {
   sim->run(2000);  // 20 s
   auto st = sim->obstacleStates().front();
   EXPECT_NEAR(st.arc_length, 20.0 * spec.speed, 1e-9);
-  EXPECT_NEAR(st.position.x(), 14.0, 1e-6);
-  EXPECT_NEAR(st.position.y(), 8.0, 1e-9);
+  // A dynamic body on a velocity servo: within a millimetre of its path point.
+  EXPECT_NEAR(st.position.x(), 14.0, 1e-3);
+  EXPECT_NEAR(st.position.y(), 8.0, 1e-3);
   // The Bullet body is there: a horizontal ray across its path hits it.
   RayHit h = sim->castRay(Vec3(14.0, 7.0, 0.2), Vec3(14.0, 9.0, 0.2));
   ASSERT_TRUE(h.hit);
@@ -229,7 +331,7 @@ TEST(SimBullet, DynamicObstacleLoopsAtItsSpeedAndBlocksRays) {
   EXPECT_NEAR(h.point.y(), 8.0 - spec.radius, 0.01);
   sim->run(6000);  // 80 s: 20 m along a 36 m loop = 18 m out, 2 m back
   st = sim->obstacleStates().front();
-  EXPECT_NEAR(st.position.x(), 25.0, 1e-6);
+  EXPECT_NEAR(st.position.x(), 25.0, 1e-3);
   EXPECT_TRUE(sim->rayFree(Vec3(14.0, 7.0, 0.2), Vec3(14.0, 9.0, 0.2)));
   EXPECT_FALSE(sim->rayFree(Vec3(25.0, 7.0, 0.2), Vec3(25.0, 9.0, 0.2)));
 }
@@ -274,138 +376,52 @@ TEST(SimBullet, ScanSeesWallsInTheRobotFrame) {
   EXPECT_NEAR(pts[0].y(), 0.0, 1e-6);
 }
 
-// --- Odometry -------------------------------------------------------------
+// --- Odometry: the Kobuki driver's (sim::BaseOdometry) -------------------
 
-/// True poses of a rotate-translate-rotate edge, sampled every dt.
-std::vector<Eigen::Vector3d> edgePoses(const Eigen::Vector3d& x0, const Eigen::Vector3d& u,
-                                       double dt) {
-  std::vector<Eigen::Vector3d> out{x0};
-  Eigen::Vector3d x = x0;
-  auto go = [&](double v, double w, double dur) {
-    const int n = std::max(1, static_cast<int>(std::ceil(dur / dt)));
-    for (int i = 0; i < n; ++i) {
-      x = DiffDrive::integrate(x, v, w, dur / n);
-      out.push_back(x);
-    }
-  };
-  if (u(0) != 0) go(0, u(0) > 0 ? 1.0 : -1.0, std::abs(u(0)));
-  if (u(1) != 0) go(0.5, 0, u(1) / 0.5);
-  if (u(2) != 0) go(0, u(2) > 0 ? 1.0 : -1.0, std::abs(u(2)));
-  return out;
-}
-
-belief::MotionNoise shippedNoise() {
-  auto p = belief::loadBeliefParams(std::string(MPTP_SOURCE_DIR) + "/config/belief.yaml");
-  EXPECT_TRUE(p.isOk()) << p.status().toString();
-  return p->motion;
-}
-
-TEST(SimOdometry, OneEdgeIsExactlyTheMotionModelSampleAtAnyReadRate) {
-  const belief::MotionNoise noise = shippedNoise();
-  const Eigen::Vector3d x0(3.0, -1.0, 0.4);
-  const Eigen::Vector3d u(0.9, 2.5, -0.6);
-  const auto poses = edgePoses(x0, u, 0.01);
-  const belief::MotionModel model(noise);
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    mptp::Random rng(seed);
-    const Eigen::Vector3d expected = model.sample(x0, belief::MotionModel::controlBetween(x0, poses.back()), rng);
-    for (int every : {1, 50}) {
-      WheelOdometry odo(noise, OdometryOptions{}, seed);
-      odo.reset(x0, x0);
-      for (size_t i = 1; i < poses.size(); ++i)
-        if (i % every == 0 || i + 1 == poses.size()) odo.update(poses[i]);
-      EXPECT_EQ(odo.segmentCount(), 1);
-      EXPECT_NEAR(odo.pose()(0), expected(0), 1e-9);
-      EXPECT_NEAR(odo.pose()(1), expected(1), 1e-9);
-      EXPECT_NEAR(mptp::wrapAngle(odo.pose()(2) - expected(2)), 0.0, 1e-9);
-    }
-  }
-}
-
-TEST(SimOdometry, ZeroAlphaGivesExactOdometry) {
+TEST(SimOdometry, WithoutErrorsTheOdometryFollowsTheTruth) {
   const world::World w = loadWorld("office");
-  SimOptions o;  // odometry_noise defaults to zero
+  SimOptions o;
+  o.base.left_radius_error = o.base.right_radius_error = o.base.separation_error = 0.0;
+  o.encoders.gyro_noise = o.encoders.gyro_bias_stddev = 0.0;
   auto sim = makeSim(w, o);
   ASSERT_TRUE(sim->setRobotPose(Eigen::Vector3d(10.0, 15.2, -1.3)).isOk());
   const Eigen::Vector3d x0 = sim->groundTruth();
   drive(*sim, 0.0, 1.0, 1.3);
   drive(*sim, 0.4, 0.3, 3.0);
-  drive(*sim, 0.5, -0.2, 5.0);
-  sim->beginOdometrySegment();
   drive(*sim, 0.3, 0.0, 4.0);
+  drive(*sim, 0.0, 0.0, 1.0);
   const Eigen::Vector3d x = sim->groundTruth();
   const Eigen::Vector2d d = x.head<2>() - x0.head<2>();
   const double c = std::cos(x0(2)), s = std::sin(x0(2));
-  EXPECT_NEAR(sim->odometry()(0), c * d.x() + s * d.y(), 1e-9);
-  EXPECT_NEAR(sim->odometry()(1), -s * d.x() + c * d.y(), 1e-9);
-  EXPECT_NEAR(mptp::wrapAngle(sim->odometry()(2) - (x(2) - x0(2))), 0.0, 1e-9);
+  // What is left: tick quantisation (0.085 mm of tread per tick, a few ticks
+  // over the arcs), the 0.01 deg heading unit, and the tyres' slip under the
+  // accelerations (WheelBase's creep).
+  EXPECT_NEAR(sim->odometry()(0), c * d.x() + s * d.y(), 0.01);
+  EXPECT_NEAR(sim->odometry()(1), -s * d.x() + c * d.y(), 0.01);
+  EXPECT_NEAR(mptp::wrapAngle(sim->odometry()(2) - (x(2) - x0(2))), 0.0, 0.002);
+  EXPECT_GT(d.norm(), 1.5);
   EXPECT_EQ(sim->contactCount(), 0);
 }
 
-struct Stats {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  Eigen::Vector3d sd = Eigen::Vector3d::Zero();
-};
-
-/// Final odometry error statistics over `runs` seeds, feeding every `every` samples.
-Stats odometryErrorStats(const std::vector<Eigen::Vector3d>& poses,
-                         const std::vector<size_t>& segment_starts, int every, int runs,
-                         std::uint64_t first_seed) {
-  const belief::MotionNoise noise = shippedNoise();
-  std::vector<Eigen::Vector3d> errors;
-  for (int r = 0; r < runs; ++r) {
-    WheelOdometry odo(noise, OdometryOptions{}, first_seed + r);
-    odo.reset(poses.front(), poses.front());
-    for (size_t i = 1; i < poses.size(); ++i) {
-      const bool boundary = std::find(segment_starts.begin(), segment_starts.end(), i) != segment_starts.end();
-      if (boundary) {
-        odo.beginSegment(poses[i]);
-      } else if (i % every == 0 || i + 1 == poses.size()) {
-        odo.update(poses[i]);
-      }
-    }
-    Eigen::Vector3d e = odo.pose() - poses.back();
-    e(2) = mptp::wrapAngle(e(2));
-    errors.push_back(e);
-  }
-  Stats s;
-  for (const auto& e : errors) s.mean += e / runs;
-  for (const auto& e : errors) s.sd += (e - s.mean).cwiseAbs2() / (runs - 1);
-  s.sd = s.sd.cwiseSqrt();
-  return s;
-}
-
-TEST(SimOdometry, ErrorStatisticsDoNotDependOnTheReadRate) {
-  // Four edges (turn in place, straight) and a curved stretch, 0.01 s samples.
-  Eigen::Vector3d x(1.0, 1.0, 0.0);
-  std::vector<Eigen::Vector3d> poses{x};
-  std::vector<size_t> starts;
-  auto go = [&](double v, double w, double dur) {
-    const int n = static_cast<int>(std::lround(dur / 0.01));
-    for (int i = 0; i < n; ++i) poses.push_back(x = DiffDrive::integrate(x, v, w, 0.01));
-  };
-  for (int k = 0; k < 4; ++k) {
-    starts.push_back(poses.size());
-    go(0.0, 1.0, 0.8 + 0.3 * k);
-    go(0.5, 0.0, 4.0 + k);
-  }
-  go(0.4, 0.3, 10.0);  // curve: cut into segments automatically
-  const int runs = 1500;
-  const Stats fine = odometryErrorStats(poses, starts, 1, runs, 1);
-  const Stats coarse = odometryErrorStats(poses, starts, 50, runs, 100001);
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_GT(fine.sd(i), 1e-3);
-    // sd of an sd estimate ~ sd / sqrt(2 runs) = 1.8 %; ratio ~ 2.6 %.
-    EXPECT_NEAR(coarse.sd(i) / fine.sd(i), 1.0, 0.12) << "component " << i;
-    // sd of a mean estimate ~ sd / sqrt(runs); difference of two ~ 0.037 sd.
-    EXPECT_NEAR(coarse.mean(i) - fine.mean(i), 0.0, 0.15 * fine.sd(i)) << "component " << i;
-  }
+TEST(SimOdometry, CalibrationErrorsBiasTheOdometryAsTheirSizeSays) {
+  // A straight 2 m drive with wheels 1 % larger than the driver's constant:
+  // the encoders under-count the tread by 1 %, so the odometry is 1 % short.
+  const world::World w = loadWorld("office");
+  SimOptions o;
+  o.base.left_radius_error = o.base.right_radius_error = 0.01;
+  o.encoders.gyro_noise = o.encoders.gyro_bias_stddev = 0.0;
+  auto sim = makeSim(w, o);
+  ASSERT_TRUE(sim->setRobotPose(Eigen::Vector3d(10.0, 8.0, 0.0)).isOk());
+  drive(*sim, 0.3, 0.0, 6.7);
+  drive(*sim, 0.0, 0.0, 1.0);
+  const double travelled = (sim->groundTruth().head<2>() - Eigen::Vector2d(10.0, 8.0)).norm();
+  ASSERT_GT(travelled, 1.8);
+  EXPECT_NEAR(sim->odometry().head<2>().norm() / travelled, 1.0 / 1.01, 0.002);
 }
 
 TEST(SimOdometry, BulletWorldReadsAreSideEffectFree) {
   const world::World w = loadWorld("office");
   SimOptions o;
-  o.odometry_noise = shippedNoise();
   o.seed = 7;
   auto a = makeSim(w, o);
   auto b = makeSim(w, o);
@@ -421,8 +437,6 @@ TEST(SimOdometry, BulletWorldReadsAreSideEffectFree) {
   EXPECT_EQ(a->odometry(), b->odometry());
   EXPECT_GT((a->odometry() - Eigen::Vector3d::Zero()).norm(), 0.5);
 }
-
-// --- Clock and options ----------------------------------------------------
 
 TEST(SimClock, StepsFollowTheRealTimeFactor) {
   SimClock fast(0.01, 2.0);
@@ -472,6 +486,7 @@ TEST(SimOptionsTest, ShippedBaseAndEncoderValuesAreTheCitedDefaults) {
   EXPECT_TRUE(same(o->base.left_radius_error, b.left_radius_error));
   EXPECT_TRUE(same(o->base.right_radius_error, b.right_radius_error));
   EXPECT_TRUE(same(o->base.separation_error, b.separation_error));
+  EXPECT_NE(b.left_radius_error, 0.0);
   EXPECT_TRUE(same(o->base.mass, b.mass));
   EXPECT_TRUE(same(o->base.yaw_inertia, b.yaw_inertia));
   EXPECT_TRUE(same(o->base.wheel_inertia, b.wheel_inertia));

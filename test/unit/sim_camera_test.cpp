@@ -1,7 +1,9 @@
 // Tests of the simulated AprilTag camera: pinhole geometry of the rendered
 // tags, detection of range and bearing from the detected pose across distance
-// and viewing angle, gating (behind, outside the field of view, facing away,
-// occluded), tag ids, configuration loading and reproducibility.
+// and viewing angle, what is drawn (behind, outside the field of view, facing
+// away, occluded: not; everything else: yes, and the detector decides), motion
+// blur and exposure, tag ids, configuration loading and reproducibility. No
+// test reads the planner's sensing model: the camera does not know it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,8 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/observation_model.h"
-#include "mptp/belief/params.h"
 #include "mptp/common/angles.h"
 #include "mptp/common/random.h"
 #include "mptp/sim/apriltag_camera.h"
@@ -28,16 +28,23 @@ using mptp::radToDeg;
 
 const std::string kSrc = MPTP_SOURCE_DIR;
 
-belief::CameraParams beliefCamera() {
-  auto params = belief::loadBeliefParams(kSrc + "/config/belief.yaml");
-  EXPECT_TRUE(params.isOk()) << params.status().toString();
-  return params->camera;
-}
-
 AprilTagCameraConfig defaultConfig() {
-  auto config = loadCameraConfig(kSrc + "/config/camera.yaml", kSrc + "/config/belief.yaml");
+  auto config = loadCameraConfig(kSrc + "/config/camera.yaml");
   EXPECT_TRUE(config.isOk()) << config.status().toString();
   return *config;
+}
+
+/// The projected width of a tag's black square [px] (face-on edge, times the
+/// foreshortening of the viewing angle psi).
+double edgePixels(const Intrinsics& k, double size, double range, double psi) {
+  return k.fx * size * std::cos(psi) / range;
+}
+
+/// Whether a tag at (range, bearing) lies wholly inside the horizontal field
+/// of view of a camera on the robot's axis looking ahead.
+bool wholeInView(const Intrinsics& k, double range, double bearing, double size) {
+  const double half_fov = std::atan(0.5 * k.width / k.fx);
+  return std::abs(bearing) + std::atan(0.5 * size / range) <= half_fov;
 }
 
 AprilTagCamera makeCamera(const AprilTagCameraConfig& config) {
@@ -64,38 +71,38 @@ world::Landmark tagAt(double range, double bearing, double psi, double size, int
 
 const Eigen::Vector3d kOrigin(0.0, 0.0, 0.0);
 
-TEST(SimCamera, ConfigSharesTheBeliefCamera) {
+TEST(SimCamera, ShippedConfigIsTheKinectCameraWithImageEffectsOn) {
   const AprilTagCameraConfig c = defaultConfig();
-  const belief::CameraParams b = beliefCamera();
-  EXPECT_EQ(c.camera.image_width, b.image_width);
-  EXPECT_EQ(c.camera.image_height, b.image_height);
-  EXPECT_EQ(c.camera.fx, b.fx);
-  EXPECT_EQ(c.camera.min_tag_pixels, b.min_tag_pixels);
-  const Intrinsics k = Intrinsics::fromCamera(c.camera);
-  EXPECT_EQ(k.fy, k.fx);
-  EXPECT_DOUBLE_EQ(k.cx, 0.5 * (b.image_width - 1));
-  EXPECT_DOUBLE_EQ(k.cy, 0.5 * (b.image_height - 1));
-  // The derived field of view is the pinhole's.
-  const belief::SensingLimits s = belief::deriveSensingLimits(c.camera);
-  EXPECT_NEAR(std::tan(0.5 * s.fov) * k.fx, 0.5 * b.image_width, 1e-9);
+  EXPECT_EQ(c.intrinsics.width, 640);
+  EXPECT_EQ(c.intrinsics.height, 480);
+  EXPECT_EQ(c.intrinsics.fy, c.intrinsics.fx);
+  EXPECT_DOUBLE_EQ(c.intrinsics.cx, 0.5 * (c.intrinsics.width - 1));
+  EXPECT_DOUBLE_EQ(c.intrinsics.cy, 0.5 * (c.intrinsics.height - 1));
+  EXPECT_GT(c.render.noise_sigma, 0.0);
+  EXPECT_GT(c.render.blur_sigma, 0.0);
+  EXPECT_GT(c.render.exposure_time, 0.0);
+  EXPECT_GT(c.render.exposure_jitter, 0.0);
 }
 
 TEST(SimCamera, ConfigErrorsNameTheKey) {
-  const belief::CameraParams b = beliefCamera();
-  auto unknown = parseCameraConfig("render:\n  supersampel: 3\n", "cam.yaml", b);
+  auto unknown = parseCameraConfig("render:\n  supersampel: 3\n", "cam.yaml");
   ASSERT_FALSE(unknown.isOk());
   EXPECT_EQ(unknown.status().code(), StatusCode::kInputError);
   EXPECT_NE(unknown.status().message().find("render.supersampel"), std::string::npos);
   EXPECT_NE(unknown.status().message().find("cam.yaml:2"), std::string::npos);
-  auto type = parseCameraConfig("mount:\n  z: high\n", "cam.yaml", b);
+  auto type = parseCameraConfig("mount:\n  z: high\n", "cam.yaml");
   ASSERT_FALSE(type.isOk());
   EXPECT_NE(type.status().message().find("mount.z"), std::string::npos);
-  auto range = parseCameraConfig("detector:\n  max_hamming: 7\n", "cam.yaml", b);
+  auto range = parseCameraConfig("detector:\n  max_hamming: 7\n", "cam.yaml");
   ASSERT_FALSE(range.isOk());
   EXPECT_EQ(range.status().code(), StatusCode::kInputError);
-  auto section = parseCameraConfig("lens: {}\n", "cam.yaml", b);
+  auto section = parseCameraConfig("lens: {}\n", "cam.yaml");
   EXPECT_FALSE(section.isOk());
-  auto missing = loadCameraConfig(kSrc + "/config/no_such_camera.yaml", kSrc + "/config/belief.yaml");
+  auto fx = parseCameraConfig("intrinsics:\n  fx: -1\n", "cam.yaml");
+  ASSERT_FALSE(fx.isOk());
+  EXPECT_NE(fx.status().message().find("intrinsics.fx"), std::string::npos);
+  EXPECT_FALSE(parseCameraConfig("render:\n  exposure_time: -0.01\n", "cam.yaml").isOk());
+  auto missing = loadCameraConfig(kSrc + "/config/no_such_camera.yaml");
   ASSERT_FALSE(missing.isOk());
   EXPECT_EQ(missing.status().code(), StatusCode::kNotFound);
 }
@@ -104,7 +111,7 @@ TEST(SimCamera, MountFramesFollowRep103) {
   CameraMount m;
   m.x = 0.1;
   m.z = 0.3;
-  const PinholeCamera cam(Intrinsics::fromCamera(beliefCamera()), m);
+  const PinholeCamera cam(Intrinsics{}, m);
   const Eigen::Isometry3d& t = cam.baseFromOptical();
   // Optical z (axis) = base x, optical x (right) = base -y, optical y (down) = base -z.
   EXPECT_TRUE(t.linear().col(2).isApprox(Eigen::Vector3d::UnitX()));
@@ -113,7 +120,7 @@ TEST(SimCamera, MountFramesFollowRep103) {
   EXPECT_TRUE(t.translation().isApprox(Eigen::Vector3d(0.1, 0.0, 0.3)));
   // Positive pitch looks down: the axis gets a negative z component.
   m.pitch = 0.2;
-  const PinholeCamera down(Intrinsics::fromCamera(beliefCamera()), m);
+  const PinholeCamera down(Intrinsics{}, m);
   EXPECT_LT(down.baseFromOptical().linear().col(2).z(), 0.0);
   // A point on the axis projects to the principal point.
   const auto px = cam.project(Eigen::Vector3d(0, 0, 2));
@@ -147,9 +154,10 @@ std::pair<double, double> blackSquareSpan(const cv::Mat& img, int row, double le
 TEST(SimCamera, FaceOnBlackSquareEdgeIsFxTimesSizeOverDistance) {
   AprilTagCameraConfig config = defaultConfig();
   config.render.noise_sigma = 0.0;
+  config.render.exposure_jitter = 0.0;
   AprilTagCamera camera = makeCamera(config);
   const double size = 0.2;
-  const double fx = config.camera.fx;
+  const double fx = config.intrinsics.fx;
   for (double d : {1.0, 2.0, 3.0, 4.0}) {
     const std::vector<world::Landmark> tags = {tagAt(d, 0.0, 0.0, size)};
     mptp::Random rng(1);
@@ -171,32 +179,37 @@ TEST(SimCamera, FaceOnBlackSquareEdgeIsFxTimesSizeOverDistance) {
 }
 
 TEST(SimCamera, DetectsRangeAndBearingFromThePoseAcrossDistanceAndAngle) {
-  // 0.3 m tags: face-on limit fx * 0.3 / 24 px = 6.56 m, so 1..6 m is in range.
+  // 0.3 m tags, 1..12 m, viewing angles to 75 deg. Every tag in view is drawn;
+  // the detector decides. Asserted: a tag of at least 3 px per cell (24 px
+  // edge, foreshortened) seen within 60 deg is detected, with range and
+  // bearing from its detected pose; one under 1 px per cell never is.
   const double size = 0.3;
-  AprilTagCamera camera = makeCamera(defaultConfig());
-  const belief::SensingLimits limits = camera.limitsFor(size);
-  ASSERT_GT(limits.range_max, 6.0);
-  int checked = 0, gated = 0;
+  const AprilTagCameraConfig config = defaultConfig();
+  AprilTagCamera camera = makeCamera(config);
+  const Intrinsics& k = config.intrinsics;
+  int clear = 0, hopeless = 0, between = 0;
   mptp::Random rng(42);
-  for (double d : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0}) {
-    for (double psi_deg : {0.0, 20.0, -40.0, 55.0, -60.0}) {
+  for (double d : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 9.0, 12.0}) {
+    for (double psi_deg : {0.0, 20.0, -40.0, 55.0, -60.0, 75.0}) {
       for (double phi_deg : {0.0, 15.0, -15.0}) {
         const double psi = degToRad(psi_deg), phi = degToRad(phi_deg);
         const std::vector<world::Landmark> tags = {tagAt(d, phi, psi, size, 17)};
-        const bool detectable = belief::isDetectable(limits, kOrigin, Eigen::Vector2d(tags[0].x, tags[0].y),
-                                                     tags[0].yaw);
         auto cap = camera.captureDetailed(kOrigin, tags, rng);
         ASSERT_TRUE(cap.isOk());
         const std::string where = "d=" + std::to_string(d) + " psi=" + std::to_string(psi_deg) +
                                   " phi=" + std::to_string(phi_deg);
-        if (!detectable) {
-          // Beyond the derived limits the tag is not drawn (gating).
-          EXPECT_TRUE(cap->rendered.empty()) << where;
-          EXPECT_TRUE(cap->detections.empty()) << where;
-          ++gated;
+        ASSERT_TRUE(wholeInView(k, d, phi, size)) << where;
+        ASSERT_EQ(cap->rendered.size(), 1u) << where << ": a tag in view is always drawn";
+        const double px = edgePixels(k, size, d, psi);
+        if (px < 8.0) {
+          EXPECT_TRUE(cap->detections.empty()) << where << " (" << px << " px)";
+          ++hopeless;
           continue;
         }
-        ASSERT_EQ(cap->rendered.size(), 1u) << where;
+        if (px < 24.0 || std::abs(psi_deg) > 60.0) {
+          ++between;  // the detector's envelope: what calibration measures
+          continue;
+        }
         ASSERT_EQ(cap->detections.size(), 1u) << where;
         const Detection& det = cap->detections[0];
         EXPECT_EQ(det.tag_id, 17) << where;
@@ -208,21 +221,22 @@ TEST(SimCamera, DetectsRangeAndBearingFromThePoseAcrossDistanceAndAngle) {
           EXPECT_LT((det.corners[i] - cap->rendered[0].projection.corners[i]).norm(), 1.0)
               << where << " corner " << i;
         }
-        ++checked;
+        ++clear;
       }
     }
   }
-  // The grid covers both detectable and gated geometry.
-  EXPECT_GT(checked, 30);
-  EXPECT_GT(gated, 10);
+  EXPECT_GT(clear, 30);
+  EXPECT_GT(hopeless, 3);
+  EXPECT_GT(between, 10);
 }
 
-TEST(SimCamera, WorldTagsAreDetectedUpToTheirDerivedRange) {
-  // The worlds' 0.2 m tags, face-on, 1 m up to just inside the derived range.
-  AprilTagCamera camera = makeCamera(defaultConfig());
-  const belief::SensingLimits limits = camera.limitsFor(0.2);
+TEST(SimCamera, WorldTagsAreDetectedFaceOnAtThreePixelsPerCell) {
+  // The worlds' 0.2 m tags, nearly face-on, from 1 m to where the edge is 24 px.
+  const AprilTagCameraConfig config = defaultConfig();
+  AprilTagCamera camera = makeCamera(config);
+  const double reach = config.intrinsics.fx * 0.2 / 24.0;  // 4.375 m
   mptp::Random rng(3);
-  for (double d = 1.0; d <= limits.range_max - 0.05; d += 0.5) {
+  for (double d = 1.0; d <= reach - 0.05; d += 0.5) {
     const std::vector<world::Landmark> tags = {tagAt(d, 0.05, 0.1, 0.2, 5)};
     const auto dets = camera.captureDetailed(kOrigin, tags, rng)->detections;
     ASSERT_EQ(dets.size(), 1u) << "d=" << d;
@@ -231,13 +245,67 @@ TEST(SimCamera, WorldTagsAreDetectedUpToTheirDerivedRange) {
   }
 }
 
+TEST(SimCamera, TurningBlursTheImageAndLosesTags) {
+  // A 0.2 m tag face-on at 3 m: 35 px, 4.4 px per cell. Standing, it is found;
+  // turning at 2 rad/s the 1/60 s exposure smears it by 17.5 px (4 cells) and
+  // the detector cannot decode it; the smear is what the image shows.
+  AprilTagCameraConfig config = defaultConfig();
+  config.render.noise_sigma = 0.0;
+  config.render.exposure_jitter = 0.0;
+  AprilTagCamera camera = makeCamera(config);
+  const std::vector<world::Landmark> tags = {tagAt(3.0, 0.0, 0.0, 0.2, 6)};
+  mptp::Random rng(4);
+  auto still = camera.captureDetailed(kOrigin, tags, rng, 0.0);
+  auto slow = camera.captureDetailed(kOrigin, tags, rng, 0.2);
+  auto fast = camera.captureDetailed(kOrigin, tags, rng, 2.0);
+  ASSERT_TRUE(still.isOk() && slow.isOk() && fast.isOk());
+  EXPECT_EQ(still->detections.size(), 1u);
+  EXPECT_EQ(slow->detections.size(), 1u);  // 1.75 px of smear
+  EXPECT_TRUE(fast->detections.empty());
+  // The smear: the black square's horizontal extent at the mid level grows
+  // by about the smear's length minus the edge's own ramp; vertically none.
+  const double level = 0.5 * (config.render.white_level + config.render.black_level);
+  const int row = still->image.rows / 2;
+  const auto a = blackSquareSpan(still->image, row, level);
+  const auto b = blackSquareSpan(slow->image, row, level);
+  EXPECT_NEAR(b.second - b.first, a.second - a.first, 0.5);  // a symmetric box keeps the mid-level width
+  cv::Mat diff;
+  cv::absdiff(still->image, fast->image, diff);
+  EXPECT_GT(cv::norm(diff, cv::NORM_INF), 50.0);
+  // Along a column through the tag the blur is horizontal only: the rows
+  // above and below the tag stay background.
+  EXPECT_NEAR(fast->image.at<uint8_t>(5, still->image.cols / 2), config.render.background_level, 1.0);
+}
+
+TEST(SimCamera, ExposureVariesBetweenFrames) {
+  AprilTagCameraConfig config = defaultConfig();
+  config.render.noise_sigma = 0.0;
+  AprilTagCamera camera = makeCamera(config);
+  const std::vector<world::Landmark> none;
+  mptp::Random rng(7);
+  std::vector<double> levels;
+  for (int i = 0; i < 40; ++i) levels.push_back(cv::mean(camera.captureDetailed(kOrigin, none, rng)->image)[0]);
+  double mean = 0.0, var = 0.0;
+  for (double l : levels) mean += l / levels.size();
+  for (double l : levels) var += (l - mean) * (l - mean) / (levels.size() - 1);
+  const double expected = config.render.background_level * config.render.exposure_jitter;
+  // 40 frames: the sample sd is within about +-25 % of the true one (and the
+  // 8-bit rounding adds 0.3 levels).
+  EXPECT_NEAR(std::sqrt(var), expected, 0.3 * expected + 0.3);
+  EXPECT_NEAR(mean, config.render.background_level, 3.0 * expected / std::sqrt(40.0) + 0.5);
+  config.render.exposure_jitter = 0.0;
+  AprilTagCamera steady = makeCamera(config);
+  const double a = cv::mean(steady.captureDetailed(kOrigin, none, rng)->image)[0];
+  const double b = cv::mean(steady.captureDetailed(kOrigin, none, rng)->image)[0];
+  EXPECT_EQ(a, b);
+}
+
 TEST(SimCamera, MountOffsetIsCompensated) {
   AprilTagCameraConfig config = defaultConfig();
   config.mount.x = -0.08;
   config.mount.y = 0.03;
   config.mount.z = 0.30;
   config.mount.pitch = degToRad(-3.0);  // tilted slightly up towards the 0.4 m tags
-  config.gate_with_sensing_limits = false;
   AprilTagCamera camera = makeCamera(config);
   mptp::Random rng(5);
   const Eigen::Vector3d pose(1.0, 2.0, 0.7);
@@ -253,7 +321,7 @@ TEST(SimCamera, MountOffsetIsCompensated) {
       auto cap = camera.captureDetailed(pose, std::vector<world::Landmark>{lm}, rng);
       ASSERT_TRUE(cap.isOk());
       ASSERT_EQ(cap->detections.size(), 1u) << d << " " << phi_deg;
-      const Eigen::Vector2d truth = belief::ObservationModel::observe(pose, p);
+      const Eigen::Vector3d truth = tagGeometry(pose, lm);
       EXPECT_NEAR(cap->detections[0].range, truth(0), 0.03 * truth(0) + 0.02);
       EXPECT_NEAR(radToDeg(mptp::wrapAngle(cap->detections[0].bearing - truth(1))), 0.0, 1.0);
       EXPECT_NEAR(cap->detections[0].position_base.z(), 0.4, 0.05);
@@ -264,14 +332,13 @@ TEST(SimCamera, MountOffsetIsCompensated) {
 TEST(SimCamera, TagsBehindOutsideTheFieldOfViewOrFacingAwayAreNotRendered) {
   AprilTagCameraConfig config = defaultConfig();
   AprilTagCamera camera = makeCamera(config);
-  const double half_fov = 0.5 * camera.limitsFor(0.2).fov;
+  const double half_fov = std::atan(0.5 * config.intrinsics.width / config.intrinsics.fx);
   const std::vector<world::Landmark> cases = {
-      tagAt(2.0, mptp::kPi, 0.0, 0.2),                      // behind the robot
-      tagAt(2.0, degToRad(100.0), 0.0, 0.2),                   // to the side
-      tagAt(2.0, half_fov + degToRad(5.0), 0.0, 0.2),          // just outside the FoV
-      tagAt(2.0, 0.0, degToRad(120.0), 0.2),                   // printed side facing away
-      tagAt(2.0, 0.0, degToRad(75.0), 0.2),                    // too oblique
-      tagAt(camera.limitsFor(0.2).range_max + 0.3, 0.0, 0.0, 0.2),  // too far
+      tagAt(2.0, mptp::kPi, 0.0, 0.2),                                  // behind the robot
+      tagAt(2.0, degToRad(100.0), 0.0, 0.2),                            // to the side
+      tagAt(2.0, half_fov + degToRad(8.0), 0.0, 0.2),                   // outside the FoV
+      tagAt(2.0, 0.0, degToRad(120.0), 0.2),                            // printed side facing away
+      tagAt(config.max_range + 0.5, 0.0, 0.0, 0.2),                     // beyond max_range
   };
   for (size_t i = 0; i < cases.size(); ++i) {
     mptp::Random rng(11);
@@ -282,16 +349,16 @@ TEST(SimCamera, TagsBehindOutsideTheFieldOfViewOrFacingAwayAreNotRendered) {
     // Nothing dark was drawn.
     double lo = 0, hi = 0;
     cv::minMaxLoc(cap->image, &lo, &hi);
-    EXPECT_GT(lo, config.render.background_level - 20) << "case " << i;
+    EXPECT_GT(lo, config.render.background_level * (1.0 - 4.0 * config.render.exposure_jitter) - 20)
+        << "case " << i;
   }
-  // Without gating the tag behind the robot is still not drawn, the one just
-  // outside the FoV is at most partly drawn and never detected whole.
-  config.gate_with_sensing_limits = false;
-  AprilTagCamera ungated = makeCamera(config);
+  // Partly in view is drawn (what is inside the image), and not detected
+  // whole; steeply oblique (75 deg) is drawn, and the detector decides.
   mptp::Random rng(12);
-  EXPECT_TRUE(ungated.visibleTags(kOrigin, std::vector<world::Landmark>{cases[0]}).empty());
-  EXPECT_TRUE(ungated.visibleTags(kOrigin, std::vector<world::Landmark>{cases[3]}).empty());
-  EXPECT_TRUE(ungated.capture(kOrigin, world::World(), rng).empty());
+  const world::Landmark edge = tagAt(2.0, half_fov + degToRad(1.0), 0.0, 0.2);
+  EXPECT_EQ(camera.visibleTags(kOrigin, std::vector<world::Landmark>{edge}).size(), 1u);
+  EXPECT_EQ(camera.visibleTags(kOrigin, std::vector<world::Landmark>{tagAt(2.0, 0.0, degToRad(75.0), 0.2)}).size(), 1u);
+  EXPECT_TRUE(camera.capture(kOrigin, world::World(), rng).empty());
 }
 
 TEST(SimCamera, OccludedTagsAreNotRenderedAndTheRayTestIsInjectable) {
@@ -324,21 +391,22 @@ TEST_P(SimCameraWorld, WallsOccludeByDefault) {
   ASSERT_TRUE(loaded.isOk()) << loaded.status().toString();
   const world::World& w = *loaded;
   AprilTagCamera camera = makeCamera(defaultConfig());
-  // Around every landmark, on a grid of free positions facing the tag and
-  // inside the sensing limits: the tag is drawn iff World::hasLineOfSight.
-  // A few of each kind are captured: occluded ones are never detected, clear
-  // ones are, with the landmark's id.
+  // Around every landmark, on a grid of free positions facing the tag, within
+  // 60 deg of its normal and near enough for 3 px per cell: the tag is drawn
+  // iff World::hasLineOfSight. A few of each kind are captured: occluded ones
+  // are never detected, clear ones are, with the landmark's id.
   int occluded = 0, visible = 0, occluded_captured = 0, visible_captured = 0;
   mptp::Random rng(8);
   for (const world::Landmark& lm : w.landmarks()) {
-    const belief::SensingLimits limits = camera.limitsFor(lm.tag_size);
-    const double reach = limits.range_max;
+    const Intrinsics& k = camera.pinhole().intrinsics();
+    const double reach = k.fx * lm.tag_size / 24.0;
     for (double dx = -reach; dx <= reach; dx += 0.4) {
       for (double dy = -reach; dy <= reach; dy += 0.4) {
         const Eigen::Vector2d p(lm.x + dx, lm.y + dy);
         if (!w.isPointFree(p, 0.05)) continue;
         const Eigen::Vector3d pose(p.x(), p.y(), std::atan2(-dy, -dx));
-        if (!belief::isDetectable(limits, pose, Eigen::Vector2d(lm.x, lm.y), lm.yaw)) continue;
+        const Eigen::Vector3d g = tagGeometry(pose, lm);
+        if (g(2) > degToRad(60.0) || edgePixels(k, lm.tag_size, g(0), g(2)) < 24.0 || g(0) < 0.5) continue;
         const bool los = w.hasLineOfSight(p, lm);
         bool drawn = false;
         for (const auto& t : camera.visibleTags(pose, w)) drawn = drawn || t.landmark == lm.id;
@@ -365,7 +433,7 @@ TEST_P(SimCameraWorld, WallsOccludeByDefault) {
   std::cout << GetParam() << ": " << visible << " clear, " << occluded << " occluded poses\n";
   EXPECT_GE(visible, 10);
   // The office tags all face open space; the corridor and willow worlds have
-  // walls between some tags and poses inside their sensing limits.
+  // walls between some tags and poses that would see them.
   if (GetParam() != "office") {
     EXPECT_GE(occluded, 1);
   }

@@ -9,8 +9,7 @@
  * u = (drot1, dtrans, drot2) per *segment* of motion with
  * W = diag(alpha1 drot1^2 + ...), i.e. standard deviations that grow linearly
  * with the motion: a scale error that is the same all along the segment, not
- * a random walk. The simulator's wheel odometry (sim::WheelOdometry) draws it
- * exactly so: three standard normals z per segment, and
+ * a random walk. belief::ModelOdometry draws it exactly so: three standard normals z per segment, and
  *   odom(t) = f(odom_start, u_true(t) + s(u_true(t)) .* z),  s = sqrt(diag W).
  * Splitting a segment into independent predictions would shrink its noise
  * (fifty 2 cm steps have 1/50 of the variance of one metre), and so would
@@ -34,7 +33,7 @@
  * segment's control.
  *
  * A segment ends where the odometry path stops being rotate-translate-rotate,
- * by the same rules as the simulator's (sim::OdometryOptions: path and
+ * by the same rules as belief::ModelOdometry's (ModelOdometryOptions: path and
  * rotation tolerances, maximal length), evaluated on the odometry poses; and
  * at a belief reset. A segment in which the base never moved forward
  * (odometry |v| at most turn_in_place_speed) is a turn on the spot: W and the
@@ -57,7 +56,7 @@
 namespace mptp {
 namespace belief {
 
-/// @brief When an odometry segment is closed (mirrors sim::OdometryOptions).
+/// @brief When an odometry segment is closed (mirrors ModelOdometryOptions).
 struct SegmentOptions {
   double path_tolerance = 0.1;      ///< [m] path length - straight distance
   double rotation_tolerance = 0.3;  ///< [rad] sum|dtheta| - (|drot1| + |drot2|)

@@ -3,37 +3,29 @@
  * @brief Every conversion between the core's types and ROS messages, in one
  *        place (as cartographer_ros keeps its msg_conversion): poses with
  *        covariance, beliefs, plans, paths, geometric contexts, motion queries
- *        and answers, occupancy grids. Round trips are tested
+ *        and answers; the simulator's and sensors' ones (odometry, contacts,
+ *        doors, detections, images, occupancy grids) are sensor_conversions.h,
+ *        included here. Round trips are tested
  *        (test/ros_unit/msg_conversions_test.cpp).
  */
 #ifndef MPTP_ROS_MSG_CONVERSIONS_H
 #define MPTP_ROS_MSG_CONVERSIONS_H
 
 #include <geometry_msgs/PoseWithCovariance.h>
-#include <mptp/Collision.h>
-#include <mptp/DoorStateArray.h>
 #include <mptp/GeometricContext.h>
 #include <mptp/MotionAnswer.h>
 #include <mptp/MotionQuery.h>
-#include <mptp/TagDetection.h>
 #include <mptp/TaskMotionPlan.h>
-#include <nav_msgs/OccupancyGrid.h>
-#include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
-#include <sensor_msgs/Image.h>
-
-#include <opencv2/core.hpp>
 
 #include <string>
 #include <vector>
 
 #include "mptp/belief/ekf.h"
 #include "mptp/execution/plan_executor.h"
-#include "mptp/sim/apriltag_camera.h"
-#include "mptp/sim/bullet_world.h"
+#include "mptp/ros/sensor_conversions.h"
 #include "mptp/task/semantic_attachment.h"
 #include "mptp/task/temporal_planner.h"
-#include "mptp/world/occupancy_map.h"
 
 namespace mptp {
 namespace ros_adapter {
@@ -63,23 +55,6 @@ mptp::MotionQuery toMessage(const task::AttachmentQuery& q, const task::Geometri
 task::AttachmentQuery fromMessage(const mptp::MotionQuery& m);
 mptp::MotionAnswer toMessage(const Result<task::AttachmentAnswer>& a);
 Result<task::AttachmentAnswer> fromMessage(const mptp::MotionAnswer& m);
-
-/// @brief A planar pose (x, y, yaw) with speeds v [m/s], w [rad/s] as odometry.
-nav_msgs::Odometry toOdometry(const Eigen::Vector3d& pose, double v, double w, const ros::Time& stamp,
-                              const std::string& frame_id, const std::string& child_frame_id);
-/// @brief A yaw as a quaternion about z.
-geometry_msgs::Quaternion yawToQuaternion(double yaw);
-
-/// @brief The simulator's outputs as messages: a contact, the doors' states,
-///        a tag detection, a mono8 camera image.
-mptp::Collision toMessage(const sim::ContactEvent& contact, const std::string& frame_id);
-mptp::DoorStateArray toMessage(const std::vector<sim::DoorStatus>& doors, const ros::Time& stamp,
-                               const std::string& frame_id);
-mptp::TagDetection toMessage(const sim::Detection& detection);
-sensor_msgs::Image toImage(const cv::Mat& mono8, const std_msgs::Header& header);
-
-/// @brief The grid as nav_msgs/OccupancyGrid (same cell order: row 0 at the origin).
-nav_msgs::OccupancyGrid toOccupancyGrid(const world::OccupancyMap& map, const std::string& frame_id);
 
 }  // namespace ros_adapter
 }  // namespace mptp

@@ -42,11 +42,10 @@ namespace ros_adapter {
 struct SimServerOptions {
   std::string world_file = "config/worlds/office.yaml";
   std::string sim_config = "config/sim.yaml";
-  std::string belief_config = "config/belief.yaml";
   std::string camera_config = "config/camera.yaml";
   /// Overrides sim.yaml's real_time_factor when set; <= 0 runs as fast as possible.
   std::optional<double> real_time_factor;
-  /// Overrides sim.yaml's seed (odometry noise) when set.
+  /// Overrides sim.yaml's seed (gyro noise and bias) when set.
   std::optional<int> seed;
   /// Overrides sim.yaml's dynamic_obstacles when set.
   std::optional<bool> dynamic_obstacles;
@@ -136,7 +135,7 @@ class SimServer {
   std::vector<sim::DoorStatus> last_doors_;
 
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, detections_pub_, image_pub_, scan_pub_,
-      collision_pub_, doors_pub_, markers_pub_;
+      collision_pub_, doors_pub_, markers_pub_, joints_pub_;
   ros::Subscriber cmd_sub_, drop_sub_, hold_sub_;
   sim::SimHolds holds_;  ///< the lockstep holds (sim_hold), by the holding node
   ros::ServiceServer set_pose_srv_;

@@ -6,11 +6,11 @@
  *        detected tag pose into the range-bearing measurement of the paper's
  *        observation model (Sec. "Motion and Sensor Model", eq. sensor_model).
  *
- * The intrinsics and the tag-size thresholds are belief::CameraParams — the
- * `camera` section of config/belief.yaml that the planner derives its sensing
- * limits from (belief::deriveSensingLimits) — so the camera and the planner
- * share one camera. The rest (mounting, image formation, detector) is
- * config/camera.yaml.
+ * Everything about the camera (intrinsics, mounting, image formation,
+ * detector) is config/camera.yaml. It draws every tag inside its frustum that
+ * no wall, door or other robot hides, and libapriltag alone decides what is
+ * detected: nothing here knows the planner's sensing model, whose limits are
+ * calibrated from this camera's detections (issue 12).
  *
  * Range and bearing are computed from the *detected* pose, never from the
  * ground truth: the tag centre estimated in the optical frame is moved into
@@ -27,7 +27,6 @@
 #include <string>
 #include <vector>
 
-#include "mptp/belief/params.h"
 #include "mptp/common/random.h"
 #include "mptp/common/status.h"
 #include "mptp/sim/pinhole_camera.h"
@@ -40,35 +39,29 @@ namespace sim {
 
 /// @brief Everything the simulated camera needs (see config/camera.yaml).
 struct AprilTagCameraConfig {
-  belief::CameraParams camera;  ///< from config/belief.yaml's `camera` section
+  Intrinsics intrinsics;
   CameraMount mount;
   RenderOptions render;
   DetectorOptions detector;
-  /// Render only tags a robot at the true pose can detect according to
-  /// belief::SensingLimits derived from `camera` with the landmark's own
-  /// tag_size (range, field of view, viewing angle). Off: every tag in front
-  /// of the camera within max_range is drawn, and the detector alone decides.
-  bool gate_with_sensing_limits = true;
-  double max_range = 20.0;      ///< [m] tags farther from the camera are never drawn
+  /// [m] tags farther from the camera are not drawn: a cost cut, set where
+  /// a tag spans under a pixel per cell (the detector cannot find it).
+  double max_range = 20.0;
   double tag_clearance = 0.15;  ///< [m] for the default line-of-sight test (World::hasLineOfSight)
 };
 
-/// @brief Checks every field (camera via belief::validateCamera).
+/// @brief Checks every field.
 Status validateCameraConfig(const AprilTagCameraConfig& config);
 
 /**
- * @brief Parses config/camera.yaml text (sections mount, render, detector,
- *        gating; every key optional with the defaults of the structs; unknown
- *        keys are errors naming the key and line:column). The intrinsics are
- *        not in this file: `camera` is taken as given.
+ * @brief Parses config/camera.yaml text (sections intrinsics, mount, render,
+ *        detector, drawing; every key optional with the defaults of the
+ *        structs; unknown keys are errors naming the key and line:column).
  */
 Result<AprilTagCameraConfig> parseCameraConfig(const std::string& yaml_text,
-                                               const std::string& source_name,
-                                               const belief::CameraParams& camera);
+                                               const std::string& source_name);
 
-/// @brief Loads camera.yaml, with the camera section of belief.yaml (loadBeliefParams).
-Result<AprilTagCameraConfig> loadCameraConfig(const std::string& camera_yaml_path,
-                                              const std::string& belief_yaml_path);
+/// @brief Loads config/camera.yaml.
+Result<AprilTagCameraConfig> loadCameraConfig(const std::string& camera_yaml_path);
 
 /// @brief One measurement: a decoded tag mapped to its landmark.
 struct Detection {
@@ -85,7 +78,7 @@ struct Detection {
   Eigen::Vector3d position_base{0, 0, 0};  ///< tag centre in base_link [m]
   double pose_error = 0.0;
 
-  /// @brief (range, bearing), the z of belief::ObservationModel.
+  /// @brief (range, bearing), as the EKF's observation z.
   Eigen::Vector2d measurement() const { return Eigen::Vector2d(range, bearing); }
 };
 
@@ -96,8 +89,12 @@ struct RenderedTag {
   TagProjection projection;
   double range = 0.0;          ///< [m] true, robot centre -> tag centre, planar
   double bearing = 0.0;        ///< [rad] true, base_link
-  double viewing_angle = 0.0;  ///< [rad] true, see belief::viewingAngle
+  double viewing_angle = 0.0;  ///< [rad] true, |angle| between the tag's facing and the direction to the robot
 };
+
+/// @brief The true planar geometry of a tag seen from a robot pose:
+///        (range [m], bearing [rad], viewing angle [rad]).
+Eigen::Vector3d tagGeometry(const Eigen::Vector3d& robot_pose, const world::Landmark& landmark);
 
 /// @brief The full output of one capture.
 struct CaptureResult {
@@ -120,7 +117,7 @@ using LineOfSightTest =
  *
  * Typical use (ROS-free):
  * @code
- *   auto config = sim::loadCameraConfig("config/camera.yaml", "config/belief.yaml");
+ *   auto config = sim::loadCameraConfig("config/camera.yaml");
  *   auto camera = sim::AprilTagCamera::create(*config);
  *   camera->setLineOfSightTest(bullet_ray_test);  // optional; default: the world's grid
  *   mptp::Random rng(seed);
@@ -148,8 +145,7 @@ class AprilTagCamera {
   /**
    * @brief The tags that would be drawn from the true pose (x, y, theta):
    *        printed side facing and in front of the camera, within max_range,
-   *        inside the sensing limits when gating, not occluded, and at least
-   *        partly inside the image. Occlusion: the injected test, else
+   *        not occluded, and at least partly inside the image. Occlusion: the injected test, else
    *        World::hasLineOfSight.
    */
   std::vector<RenderedTag> visibleTags(const Eigen::Vector3d& truth,
@@ -160,21 +156,21 @@ class AprilTagCamera {
                                        const std::vector<world::Landmark>& landmarks) const;
 
   /// @brief Renders, detects and measures. Detections of tag ids no landmark
-  ///        carries are dropped; a tag id carried twice maps to the first landmark.
+  ///        carries are dropped; a tag id carried twice maps to the first
+  ///        landmark. `yaw_rate` [rad/s]: the robot's true yaw rate during
+  ///        the exposure (motion blur).
   Result<CaptureResult> captureDetailed(const Eigen::Vector3d& truth, const world::World& world,
-                                        mptp::Random& rng);
+                                        mptp::Random& rng, double yaw_rate = 0.0);
   /// @brief As above for a plain landmark list (occlusion as in visibleTags).
   Result<CaptureResult> captureDetailed(const Eigen::Vector3d& truth,
                                         const std::vector<world::Landmark>& landmarks,
-                                        mptp::Random& rng);
+                                        mptp::Random& rng, double yaw_rate = 0.0);
 
   /// @brief As captureDetailed, returning only the detections (empty on
   ///        error) and optionally the image.
   std::vector<Detection> capture(const Eigen::Vector3d& truth, const world::World& world,
-                                 mptp::Random& rng, cv::Mat* image_out = nullptr);
-
-  /// @brief Sensing limits of the camera for a tag of the given edge [m].
-  belief::SensingLimits limitsFor(double tag_size) const;
+                                 mptp::Random& rng, cv::Mat* image_out = nullptr,
+                                 double yaw_rate = 0.0);
 
  private:
   AprilTagCamera(const AprilTagCameraConfig& config, TagRenderer renderer,
@@ -187,7 +183,7 @@ class AprilTagCamera {
                                    const Occlusion& clear) const;
   Result<CaptureResult> captureWith(const Eigen::Vector3d& truth,
                                     const std::vector<world::Landmark>& landmarks,
-                                    const Occlusion& clear, mptp::Random& rng);
+                                    const Occlusion& clear, mptp::Random& rng, double yaw_rate);
   Occlusion occlusionFor(const world::World* world) const;
 
   AprilTagCameraConfig config_;

@@ -1,7 +1,8 @@
 /**
  * @file bullet_world.h
- * @brief The simulator core (issue 7): a Bullet btDiscreteDynamicsWorld built
- *        from a world::World, with a kinematic TurtleBot driven by a twist,
+ * @brief The simulator core (issues 7, 12): a Bullet btDiscreteDynamicsWorld
+ *        built from a world::World, with a dynamic TurtleBot whose wheels
+ *        follow a twist command (sim::WheelBase),
  *        openable doors, other robots looping along their paths, ray tests for
  *        the camera, contact events and noisy wheel odometry. ROS-free: the
  *        sim node steps it and publishes its outputs.
@@ -14,30 +15,41 @@
  *  - Doors (kHuman, kAutomatic): a static box along Door::leaf() (wall
  *    thickness, wall height) that is in the Bullet world while closed and
  *    removed while open. kOpen doorways have no leaf. Doors close only when the
- *    leaf's footprint is clear of the robot.
- *  - Robot: a kinematic cylinder (radius = world robot radius, height
- *    RobotBodyOptions::height) driven by the DiffDrive twist. Its collision
- *    queries use a probe sphere of the same radius at the cylinder's
- *    mid-height: against vertical prisms spanning the robot's height band
- *    (every wall, furniture box, door leaf and other robot here) the sphere and
- *    the cylinder have exactly the same contacts, and Bullet's GJK is exact
- *    for a sphere (a point core plus margin) while for a cylinder against a box
- *    it stops several mm short (measured 3.6 mm of penetration). Each step the
- *    motion is applied in chunks of at most max_substep_translation; a chunk
- *    whose Bullet contact test (GJK/EPA) shows penetration beyond
- *    penetration_tolerance is cut back by bisection to the largest admissible
- *    fraction and the forward speed is zeroed (a bumper stop). The base is
- *    non-holonomic, so it does not slide along walls; turning is always
- *    possible (a cylinder turning about its axis sweeps nothing). Mass is
- *    informative only.
- *  - Other robots: kinematic cylinders moving at constant speed along their
- *    looped paths (last point joins the first); one pauses while its next
- *    position would come within obstacle_clearance of our robot (they yield),
- *    so the robot can hit them only by driving into them.
+ *    leaf's footprint is clear of the robots; a robot placed in a closed
+ *    door's doorway (addObstacle, e.g. one parked in it) holds the door open.
+ *    Doors treat every robot alike: an automatic door opens for whichever
+ *    robot comes within its trigger distance, a person opens a human door
+ *    for whichever waits stopped in front of it.
+ *  - Robot: a dynamic Bullet rigid body (cylinder, radius = world robot
+ *    radius, height RobotBodyOptions::height; mass and yaw inertia of the
+ *    Kobuki base, SimOptions::base), planar (x, y, yaw free). It is driven
+ *    only by its wheels: each physics step (physics_rate) the DiffDrive gives
+ *    the firmware's acceleration-limited setpoint, WheelBase turns it into
+ *    wheel torques and tyre-floor impulses (friction-limited: the tyres slip
+ *    when pushed beyond it), and Bullet integrates the body and resolves its
+ *    contacts with walls, door leaves and other robots (friction
+ *    robot.wall_friction). A robot driven into a wall stops there with its
+ *    tyres slipping; it neither penetrates nor teleports.
+ *  - Other robots: dynamic planar cylinders (mass obstacle_mass) that follow
+ *    their looped paths (last point joins the first) at constant speed
+ *    through a friction-limited velocity servo; one held back more than
+ *    obstacle_max_lag from its path point (a closed door, a push) stops
+ *    advancing until it has caught up; one pauses while its next
+ *    position would come within obstacle_clearance of our robot (they
+ *    yield), so the robot can hit them only by driving into them, and Bullet
+ *    resolves what happens then.
  *  - Contacts: after each step a contact test of the robot reports every body
  *    within contact_tolerance as a ContactEvent (one per body per step).
- *  - Odometry: WheelOdometry fed with the true pose every step (reading it is
- *    a pure query, so the read rate cannot change the noise).
+ *  - Contacts are blocked (ContactEvent::blocked) in a step where the tyres
+ *    slipped: the robot pushed against what it touched.
+ *  - Odometry: sim::BaseOdometry, as the Kobuki driver computes it: the
+ *    encoders count quantised ticks of the true wheel angles and convert them
+ *    with the driver's nominal constants (SimOptions::encoders; the wheels
+ *    differ from them by base's calibration errors), and the heading comes
+ *    from a gyro with noise and bias (seed: SimOptions::seed) integrating the
+ *    body's true yaw rate. Its error is the physics' slip, the quantisation,
+ *    the calibration mismatch and the gyro's — nothing here knows the
+ *    planner's motion model. Reading it is a pure query.
  */
 #ifndef MPTP_SIM_BULLET_WORLD_H
 #define MPTP_SIM_BULLET_WORLD_H
@@ -49,9 +61,10 @@
 #include <vector>
 
 #include "mptp/common/status.h"
+#include "mptp/sim/base_odometry.h"
 #include "mptp/sim/diff_drive.h"
-#include "mptp/sim/odometry.h"
 #include "mptp/sim/sim_options.h"
+#include "mptp/sim/wheel_base.h"
 #include "mptp/world/world.h"
 
 namespace mptp {
@@ -128,14 +141,16 @@ class BulletWorld {
   const Eigen::Vector3d& groundTruth() const { return pose_; }
   /// @brief Odometry pose in the odom frame (REP-105; origin = pose at reset).
   const Eigen::Vector3d& odometry() const { return odometry_.pose(); }
-  /// @brief The actual twist of the base (what the encoders measure).
-  const Twist& velocity() const { return drive_.velocity(); }
+  /// @brief The actual twist of the base body (forward speed, yaw rate).
+  const Twist& velocity() const { return measured_; }
+  /// @brief The firmware's current setpoint (the command, acceleration-limited).
+  const Twist& setpoint() const { return drive_.velocity(); }
+  /// @brief The drive wheels (angles for joint_states, rates, torques, slip).
+  const WheelBase& wheels() const { return base_; }
   const Twist& command() const { return drive_.command(); }
   /// @brief Teleports the robot (stopped) and restarts odometry at the origin
   ///        of the odom frame; kInfeasible if the pose is in collision.
   Status setRobotPose(const Eigen::Vector3d& pose);
-  /// @brief Starts a new odometry noise segment (call at each edge start).
-  void beginOdometrySegment() { odometry_.beginSegment(pose_); }
 
   /// @brief Contact events since the last call (then cleared).
   std::vector<ContactEvent> takeContacts();
@@ -186,8 +201,12 @@ class BulletWorld {
   BulletWorld(const world::World& world, const SimOptions& options);
   Status build();
   void moveObstacles(double dt);
-  void moveRobot(double dt);
+  void driveRobot(double dt);
+  void readRobot();
   void updateDoors(double dt);
+  /// Whether door `door`'s leaf footprint is clear of our robot and the others.
+  bool leafClear(size_t door) const;
+  void openDoor(size_t door);
   void reportContacts(bool blocked);
   double penetrationAt(const Eigen::Vector3d& pose) const;
   void placeRobot(const Eigen::Vector3d& pose);
@@ -195,7 +214,9 @@ class BulletWorld {
   world::World world_;  ///< a copy: the simulator owns its world
   SimOptions options_;
   DiffDrive drive_;
-  WheelOdometry odometry_;
+  WheelBase base_;
+  Twist measured_;
+  BaseOdometry odometry_;
   Eigen::Vector3d pose_ = Eigen::Vector3d::Zero();
   double time_ = 0.0;
   double last_command_time_ = 0.0;

@@ -1,8 +1,7 @@
 /**
  * @file pinhole_camera.h
- * @brief The simulated camera's geometry: a distortion-free pinhole model with
- *        intrinsics derived from belief::CameraParams (the very parameters the
- *        planner derives its sensing limits from) and its mounting on the robot.
+ * @brief The simulated camera's geometry: a distortion-free pinhole model
+ *        (intrinsics from config/camera.yaml) and its mounting on the robot.
  *
  * Frames (REP-103/105): the map frame and the robot's base_link are x forward,
  * y left, z up; the camera's optical frame is x right, y down, z along the
@@ -17,12 +16,12 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "mptp/belief/params.h"
 
 namespace mptp {
 namespace sim {
 
-/// @brief Pinhole intrinsics [px]; square pixels, no distortion.
+/// @brief Pinhole intrinsics [px], no distortion. Defaults: the standard
+///        Kinect/Xtion RGB calibration, VGA (ROS openni/freenect camera_info).
 struct Intrinsics {
   int width = 640;
   int height = 480;
@@ -30,9 +29,6 @@ struct Intrinsics {
   double fy = 525.0;
   double cx = 319.5;  ///< principal point at the image centre, (width - 1) / 2
   double cy = 239.5;  ///< (height - 1) / 2
-
-  /// @brief fy = fx and the principal point at the image centre.
-  static Intrinsics fromCamera(const belief::CameraParams& camera);
   /// @brief The 3x3 camera matrix K.
   Eigen::Matrix3d matrix() const;
 };

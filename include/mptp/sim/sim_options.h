@@ -9,11 +9,9 @@
 #include <cstdint>
 #include <string>
 
-#include "mptp/belief/params.h"
 #include "mptp/common/status.h"
 #include "mptp/sim/base_odometry.h"
 #include "mptp/sim/diff_drive.h"
-#include "mptp/sim/odometry.h"
 #include "mptp/sim/wheel_base.h"
 
 namespace mptp {
@@ -22,7 +20,11 @@ namespace sim {
 /// @brief The robot body (a TurtleBot 2: Kobuki base).
 struct RobotBodyOptions {
   double height = 0.2;  ///< collision cylinder height [m] (radius: the world's robot radius)
-  double mass = 6.0;    ///< [kg]; informative only: the body is kinematic (infinite effective mass)
+  /// [-] Coulomb friction of the bumper on walls, doors and other robots:
+  /// hard plastic on painted or plastic surfaces, of the order of published
+  /// plastic-on-plastic and plastic-on-wood coefficients (0.2-0.4). Its mass
+  /// and inertia are the base's (SimOptions::base).
+  double wall_friction = 0.3;
 };
 
 /// @brief Door behaviour (see world::Door::Opening).
@@ -47,27 +49,29 @@ struct SimOptions {
   double collision_margin = 0.005;       ///< Bullet collision margin (inside the shapes) [m]
   double contact_tolerance = 0.002;      ///< gaps at or below this are reported as contacts [m]
   double penetration_tolerance = 0.0005; ///< largest accepted penetration [m]
-  double max_substep_translation = 0.02; ///< robot motion is checked in chunks of at most this [m]
+  double physics_rate = 500.0;           ///< [Hz] fixed rate of the physics steps inside each time_step (200-1000)
+  double obstacle_mass = 2.4;            ///< [kg] the other robots: Kobuki bases as ours (kobuki.urdf.xacro)
   double obstacle_clearance = 0.02;      ///< other robots wait rather than come closer [m]
+  /// [m] an other robot held back by more than this from its path point
+  /// (by a closed door, a wall it was pushed to, our robot) stops advancing
+  /// along its path until it has caught up: it follows its path, it is not
+  /// dragged along it.
+  double obstacle_max_lag = 0.1;
   /// An other robot that has waited this long for ours turns back along its
   /// path (so that a meeting never deadlocks); <= 0: it waits forever [s]
   /// (config/sim.yaml sets 3).
   double obstacle_turn_back = 0.0;
   bool dynamic_obstacles = true;         ///< simulate the world's other robots
-  std::uint64_t seed = 1;                ///< odometry noise seed
+  std::uint64_t seed = 1;                ///< seed of the gyro's noise and bias
   RobotBodyOptions robot;
   DiffDriveLimits drive;
   DoorOptions doors;
-  OdometryOptions odometry;
   /// The base's physics (`base`: wheels, motors, friction, calibration
   /// errors) and the Kobuki driver's odometry (`encoders`: ticks, nominal
-  /// dimensions, gyro), issue 12 items 1-2. Not yet used by BulletWorld,
-  /// whose robot is still kinematic with the segment odometry above.
+  /// dimensions, gyro), issue 12 items 1-2. Nothing here comes from the
+  /// planner's models: the planner's are calibrated from this robot.
   WheelBaseParams base;
   BaseOdometryParams encoders;
-  /// Odometry error alphas; not in sim.yaml: set them from config/belief.yaml
-  /// (BeliefParams::motion) so that the simulated robot is the planner's model.
-  belief::MotionNoise odometry_noise;
 };
 
 /// @brief Checks ranges (positive step, non-negative distances, ...).

@@ -12,8 +12,11 @@
  * into a patch `supersampling` times finer than the image pixels it covers;
  * the patch is box-filtered down (anti-aliasing: each image pixel gets its
  * area-weighted coverage, edges resolved to 1/supersampling px). The whole
- * image is then optionally Gaussian-blurred (defocus), and Gaussian pixel
- * noise from a seeded mptp::Random is added.
+ * image is then exposed: scaled by this frame's exposure (auto-exposure and
+ * flicker vary it between frames), smeared horizontally by the camera's yaw
+ * during the exposure (motion blur: a box of fx |yaw rate| exposure_time px),
+ * Gaussian-blurred (defocus), and Gaussian pixel noise from a seeded
+ * mptp::Random is added.
  */
 #ifndef MPTP_SIM_TAG_RENDERER_H
 #define MPTP_SIM_TAG_RENDERER_H
@@ -44,6 +47,12 @@ struct RenderOptions {
   double noise_sigma = 2.0;        ///< std of additive Gaussian pixel noise, >= 0
   double blur_sigma = 1.0;         ///< Gaussian blur std [px] before noise; 0 = none
   int margin_cells = 1;            ///< white paper beyond the pattern's own border [cells]
+  /// [s] exposure time: the image integrates the scene over it, so a camera
+  /// turning at yaw rate w smears it by fx |w| exposure_time px. 0 = none.
+  double exposure_time = 0.0;
+  /// [-] relative standard deviation of a frame's exposure (all its levels
+  /// scale by one draw of N(1, jitter), clamped to [0.5, 1.5]). 0 = none.
+  double exposure_jitter = 0.0;
 };
 
 /// @brief Checks ranges (supersampling >= 1, levels in [0, 255], sigmas >= 0...).
@@ -87,11 +96,14 @@ class TagRenderer {
    * @brief Renders `landmarks` (far to near, so nearer tags cover farther
    *        ones) over the background; those that project() rejects or whose
    *        tag_id is not in tag36h11 are skipped. Returns a CV_8UC1 image of
-   *        the camera's size. Noise draws come from `rng` (one per pixel when
-   *        noise_sigma > 0), so a seed fixes the image.
+   *        the camera's size. `yaw_rate` [rad/s] is the camera's rotation
+   *        about the vertical during the exposure (motion blur). Noise draws
+   *        come from `rng` (the exposure draw when exposure_jitter > 0, then
+   *        one per pixel when noise_sigma > 0), so a seed fixes the image.
    */
   cv::Mat render(const PinholeCamera& camera, const Eigen::Isometry3d& map_from_optical,
-                 const std::vector<const world::Landmark*>& landmarks, mptp::Random& rng);
+                 const std::vector<const world::Landmark*>& landmarks, mptp::Random& rng,
+                 double yaw_rate = 0.0);
 
   /// @brief True if tag36h11 has this id.
   bool hasTagId(int tag_id) const;

@@ -1,14 +1,19 @@
 /**
- * @file odometry.h
- * @brief Simulated wheel odometry whose error follows the paper's odometry
- *        motion model (Sec. "Motion and Sensor Model", W_k; see
- *        belief::MotionModel::controlNoise) per distance travelled and angle
+ * @file model_odometry.h
+ * @brief Odometry drawn from the planner's own motion model: its error
+ *        follows the paper's odometry model (Sec. "Motion and Sensor Model",
+ *        W_k; see MotionModel::controlNoise) per distance travelled and angle
  *        turned, independently of how often it is read.
  *
+ * This is the model, not the robot. It generates data with known alphas (the
+ * segment EKF's tests; the calibration's self-test, which must recover the
+ * alphas it was given). The simulator does not use it: its odometry is
+ * sim::BaseOdometry, computed from its wheels and gyro (issue 12).
+ *
  * Noise scheme ("segment-exact scale noise"). The true motion is cut into
- * segments; in the executor a segment is one roadmap edge (beginSegment() at
+ * segments; in a run of roadmap edges a segment is one edge (beginSegment() at
  * each edge start), and segments are also cut automatically (see
- * OdometryOptions). At the start of a segment three standard normals
+ * ModelOdometryOptions). At the start of a segment three standard normals
  * z = (z1, z2, z3) are drawn. At any later time t the true motion since the
  * segment start is the control
  *   u(t) = controlBetween(true_start, true(t)) = (drot1, dtrans, drot2),
@@ -26,14 +31,14 @@
  *    automatic cuts, decided from the samples seen, can move slightly with the
  *    read rate on curved paths).
  *  - Over one whole edge u the odometry displacement is distributed exactly as
- *    belief::MotionModel::sample(x, u) — the model the EKF assumes; with the
+ *    MotionModel::sample(x, u) — the model the EKF assumes; with the
  *    same generator state the numbers are identical (z is drawn in the same
  *    order).
  *  - The output is continuous in time (W^(1/2) is continuous in u); zero alphas
  *    give exact odometry.
  */
-#ifndef MPTP_SIM_ODOMETRY_H
-#define MPTP_SIM_ODOMETRY_H
+#ifndef MPTP_BELIEF_MODEL_ODOMETRY_H
+#define MPTP_BELIEF_MODEL_ODOMETRY_H
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -43,11 +48,11 @@
 #include "mptp/common/random.h"
 
 namespace mptp {
-namespace sim {
+namespace belief {
 
-/// @brief Automatic segment cuts (config/sim.yaml `odometry`). A segment must
+/// @brief Automatic segment cuts. A segment must
 ///        stay representable as rotate-translate-rotate; it is cut when not.
-struct OdometryOptions {
+struct ModelOdometryOptions {
   /// Cut when the path length since the segment start exceeds the straight
   /// distance by more than this [m] (the robot drove a curve or a corner).
   double path_tolerance = 0.1;
@@ -61,9 +66,9 @@ struct OdometryOptions {
 };
 
 /// @brief Noisy wheel odometry fed with ground-truth poses (see file comment).
-class WheelOdometry {
+class ModelOdometry {
  public:
-  WheelOdometry(const belief::MotionNoise& noise, const OdometryOptions& options,
+  ModelOdometry(const MotionNoise& noise, const ModelOdometryOptions& options,
                 std::uint64_t seed);
 
   /// @brief Restarts at the given true pose [map frame] with the odometry
@@ -80,13 +85,13 @@ class WheelOdometry {
   /// @brief Number of segments started since reset (explicit and automatic).
   int segmentCount() const { return segments_; }
   /// @brief The effective noise (alphas times noise_scale).
-  const belief::MotionNoise& noise() const { return model_.noise(); }
+  const MotionNoise& noise() const { return model_.noise(); }
 
  private:
   void startSegment();
 
-  belief::MotionModel model_;
-  OdometryOptions options_;
+  MotionModel model_;
+  ModelOdometryOptions options_;
   mptp::Random rng_;
   Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
   bool z_drawn_ = false;
@@ -99,7 +104,7 @@ class WheelOdometry {
   int segments_ = 0;
 };
 
-}  // namespace sim
+}  // namespace belief
 }  // namespace mptp
 
-#endif  // MPTP_SIM_ODOMETRY_H
+#endif  // MPTP_BELIEF_MODEL_ODOMETRY_H

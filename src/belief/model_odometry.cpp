@@ -1,14 +1,14 @@
-#include "mptp/sim/odometry.h"
+#include "mptp/belief/model_odometry.h"
 
 #include <cmath>
 
 #include "mptp/common/angles.h"
 
 namespace mptp {
-namespace sim {
+namespace belief {
 
 namespace {
-belief::MotionNoise scaled(belief::MotionNoise n, double s) {
+MotionNoise scaled(MotionNoise n, double s) {
   n.alpha1 *= s;
   n.alpha2 *= s;
   n.alpha3 *= s;
@@ -17,20 +17,20 @@ belief::MotionNoise scaled(belief::MotionNoise n, double s) {
 }
 }  // namespace
 
-WheelOdometry::WheelOdometry(const belief::MotionNoise& noise, const OdometryOptions& options,
+ModelOdometry::ModelOdometry(const MotionNoise& noise, const ModelOdometryOptions& options,
                              std::uint64_t seed)
     : model_(scaled(noise, options.noise_scale)), options_(options), rng_(seed) {
   reset(Eigen::Vector3d::Zero());
 }
 
-void WheelOdometry::reset(const Eigen::Vector3d& true_pose, const Eigen::Vector3d& odom_pose) {
+void ModelOdometry::reset(const Eigen::Vector3d& true_pose, const Eigen::Vector3d& odom_pose) {
   true_last_ = true_pose;
   odom_ = odom_pose;
   segments_ = 0;
   startSegment();
 }
 
-void WheelOdometry::startSegment() {
+void ModelOdometry::startSegment() {
   true_start_ = true_last_;
   odom_start_ = odom_;
   path_length_ = 0.0;
@@ -39,10 +39,10 @@ void WheelOdometry::startSegment() {
   ++segments_;
 }
 
-const Eigen::Vector3d& WheelOdometry::update(const Eigen::Vector3d& true_pose) {
+const Eigen::Vector3d& ModelOdometry::update(const Eigen::Vector3d& true_pose) {
   const Eigen::Vector2d step = true_pose.head<2>() - true_last_.head<2>();
   const double step_rot = std::abs(mptp::wrapAngle(true_pose(2) - true_last_(2)));
-  Eigen::Vector3d u = belief::MotionModel::controlBetween(true_start_, true_pose);
+  Eigen::Vector3d u = MotionModel::controlBetween(true_start_, true_pose);
   const double path = path_length_ + step.norm();
   const double rot = rotation_sum_ + step_rot;
   const bool cut = path - u(1) > options_.path_tolerance ||
@@ -52,7 +52,7 @@ const Eigen::Vector3d& WheelOdometry::update(const Eigen::Vector3d& true_pose) {
     // Close the segment at the last sample (odom_ is its odometry pose) and
     // account this step to a fresh one, so the output never jumps.
     startSegment();
-    u = belief::MotionModel::controlBetween(true_start_, true_pose);
+    u = MotionModel::controlBetween(true_start_, true_pose);
     path_length_ = step.norm();
     rotation_sum_ = step_rot;
   } else {
@@ -65,15 +65,15 @@ const Eigen::Vector3d& WheelOdometry::update(const Eigen::Vector3d& true_pose) {
     z_drawn_ = true;
   }
   const Eigen::Vector3d sd = model_.controlNoise(u).diagonal().cwiseSqrt();
-  odom_ = belief::MotionModel::transition(odom_start_, u + sd.cwiseProduct(z_));
+  odom_ = MotionModel::transition(odom_start_, u + sd.cwiseProduct(z_));
   true_last_ = true_pose;
   return odom_;
 }
 
-void WheelOdometry::beginSegment(const Eigen::Vector3d& true_pose) {
+void ModelOdometry::beginSegment(const Eigen::Vector3d& true_pose) {
   update(true_pose);
   startSegment();
 }
 
-}  // namespace sim
+}  // namespace belief
 }  // namespace mptp
