@@ -1,0 +1,108 @@
+/**
+ * @file motion_calibration.h
+ * @brief Fits the paper's odometry noise alpha1..alpha4 (MotionModel's W) to
+ *        recorded segments of motion by maximum likelihood (issue 12 item 4),
+ *        and reports separately what W cannot represent: a bias common to the
+ *        segments (a scale error of the translation or of the rotations).
+ *
+ * Data. One OdometrySegment per straight-line control: the true poses at its
+ * start and end (ground truth or motion capture) and the odometry poses at
+ * the same instants. Its true control is u = controlBetween(truth_start,
+ * truth_end) = (rot1, trans, rot2); the odometry's is the same decomposition
+ * of the odometry motion, measured against u (so the residual is defined for
+ * every segment, also where the odometry's own decomposition would flip):
+ *   e1 = wrap(atan2(odometry displacement in its start frame) - rot1),
+ *   e2 = |odometry displacement| - trans,
+ *   e3 = wrap(odometry heading change - rot1 - e1 - rot2) ... = the rest.
+ * A segment whose true translation is below turn_threshold is a turn on the
+ * spot; only its heading change is used, e = wrap(dtheta_odom - dtheta_true),
+ * with variance alpha1 dtheta^2 (u = (dtheta, 0, 0)).
+ *
+ * Model. Under the paper's model the residuals are independent normals with
+ * variances linear in alpha (MotionModel::controlNoise):
+ *   var e1 = alpha1 rot1^2 + alpha2 trans^2,
+ *   var e2 = alpha3 trans^2 + alpha4 (rot1^2 + rot2^2),
+ *   var e3 = alpha1 rot2^2 + alpha2 trans^2.
+ * The maximum-likelihood alpha (alpha >= 0) is found by Fisher scoring from
+ * the least-squares moment estimate; the confidence intervals are the normal
+ * ones from the inverse Fisher information at the estimate (clamped at 0).
+ *
+ * Systematic error. W is zero-mean per segment and independent across
+ * segments; a calibration error of the wheels is neither. The fit reports the
+ * mean relative residuals (e2 / trans over the straight segments, the heading
+ * residual / |rotation| over all turning), with their standard errors; a
+ * bias is "significant" when its interval at the fit's confidence excludes 0.
+ */
+#ifndef MPTP_BELIEF_MOTION_CALIBRATION_H
+#define MPTP_BELIEF_MOTION_CALIBRATION_H
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mptp/belief/params.h"
+#include "mptp/common/status.h"
+
+namespace mptp {
+namespace belief {
+
+/// @brief One straight-line control, seen by the truth and by the odometry.
+struct OdometrySegment {
+  Eigen::Vector3d truth_start = Eigen::Vector3d::Zero();  ///< map frame (x, y, theta)
+  Eigen::Vector3d truth_end = Eigen::Vector3d::Zero();
+  Eigen::Vector3d odom_start = Eigen::Vector3d::Zero();   ///< odom frame, same instants
+  Eigen::Vector3d odom_end = Eigen::Vector3d::Zero();
+};
+
+/// @brief An estimate with its standard error and confidence interval.
+struct Estimate {
+  double value = 0.0;
+  double stddev = 0.0;
+  double lower = 0.0;
+  double upper = 0.0;
+  /// @brief Whether the interval excludes 0 (for a bias: it is significant).
+  bool excludesZero() const { return lower > 0.0 || upper < 0.0; }
+};
+
+/// @brief Options of fitMotionNoise.
+struct MotionFitOptions {
+  double confidence = 0.999;     ///< two-sided level of the intervals
+  double turn_threshold = 0.05;  ///< [m] true translation below this: a turn on the spot
+  double min_rotation = 0.05;    ///< [rad] rotations below this carry no rotation bias sample
+  int max_iterations = 100;
+};
+
+/// @brief The fitted alphas, their intervals, and the systematic error.
+struct MotionNoiseFit {
+  MotionNoise noise;               ///< the maximum-likelihood alphas
+  std::array<Estimate, 4> alpha;   ///< alpha1..alpha4 with intervals
+  int segments = 0;                ///< used (straight + turns on the spot)
+  int turns_on_spot = 0;
+  int residuals = 0;
+  int iterations = 0;
+  double log_likelihood = 0.0;
+  /// Mean of e2 / trans over the straight segments: the odometry's
+  /// translation scale error (+0.01 = it reports 1 % too far).
+  Estimate translation_scale_bias;
+  /// Mean of (heading residual) / |true rotation| over the segments that turn
+  /// by at least min_rotation: the odometry's rotation scale error.
+  Estimate rotation_scale_bias;
+};
+
+/**
+ * @brief Maximum-likelihood alpha1..alpha4 from the segments (see the file
+ *        comment). kInputError, naming what is missing, if the segments
+ *        cannot determine every alpha (e.g. no turns: alpha1 and alpha4 are
+ *        unobservable) or contain a non-finite pose.
+ */
+Result<MotionNoiseFit> fitMotionNoise(const std::vector<OdometrySegment>& segments,
+                                      const MotionFitOptions& options = MotionFitOptions{});
+
+/// @brief z such that P(|N(0,1)| <= z) = confidence (two-sided), confidence in (0, 1).
+double twoSidedNormalQuantile(double confidence);
+
+}  // namespace belief
+}  // namespace mptp
+
+#endif  // MPTP_BELIEF_MOTION_CALIBRATION_H
