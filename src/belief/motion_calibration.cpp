@@ -83,7 +83,7 @@ Result<MotionNoiseFit> fitMotionNoise(const std::vector<OdometrySegment>& segmen
   const double z = twoSidedNormalQuantile(options.confidence);
   MotionNoiseFit fit;
   std::vector<Residual> rs;
-  std::vector<double> trans_ratio, rot_ratio;
+  std::vector<double> trans_ratio, rot_ratio, drift;
   for (size_t i = 0; i < segments.size(); ++i) {
     const OdometrySegment& s = segments[i];
     if (!finitePose(s.truth_start) || !finitePose(s.truth_end) || !finitePose(s.odom_start) ||
@@ -95,6 +95,7 @@ Result<MotionNoiseFit> fitMotionNoise(const std::vector<OdometrySegment>& segmen
     const double dtheta_odom = mptp::wrapAngle(s.odom_end(2) - s.odom_start(2));
     const double heading_residual = mptp::wrapAngle(dtheta_odom - dtheta_true);
     if (std::abs(dtheta_true) >= options.min_rotation) rot_ratio.push_back(heading_residual / dtheta_true);
+    if (s.duration > 0.0) drift.push_back(heading_residual / s.duration);
     if (trans < options.turn_threshold) {
       // A turn on the spot: u = (dtheta, 0, 0), var = alpha1 dtheta^2.
       if (std::abs(dtheta_true) < 1e-9) continue;  // no motion: no information
@@ -209,6 +210,7 @@ Result<MotionNoiseFit> fitMotionNoise(const std::vector<OdometrySegment>& segmen
   fit.log_likelihood = ll;
   fit.translation_scale_bias = meanEstimate(trans_ratio, z);
   fit.rotation_scale_bias = meanEstimate(rot_ratio, z);
+  fit.heading_drift_rate = meanEstimate(drift, z);
   return fit;
 }
 

@@ -29,6 +29,8 @@ run() {
     ROS_MASTER_URI="http://localhost:$port" bash -c "set -eo pipefail; source '$tmp/install/setup.bash'; $1"
 }
 fail() { echo "FAIL: $*"; exit 1; }
+# Checks read the output through here-strings, not `echo | grep -q`: with
+# pipefail, grep -q closing the pipe early made a long echo fail (SIGPIPE).
 
 share=$(run 'rospack find mptp')
 [ "$share" = "$tmp/install/share/mptp" ] || fail "rospack find mptp gives '$share', not the copied install space"
@@ -36,9 +38,9 @@ echo "ok: rospack find mptp -> $share"
 
 out=$(run "cd /; rosrun mptp mptp_plan '$share/pddl/office/domain.pddl' '$share/pddl/office/problems/office_c2.pddl' \
   --attachment belief_prm --attachment-config '$share/config/belief_prm.yaml'") || fail "rosrun mptp mptp_plan failed: $out"
-echo "$out" | grep -q "^; world_file: $share/config/worlds/office.yaml" || fail "the tool did not take the world from the install space: $out"
-echo "$out" | grep -q "^; status: optimal" || fail "no optimal plan: $out"
-echo "$out" | grep -q "$source_dir" && fail "the tool's output names the source tree: $out"
+grep -q "^; world_file: $share/config/worlds/office.yaml" <<< "$out" || fail "the tool did not take the world from the install space: $out"
+grep -q "^; status: optimal" <<< "$out" || fail "no optimal plan: $out"
+grep -q "$source_dir" <<< "$out" && fail "the tool's output names the source tree: $out"
 echo "ok: rosrun mptp mptp_plan plans office c2 from the install space"
 
 # In a process group of its own (setsid), so that the clean-up stops the whole graph.
@@ -47,12 +49,13 @@ SETSID=setsid run "echo \$\$ > '$tmp/launch.pid'; exec roslaunch -p $port mptp o
 for _ in $(seq 1 50); do [ -s "$tmp/launch.pid" ] && break; sleep 0.1; done
 launch_pid=$(cat "$tmp/launch.pid")
 for _ in $(seq 1 120); do
-  run "rosservice list 2>/dev/null" | grep -q '^/task_planner/plan$' && break
+  services=$(run "rosservice list 2>/dev/null" || true)
+  grep -q '^/task_planner/plan$' <<< "$services" && break
   kill -0 "$launch_pid" 2>/dev/null || { cat "$tmp/launch.log"; fail "roslaunch mptp office_planning.launch exited"; }
   sleep 1
 done
 answer=$(run "rosservice call /task_planner/plan \"{goal_regions: ['c2']}\"") || { cat "$tmp/launch.log"; fail "the plan service call failed: $answer"; }
-echo "$answer" | grep -q "^status: 0" || { cat "$tmp/launch.log"; fail "the plan service did not plan: $answer"; }
+grep -q "^status: 0" <<< "$answer" || { cat "$tmp/launch.log"; fail "the plan service did not plan: $answer"; }
 grep -q "$source_dir" "$tmp/launch.log" && { cat "$tmp/launch.log"; fail "the launch log names the source tree"; }
 echo "ok: roslaunch mptp office_planning.launch from the install space serves /task_planner/plan"
 echo "ok: the install space passed its 3 checks"

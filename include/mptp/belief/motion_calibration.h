@@ -28,9 +28,10 @@
  * ones from the inverse Fisher information at the estimate (clamped at 0).
  *
  * Systematic error. W is zero-mean per segment and independent across
- * segments; a calibration error of the wheels is neither. The fit reports the
- * mean relative residuals (e2 / trans over the straight segments, the heading
- * residual / |rotation| over all turning), with their standard errors; a
+ * segments; a calibration error of the wheels is neither, nor is a gyro's
+ * bias. The fit reports the mean relative residuals (e2 / trans over the
+ * straight segments, the heading residual / rotation over all turning) and
+ * the mean heading residual per second, with their standard errors; a
  * bias is "significant" when its interval at the fit's confidence excludes 0.
  */
 #ifndef MPTP_BELIEF_MOTION_CALIBRATION_H
@@ -53,6 +54,7 @@ struct OdometrySegment {
   Eigen::Vector3d truth_end = Eigen::Vector3d::Zero();
   Eigen::Vector3d odom_start = Eigen::Vector3d::Zero();   ///< odom frame, same instants
   Eigen::Vector3d odom_end = Eigen::Vector3d::Zero();
+  double duration = 0.0;  ///< [s] start to end; 0 = unknown (no drift-rate estimate)
 };
 
 /// @brief An estimate with its standard error and confidence interval.
@@ -88,6 +90,10 @@ struct MotionNoiseFit {
   /// Mean of (heading residual) / |true rotation| over the segments that turn
   /// by at least min_rotation: the odometry's rotation scale error.
   Estimate rotation_scale_bias;
+  /// Mean of (heading residual) / duration over the segments with a known
+  /// duration [rad/s]: a heading drift in time, as a gyro's residual bias
+  /// makes (zero stddev when no segment has a duration).
+  Estimate heading_drift_rate;
 };
 
 /**

@@ -141,6 +141,8 @@ class BulletWorld {
   const Eigen::Vector3d& groundTruth() const { return pose_; }
   /// @brief Odometry pose in the odom frame (REP-105; origin = pose at reset).
   const Eigen::Vector3d& odometry() const { return odometry_.pose(); }
+  /// @brief The gyro's residual bias in this run [rad/s] (drawn at each reset).
+  double gyroBias() const { return odometry_.gyroBias(); }
   /// @brief The actual twist of the base body (forward speed, yaw rate).
   const Twist& velocity() const { return measured_; }
   /// @brief The firmware's current setpoint (the command, acceleration-limited).
