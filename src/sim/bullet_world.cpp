@@ -159,6 +159,13 @@ struct BulletWorld::Impl {
   };
   std::vector<ObstacleRt> obstacles;
 
+  /// Every robot (ours first) as the doors see it; updateDoors' scratch.
+  struct RobotNear {
+    Eigen::Vector2d at;
+    bool stopped;
+  };
+  std::vector<RobotNear> robots_near;
+
   BodyInfo* addInfo(BodyKind kind, const std::string& name) {
     infos.push_back(std::make_unique<BodyInfo>(BodyInfo{kind, name}));
     return infos.back().get();
@@ -563,11 +570,8 @@ void BulletWorld::updateDoors(double dt) {
   const DoorOptions& opt = options_.doors;
   // Doors treat every robot alike: ours and the others (an automatic door's
   // sensor sees any of them; a person opens for any robot waiting in front).
-  struct Near {
-    Eigen::Vector2d at;
-    bool stopped;
-  };
-  std::vector<Near> robots;
+  std::vector<Impl::RobotNear>& robots = impl_->robots_near;  // reused: this runs every physics step
+  robots.clear();
   robots.push_back({pose_.head<2>(), std::abs(measured_.v) <= opt.human_stop_speed &&
                                          std::abs(measured_.w) <= opt.human_stop_turn_rate});
   for (const auto& o : impl_->obstacles) {
@@ -579,7 +583,7 @@ void BulletWorld::updateDoors(double dt) {
     if (!d.leaf) continue;
     double dist = std::numeric_limits<double>::infinity();  // nearest robot
     bool waiting_in_front = false;
-    for (const Near& r : robots) {
+    for (const Impl::RobotNear& r : robots) {
       const double e = (r.at - d.door.center).norm();
       dist = std::min(dist, e);
       waiting_in_front = waiting_in_front || (e <= opt.human_trigger_distance && r.stopped);

@@ -16,6 +16,7 @@
 // Prints the fitted alphas with their 99.9 % intervals, the systematic
 // (scale) errors W cannot represent, and the old values of config/belief.yaml
 // beside them. Exit status: 0 on success, 2 when the fit fails, 3 on bad input.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -86,8 +87,15 @@ int main(int argc, char** argv) {
   if (!area_text.empty()) {
     std::vector<double> v;
     std::stringstream ss(area_text);
-    for (std::string item; std::getline(ss, item, ',');) v.push_back(std::atof(item.c_str()));
-    if (v.size() != 4 || !(v[2] > v[0]) || !(v[3] > v[1])) return usage("--area needs X0,Y0,X1,Y1 with X1 > X0, Y1 > Y0");
+    for (std::string item; std::getline(ss, item, ',');) {
+      char* end = nullptr;
+      const double x = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end != '\0' || !std::isfinite(x))
+        return usage("--area '" + area_text + "': '" + item + "' is not a number");
+      v.push_back(x);
+    }
+    if (v.size() != 4 || !(v[2] > v[0]) || !(v[3] > v[1]))
+      return usage("--area '" + area_text + "' needs X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
     routine.area << v[0], v[1], v[2], v[3];
   }
 

@@ -134,12 +134,6 @@ TEST(MotionCalibration, UndeterminedAlphasAreInputErrorsThatSayWhich) {
   EXPECT_NE(nan.status().message().find("segment 3"), std::string::npos);
 }
 
-TEST(MotionCalibration, NormalQuantile) {
-  EXPECT_NEAR(twoSidedNormalQuantile(0.95), 1.959963985, 1e-8);
-  EXPECT_NEAR(twoSidedNormalQuantile(0.999), 3.290526731, 1e-8);
-  EXPECT_NEAR(twoSidedNormalQuantile(0.6826894921), 1.0, 1e-8);
-}
-
 }  // namespace
 }  // namespace belief
 }  // namespace mptp

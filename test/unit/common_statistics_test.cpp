@@ -1,4 +1,5 @@
-// Medians and quantiles of the benches (common/statistics.h).
+// Medians and quantiles of the benches, and the normal quantile of an
+// interval (common/statistics.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,4 +19,10 @@ TEST(Statistics, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(mptp::quantile(v, 0.25), 10.0);
   EXPECT_DOUBLE_EQ(mptp::quantile(v, 0.1), 4.0);
   EXPECT_TRUE(std::isnan(mptp::quantile(v, 1.5)));
+}
+
+TEST(Statistics, TwoSidedNormalQuantile) {
+  EXPECT_NEAR(mptp::twoSidedNormalQuantile(0.95), 1.959963985, 1e-8);
+  EXPECT_NEAR(mptp::twoSidedNormalQuantile(0.999), 3.290526731, 1e-8);
+  EXPECT_NEAR(mptp::twoSidedNormalQuantile(0.6826894921), 1.0, 1e-8);
 }

@@ -105,9 +105,6 @@ struct MotionNoiseFit {
 Result<MotionNoiseFit> fitMotionNoise(const std::vector<OdometrySegment>& segments,
                                       const MotionFitOptions& options = MotionFitOptions{});
 
-/// @brief z such that P(|N(0,1)| <= z) = confidence (two-sided), confidence in (0, 1).
-double twoSidedNormalQuantile(double confidence);
-
 }  // namespace belief
 }  // namespace mptp
 

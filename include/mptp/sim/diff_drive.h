@@ -40,8 +40,6 @@ class DiffDrive {
   void setCommand(const Twist& cmd);
   /// @brief Advances the actual velocity towards the command over dt [s].
   const Twist& updateVelocity(double dt);
-  /// @brief Zeroes the actual forward speed (the base was stopped by a contact).
-  void stopLinear() { velocity_.v = 0.0; }
   /// @brief Zeroes command and velocity.
   void reset();
 
