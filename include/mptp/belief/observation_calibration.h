@@ -1,0 +1,138 @@
+/**
+ * @file observation_calibration.h
+ * @brief Fits the planner's observation model to recorded detections (issue
+ *        12 item 4): the range-bearing noise Q (sigma_r(r) = sigma_r0 +
+ *        k_r r, sigma_phi) by maximum likelihood, the measurement bias Q
+ *        cannot represent, whether the noise also depends on the viewing
+ *        angle or (for the bearing) the distance, and the detection envelope
+ *        of SensingLimits per tag size: the range, field of view and viewing
+ *        angle inside which a stated detection rate holds.
+ *
+ * Data. One ObservationSample per (camera frame, tag that could have been
+ * seen): its true geometry from the true pose and the map (range, bearing,
+ * viewing angle), whether the camera reported it, and what it measured.
+ * "Could have been seen" is the caller's wide candidate set (in front of the
+ * camera, facing it, in line of sight); the envelope is found inside it.
+ *
+ * Envelope. With rho = r / cos(psi) (SensingLimits' range limit is
+ * range_max cos(psi)) and the tag's outer bearing beta = |phi| +
+ * atan(tag_size / 2r), the samples are binned along one of rho, |psi| and
+ * beta at a time, the other two restricted to well inside their current
+ * limits; each limit is the lower edge of the first bin (with enough
+ * samples) whose detection rate falls below the stated rate, searched
+ * outwards. range_min is the lower edge of the first bin in r, from 0,
+ * whose rate reaches it. Three passes settle the coupling. A limit the data
+ * never saw fail is marked censored: the true limit lies beyond it.
+ *
+ * Noise. Over the detections inside the envelope (the planner predicts only
+ * those), with residuals e_r = z_r - r, e_phi = wrap(z_phi - phi):
+ *   e_r ~ N(b0 + b1 r, sigma_r(r)^2),  e_phi ~ N(b_phi, sigma_phi^2),
+ * the biases by weighted least squares and the sigmas by Fisher scoring,
+ * alternated. Intervals are normal ones from the inverse Fisher information
+ * (clamped at 0 for the sigmas). The extra effects are likelihood-ratio
+ * tests of one more sigma term each: for the range r (sec psi - 1)
+ * (foreshortening), for the bearing r and sec psi - 1; an effect is
+ * "significant" when its statistic exceeds the chi^2(1) quantile at the
+ * fit's confidence.
+ */
+#ifndef MPTP_BELIEF_OBSERVATION_CALIBRATION_H
+#define MPTP_BELIEF_OBSERVATION_CALIBRATION_H
+
+#include <string>
+#include <vector>
+
+#include "mptp/belief/motion_calibration.h"
+#include "mptp/belief/params.h"
+#include "mptp/common/status.h"
+
+namespace mptp {
+namespace belief {
+
+/// @brief One tag that could have been seen in one camera frame.
+struct ObservationSample {
+  double tag_size = 0.0;       ///< [m] edge of the black square
+  double range = 0.0;          ///< [m] true, robot centre -> tag centre, planar
+  double bearing = 0.0;        ///< [rad] true, in the robot frame
+  double viewing_angle = 0.0;  ///< [rad] true, tag normal vs direction to the robot
+  bool detected = false;
+  double measured_range = 0.0;    ///< [m] when detected
+  double measured_bearing = 0.0;  ///< [rad] when detected
+};
+
+/// @brief Options of fitObservationModel.
+struct ObservationFitOptions {
+  double confidence = 0.999;     ///< two-sided level of the intervals and tests
+  double detection_rate = 0.9;   ///< the envelope's stated rate
+  double range_bin = 0.25;       ///< [m] bin width along rho and r
+  double angle_bin = 0.0873;     ///< [rad] (5 deg) bin width along |psi|
+  double bearing_bin = 0.0349;   ///< [rad] (2 deg) bin width along beta
+  int min_bin_samples = 30;      ///< bins with fewer samples are skipped
+  /// A detection whose residual exceeds these is an outlier (a misread tag,
+  /// a wrong association): counted and left out of the noise fit.
+  double outlier_range = 1.0;    ///< [m]
+  double outlier_bearing = 0.2;  ///< [rad]
+  int max_iterations = 100;
+};
+
+/// @brief The detection envelope of one tag size.
+struct DetectionEnvelope {
+  double tag_size = 0.0;
+  SensingLimits limits;          ///< in SensingLimits' form
+  bool range_max_censored = false;  ///< never seen to fail: the limit is beyond
+  bool range_min_censored = false;  ///< no samples closer: the limit may be below
+  bool fov_censored = false;
+  bool viewing_angle_censored = false;
+  int samples = 0;               ///< of this tag size
+  int inside = 0;                ///< of them inside the envelope
+  Estimate rate_inside;          ///< detection rate inside (normal interval)
+  Estimate rate_outside;         ///< and outside it
+};
+
+/// @brief One extra noise term tested against the planner's form.
+struct NoiseEffect {
+  std::string term;              ///< e.g. "r*(sec(psi)-1)"
+  Estimate coefficient;          ///< its sigma coefficient in the extended fit
+  double lr_statistic = 0.0;     ///< 2 (logL_extended - logL_base)
+  bool significant = false;
+};
+
+/// @brief Binned statistics of the candidates inside the field of view.
+struct NoiseCell {
+  double tag_size = 0.0;                      ///< [m]
+  double range_lo = 0.0, range_hi = 0.0;      ///< [m]
+  double viewing_lo = 0.0, viewing_hi = 0.0;  ///< [rad]
+  int samples = 0;                            ///< candidates in the cell
+  int detections = 0;
+  double range_error_mean = 0.0, range_error_std = 0.0;      ///< [m]
+  double bearing_error_mean = 0.0, bearing_error_std = 0.0;  ///< [rad]
+};
+
+/// @brief The fitted observation model.
+struct ObservationModelFit {
+  ObservationNoise noise;        ///< the planner's form, maximum likelihood
+  Estimate sigma_r0, k_r, sigma_phi;
+  Estimate range_bias0;          ///< [m] mean range error b0 + b1 r: b0
+  Estimate range_bias_slope;     ///< [m/m] b1
+  Estimate bearing_bias;         ///< [rad]
+  std::vector<NoiseEffect> range_effects, bearing_effects;
+  std::vector<DetectionEnvelope> envelopes;  ///< one per tag size, ascending
+  std::vector<NoiseCell> cells;  ///< range x viewing-angle bins
+  int samples = 0;
+  int detections = 0;            ///< in all
+  int used = 0;                  ///< inside an envelope and not outliers: the noise fit's
+  int outliers = 0;
+  int iterations = 0;
+};
+
+/**
+ * @brief Fits the model (see the file comment). kInputError naming the
+ *        problem on non-finite or negative values, a tag size <= 0, invalid
+ *        options, or too few detections (< 20 inside the envelope) to fit.
+ */
+Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSample>& samples,
+                                                const ObservationFitOptions& options = ObservationFitOptions{});
+
+}  // namespace belief
+}  // namespace mptp
+
+#endif  // MPTP_BELIEF_OBSERVATION_CALIBRATION_H

@@ -1,0 +1,461 @@
+#include "mptp/belief/observation_calibration.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+
+#include "mptp/common/angles.h"
+#include "mptp/common/statistics.h"
+
+namespace mptp {
+namespace belief {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A sigma model sigma_i = f_i . theta (theta >= 0) fitted by Fisher scoring.
+struct SigmaFit {
+  Eigen::VectorXd theta;
+  Eigen::MatrixXd covariance;
+  double log_likelihood = -std::numeric_limits<double>::infinity();
+  int iterations = 0;
+};
+
+double sigmaLogLikelihood(const std::vector<double>& e, const std::vector<Eigen::VectorXd>& f,
+                          const Eigen::VectorXd& theta) {
+  double ll = 0.0;
+  for (size_t i = 0; i < e.size(); ++i) {
+    const double s = f[i].dot(theta);
+    if (!(s > 0.0)) return -std::numeric_limits<double>::infinity();
+    ll += -std::log(s) - 0.5 * e[i] * e[i] / (s * s) - 0.5 * std::log(2.0 * mptp::kPi);
+  }
+  return ll;
+}
+
+Eigen::MatrixXd sigmaFisher(const std::vector<Eigen::VectorXd>& f, const Eigen::VectorXd& theta) {
+  const int k = static_cast<int>(theta.size());
+  Eigen::MatrixXd info = Eigen::MatrixXd::Zero(k, k);
+  for (const Eigen::VectorXd& fi : f) {
+    const double s = fi.dot(theta);
+    info += 2.0 * fi * fi.transpose() / (s * s);
+  }
+  return info;
+}
+
+/// Fits sigma = f . theta; the first feature must be the constant 1.
+SigmaFit fitSigma(const std::vector<double>& e, const std::vector<Eigen::VectorXd>& f, int max_iterations) {
+  const int k = static_cast<int>(f.front().size());
+  // Start: E|e| = sigma sqrt(2 / pi), least squares on |e|, clamped >= 0.
+  Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(k, k);
+  Eigen::VectorXd atb = Eigen::VectorXd::Zero(k);
+  double mean_abs = 0.0;
+  for (size_t i = 0; i < e.size(); ++i) {
+    ata += f[i] * f[i].transpose();
+    atb += f[i] * std::abs(e[i]) * std::sqrt(0.5 * mptp::kPi);
+    mean_abs += std::abs(e[i]) / static_cast<double>(e.size());
+  }
+  Eigen::VectorXd theta = ata.ldlt().solve(atb);
+  const double floor0 = std::max(1e-6 * mean_abs, 1e-12);
+  for (int j = 0; j < k; ++j)
+    if (!(theta(j) >= 0.0)) theta(j) = 0.0;
+  theta(0) = std::max(theta(0), std::max(floor0, 0.5 * mean_abs * std::sqrt(0.5 * mptp::kPi)));
+  SigmaFit fit;
+  fit.log_likelihood = sigmaLogLikelihood(e, f, theta);
+  for (int it = 0; it < max_iterations; ++it) {
+    fit.iterations = it + 1;
+    Eigen::VectorXd grad = Eigen::VectorXd::Zero(k);
+    for (size_t i = 0; i < e.size(); ++i) {
+      const double s = f[i].dot(theta);
+      grad += f[i] * (e[i] * e[i] / (s * s * s) - 1.0 / s);
+    }
+    const Eigen::VectorXd step = sigmaFisher(f, theta).ldlt().solve(grad);
+    double scale = 1.0;
+    bool improved = false;
+    Eigen::VectorXd next = theta;
+    double next_ll = fit.log_likelihood;
+    for (int halvings = 0; halvings < 40; ++halvings, scale *= 0.5) {
+      next = theta + scale * step;
+      for (int j = 0; j < k; ++j) next(j) = std::max(next(j), j == 0 ? floor0 : 0.0);
+      next_ll = sigmaLogLikelihood(e, f, next);
+      if (next_ll >= fit.log_likelihood) {
+        improved = true;
+        break;
+      }
+    }
+    if (!improved) break;
+    const double gain = next_ll - fit.log_likelihood;
+    theta = next;
+    fit.log_likelihood = next_ll;
+    if (gain < 1e-10 * static_cast<double>(e.size())) break;
+  }
+  fit.theta = theta;
+  fit.covariance = sigmaFisher(f, theta).inverse();
+  return fit;
+}
+
+Estimate estimate(double value, double variance, double z, bool nonnegative) {
+  Estimate est;
+  est.value = value;
+  est.stddev = std::sqrt(std::max(0.0, variance));
+  est.lower = value - z * est.stddev;
+  est.upper = value + z * est.stddev;
+  if (nonnegative) est.lower = std::max(0.0, est.lower);
+  return est;
+}
+
+Estimate proportion(int hits, int n, double z) {
+  if (n <= 0) return Estimate{kNaN, kNaN, kNaN, kNaN};
+  const double p = static_cast<double>(hits) / n;
+  Estimate est = estimate(p, p * (1.0 - p) / n, z, true);
+  est.upper = std::min(1.0, est.upper);
+  return est;
+}
+
+/// The geometry the envelope is searched in.
+struct Candidate {
+  double r = 0.0;     ///< range
+  double rho = 0.0;   ///< r / cos(psi)
+  double psi = 0.0;   ///< |viewing angle|
+  double beta = 0.0;  ///< |bearing| + atan(tag_size / 2r)
+  bool detected = false;
+};
+
+struct Limit {
+  double value = kNaN;
+  bool censored = false;
+};
+
+/// Scans bins of width `bin` from `start` upwards along x; the limit is the
+/// lower edge of the first populated bin whose rate is below `target`, else
+/// the upper edge of the last populated bin (censored).
+Limit scanOutwards(const std::vector<std::pair<double, bool>>& xs, double start, double bin, double target,
+                   int min_n) {
+  Limit lim;
+  if (xs.empty()) return lim;
+  double top = start;
+  for (const auto& x : xs) top = std::max(top, x.first);
+  const int bins = static_cast<int>(std::floor((top - start) / bin)) + 1;
+  std::vector<int> n(bins, 0), hits(bins, 0);
+  for (const auto& x : xs) {
+    if (x.first < start) continue;
+    const int b = std::min(bins - 1, static_cast<int>((x.first - start) / bin));
+    ++n[b];
+    hits[b] += x.second ? 1 : 0;
+  }
+  for (int b = 0; b < bins; ++b) {
+    if (n[b] < min_n) continue;
+    if (static_cast<double>(hits[b]) < target * n[b]) {
+      lim.value = start + b * bin;
+      lim.censored = false;
+      return lim;
+    }
+    lim.value = start + (b + 1) * bin;
+    lim.censored = true;
+  }
+  return lim;
+}
+
+/// range_min: the lower edge of the first populated bin in r (from 0) that
+/// reaches `target`; censored when no populated bin before it failed.
+Limit scanRangeMin(const std::vector<std::pair<double, bool>>& xs, double bin, double target, int min_n) {
+  Limit lim;
+  if (xs.empty()) return lim;
+  double top = 0.0;
+  for (const auto& x : xs) top = std::max(top, x.first);
+  const int bins = static_cast<int>(std::floor(top / bin)) + 1;
+  std::vector<int> n(bins, 0), hits(bins, 0);
+  for (const auto& x : xs) {
+    const int b = std::min(bins - 1, static_cast<int>(x.first / bin));
+    ++n[b];
+    hits[b] += x.second ? 1 : 0;
+  }
+  bool failed_before = false;
+  for (int b = 0; b < bins; ++b) {
+    if (n[b] < min_n) continue;
+    if (static_cast<double>(hits[b]) >= target * n[b]) {
+      lim.value = b * bin;
+      lim.censored = !failed_before;
+      return lim;
+    }
+    failed_before = true;
+  }
+  return lim;
+}
+
+/// The envelope of one tag size, or kInputError when the data cannot place it.
+Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidate>& cs,
+                                     const ObservationFitOptions& o) {
+  DetectionEnvelope env;
+  env.tag_size = tag_size;
+  env.samples = static_cast<int>(cs.size());
+  SensingLimits& l = env.limits;
+  l.tag_size = tag_size;
+  // Start well inside: the medians of the detections' extent (false
+  // detections far outside must not widen the first pass).
+  std::vector<double> det_rho, det_psi, det_beta;
+  for (const Candidate& c : cs)
+    if (c.detected) {
+      det_rho.push_back(c.rho);
+      det_psi.push_back(c.psi);
+      det_beta.push_back(c.beta);
+    }
+  if (det_rho.empty())
+    return Status::inputError("fitObservationModel: no detection of a " + std::to_string(tag_size) +
+                              " m tag; its envelope cannot be placed");
+  l.range_min = 0.0;
+  l.range_max = mptp::median(det_rho);
+  l.max_viewing_angle = mptp::median(det_psi);
+  double fov_half = mptp::median(det_beta);
+  const double inner = 0.75;
+  std::vector<std::pair<double, bool>> xs;
+  for (int pass = 0; pass < 3; ++pass) {
+    xs.clear();
+    for (const Candidate& c : cs)
+      if (c.psi <= inner * l.max_viewing_angle && c.beta <= inner * fov_half && c.rho <= l.range_max)
+        xs.emplace_back(c.r, c.detected);
+    const Limit rmin = scanRangeMin(xs, o.range_bin, o.detection_rate, o.min_bin_samples);
+    if (std::isnan(rmin.value))
+      return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
+                                " m tags: no range bin reaches the detection rate; range_min cannot be placed");
+    l.range_min = rmin.value;
+    env.range_min_censored = rmin.censored;
+
+    xs.clear();
+    for (const Candidate& c : cs)
+      if (c.psi <= inner * l.max_viewing_angle && c.beta <= inner * fov_half && c.r >= l.range_min)
+        xs.emplace_back(c.rho, c.detected);
+    const Limit rmax = scanOutwards(xs, l.range_min, o.range_bin, o.detection_rate, o.min_bin_samples);
+    if (std::isnan(rmax.value) || !(rmax.value > l.range_min))
+      return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
+                                " m tags: the detection rate fails right above range_min; range_max cannot be placed");
+    l.range_max = rmax.value;
+    env.range_max_censored = rmax.censored;
+
+    xs.clear();
+    for (const Candidate& c : cs)
+      if (c.rho <= inner * l.range_max && c.r >= l.range_min && c.beta <= inner * fov_half)
+        xs.emplace_back(c.psi, c.detected);
+    const Limit va = scanOutwards(xs, 0.0, o.angle_bin, o.detection_rate, o.min_bin_samples);
+    if (std::isnan(va.value) || !(va.value > 0.0))
+      return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
+                                " m tags: the detection rate fails face-on; max_viewing_angle cannot be placed");
+    l.max_viewing_angle = std::min(va.value, 0.5 * mptp::kPi - 1e-6);
+    env.viewing_angle_censored = va.censored;
+
+    xs.clear();
+    for (const Candidate& c : cs)
+      if (c.rho <= inner * l.range_max && c.r >= l.range_min && c.psi <= inner * l.max_viewing_angle)
+        xs.emplace_back(c.beta, c.detected);
+    const Limit fov = scanOutwards(xs, 0.0, o.bearing_bin, o.detection_rate, o.min_bin_samples);
+    if (std::isnan(fov.value) || !(fov.value > 0.0))
+      return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
+                                " m tags: the detection rate fails at the image centre; fov cannot be placed");
+    fov_half = std::min(fov.value, 0.5 * mptp::kPi - 1e-6);
+    env.fov_censored = fov.censored;
+  }
+  l.fov = 2.0 * fov_half;
+  return env;
+}
+
+}  // namespace
+
+Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSample>& samples,
+                                                const ObservationFitOptions& o) {
+  if (!(o.confidence > 0.0 && o.confidence < 1.0) || !(o.detection_rate > 0.0 && o.detection_rate < 1.0) ||
+      !(o.range_bin > 0.0) || !(o.angle_bin > 0.0) || !(o.bearing_bin > 0.0) || o.min_bin_samples < 1 ||
+      !(o.outlier_range > 0.0) || !(o.outlier_bearing > 0.0))
+    return Status::inputError(
+        "fitObservationModel: needs confidence and detection_rate in (0, 1), positive bins and outlier limits, "
+        "min_bin_samples >= 1");
+  const double z = mptp::twoSidedNormalQuantile(o.confidence);
+  ObservationModelFit fit;
+  fit.samples = static_cast<int>(samples.size());
+  std::map<double, std::vector<Candidate>> by_size;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const ObservationSample& s = samples[i];
+    const std::string where = "fitObservationModel: sample " + std::to_string(i);
+    if (!std::isfinite(s.tag_size) || !(s.tag_size > 0.0)) return Status::inputError(where + ": tag_size must be > 0");
+    if (!std::isfinite(s.range) || !(s.range > 0.0) || !std::isfinite(s.bearing) ||
+        !std::isfinite(s.viewing_angle) || !(std::abs(s.viewing_angle) < 0.5 * mptp::kPi))
+      return Status::inputError(where + ": needs a finite range > 0, bearing, and |viewing angle| < pi/2");
+    if (s.detected && (!std::isfinite(s.measured_range) || !std::isfinite(s.measured_bearing)))
+      return Status::inputError(where + ": detected with a non-finite measurement");
+    Candidate c;
+    c.r = s.range;
+    c.psi = std::abs(s.viewing_angle);
+    c.rho = s.range / std::cos(c.psi);
+    c.beta = std::abs(mptp::wrapAngle(s.bearing)) + std::atan2(0.5 * s.tag_size, s.range);
+    c.detected = s.detected;
+    by_size[s.tag_size].push_back(c);
+    fit.detections += s.detected ? 1 : 0;
+  }
+  if (fit.detections == 0) return Status::inputError("fitObservationModel: no detections in " +
+                                                     std::to_string(samples.size()) + " samples");
+  for (const auto& [size, cs] : by_size) {
+    auto env = envelopeOf(size, cs, o);
+    if (!env) return env.status();
+    fit.envelopes.push_back(*env);
+  }
+  auto envelopeFor = [&](double size) -> DetectionEnvelope& {
+    for (DetectionEnvelope& e : fit.envelopes)
+      if (e.tag_size == size) return e;
+    return fit.envelopes.front();  // unreachable: every size has one
+  };
+
+  // Rates inside and outside each envelope; the residuals inside.
+  std::vector<double> er, ephi, r, sec_minus_1;
+  std::map<double, std::pair<int, int>> in_hits, out_hits;  // size -> (hits, n)
+  for (const ObservationSample& s : samples) {
+    DetectionEnvelope& env = envelopeFor(s.tag_size);
+    const bool inside = env.limits.canDetect(s.range, s.bearing, s.viewing_angle);
+    auto& counter = inside ? in_hits[s.tag_size] : out_hits[s.tag_size];
+    counter.first += s.detected ? 1 : 0;
+    counter.second += 1;
+    if (!inside || !s.detected) continue;
+    const double e_r = s.measured_range - s.range;
+    const double e_phi = mptp::wrapAngle(s.measured_bearing - s.bearing);
+    if (std::abs(e_r) > o.outlier_range || std::abs(e_phi) > o.outlier_bearing) {
+      ++fit.outliers;
+      continue;
+    }
+    er.push_back(e_r);
+    ephi.push_back(e_phi);
+    r.push_back(s.range);
+    sec_minus_1.push_back(1.0 / std::cos(std::abs(s.viewing_angle)) - 1.0);
+  }
+  for (DetectionEnvelope& env : fit.envelopes) {
+    const auto in = in_hits[env.tag_size];
+    const auto out = out_hits[env.tag_size];
+    env.inside = in.second;
+    env.rate_inside = proportion(in.first, in.second, z);
+    env.rate_outside = proportion(out.first, out.second, z);
+  }
+  fit.used = static_cast<int>(er.size());
+  if (fit.used < 20)
+    return Status::inputError("fitObservationModel: " + std::to_string(fit.used) +
+                              " detections inside the envelope (need >= 20) to fit the noise");
+  const size_t n = er.size();
+
+  // Range: bias b0 + b1 r (weighted least squares) alternated with
+  // sigma = sigma_r0 + k_r r (Fisher scoring).
+  std::vector<Eigen::VectorXd> f_range(n), f_range_ext(n);
+  for (size_t i = 0; i < n; ++i) {
+    f_range[i] = Eigen::Vector2d(1.0, r[i]);
+    f_range_ext[i] = Eigen::Vector3d(1.0, r[i], r[i] * sec_minus_1[i]);
+  }
+  Eigen::Vector2d bias = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d bias_cov = Eigen::Matrix2d::Zero();
+  std::vector<double> centred(n);
+  SigmaFit range_fit;
+  for (int round = 0; round < 6; ++round) {
+    for (size_t i = 0; i < n; ++i) centred[i] = er[i] - bias(0) - bias(1) * r[i];
+    range_fit = fitSigma(centred, f_range, o.max_iterations);
+    fit.iterations += range_fit.iterations;
+    Eigen::Matrix2d xtwx = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d xtwe = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < n; ++i) {
+      const double s = f_range[i].dot(range_fit.theta);
+      const Eigen::Vector2d x(1.0, r[i]);
+      xtwx += x * x.transpose() / (s * s);
+      xtwe += x * er[i] / (s * s);
+    }
+    bias_cov = xtwx.inverse();
+    bias = bias_cov * xtwe;
+  }
+  for (size_t i = 0; i < n; ++i) centred[i] = er[i] - bias(0) - bias(1) * r[i];
+  fit.sigma_r0 = estimate(range_fit.theta(0), range_fit.covariance(0, 0), z, true);
+  fit.k_r = estimate(range_fit.theta(1), range_fit.covariance(1, 1), z, true);
+  fit.range_bias0 = estimate(bias(0), bias_cov(0, 0), z, false);
+  fit.range_bias_slope = estimate(bias(1), bias_cov(1, 1), z, false);
+  const double chi2 = z * z;  // chi^2(1) quantile at the confidence
+  {
+    SigmaFit ext = fitSigma(centred, f_range_ext, o.max_iterations);
+    NoiseEffect effect;
+    effect.term = "r*(sec(psi)-1)";
+    effect.coefficient = estimate(ext.theta(2), ext.covariance(2, 2), z, true);
+    effect.lr_statistic = std::max(0.0, 2.0 * (ext.log_likelihood - range_fit.log_likelihood));
+    effect.significant = effect.lr_statistic > chi2;
+    fit.range_effects.push_back(effect);
+  }
+
+  // Bearing: constant bias and constant sigma (the planner's form).
+  double mean_phi = 0.0;
+  for (double e : ephi) mean_phi += e / static_cast<double>(n);
+  std::vector<double> phi_centred(n);
+  for (size_t i = 0; i < n; ++i) phi_centred[i] = ephi[i] - mean_phi;
+  std::vector<Eigen::VectorXd> f_const(n, Eigen::VectorXd::Ones(1));
+  const SigmaFit bearing_fit = fitSigma(phi_centred, f_const, o.max_iterations);
+  fit.iterations += bearing_fit.iterations;
+  const double sphi = bearing_fit.theta(0);
+  fit.sigma_phi = estimate(sphi, bearing_fit.covariance(0, 0), z, true);
+  fit.bearing_bias = estimate(mean_phi, sphi * sphi / static_cast<double>(n), z, false);
+  const std::pair<const char*, const std::vector<double>*> bearing_terms[] = {{"r", &r},
+                                                                              {"sec(psi)-1", &sec_minus_1}};
+  for (const auto& [term, values] : bearing_terms) {
+    std::vector<Eigen::VectorXd> f_ext(n);
+    for (size_t i = 0; i < n; ++i) f_ext[i] = Eigen::Vector2d(1.0, (*values)[i]);
+    SigmaFit ext = fitSigma(phi_centred, f_ext, o.max_iterations);
+    NoiseEffect effect;
+    effect.term = term;
+    effect.coefficient = estimate(ext.theta(1), ext.covariance(1, 1), z, true);
+    effect.lr_statistic = std::max(0.0, 2.0 * (ext.log_likelihood - bearing_fit.log_likelihood));
+    effect.significant = effect.lr_statistic > chi2;
+    fit.bearing_effects.push_back(effect);
+  }
+  fit.noise.sigma_r0 = fit.sigma_r0.value;
+  fit.noise.k_r = fit.k_r.value;
+  fit.noise.sigma_phi = fit.sigma_phi.value;
+
+  // Cells: range x viewing angle, over the candidates inside the field of
+  // view and beyond range_min of their size (where range and angle decide).
+  const double cell_r = 0.5, cell_psi = 15.0 * mptp::kPi / 180.0;
+  struct Acc {
+    int n = 0, det = 0;
+    double sr = 0, sr2 = 0, sp = 0, sp2 = 0;
+  };
+  std::map<std::tuple<double, int, int>, Acc> cells;
+  for (const ObservationSample& s : samples) {
+    const SensingLimits& l = envelopeFor(s.tag_size).limits;
+    const double beta = std::abs(mptp::wrapAngle(s.bearing)) + std::atan2(0.5 * s.tag_size, s.range);
+    if (beta > 0.5 * l.fov || s.range < l.range_min) continue;
+    Acc& a = cells[{s.tag_size, static_cast<int>(s.range / cell_r),
+                    static_cast<int>(std::abs(s.viewing_angle) / cell_psi)}];
+    ++a.n;
+    if (!s.detected) continue;
+    const double e_r = s.measured_range - s.range;
+    const double e_phi = mptp::wrapAngle(s.measured_bearing - s.bearing);
+    if (std::abs(e_r) > o.outlier_range || std::abs(e_phi) > o.outlier_bearing) continue;
+    ++a.det;
+    a.sr += e_r;
+    a.sr2 += e_r * e_r;
+    a.sp += e_phi;
+    a.sp2 += e_phi * e_phi;
+  }
+  for (const auto& [key, a] : cells) {
+    NoiseCell c;
+    c.tag_size = std::get<0>(key);
+    c.range_lo = std::get<1>(key) * cell_r;
+    c.range_hi = c.range_lo + cell_r;
+    c.viewing_lo = std::get<2>(key) * cell_psi;
+    c.viewing_hi = c.viewing_lo + cell_psi;
+    c.samples = a.n;
+    c.detections = a.det;
+    if (a.det > 0) {
+      c.range_error_mean = a.sr / a.det;
+      c.bearing_error_mean = a.sp / a.det;
+    }
+    if (a.det > 1) {
+      c.range_error_std = std::sqrt(std::max(0.0, (a.sr2 - a.sr * a.sr / a.det) / (a.det - 1)));
+      c.bearing_error_std = std::sqrt(std::max(0.0, (a.sp2 - a.sp * a.sp / a.det) / (a.det - 1)));
+    }
+    fit.cells.push_back(c);
+  }
+  return fit;
+}
+
+}  // namespace belief
+}  // namespace mptp

@@ -1,0 +1,181 @@
+// Tests of the observation-model calibration (belief::fitObservationModel):
+// on detections drawn with a known Q and a known detection envelope, the
+// fit's 99.9 % intervals hold the true sigma_r0, k_r and sigma_phi on a fixed
+// seed; the envelope is found to within one bin; a range bias and a
+// viewing-angle effect are reported where there is one (and not where there
+// is none); each tag size gets its own envelope; and data that cannot place
+// the envelope or fit the noise are input errors that say why.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "mptp/belief/observation_calibration.h"
+#include "mptp/common/angles.h"
+#include "mptp/common/random.h"
+
+namespace mptp {
+namespace belief {
+namespace {
+
+struct Truth {
+  ObservationNoise noise{0.01, 0.015, 0.004};
+  SensingLimits limits{0.3, 3.5, 1.1, 1.0, 0.16};
+  double rate_inside = 0.97;
+  double rate_outside = 0.03;
+  double bias_slope = 0.0;     ///< mean range error per metre
+  double foreshortening = 0.0; ///< extra range sigma per r (sec psi - 1)
+};
+
+std::vector<ObservationSample> draw(const Truth& t, int n, std::uint64_t seed) {
+  mptp::Random rng(seed);
+  std::vector<ObservationSample> out;
+  for (int i = 0; i < n; ++i) {
+    ObservationSample s;
+    s.tag_size = t.limits.tag_size;
+    s.range = rng.uniform(0.1, 1.6 * t.limits.range_max);
+    s.bearing = rng.uniform(-0.8 * t.limits.fov, 0.8 * t.limits.fov);
+    s.viewing_angle = rng.uniform(-1.4, 1.4);
+    const bool inside = t.limits.canDetect(s.range, s.bearing, s.viewing_angle);
+    s.detected = rng.uniform() < (inside ? t.rate_inside : t.rate_outside);
+    if (s.detected) {
+      const double sec1 = 1.0 / std::cos(s.viewing_angle) - 1.0;
+      const double sr = t.noise.sigmaRange(s.range) + t.foreshortening * s.range * sec1;
+      s.measured_range = s.range + t.bias_slope * s.range + rng.normal(0.0, sr);
+      s.measured_bearing = s.bearing + rng.normal(0.0, t.noise.sigma_phi);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+void expectInside(const Estimate& e, double truth, const char* name) {
+  EXPECT_LE(e.lower, truth) << name << " = " << e.value << " +- " << e.stddev;
+  EXPECT_GE(e.upper, truth) << name << " = " << e.value << " +- " << e.stddev;
+}
+
+TEST(ObservationCalibration, RecoversKnownNoiseWithinTheir999Intervals) {
+  const Truth t;
+  auto fit = fitObservationModel(draw(t, 40000, 7));
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  expectInside(fit->sigma_r0, t.noise.sigma_r0, "sigma_r0");
+  expectInside(fit->k_r, t.noise.k_r, "k_r");
+  expectInside(fit->sigma_phi, t.noise.sigma_phi, "sigma_phi");
+  expectInside(fit->range_bias0, 0.0, "range_bias0");
+  expectInside(fit->range_bias_slope, 0.0, "range_bias_slope");
+  expectInside(fit->bearing_bias, 0.0, "bearing_bias");
+  // The intervals are informative, not merely wide.
+  EXPECT_LT(fit->k_r.upper - fit->k_r.lower, 0.5 * t.noise.k_r);
+  EXPECT_LT(fit->sigma_phi.upper - fit->sigma_phi.lower, 0.1 * t.noise.sigma_phi);
+  EXPECT_DOUBLE_EQ(fit->noise.k_r, fit->k_r.value);
+  EXPECT_GT(fit->used, 5000);
+}
+
+TEST(ObservationCalibration, FindsTheDetectionEnvelopeToWithinOneBin) {
+  const Truth t;
+  ObservationFitOptions o;
+  auto fit = fitObservationModel(draw(t, 40000, 8), o);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  ASSERT_EQ(fit->envelopes.size(), 1u);
+  const DetectionEnvelope& e = fit->envelopes[0];
+  EXPECT_NEAR(e.limits.range_max, t.limits.range_max, o.range_bin);
+  EXPECT_NEAR(e.limits.range_min, t.limits.range_min, o.range_bin);
+  EXPECT_NEAR(e.limits.max_viewing_angle, t.limits.max_viewing_angle, o.angle_bin);
+  EXPECT_NEAR(e.limits.fov, t.limits.fov, 2.0 * o.bearing_bin);
+  EXPECT_DOUBLE_EQ(e.limits.tag_size, t.limits.tag_size);
+  // The data went beyond every limit: none is censored.
+  EXPECT_FALSE(e.range_max_censored);
+  EXPECT_FALSE(e.range_min_censored);
+  EXPECT_FALSE(e.fov_censored);
+  EXPECT_FALSE(e.viewing_angle_censored);
+  // Inside, the stated rate holds; outside it does not.
+  EXPECT_GE(e.rate_inside.value, o.detection_rate);
+  EXPECT_LT(e.rate_outside.value, o.detection_rate);
+  EXPECT_FALSE(fit->cells.empty());
+}
+
+TEST(ObservationCalibration, AnEnvelopeTheDataNeverLeaveIsCensored) {
+  Truth t;
+  ObservationFitOptions o;
+  auto samples = draw(t, 20000, 9);
+  std::vector<ObservationSample> near;
+  for (const auto& s : samples)
+    if (s.range / std::cos(s.viewing_angle) < 2.5) near.push_back(s);  // never out to range_max cos(psi)
+  auto fit = fitObservationModel(near, o);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  EXPECT_TRUE(fit->envelopes[0].range_max_censored);
+  EXPECT_LE(fit->envelopes[0].limits.range_max, 2.5 + o.range_bin);
+}
+
+TEST(ObservationCalibration, ReportsARangeBiasOfItsSize) {
+  Truth t;
+  t.bias_slope = -0.02;  // 2 cm short per metre
+  auto fit = fitObservationModel(draw(t, 40000, 10));
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  expectInside(fit->range_bias_slope, t.bias_slope, "range_bias_slope");
+  EXPECT_TRUE(fit->range_bias_slope.excludesZero());
+  // Removing the bias leaves the noise where it was.
+  expectInside(fit->k_r, t.noise.k_r, "k_r");
+}
+
+TEST(ObservationCalibration, TestsTheViewingAngleEffect) {
+  Truth t;
+  auto plain = fitObservationModel(draw(t, 40000, 11));
+  ASSERT_TRUE(plain.isOk());
+  ASSERT_EQ(plain->range_effects.size(), 1u);
+  EXPECT_FALSE(plain->range_effects[0].significant) << plain->range_effects[0].lr_statistic;
+  ASSERT_EQ(plain->bearing_effects.size(), 2u);
+  for (const NoiseEffect& e : plain->bearing_effects) EXPECT_FALSE(e.significant) << e.term;
+  t.foreshortening = 0.03;
+  auto steep = fitObservationModel(draw(t, 40000, 11));
+  ASSERT_TRUE(steep.isOk());
+  EXPECT_TRUE(steep->range_effects[0].significant) << steep->range_effects[0].lr_statistic;
+  expectInside(steep->range_effects[0].coefficient, t.foreshortening, "foreshortening");
+}
+
+TEST(ObservationCalibration, GivesEachTagSizeItsOwnEnvelope) {
+  Truth small, large;
+  large.limits.tag_size = 0.32;
+  large.limits.range_max = 7.0;  // twice the size, twice the range
+  auto samples = draw(small, 30000, 12);
+  const auto more = draw(large, 30000, 13);
+  samples.insert(samples.end(), more.begin(), more.end());
+  ObservationFitOptions o;
+  auto fit = fitObservationModel(samples, o);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  ASSERT_EQ(fit->envelopes.size(), 2u);
+  EXPECT_DOUBLE_EQ(fit->envelopes[0].tag_size, 0.16);
+  EXPECT_DOUBLE_EQ(fit->envelopes[1].tag_size, 0.32);
+  EXPECT_NEAR(fit->envelopes[0].limits.range_max, 3.5, o.range_bin);
+  EXPECT_NEAR(fit->envelopes[1].limits.range_max, 7.0, o.range_bin);
+}
+
+TEST(ObservationCalibration, DataThatCannotFitAreInputErrorsThatSayWhy) {
+  EXPECT_EQ(fitObservationModel({}).status().code(), StatusCode::kInputError);
+  Truth t;
+  auto samples = draw(t, 2000, 14);
+  for (auto& s : samples) s.detected = false;
+  auto none = fitObservationModel(samples);
+  ASSERT_FALSE(none.isOk());
+  EXPECT_NE(none.status().message().find("no detections"), std::string::npos) << none.status().message();
+
+  samples = draw(t, 2000, 15);
+  samples[17].range = std::nan("");
+  auto bad = fitObservationModel(samples);
+  ASSERT_FALSE(bad.isOk());
+  EXPECT_NE(bad.status().message().find("sample 17"), std::string::npos) << bad.status().message();
+
+  samples = draw(t, 2000, 16);
+  samples[3].tag_size = 0.0;
+  auto size = fitObservationModel(samples);
+  ASSERT_FALSE(size.isOk());
+  EXPECT_NE(size.status().message().find("tag_size"), std::string::npos);
+
+  ObservationFitOptions o;
+  o.detection_rate = 1.5;
+  EXPECT_EQ(fitObservationModel(draw(t, 2000, 17), o).status().code(), StatusCode::kInputError);
+}
+
+}  // namespace
+}  // namespace belief
+}  // namespace mptp
