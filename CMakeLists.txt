@@ -17,9 +17,16 @@ set(MPTP_WARNINGS -Wall -Wextra -Werror)
 # Dependencies. Third-party include directories are added as SYSTEM so their
 # warnings never break our -Werror build.
 # ---------------------------------------------------------------------------
+# Debian's ROS python modules (catkin, and ament_package, which the rosbag
+# component reaches through rosbag_storage -> pluginlib -> ament_cmake_core)
+# live in /usr/bin/python3's dist-packages; a pyenv python3 first on PATH
+# lacks them (SETUP-NOTES pitfall 1).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 set(MPTP_ROS_COMPONENTS
   roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_generation)
+  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs rosbag message_generation)
 find_package(catkin REQUIRED COMPONENTS ${MPTP_ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
@@ -56,7 +63,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES mptp_core mptp_ros
   CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-                 tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs message_runtime
+                 tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs rosbag message_runtime
 )
 
 # ---------------------------------------------------------------------------
@@ -114,14 +121,20 @@ endif()
 
 # ---------------------------------------------------------------------------
 # Executables: src/nodes/<name>.cpp (ROS nodes) and src/tools/<name>.cpp
-# (ROS-free command-line programs), one executable per file.
+# (command-line programs), one executable per file. Tools are ROS-free except
+# those in MPTP_ROS_TOOLS, which read rosbags (and need no master).
 # ---------------------------------------------------------------------------
+set(MPTP_ROS_TOOLS mptp_calibrate)
 file(GLOB MPTP_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/*.cpp)
 foreach(src ${MPTP_TOOL_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
-  target_link_libraries(${name} mptp_core)
+  if(name IN_LIST MPTP_ROS_TOOLS)
+    target_link_libraries(${name} mptp_ros)
+  else()
+    target_link_libraries(${name} mptp_core)
+  endif()
   install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 

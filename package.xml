@@ -25,6 +25,7 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
+  <depend>rosbag</depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>

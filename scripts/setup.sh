@@ -21,6 +21,7 @@ PKGS=(
   python3-tf2-msgs python3-tf2-ros
   libactionlib-dev libactionlib-msgs-dev ros-actionlib-msgs python3-actionlib python3-actionlib-msgs
   ros-robot-state-publisher
+  librosbag-dev python3-rosbag
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev liburdf-dev liburdfdom-dev libroslib-dev
   libeigen3-dev libompl-dev libbullet-dev libapriltag-dev libopencv-dev libgtest-dev libyaml-cpp-dev python3-yaml
 )

@@ -219,8 +219,11 @@ Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidat
         xs.emplace_back(c.r, c.detected);
     const Limit rmin = scanRangeMin(xs, o.range_bin, o.detection_rate, o.min_bin_samples);
     if (std::isnan(rmin.value))
-      return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
-                                " m tags: no range bin reaches the detection rate; range_min cannot be placed");
+      return Status::inputError(
+          "fitObservationModel: " + std::to_string(tag_size) + " m tags: no range bin (of " +
+          std::to_string(xs.size()) + " samples well inside the field of view and viewing angle, bins of " +
+          std::to_string(o.min_bin_samples) + " or more) reaches the detection rate; range_min cannot be placed "
+          "(record more data, e.g. more observation stops)");
     l.range_min = rmin.value;
     env.range_min_censored = rmin.censored;
 

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <utility>
 
 #include "mptp/common/angles.h"
 #include "mptp/common/config_reader.h"
+#include "mptp/common/yaml_file.h"
 
 namespace mptp {
 namespace belief {
@@ -64,6 +66,51 @@ SensingLimits applyOverride(SensingLimits s, const SensingOverride& o) {
 
 namespace {
 
+/// Reads an mptp_calibrate file into p's motion, observation and sensing.
+Status readCalibration(const std::string& path, BeliefParams* p) {
+  auto text = readTextFile(path, "calibration file");
+  if (!text) return text.status();
+  auto root = parseYamlText(*text, path);
+  if (!root) return root.status();
+  ConfigReader r(path);
+  const Range non_negative = Range::atLeast(0.0);
+  const Range positive = Range::above(0.0);
+  ConfigTable provenance;
+  provenance.text("command", &p->calibration_command).required()
+      .accept("tool").accept("input").accept("date").accept("duration").accept("segments").accept("frames")
+      .accept("candidates").accept("detections").accept("unmatched_detections");
+  ConfigTable motion;
+  motion.number("alpha1", &p->motion.alpha1, non_negative).required()
+      .number("alpha2", &p->motion.alpha2, non_negative).required()
+      .number("alpha3", &p->motion.alpha3, non_negative).required()
+      .number("alpha4", &p->motion.alpha4, non_negative).required();
+  ConfigTable observation;
+  observation.number("sigma_r0", &p->observation.sigma_r0, positive).required()
+      .number("k_r", &p->observation.k_r, non_negative).required()
+      .number("sigma_phi", &p->observation.sigma_phi, positive).required();
+  SensingLimits& l = p->sensing;
+  ConfigTable sensing;
+  sensing.number("tag_size", &l.tag_size, positive).required()
+      .number("range_min", &l.range_min, non_negative).required()
+      .number("range_max", &l.range_max, positive).required()
+      .number("fov", &l.fov, positive.below(kPi).as("in (0, pi) rad")).required()
+      .number("max_viewing_angle", &l.max_viewing_angle, non_negative.below(0.5 * kPi).as("in [0, pi/2) rad"))
+      .required();
+  ConfigTable table;
+  table.section("provenance", std::move(provenance)).required()
+      .section("motion", std::move(motion)).required()
+      .section("observation", std::move(observation)).required()
+      .section("sensing", std::move(sensing)).required()
+      .accept("motion_fit").accept("observation_fit");
+  table.read(r, *root);
+  if (!r.ok()) return r.status();
+  if (!(l.range_min < l.range_max)) {
+    r.fail((*root)["sensing"], "", "range_min must be below range_max");
+    return r.status();
+  }
+  return Status::ok();
+}
+
 Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source) {
   ConfigReader r(source);
   if (!root.IsDefined() || !root.IsMap()) {
@@ -99,7 +146,8 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
   table.section("motion", std::move(motion)).required()
       .section("observation", std::move(observation)).required()
       .section("camera", std::move(camera)).required()
-      .section("sensing_override", std::move(sensing_override));
+      .section("sensing_override", std::move(sensing_override))
+      .text("calibration", &p.calibration);
   table.read(r, root);
   if (!r.ok()) return r.status();
 
@@ -108,7 +156,18 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
     r.fail(root["camera"], "", camera_status.message());
     return r.status();
   }
-  p.sensing = applyOverride(deriveSensingLimits(p.camera), p.sensing_override);
+  p.sensing = deriveSensingLimits(p.camera);
+  if (!p.calibration.empty()) {
+    std::filesystem::path path(p.calibration);
+    if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
+    p.calibration = path.lexically_normal().string();
+    const Status s = readCalibration(p.calibration, &p);
+    if (!s) {
+      r.fail(root["calibration"], "", s.message());
+      return r.status();
+    }
+  }
+  p.sensing = applyOverride(p.sensing, p.sensing_override);
   if (!(p.sensing.range_min < p.sensing.range_max)) {
     const YAML::Node ovr = root["sensing_override"];
     r.fail(ConfigReader::absent(ovr) ? root : ovr, "",

@@ -1,34 +1,56 @@
-// mptp_calibrate: fits the planner's odometry model (the paper's alpha1..alpha4)
-// to a robot's recorded motion (issue 12 item 4), and writes the fit with its
-// intervals and provenance as YAML.
+// mptp_calibrate: fits the planner's models to a robot's recorded motion and
+// detections (issue 12 item 4) and writes the fits with their intervals and
+// provenance as a YAML that config/belief.yaml can include (key
+// `calibration`).
 //
-//   mptp_calibrate --simulate [--world config/worlds/office.yaml]
-//                  [--sim config/sim.yaml] [--segments N] [--seed S]
-//                  [--area X0,Y0,X1,Y1] [--out FILE.yaml] [--csv SEGMENTS.csv]
+//   mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]
+//                  [--segments N] [--stops N] [--seed S] [--camera-rate HZ] [--area X0,Y0,X1,Y1]
+//                  [common options]
+//   mptp_calibrate --bag FILE.bag --world W.yaml [--truth-topic T] [--odom-topic T]
+//                  [--detections-topic T] [common options]
+//   common options: [--belief belief.yaml] [--rate 0.9] [--out FILE.yaml]
+//                   [--csv SEGMENTS.csv] [--samples-csv SAMPLES.csv]
 //
 // --simulate drives the simulator core in process through the calibration
-// routine (sim::runCalibrationRoutine: straight controls of 0.3-3 m between
+// routine (execution::CalibrationDriver: straight controls of 0.3-3 m between
 // turns, and turns on the spot, steered on the ground truth) without the
-// world's other robots, and fits its odometry. Reading a rosbag (odom,
-// ground_truth) recorded from a real robot with the same routine is the
-// next step of the issue; the fit is the same.
+// world's other robots, capturing camera frames at --camera-rate (default
+// 1 Hz: a frame costs ~0.1 s to render and detect); then it places the robot
+// at --stops observation stops (default 1500: a random tag, range 0.2-8 m,
+// viewing angle and bearing, as a person would carry it to surveyed spots)
+// and takes a standing frame at each, so that the envelope is measured on
+// both sides of every limit. About 8 minutes with the defaults.
+// --bag reads a recording of the same routine (launch/calibrate.launch
+// records one from the simulator; a real robot's needs odom, tag_detections
+// and a motion-capture pose as nav_msgs/Odometry): segments are the motions
+// between standstills of the true pose.
 //
-// Prints the fitted alphas with their 99.9 % intervals, the systematic
-// (scale) errors W cannot represent, and the old values of config/belief.yaml
-// beside them. Exit status: 0 on success, 2 when the fit fails, 3 on bad input.
+// Fits (belief/motion_calibration.h, belief/observation_calibration.h):
+// alpha1..alpha4 with their 99.9 % intervals and the systematic errors W
+// cannot represent; Q (sigma_r0, k_r, sigma_phi) with intervals, biases and
+// the tests for viewing-angle and distance effects; the detection envelope
+// per tag size at --rate. config/belief.yaml's values are printed beside
+// them. Exit status: 0 on success, 2 when a fit fails, 3 on bad input.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "mptp/belief/motion_calibration.h"
+#include "mptp/belief/observation_calibration.h"
 #include "mptp/belief/params.h"
 #include "mptp/common/angles.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
+#include "mptp/execution/calibration_recording.h"
+#include "mptp/ros/calibration_bag.h"
+#include "mptp/sim/apriltag_camera.h"
 #include "mptp/sim/bullet_world.h"
 #include "mptp/sim/calibration_routine.h"
 #include "mptp/sim/sim_options.h"
@@ -41,18 +63,169 @@ namespace {
 int usage(const std::string& why) {
   std::fprintf(stderr,
                "mptp_calibrate: %s\n"
-               "usage: mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--belief belief.yaml]\n"
-               "                      [--segments N] [--seed S] [--area X0,Y0,X1,Y1] [--out FILE.yaml]\n"
-               "                      [--csv SEGMENTS.csv]\n",
+               "usage: mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]\n"
+               "                      [--segments N] [--stops N] [--seed S] [--camera-rate HZ] [--area X0,Y0,X1,Y1]\n"
+               "                      [common]\n"
+               "       mptp_calibrate --bag FILE.bag --world W.yaml [--truth-topic T] [--odom-topic T]\n"
+               "                      [--detections-topic T] [common]\n"
+               "common: [--belief belief.yaml] [--rate 0.9] [--out FILE.yaml] [--csv SEGMENTS.csv]\n"
+               "        [--samples-csv SAMPLES.csv]\n",
                why.c_str());
   return 3;
 }
 
-std::string estimateLine(const char* name, const belief::Estimate& e, double old_value) {
-  char buf[256];
-  std::snprintf(buf, sizeof(buf), "  %s: %.6g  # +- %.3g (1 sd), 99.9 %% [%.6g, %.6g]; hand-set before: %.6g", name,
-                e.value, e.stddev, e.lower, e.upper, old_value);
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
   return buf;
+}
+
+std::string flow(const belief::Estimate& e) {
+  return "{value: " + num(e.value) + ", stddev: " + num(e.stddev) + ", lower: " + num(e.lower) +
+         ", upper: " + num(e.upper) + "}";
+}
+
+std::string flowBias(const belief::Estimate& e) {
+  return "{value: " + num(e.value) + ", stddev: " + num(e.stddev) + ", lower: " + num(e.lower) +
+         ", upper: " + num(e.upper) + ", significant: " + (e.excludesZero() ? "true" : "false") + "}";
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string utcNow() {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+Status parseArea(const std::string& text, Eigen::Vector4d* area) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(x))
+      return Status::inputError("--area '" + text + "': '" + item + "' is not a number");
+    v.push_back(x);
+  }
+  if (v.size() != 4 || !(v[2] > v[0]) || !(v[3] > v[1]))
+    return Status::inputError("--area '" + text + "' needs X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
+  *area << v[0], v[1], v[2], v[3];
+  return Status::ok();
+}
+
+/// What both inputs produce.
+struct Recording {
+  std::vector<belief::OdometrySegment> segments;
+  std::vector<execution::CalibrationFrame> frames;
+  double duration = 0.0;  ///< [s]
+  std::string input;      ///< for the provenance
+};
+
+using StopOptions = execution::ObservationStopOptions;
+
+Result<Recording> simulate(const world::World& world, const std::string& sim_path, const std::string& camera_path,
+                           const sim::CalibrationRoutineOptions& routine, double camera_rate,
+                           const StopOptions& stops) {
+  auto options = sim::loadSimOptions(sim_path);
+  if (!options) return options.status();
+  options->dynamic_obstacles = false;  // an empty calibration floor
+  options->seed = routine.seed;
+  auto simulator = sim::BulletWorld::create(world, *options);
+  if (!simulator) return simulator.status();
+  std::optional<sim::AprilTagCamera> camera;
+  Random camera_rng(routine.seed * 7919 + 17);
+  int every = 0;
+  if (camera_rate > 0.0) {
+    auto config = sim::loadCameraConfig(camera_path);
+    if (!config) return config.status();
+    auto cam = sim::AprilTagCamera::create(*config);
+    if (!cam) return cam.status();
+    camera.emplace(std::move(cam).value());
+    camera->setLineOfSightTest((*simulator)->lineOfSightTest(config->tag_clearance));
+    every = std::max(1, static_cast<int>(std::lround(1.0 / (camera_rate * options->time_step))));
+  }
+  Recording rec;
+  long steps = 0;
+  auto observer = [&](sim::BulletWorld& s) {
+    if (!camera || ++steps % every != 0) return;
+    execution::CalibrationFrame f;
+    f.time = s.time();
+    f.truth = s.groundTruth();
+    // A frame in which no tag is drawn shows only walls: nothing to detect,
+    // and rendering it (the image is not kept) would dominate the run time.
+    if (camera->visibleTags(f.truth, world).empty()) {
+      rec.frames.push_back(std::move(f));
+      return;
+    }
+    for (const sim::Detection& d : camera->capture(f.truth, world, camera_rng, nullptr, s.velocity().w))
+      f.detections.push_back(execution::FrameDetection{d.tag_id, d.landmark, d.range, d.bearing});
+    rec.frames.push_back(std::move(f));
+  };
+  std::vector<sim::RecordedSegment> recorded;
+  auto run = sim::runCalibrationRoutine(**simulator, routine, &recorded, observer);
+  if (!run) {
+    std::fprintf(stderr, "mptp_calibrate: %s (%zu segments recorded)\n", run.status().message().c_str(),
+                 recorded.size());
+    if (recorded.size() < 50) return run.status();
+  }
+  for (const auto& r : recorded) {
+    rec.segments.push_back(belief::OdometrySegment{r.truth_start, r.truth_end, r.odom_start, r.odom_end, r.duration});
+    rec.duration += r.duration;
+  }
+  const size_t moving_frames = rec.frames.size();
+  if (camera && stops.stops > 0 && !world.landmarks().empty()) {
+    sim::BulletWorld& sim = **simulator;
+    Random rng(routine.seed * 104729 + 3);
+    const double dt = options->time_step;
+    for (int k = 0; k < stops.stops; ++k) {
+      auto pose = execution::drawObservationStop(world, stops, rng);
+      if (!pose) continue;
+      Status placed = sim.setRobotPose(*pose);
+      if (!placed) continue;
+      for (int f = 0; f < stops.frames; ++f) {
+        for (double t = 0.0; t < 1.0 / camera_rate; t += dt) {
+          sim.setCommand(sim::Twist{0.0, 0.0});
+          sim.step(dt);
+        }
+        steps = every - 1;  // the observer captures on the next step
+        sim.setCommand(sim::Twist{0.0, 0.0});
+        sim.step(dt);
+        observer(sim);
+      }
+    }
+  }
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "simulator in process: routine (execution::CalibrationDriver) with %zu camera frames while moving, "
+                "then %zu frames at %d observation stops; world %s, sim %s, camera %s at %g Hz, seed %llu",
+                moving_frames, rec.frames.size() - moving_frames, stops.stops, world.sourcePath().c_str(),
+                sim_path.c_str(), camera_path.c_str(), camera_rate, static_cast<unsigned long long>(routine.seed));
+  rec.input = buf;
+  return rec;
+}
+
+Result<Recording> readBag(const std::string& bag_path, const ros_adapter::CalibrationBagTopics& topics) {
+  auto bag = ros_adapter::readCalibrationBag(bag_path, topics);
+  if (!bag) return bag.status();
+  Recording rec;
+  auto segments = execution::segmentsBetweenStandstills(bag->truth, bag->odometry);
+  if (!segments) return segments.status();
+  rec.segments = std::move(segments).value();
+  rec.frames = std::move(bag->frames);
+  rec.duration = bag->duration;
+  rec.input = "rosbag " + bag_path + " (truth '" + topics.truth + "', odometry '" + topics.odometry +
+              "', detections '" + topics.detections + "'; " + std::to_string(bag->detection_messages) +
+              " detection messages, " + std::to_string(bag->frames_without_truth) + " outside the truth track)";
+  return rec;
 }
 
 }  // namespace
@@ -61,105 +234,204 @@ int main(int argc, char** argv) {
   const std::string src = mptp::packageDirectory();
   std::string world_path = src + "/config/worlds/office.yaml";
   std::string sim_path = src + "/config/sim.yaml";
+  std::string camera_path = src + "/config/camera.yaml";
   std::string belief_path = src + "/config/belief.yaml";
-  std::string out_path, csv_path, area_text;
-  bool simulate = false;
+  std::string out_path, csv_path, samples_csv_path, area_text, bag_path;
+  bool simulate_run = false, world_given = false;
+  double camera_rate = 1.0;
   sim::CalibrationRoutineOptions routine;
+  routine.segments = 400;
+  StopOptions stops;
+  stops.stops = 1500;
+  stops.frames = 1;
+  ros_adapter::CalibrationBagTopics topics;
+  belief::ObservationFitOptions obs_options;
   std::ostringstream command;
   for (int i = 0; i < argc; ++i) command << (i ? " " : "") << argv[i];
   ArgReader args(argc, argv);
   while (args.next()) {
     const std::string a = args.arg();
     Status s;
-    if (a == "--simulate") simulate = true;
-    else if (a == "--world") s = assign(args.value(), &world_path);
+    if (a == "--simulate") simulate_run = true;
+    else if (a == "--bag") s = assign(args.value(), &bag_path);
+    else if (a == "--world") { s = assign(args.value(), &world_path); world_given = true; }
     else if (a == "--sim") s = assign(args.value(), &sim_path);
+    else if (a == "--camera") s = assign(args.value(), &camera_path);
     else if (a == "--belief") s = assign(args.value(), &belief_path);
     else if (a == "--segments") s = assign(args.integer(1), &routine.segments);
     else if (a == "--seed") s = assign(args.integer(0), &routine.seed);
+    else if (a == "--stops") s = assign(args.integer(0), &stops.stops);
+    else if (a == "--camera-rate") s = assign(args.number(0.0, true, "a rate >= 0 Hz"), &camera_rate);
     else if (a == "--area") s = assign(args.value(), &area_text);
+    else if (a == "--truth-topic") s = assign(args.value(), &topics.truth);
+    else if (a == "--odom-topic") s = assign(args.value(), &topics.odometry);
+    else if (a == "--detections-topic") s = assign(args.value(), &topics.detections);
+    else if (a == "--rate") s = assign(args.number(0.0, false, "a rate in (0, 1)"), &obs_options.detection_rate);
     else if (a == "--out") s = assign(args.value(), &out_path);
     else if (a == "--csv") s = assign(args.value(), &csv_path);
+    else if (a == "--samples-csv") s = assign(args.value(), &samples_csv_path);
     else return usage("unknown argument " + a);
     if (!s) return usage(s.message());
   }
-  if (!simulate) return usage("no input: --simulate (rosbag input is not implemented yet)");
+  if (simulate_run == !bag_path.empty()) return usage("give exactly one input: --simulate or --bag FILE.bag");
+  if (!bag_path.empty() && !world_given) return usage("--bag needs --world (the map the tags are on)");
+  if (!(obs_options.detection_rate < 1.0)) return usage("--rate must be below 1");
   if (!area_text.empty()) {
-    std::vector<double> v;
-    std::stringstream ss(area_text);
-    for (std::string item; std::getline(ss, item, ',');) {
-      char* end = nullptr;
-      const double x = std::strtod(item.c_str(), &end);
-      if (item.empty() || *end != '\0' || !std::isfinite(x))
-        return usage("--area '" + area_text + "': '" + item + "' is not a number");
-      v.push_back(x);
-    }
-    if (v.size() != 4 || !(v[2] > v[0]) || !(v[3] > v[1]))
-      return usage("--area '" + area_text + "' needs X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
-    routine.area << v[0], v[1], v[2], v[3];
+    Status s = parseArea(area_text, &routine.area);
+    if (!s) return usage(s.message());
   }
-
   auto world = world::World::load(world_path);
   if (!world) return usage(world.status().toString());
-  auto options = sim::loadSimOptions(sim_path);
-  if (!options) return usage(options.status().toString());
-  options->dynamic_obstacles = false;  // an empty calibration floor
-  options->seed = routine.seed;
-  auto simulator = sim::BulletWorld::create(*world, *options);
-  if (!simulator) return usage(simulator.status().toString());
   auto belief = belief::loadBeliefParams(belief_path);
   if (!belief) return usage(belief.status().toString());
 
-  std::vector<sim::RecordedSegment> recorded;
-  auto run = sim::runCalibrationRoutine(**simulator, routine, &recorded);
-  if (!run) {
-    std::fprintf(stderr, "mptp_calibrate: %s (%zu segments recorded)\n", run.status().message().c_str(),
-                 recorded.size());
-    if (recorded.size() < 50) return 2;
+  Result<Recording> recording =
+      simulate_run ? simulate(*world, sim_path, camera_path, routine, camera_rate, stops) : readBag(bag_path, topics);
+  if (!recording) {
+    std::fprintf(stderr, "mptp_calibrate: %s\n", recording.status().toString().c_str());
+    return recording.status().code() == StatusCode::kInputError ? 3 : 2;
   }
-  std::vector<belief::OdometrySegment> segments;
-  double sim_time = 0.0;
-  for (const auto& r : recorded) {
-    segments.push_back(belief::OdometrySegment{r.truth_start, r.truth_end, r.odom_start, r.odom_end, r.duration});
-    sim_time += r.duration;
-  }
+  const Recording& rec = *recording;
+
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
     csv << "truth_x0,truth_y0,truth_th0,truth_x1,truth_y1,truth_th1,odom_x0,odom_y0,odom_th0,odom_x1,odom_y1,"
-           "odom_th1,duration,on_spot\n";
-    for (const auto& r : recorded)
+           "odom_th1,duration\n";
+    for (const auto& r : rec.segments)
       csv << r.truth_start(0) << ',' << r.truth_start(1) << ',' << r.truth_start(2) << ',' << r.truth_end(0) << ','
           << r.truth_end(1) << ',' << r.truth_end(2) << ',' << r.odom_start(0) << ',' << r.odom_start(1) << ','
           << r.odom_start(2) << ',' << r.odom_end(0) << ',' << r.odom_end(1) << ',' << r.odom_end(2) << ','
-          << r.duration << ',' << (r.on_spot ? 1 : 0) << '\n';
+          << r.duration << '\n';
   }
-  auto fit = belief::fitMotionNoise(segments);
-  if (!fit) {
-    std::fprintf(stderr, "mptp_calibrate: %s\n", fit.status().message().c_str());
-    return 2;
+  execution::SampleCounts counts;
+  const std::vector<belief::ObservationSample> samples =
+      execution::observationSamples(rec.frames, *world, execution::CandidateOptions{}, &counts);
+  if (!samples_csv_path.empty()) {
+    std::ofstream csv(samples_csv_path);
+    csv << "tag_size,range,bearing,viewing_angle,detected,measured_range,measured_bearing\n";
+    for (const auto& s : samples)
+      csv << s.tag_size << ',' << s.range << ',' << s.bearing << ',' << s.viewing_angle << ',' << (s.detected ? 1 : 0)
+          << ',' << s.measured_range << ',' << s.measured_bearing << '\n';
   }
-  const belief::MotionNoise& old = belief->motion;
+
+  int exit_code = 0;
+  auto motion = belief::fitMotionNoise(rec.segments);
+  if (!motion) {
+    std::fprintf(stderr, "mptp_calibrate: odometry fit: %s\n", motion.status().message().c_str());
+    exit_code = 2;
+  }
+  auto observation = belief::fitObservationModel(samples, obs_options);
+  if (!observation) {
+    std::fprintf(stderr, "mptp_calibrate: observation fit: %s\n", observation.status().message().c_str());
+    exit_code = 2;
+  }
+
+  const belief::BeliefParams& old = *belief;
   std::ostringstream y;
-  y << "# Odometry model (paper's alpha1..alpha4) fitted by mptp_calibrate; maximum\n"
-    << "# likelihood over " << fit->segments << " segments (" << fit->turns_on_spot << " turns on the spot), "
-    << sim_time << " s of motion.\n"
-    << "# command: " << command.str() << "\n"
-    << "# input: simulator routine (sim::runCalibrationRoutine), world " << world_path << ", sim " << sim_path
-    << ", seed " << routine.seed << "\n"
-    << "motion:\n"
-    << estimateLine("alpha1", fit->alpha[0], old.alpha1) << "\n"
-    << estimateLine("alpha2", fit->alpha[1], old.alpha2) << "\n"
-    << estimateLine("alpha3", fit->alpha[2], old.alpha3) << "\n"
-    << estimateLine("alpha4", fit->alpha[3], old.alpha4) << "\n"
-    << "# What W cannot represent (mean relative residuals; significant when the\n"
-    << "# 99.9 % interval excludes 0):\n"
-    << "systematic:\n"
-    << "  translation_scale: " << fit->translation_scale_bias.value << "  # +- " << fit->translation_scale_bias.stddev
-    << (fit->translation_scale_bias.excludesZero() ? " significant" : " not significant") << "\n"
-    << "  rotation_scale: " << fit->rotation_scale_bias.value << "  # +- " << fit->rotation_scale_bias.stddev
-    << (fit->rotation_scale_bias.excludesZero() ? " significant" : " not significant") << "\n"
-    << "  heading_drift_rate: " << fit->heading_drift_rate.value << "  # [rad/s] +- " << fit->heading_drift_rate.stddev
-    << (fit->heading_drift_rate.excludesZero() ? " significant" : " not significant") << "\n";
+  y << "# Calibration of the planner's models, written by mptp_calibrate (issue 12\n"
+    << "# item 4). config/belief.yaml includes a file like this one with its key\n"
+    << "# `calibration`: motion, observation and sensing below then replace its\n"
+    << "# hand-set values. The *_fit sections hold the intervals (" << num(100 * obs_options.confidence)
+    << " %), the\n"
+    << "# errors the models cannot represent, and the hand-set values beside.\n"
+    << "# Regenerate with the command under provenance; do not edit the values.\n"
+    << "provenance:\n"
+    << "  tool: mptp_calibrate\n"
+    << "  command: " << quoted(command.str()) << "\n"
+    << "  input: " << quoted(rec.input) << "\n"
+    << "  date: " << quoted(utcNow()) << "\n"
+    << "  duration: " << num(rec.duration) << "  # [s] recorded\n"
+    << "  segments: " << rec.segments.size() << "\n"
+    << "  frames: " << counts.frames << "\n"
+    << "  candidates: " << counts.candidates << "  # (frame, tag) pairs that could have been seen\n"
+    << "  detections: " << counts.detections << "\n"
+    << "  unmatched_detections: " << counts.unmatched << "\n";
+  if (motion) {
+    const belief::MotionNoiseFit& m = *motion;
+    y << "motion:\n"
+      << "  alpha1: " << num(m.noise.alpha1) << "\n"
+      << "  alpha2: " << num(m.noise.alpha2) << "\n"
+      << "  alpha3: " << num(m.noise.alpha3) << "\n"
+      << "  alpha4: " << num(m.noise.alpha4) << "\n"
+      << "motion_fit:\n"
+      << "  segments: " << m.segments << "\n"
+      << "  turns_on_spot: " << m.turns_on_spot << "\n"
+      << "  alpha1: " << flow(m.alpha[0]) << "  # hand-set: " << num(old.motion.alpha1) << "\n"
+      << "  alpha2: " << flow(m.alpha[1]) << "  # hand-set: " << num(old.motion.alpha2) << "\n"
+      << "  alpha3: " << flow(m.alpha[2]) << "  # hand-set: " << num(old.motion.alpha3) << "\n"
+      << "  alpha4: " << flow(m.alpha[3]) << "  # hand-set: " << num(old.motion.alpha4) << "\n"
+      << "  # Systematic errors W cannot represent (mean relative residuals):\n"
+      << "  translation_scale: " << flowBias(m.translation_scale_bias) << "\n"
+      << "  rotation_scale: " << flowBias(m.rotation_scale_bias) << "\n"
+      << "  heading_drift_rate: " << flowBias(m.heading_drift_rate) << "  # [rad/s]\n";
+  }
+  if (observation) {
+    const belief::ObservationModelFit& o = *observation;
+    // The sensing limits the planner uses: the envelope of the tag size most
+    // of the samples have.
+    std::map<double, int> per_size;
+    for (const auto& s : samples) ++per_size[s.tag_size];
+    const belief::DetectionEnvelope* main_env = &o.envelopes.front();
+    for (const auto& e : o.envelopes)
+      if (per_size[e.tag_size] > per_size[main_env->tag_size]) main_env = &e;
+    y << "observation:\n"
+      << "  sigma_r0: " << num(o.noise.sigma_r0) << "\n"
+      << "  k_r: " << num(o.noise.k_r) << "\n"
+      << "  sigma_phi: " << num(o.noise.sigma_phi) << "\n"
+      << "sensing:  # detection envelope at rate " << num(obs_options.detection_rate) << " of the "
+      << num(main_env->tag_size) << " m tags\n"
+      << "  tag_size: " << num(main_env->tag_size) << "\n"
+      << "  range_min: " << num(main_env->limits.range_min) << "\n"
+      << "  range_max: " << num(main_env->limits.range_max) << "\n"
+      << "  fov: " << num(main_env->limits.fov) << "\n"
+      << "  max_viewing_angle: " << num(main_env->limits.max_viewing_angle) << "\n"
+      << "observation_fit:\n"
+      << "  detections_used: " << o.used << "  # inside the envelope, outliers removed\n"
+      << "  outliers: " << o.outliers << "\n"
+      << "  sigma_r0: " << flow(o.sigma_r0) << "  # hand-set: " << num(old.observation.sigma_r0) << "\n"
+      << "  k_r: " << flow(o.k_r) << "  # hand-set: " << num(old.observation.k_r) << "\n"
+      << "  sigma_phi: " << flow(o.sigma_phi) << "  # hand-set: " << num(old.observation.sigma_phi) << "\n"
+      << "  # Biases Q cannot represent: range error = bias0 + bias_slope r.\n"
+      << "  range_bias0: " << flowBias(o.range_bias0) << "  # [m]\n"
+      << "  range_bias_slope: " << flowBias(o.range_bias_slope) << "  # [m/m]\n"
+      << "  bearing_bias: " << flowBias(o.bearing_bias) << "  # [rad]\n"
+      << "  # Extra sigma terms, by likelihood ratio against the planner's form:\n"
+      << "  effects:\n";
+    for (const auto& e : o.range_effects)
+      y << "    - {quantity: range, term: " << quoted(e.term) << ", coefficient: " << flow(e.coefficient)
+        << ", lr_statistic: " << num(e.lr_statistic) << ", significant: " << (e.significant ? "true" : "false")
+        << "}\n";
+    for (const auto& e : o.bearing_effects)
+      y << "    - {quantity: bearing, term: " << quoted(e.term) << ", coefficient: " << flow(e.coefficient)
+        << ", lr_statistic: " << num(e.lr_statistic) << ", significant: " << (e.significant ? "true" : "false")
+        << "}\n";
+    y << "  envelopes:  # hand-set (derived from belief.yaml's camera): range_min " << num(old.sensing.range_min)
+      << ", range_max " << num(old.sensing.range_max) << ", fov " << num(old.sensing.fov)
+      << ", max_viewing_angle " << num(old.sensing.max_viewing_angle) << "\n";
+    for (const auto& e : o.envelopes) {
+      y << "    - tag_size: " << num(e.tag_size) << "\n"
+        << "      range_min: " << num(e.limits.range_min) << (e.range_min_censored ? "  # censored: no closer data" : "")
+        << "\n"
+        << "      range_max: " << num(e.limits.range_max)
+        << (e.range_max_censored ? "  # censored: never seen to fail, the limit is beyond" : "") << "\n"
+        << "      fov: " << num(e.limits.fov) << (e.fov_censored ? "  # censored" : "") << "\n"
+        << "      max_viewing_angle: " << num(e.limits.max_viewing_angle)
+        << (e.viewing_angle_censored ? "  # censored" : "") << "\n"
+        << "      samples: " << e.samples << "\n"
+        << "      inside: " << e.inside << "\n"
+        << "      rate_inside: " << flow(e.rate_inside) << "\n"
+        << "      rate_outside: " << flow(e.rate_outside) << "\n";
+    }
+    y << "  # [tag_size, range_lo, range_hi, viewing_lo, viewing_hi, candidates, detections,\n"
+      << "  #  range_error_mean, range_error_std, bearing_error_mean, bearing_error_std],\n"
+      << "  # over the candidates inside the field of view beyond range_min:\n"
+      << "  cells:\n";
+    for (const auto& c : o.cells)
+      y << "    - [" << num(c.tag_size) << ", " << num(c.range_lo) << ", " << num(c.range_hi) << ", "
+        << num(c.viewing_lo) << ", " << num(c.viewing_hi) << ", " << c.samples << ", " << c.detections << ", "
+        << num(c.range_error_mean) << ", " << num(c.range_error_std) << ", " << num(c.bearing_error_mean) << ", "
+        << num(c.bearing_error_std) << "]\n";
+  }
   std::printf("%s", y.str().c_str());
   if (!out_path.empty()) {
     std::ofstream f(out_path);
@@ -169,5 +441,5 @@ int main(int argc, char** argv) {
       return 3;
     }
   }
-  return 0;
+  return exit_code;
 }

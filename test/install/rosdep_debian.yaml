@@ -19,6 +19,7 @@ keys:
   tf2_geometry_msgs: [libtf2-geometry-msgs-dev]
   actionlib: [libactionlib-dev, python3-actionlib]
   actionlib_msgs: [libactionlib-msgs-dev, ros-actionlib-msgs, python3-actionlib-msgs]
+  rosbag: [librosbag-dev, python3-rosbag]
   message_generation: [ros-message-generation]
   message_runtime: [ros-message-runtime]
   robot_state_publisher: [ros-robot-state-publisher]

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "mptp/belief/params.h"
@@ -163,6 +165,65 @@ TEST(BeliefParams, ErrorCarriesLineAndColumn) {
   ASSERT_FALSE(p.isOk());
   // kValid starts with a newline, so camera.fx is on line 7, value at column 7.
   EXPECT_NE(p.status().message().find("x.yaml:7:7:"), std::string::npos) << p.status().message();
+}
+
+/// Writes text to a file under the test's temporary directory.
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kCalibration = R"(
+provenance: {command: "mptp_calibrate --simulate --seed 3", input: "simulator"}
+motion: {alpha1: 1e-5, alpha2: 2e-6, alpha3: 3e-7, alpha4: 4e-8}
+observation: {sigma_r0: 0.004, k_r: 0.003, sigma_phi: 0.002}
+sensing: {tag_size: 0.2, range_min: 0.5, range_max: 4.25, fov: 1.0, max_viewing_angle: 1.1}
+motion_fit: {alpha1: {value: 1e-5}}
+observation_fit: {envelopes: []}
+)";
+
+TEST(BeliefParams, AnIncludedCalibrationReplacesTheHandSetValues) {
+  writeTemp("mptp_cal.yaml", kCalibration);
+  const std::string belief = writeTemp("mptp_belief.yaml", std::string(kValid) + "calibration: mptp_cal.yaml\n");
+  const Result<BeliefParams> p = loadBeliefParams(belief);
+  ASSERT_TRUE(p.isOk()) << p.status().toString();
+  EXPECT_DOUBLE_EQ(p->motion.alpha1, 1e-5);
+  EXPECT_DOUBLE_EQ(p->motion.alpha4, 4e-8);
+  EXPECT_DOUBLE_EQ(p->observation.k_r, 0.003);
+  EXPECT_DOUBLE_EQ(p->observation.sigma_phi, 0.002);
+  EXPECT_DOUBLE_EQ(p->sensing.range_max, 4.25);
+  EXPECT_DOUBLE_EQ(p->sensing.range_min, 0.5);
+  EXPECT_DOUBLE_EQ(p->sensing.fov, 1.0);
+  EXPECT_DOUBLE_EQ(p->sensing.max_viewing_angle, 1.1);
+  EXPECT_DOUBLE_EQ(p->sensing.tag_size, 0.2);
+  EXPECT_EQ(p->calibration_command, "mptp_calibrate --simulate --seed 3");
+  EXPECT_NE(p->calibration.find("mptp_cal.yaml"), std::string::npos);
+  // An explicit override still applies on top.
+  const std::string over = writeTemp(
+      "mptp_belief2.yaml", std::string(kValid) + "calibration: mptp_cal.yaml\nsensing_override: {range_max: 3.0}\n");
+  const Result<BeliefParams> q = loadBeliefParams(over);
+  ASSERT_TRUE(q.isOk()) << q.status().toString();
+  EXPECT_DOUBLE_EQ(q->sensing.range_max, 3.0);
+}
+
+TEST(BeliefParams, ABrokenCalibrationIsAnErrorNamingItsFileAndKey) {
+  writeTemp("mptp_cal_bad.yaml", replace(kCalibration, "alpha3: 3e-7, ", ""));
+  const std::string belief =
+      writeTemp("mptp_belief_bad.yaml", std::string(kValid) + "calibration: mptp_cal_bad.yaml\n");
+  const Result<BeliefParams> p = loadBeliefParams(belief);
+  ASSERT_FALSE(p.isOk());
+  EXPECT_NE(p.status().message().find("mptp_cal_bad.yaml"), std::string::npos) << p.status().message();
+  EXPECT_NE(p.status().message().find("motion.alpha3"), std::string::npos) << p.status().message();
+  writeTemp("mptp_cal_noprov.yaml", replace(kCalibration, "provenance:", "provenanse:"));
+  const Result<BeliefParams> q = loadBeliefParams(
+      writeTemp("mptp_belief_np.yaml", std::string(kValid) + "calibration: mptp_cal_noprov.yaml\n"));
+  ASSERT_FALSE(q.isOk());
+  EXPECT_NE(q.status().message().find("provenance"), std::string::npos) << q.status().message();
+  const Result<BeliefParams> missing =
+      loadBeliefParams(writeTemp("mptp_belief_nf.yaml", std::string(kValid) + "calibration: nowhere.yaml\n"));
+  ASSERT_FALSE(missing.isOk());
+  EXPECT_NE(missing.status().message().find("nowhere.yaml"), std::string::npos) << missing.status().message();
 }
 
 TEST(BeliefParams, MissingFileIsNotFound) {

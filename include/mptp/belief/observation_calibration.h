@@ -63,10 +63,10 @@ struct ObservationSample {
 struct ObservationFitOptions {
   double confidence = 0.999;     ///< two-sided level of the intervals and tests
   double detection_rate = 0.9;   ///< the envelope's stated rate
-  double range_bin = 0.25;       ///< [m] bin width along rho and r
-  double angle_bin = 0.0873;     ///< [rad] (5 deg) bin width along |psi|
-  double bearing_bin = 0.0349;   ///< [rad] (2 deg) bin width along beta
-  int min_bin_samples = 30;      ///< bins with fewer samples are skipped
+  double range_bin = 0.5;        ///< [m] bin width along rho and r
+  double angle_bin = 0.1745;     ///< [rad] (10 deg) bin width along |psi|
+  double bearing_bin = 0.0698;   ///< [rad] (4 deg) bin width along beta
+  int min_bin_samples = 20;      ///< bins with fewer samples are skipped
   /// A detection whose residual exceeds these is an outlier (a misread tag,
   /// a wrong association): counted and left out of the noise fit.
   double outlier_range = 1.0;    ///< [m]

@@ -119,8 +119,13 @@ struct BeliefParams {
   ObservationNoise observation;
   CameraParams camera;
   SensingOverride sensing_override;
-  /// Effective limits: deriveSensingLimits(camera) with sensing_override applied.
+  /// Effective limits: deriveSensingLimits(camera), or the calibrated
+  /// envelope when a calibration is included, with sensing_override applied.
   SensingLimits sensing;
+  /// The included calibration file ("" = none: the hand-set values) and the
+  /// command that produced it (its provenance).
+  std::string calibration;
+  std::string calibration_command;
 };
 
 /**
@@ -128,6 +133,10 @@ struct BeliefParams {
  *
  * Every key of `motion`, `observation` and `camera` is required; the optional
  * `sensing_override` map may hold range_min, range_max, fov, max_viewing_angle.
+ * The optional `calibration` names a file written by mptp_calibrate (relative
+ * to this one's directory): its motion, observation and sensing sections
+ * (all required there, with a provenance) replace the hand-set motion and
+ * observation values and the sensing limits derived from the camera.
  * Unknown keys are errors (they are usually typos). Errors are kInputError
  * (kNotFound for a missing file) and name the file, the key and, where known,
  * line:column.

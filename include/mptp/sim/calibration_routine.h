@@ -7,8 +7,10 @@
  *        records the true pose and the odometry pose at the start and end of
  *        each, as a person with a joystick and a motion-capture system would.
  *
- * It steers on the true pose (the motion capture), so where it ends up is
- * exactly known; what it records is what the odometry made of that motion.
+ * It steers on the true pose (the motion capture) with
+ * execution::CalibrationDriver, the controller the ROS calibration launch
+ * file runs too, so where it ends up is exactly known; what it records is
+ * what the odometry made of that motion.
  * Nothing here knows the planner's motion model: the fit is
  * belief::fitMotionNoise, in a tool that links both.
  */
@@ -17,9 +19,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mptp/common/status.h"
+#include "mptp/execution/calibration_driver.h"
 #include "mptp/sim/bullet_world.h"
 
 namespace mptp {
@@ -35,22 +39,11 @@ struct RecordedSegment {
   bool on_spot = false;   ///< a turn on the spot
 };
 
-/// @brief What the routine drives.
-struct CalibrationRoutineOptions {
-  int segments = 300;
-  double min_length = 0.3;              ///< [m] straight part, as roadmap edges
-  double max_length = 3.0;              ///< [m]
-  double on_spot_fraction = 0.2;        ///< [-] of the segments that only turn
-  double linear_speed = 0.3;            ///< [m/s] the executor's cruise speed
-  double angular_speed = 1.0;           ///< [rad/s]
-  double settle_time = 0.5;             ///< [s] standing still before each record
-  double clearance = 0.15;              ///< [m] beyond the robot radius, to walls
-  double phase_timeout = 60.0;          ///< [s] of sim time per turn or drive
-  std::uint64_t seed = 1;
-  /// Area the targets are drawn from (x0, y0, x1, y1) [m]; empty (all zero):
-  /// the whole map.
-  Eigen::Vector4d area = Eigen::Vector4d::Zero();
-};
+/// @brief What the routine drives (the options of execution::CalibrationDriver).
+using CalibrationRoutineOptions = execution::CalibrationRoutineOptions;
+
+/// @brief Called after every physics step (e.g. to capture camera frames).
+using CalibrationStepObserver = std::function<void(BulletWorld& sim)>;
 
 /**
  * @brief Runs the routine from the robot's current pose. kInfeasible (saying
@@ -59,7 +52,8 @@ struct CalibrationRoutineOptions {
  */
 Result<std::vector<RecordedSegment>> runCalibrationRoutine(BulletWorld& sim,
                                                            const CalibrationRoutineOptions& options,
-                                                           std::vector<RecordedSegment>* done = nullptr);
+                                                           std::vector<RecordedSegment>* done = nullptr,
+                                                           const CalibrationStepObserver& observer = {});
 
 }  // namespace sim
 }  // namespace mptp
