@@ -197,6 +197,9 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/install/run_from_install_space.sh ${CMAKE_INSTALL_PREFIX}
             ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(install_space PROPERTIES TIMEOUT 300)
+  # launch/calibrate.launch end to end: it records a bag, mptp_calibrate reads it.
+  add_test(NAME rostest_calibrate_launch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/calibrate_launch_test.sh)
+  set_tests_properties(rostest_calibrate_launch PROPERTIES TIMEOUT 450)
 
   file(GLOB MPTP_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*.test)
   foreach(launch ${MPTP_ROS_TESTS})

@@ -7,6 +7,8 @@
   <arg name="density" default="1.5"/>
   <arg name="seed" default="1"/>         <!-- roadmap sampling and simulated observations -->
   <arg name="sim_seed" default="1"/>     <!-- the simulator's odometry and camera noise -->
+  <!-- the planner's and the EKF's models (belief.yaml, or one including a calibration) -->
+  <arg name="belief_config" default="config/belief.yaml"/>
   <arg name="rviz" default="false"/>
   <arg name="real_time_factor" default="0"/>   <!-- 0: as fast as possible -->
   <arg name="goal_regions" default="[c3, c4, c6, c9]"/>
@@ -29,6 +31,7 @@
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="sim_seed" value="$(arg sim_seed)"/>
+    <arg name="belief_config" value="$(arg belief_config)"/>
     <arg name="rviz" value="false"/>
   </include>
   <include file="$(find mptp)/launch/office_planning.launch">
@@ -37,7 +40,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="world_file" value="$(arg world_file)"/>
-    <arg name="attachment_set" value="[clearance_margin=$(arg clearance_margin)]"/>
+    <arg name="attachment_set" value="[clearance_margin=$(arg clearance_margin), belief_file=$(arg belief_config)]"/>
   </include>
   <node pkg="mptp" type="executor_node" name="executor" output="screen" required="true">
     <rosparam command="load" file="$(find mptp)/config/executor.yaml"/>

@@ -7,6 +7,9 @@
   <arg name="real_time_factor" default="1.0"/>     <!-- <= 0: as fast as possible -->
   <arg name="rviz" default="false"/>
   <arg name="sim_seed" default="1"/>               <!-- odometry and camera pixel noise -->
+  <!-- the EKF's model (the simulator reads none): config/belief.yaml, or one
+       that includes a calibration -->
+  <arg name="belief_config" default="config/belief.yaml"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find mptp)/urdf/turtlebot.urdf"/>
@@ -26,6 +29,7 @@
   <node pkg="mptp" type="ekf_localization_node" name="ekf_localization" output="screen">
     <rosparam command="load" file="$(find mptp)/config/ekf_localization.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
+    <param name="belief_config" value="$(arg belief_config)"/>
   </node>
 
   <!-- rviz (and the map it draws under the robot) only on request. -->

@@ -194,7 +194,7 @@ Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidat
   env.samples = static_cast<int>(cs.size());
   SensingLimits& l = env.limits;
   l.tag_size = tag_size;
-  // Start well inside: the medians of the detections' extent (false
+  // Start inside: the 90 % quantiles of the detections' extent (the few
   // detections far outside must not widen the first pass).
   std::vector<double> det_rho, det_psi, det_beta;
   for (const Candidate& c : cs)
@@ -207,9 +207,9 @@ Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidat
     return Status::inputError("fitObservationModel: no detection of a " + std::to_string(tag_size) +
                               " m tag; its envelope cannot be placed");
   l.range_min = 0.0;
-  l.range_max = mptp::median(det_rho);
-  l.max_viewing_angle = mptp::median(det_psi);
-  double fov_half = mptp::median(det_beta);
+  l.range_max = mptp::quantile(det_rho, 0.9);
+  l.max_viewing_angle = mptp::quantile(det_psi, 0.9);
+  double fov_half = mptp::quantile(det_beta, 0.9);
   const double inner = 0.75;
   std::vector<std::pair<double, bool>> xs;
   for (int pass = 0; pass < 3; ++pass) {

@@ -16,10 +16,10 @@
 // turns, and turns on the spot, steered on the ground truth) without the
 // world's other robots, capturing camera frames at --camera-rate (default
 // 1 Hz: a frame costs ~0.1 s to render and detect); then it places the robot
-// at --stops observation stops (default 1500: a random tag, range 0.2-8 m,
+// at --stops observation stops (default 4000: a random tag, range 0.2-8 m,
 // viewing angle and bearing, as a person would carry it to surveyed spots)
 // and takes a standing frame at each, so that the envelope is measured on
-// both sides of every limit. About 8 minutes with the defaults.
+// both sides of every limit. About 12 minutes with the defaults.
 // --bag reads a recording of the same routine (launch/calibrate.launch
 // records one from the simulator; a real robot's needs odom, tag_detections
 // and a motion-capture pose as nav_msgs/Odometry): segments are the motions
@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
   sim::CalibrationRoutineOptions routine;
   routine.segments = 400;
   StopOptions stops;
-  stops.stops = 1500;
+  stops.stops = 4000;
   stops.frames = 1;
   ros_adapter::CalibrationBagTopics topics;
   belief::ObservationFitOptions obs_options;

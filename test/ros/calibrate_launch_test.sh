@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# launch/calibrate.launch records a bag that mptp_calibrate --bag reads: a
+# short run (6 segments, 40 observation stops) on its own master ends by
+# itself, leaves a closed bag, and the tool finds the routine's segments and
+# the camera's frames and detections in it.
+#   calibrate_launch_test.sh   (in a sourced devel or install space)
+set -euo pipefail
+tmp=$(mktemp -d /tmp/mptp_calibrate_XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+export ROS_MASTER_URI="http://localhost:$((20000 + RANDOM % 20000))"
+export ROS_HOME="$tmp/ros"
+port=${ROS_MASTER_URI##*:}
+timeout 400 roslaunch -p "$port" mptp calibrate.launch bag:="$tmp/c.bag" segments:=6 stops:=40 >"$tmp/launch.log" 2>&1 ||
+  { tail -30 "$tmp/launch.log"; fail "roslaunch mptp calibrate.launch did not end cleanly"; }
+grep -q "calibration_driver: done: 6 segments, 40 observation stops" "$tmp/launch.log" ||
+  { tail -30 "$tmp/launch.log"; fail "the driver did not report the routine and the stops done"; }
+[ -f "$tmp/c.bag" ] || fail "no closed bag $tmp/c.bag ($(ls "$tmp"))"
+echo "ok: calibrate.launch recorded $(du -h "$tmp/c.bag" | cut -f1)"
+rc=0
+out=$(rosrun mptp mptp_calibrate --bag "$tmp/c.bag" --world "$(rospack find mptp)/config/worlds/office.yaml" 2>"$tmp/err") || rc=$?
+# Too little data for every fit (exit 2) is expected here; bad input (3) is not.
+[ "$rc" -eq 0 ] || [ "$rc" -eq 2 ] || { cat "$tmp/err"; fail "mptp_calibrate --bag exited $rc"; }
+segments=$(sed -n 's/^  segments: \([0-9]*\).*/\1/p' <<<"$out" | head -1)
+frames=$(sed -n 's/^  frames: \([0-9]*\).*/\1/p' <<<"$out")
+detections=$(sed -n 's/^  detections: \([0-9]*\).*/\1/p' <<<"$out")
+[ -n "$segments" ] && [ "$segments" -ge 6 ] || fail "expected >= 6 segments in the bag, found '${segments}'"
+[ -n "$frames" ] && [ "$frames" -gt 50 ] || fail "expected > 50 camera frames, found '${frames}'"
+[ -n "$detections" ] && [ "$detections" -gt 0 ] || fail "expected detections, found '${detections}'"
+echo "ok: mptp_calibrate --bag found $segments segments, $frames frames, $detections detections"
