@@ -40,8 +40,7 @@ mkdir -p "$OUT"
 CSV="$OUT/office_execution$TAG.csv"
 declare -A GOALS=([c2]="[c2, c8]" [c4]="[c1, c4, c7, c9]" [c6]="[c1, c2, c4, c5, c7, c9]" [full]="[c3, c4, c6, c9]"
                   [corridor]="[r2, r3]")
-echo "# belief_config: $BELIEF" > "$CSV"
-echo "mission,sim_seed,status,time_s,steps,replans,collisions,err_mean_m,err_max_m,nees_avg,nees_lo,nees_hi,n_eff,max_trace" >> "$CSV"
+echo "mission,sim_seed,status,time_s,steps,replans,collisions,err_mean_m,err_max_m,nees_avg,nees_lo,nees_hi,n_eff,max_trace,belief_config" > "$CSV"
 echo "belief_config: $BELIEF"
 printf "%-8s %-4s %-6s %8s %5s %7s %5s %8s %8s %7s %17s\n" mission seed status time_s steps replans coll err_mean err_max nees "nees 95% bound"
 declare -A RUNS=() DONE=() INSIDE=()
@@ -57,20 +56,20 @@ for m in $MISSIONS; do
     line=$(grep -ao 'mission_summary .*' "$log" | tail -1)
     if [ -z "$line" ]; then
       printf "%-8s %-4s %s\n" "$m" "$s" "no result (see $log)"
-      echo "$m,$s,none,,,,,,,,,,," >> "$CSV"
+      echo "$m,$s,none,,,,,,,,,,,,$BELIEF" >> "$CSV"
       continue
     fi
     get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< "$line"; }
     [ "$(get status)" = 0 ] && DONE[$m]=$(( ${DONE[$m]:-0} + 1 ))
-    awk -v n="$(get nees)" -v lo="$(get nees_lo)" -v hi="$(get nees_hi)" 'BEGIN { exit !(n >= lo && n <= hi) }' &&
+    [ "$(get status)" = 0 ] && awk -v n="$(get nees)" -v lo="$(get nees_lo)" -v hi="$(get nees_hi)" 'BEGIN { exit !(n >= lo && n <= hi) }' &&
       INSIDE[$m]=$(( ${INSIDE[$m]:-0} + 1 ))
     printf "%-8s %-4s %-6s %8s %5s %7s %5s %8s %8s %7s  [%6s, %6s]\n" "$m" "$s" "$(get status)" "$(get time)" \
       "$(get steps)" "$(get replans)" "$(get collisions)" "$(get err_mean)" "$(get err_max)" "$(get nees)" \
       "$(get nees_lo)" "$(get nees_hi)"
-    echo "$m,$s,$(get status),$(get time),$(get steps),$(get replans),$(get collisions),$(get err_mean),$(get err_max),$(get nees),$(get nees_lo),$(get nees_hi),$(get n_eff),$(get max_trace)" >> "$CSV"
+    echo "$m,$s,$(get status),$(get time),$(get steps),$(get replans),$(get collisions),$(get err_mean),$(get err_max),$(get nees),$(get nees_lo),$(get nees_hi),$(get n_eff),$(get max_trace),$BELIEF" >> "$CSV"
   done
 done
 echo "(status 0 = mission complete; times in sim seconds; CSV: $CSV)"
 for m in $MISSIONS; do
-  echo "$m: ${DONE[$m]:-0}/${RUNS[$m]} runs complete, ${INSIDE[$m]:-0}/${RUNS[$m]} with the NEES inside its 95 % bound"
+  echo "$m: ${DONE[$m]:-0}/${RUNS[$m]} runs complete, ${INSIDE[$m]:-0}/${RUNS[$m]} complete with the NEES inside its 95 % bound"
 done

@@ -29,4 +29,5 @@ stop_max_viewing_angle: 1.4  # [rad] drawn from +- (double, default 1.4)
 stop_max_bearing: 0.7        # [rad] drawn from +-, beyond the camera's half field of view (double, default 0.7)
 set_pose_service: sim/set_pose  # (string)
 
+start_delay: 2.0             # [s] standing before the routine, while rosbag subscribes (double, default 2)
 shutdown_when_done: true     # end the node (and, required, the launch) when done

@@ -47,7 +47,10 @@ Eigen::MatrixXd sigmaFisher(const std::vector<Eigen::VectorXd>& f, const Eigen::
 }
 
 /// Fits sigma = f . theta; the first feature must be the constant 1.
-SigmaFit fitSigma(const std::vector<double>& e, const std::vector<Eigen::VectorXd>& f, int max_iterations) {
+/// theta_j >= 0 for j < signed_from; the later terms (tested effects) may be
+/// negative, as long as every sigma stays positive.
+SigmaFit fitSigma(const std::vector<double>& e, const std::vector<Eigen::VectorXd>& f, int max_iterations,
+                  int signed_from = 1 << 30) {
   const int k = static_cast<int>(f.front().size());
   // Start: E|e| = sigma sqrt(2 / pi), least squares on |e|, clamped >= 0.
   Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(k, k);
@@ -61,7 +64,7 @@ SigmaFit fitSigma(const std::vector<double>& e, const std::vector<Eigen::VectorX
   Eigen::VectorXd theta = ata.ldlt().solve(atb);
   const double floor0 = std::max(1e-6 * mean_abs, 1e-12);
   for (int j = 0; j < k; ++j)
-    if (!(theta(j) >= 0.0)) theta(j) = 0.0;
+    if (!(theta(j) >= 0.0)) theta(j) = 0.0;  // also the signed ones: a positive start
   theta(0) = std::max(theta(0), std::max(floor0, 0.5 * mean_abs * std::sqrt(0.5 * mptp::kPi)));
   SigmaFit fit;
   fit.log_likelihood = sigmaLogLikelihood(e, f, theta);
@@ -72,14 +75,34 @@ SigmaFit fitSigma(const std::vector<double>& e, const std::vector<Eigen::VectorX
       const double s = f[i].dot(theta);
       grad += f[i] * (e[i] * e[i] / (s * s * s) - 1.0 / s);
     }
-    const Eigen::VectorXd step = sigmaFisher(f, theta).ldlt().solve(grad);
+    // Active set: a coordinate at its bound whose gradient points outwards
+    // stays there; the step is solved over the others.
+    const Eigen::MatrixXd info = sigmaFisher(f, theta);
+    std::vector<int> free;
+    for (int j = 0; j < k; ++j) {
+      const bool bounded = j < signed_from;
+      const double bound = j == 0 ? floor0 : 0.0;
+      if (!(bounded && theta(j) <= bound && grad(j) <= 0.0)) free.push_back(j);
+    }
+    Eigen::VectorXd step = Eigen::VectorXd::Zero(k);
+    if (!free.empty()) {
+      const int m = static_cast<int>(free.size());
+      Eigen::MatrixXd sub(m, m);
+      Eigen::VectorXd g(m);
+      for (int a = 0; a < m; ++a) {
+        g(a) = grad(free[a]);
+        for (int b = 0; b < m; ++b) sub(a, b) = info(free[a], free[b]);
+      }
+      const Eigen::VectorXd x = sub.ldlt().solve(g);
+      for (int a = 0; a < m; ++a) step(free[a]) = x(a);
+    }
     double scale = 1.0;
     bool improved = false;
     Eigen::VectorXd next = theta;
     double next_ll = fit.log_likelihood;
     for (int halvings = 0; halvings < 40; ++halvings, scale *= 0.5) {
       next = theta + scale * step;
-      for (int j = 0; j < k; ++j) next(j) = std::max(next(j), j == 0 ? floor0 : 0.0);
+      for (int j = 0; j < std::min(k, signed_from); ++j) next(j) = std::max(next(j), j == 0 ? floor0 : 0.0);
       next_ll = sigmaLogLikelihood(e, f, next);
       if (next_ll >= fit.log_likelihood) {
         improved = true;
@@ -186,6 +209,13 @@ Limit scanRangeMin(const std::vector<std::pair<double, bool>>& xs, double bin, d
   return lim;
 }
 
+Status tooFew(double tag_size, const char* limit, size_t samples, const ObservationFitOptions& o) {
+  return Status::inputError("fitObservationModel: " + std::to_string(tag_size) + " m tags: no bin of " +
+                            std::to_string(o.min_bin_samples) + " or more samples among the " +
+                            std::to_string(samples) + " that place " + limit +
+                            "; it cannot be placed (record more data, e.g. more observation stops)");
+}
+
 /// The envelope of one tag size, or kInputError when the data cannot place it.
 Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidate>& cs,
                                      const ObservationFitOptions& o) {
@@ -232,7 +262,8 @@ Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidat
       if (c.psi <= inner * l.max_viewing_angle && c.beta <= inner * fov_half && c.r >= l.range_min)
         xs.emplace_back(c.rho, c.detected);
     const Limit rmax = scanOutwards(xs, l.range_min, o.range_bin, o.detection_rate, o.min_bin_samples);
-    if (std::isnan(rmax.value) || !(rmax.value > l.range_min))
+    if (std::isnan(rmax.value)) return tooFew(tag_size, "range_max", xs.size(), o);
+    if (!(rmax.value > l.range_min))
       return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
                                 " m tags: the detection rate fails right above range_min; range_max cannot be placed");
     l.range_max = rmax.value;
@@ -243,7 +274,8 @@ Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidat
       if (c.rho <= inner * l.range_max && c.r >= l.range_min && c.beta <= inner * fov_half)
         xs.emplace_back(c.psi, c.detected);
     const Limit va = scanOutwards(xs, 0.0, o.angle_bin, o.detection_rate, o.min_bin_samples);
-    if (std::isnan(va.value) || !(va.value > 0.0))
+    if (std::isnan(va.value)) return tooFew(tag_size, "max_viewing_angle", xs.size(), o);
+    if (!(va.value > 0.0))
       return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
                                 " m tags: the detection rate fails face-on; max_viewing_angle cannot be placed");
     l.max_viewing_angle = std::min(va.value, 0.5 * mptp::kPi - 1e-6);
@@ -254,7 +286,8 @@ Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidat
       if (c.rho <= inner * l.range_max && c.r >= l.range_min && c.psi <= inner * l.max_viewing_angle)
         xs.emplace_back(c.beta, c.detected);
     const Limit fov = scanOutwards(xs, 0.0, o.bearing_bin, o.detection_rate, o.min_bin_samples);
-    if (std::isnan(fov.value) || !(fov.value > 0.0))
+    if (std::isnan(fov.value)) return tooFew(tag_size, "fov", xs.size(), o);
+    if (!(fov.value > 0.0))
       return Status::inputError("fitObservationModel: " + std::to_string(tag_size) +
                                 " m tags: the detection rate fails at the image centre; fov cannot be placed");
     fov_half = std::min(fov.value, 0.5 * mptp::kPi - 1e-6);
@@ -369,17 +402,20 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
     bias_cov = xtwx.inverse();
     bias = bias_cov * xtwe;
   }
+  // The sigmas (and the base likelihood of the tests) on the final residuals.
   for (size_t i = 0; i < n; ++i) centred[i] = er[i] - bias(0) - bias(1) * r[i];
+  range_fit = fitSigma(centred, f_range, o.max_iterations);
+  fit.iterations += range_fit.iterations;
   fit.sigma_r0 = estimate(range_fit.theta(0), range_fit.covariance(0, 0), z, true);
   fit.k_r = estimate(range_fit.theta(1), range_fit.covariance(1, 1), z, true);
   fit.range_bias0 = estimate(bias(0), bias_cov(0, 0), z, false);
   fit.range_bias_slope = estimate(bias(1), bias_cov(1, 1), z, false);
   const double chi2 = z * z;  // chi^2(1) quantile at the confidence
   {
-    SigmaFit ext = fitSigma(centred, f_range_ext, o.max_iterations);
+    SigmaFit ext = fitSigma(centred, f_range_ext, o.max_iterations, 2);
     NoiseEffect effect;
     effect.term = "r*(sec(psi)-1)";
-    effect.coefficient = estimate(ext.theta(2), ext.covariance(2, 2), z, true);
+    effect.coefficient = estimate(ext.theta(2), ext.covariance(2, 2), z, false);
     effect.lr_statistic = std::max(0.0, 2.0 * (ext.log_likelihood - range_fit.log_likelihood));
     effect.significant = effect.lr_statistic > chi2;
     fit.range_effects.push_back(effect);
@@ -401,10 +437,10 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
   for (const auto& [term, values] : bearing_terms) {
     std::vector<Eigen::VectorXd> f_ext(n);
     for (size_t i = 0; i < n; ++i) f_ext[i] = Eigen::Vector2d(1.0, (*values)[i]);
-    SigmaFit ext = fitSigma(phi_centred, f_ext, o.max_iterations);
+    SigmaFit ext = fitSigma(phi_centred, f_ext, o.max_iterations, 1);
     NoiseEffect effect;
     effect.term = term;
-    effect.coefficient = estimate(ext.theta(1), ext.covariance(1, 1), z, true);
+    effect.coefficient = estimate(ext.theta(1), ext.covariance(1, 1), z, false);
     effect.lr_statistic = std::max(0.0, 2.0 * (ext.log_likelihood - bearing_fit.log_likelihood));
     effect.significant = effect.lr_statistic > chi2;
     fit.bearing_effects.push_back(effect);
@@ -412,6 +448,11 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
   fit.noise.sigma_r0 = fit.sigma_r0.value;
   fit.noise.k_r = fit.k_r.value;
   fit.noise.sigma_phi = fit.sigma_phi.value;
+  for (const Estimate* e : {&fit.sigma_r0, &fit.k_r, &fit.sigma_phi, &fit.range_bias0, &fit.range_bias_slope,
+                            &fit.bearing_bias})
+    if (!std::isfinite(e->value) || !std::isfinite(e->stddev))
+      return Status::inputError("fitObservationModel: the noise fit is degenerate (a non-finite estimate or "
+                                "interval): the detections do not vary enough in range");
 
   // Cells: range x viewing angle, over the candidates inside the field of
   // view and beyond range_min of their size (where range and angle decide).

@@ -78,7 +78,8 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
   ConfigTable provenance;
   provenance.text("command", &p->calibration_command).required()
       .accept("tool").accept("input").accept("date").accept("duration").accept("segments").accept("frames")
-      .accept("candidates").accept("detections").accept("unmatched_detections");
+      .accept("candidates").accept("detections").accept("unmatched_detections")
+      .accept("detections_outside_candidates");
   ConfigTable motion;
   motion.number("alpha1", &p->motion.alpha1, non_negative).required()
       .number("alpha2", &p->motion.alpha2, non_negative).required()

@@ -125,10 +125,12 @@ std::vector<belief::ObservationSample> observationSamples(const std::vector<Cali
       const bool candidate = s.range > 0.0 && s.range <= o.max_range && std::abs(s.bearing) <= o.max_bearing &&
                              std::abs(s.viewing_angle) <= o.max_viewing_angle &&
                              world.hasLineOfSight(f.truth.head<2>(), lm, world::DoorState{}, o.tag_clearance);
-      if (!candidate && !seen[i]) continue;
       if (!candidate) {
-        if (!(s.range > 0.0) || !(std::abs(s.viewing_angle) < 0.5 * mptp::kPi)) continue;  // cannot be a tag seen
-        ++n.outside;
+        // Seen where the candidate set says it could not be (the map's line
+        // of sight is coarser than the camera's): its non-detections
+        // elsewhere are not samples either, so it is left out, counted.
+        if (seen[i]) ++n.outside;
+        continue;
       }
       ++n.candidates;
       if (seen[i]) {

@@ -33,6 +33,7 @@ Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::strin
   if (!world) return world.status();
   auto params = belief::loadBeliefParams(resolveResource(belief_file));
   if (!params) return params.status();
+  const std::string calibration_file = params->calibration;
   auto prm = BeliefPrm::create(std::move(world).value(), std::move(params).value(), std::move(options));
   if (!prm) return Status(prm.status().code(), source + ": " + prm.status().message());
   prm_ = std::move(prm).value();
@@ -52,6 +53,14 @@ Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::strin
     std::ostringstream text;
     text << in.rdbuf();
     h.str(text.str());
+    // An included calibration is part of the model (the same relative name
+    // may be a different file elsewhere).
+    if (!calibration_file.empty()) {
+      std::ifstream cal(calibration_file);
+      std::ostringstream cal_text;
+      cal_text << cal.rdbuf();
+      h.str(cal_text.str());
+    }
   }
   const Roadmap& rm = prm_->roadmap();
   h.u64(rm.nodes().size());

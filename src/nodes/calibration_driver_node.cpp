@@ -13,5 +13,5 @@ int main(int argc, char** argv) {
     return 3;
   }
   ros::spin();
-  return 0;
+  return server.failed() ? 1 : 0;
 }

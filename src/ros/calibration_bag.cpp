@@ -37,6 +37,7 @@ Result<CalibrationBagContents> readCalibrationBag(const std::string& path, const
   const std::string where = "calibration bag " + path;
   CalibrationBagContents out;
   std::vector<std::pair<double, execution::CalibrationFrame>> raw;
+  std::map<std::string, int> unreadable;  // topic -> messages instantiate() rejected
   try {
     rosbag::Bag bag(path, rosbag::bagmode::Read);
     // Topic names and types, to say what is missing.
@@ -67,11 +68,17 @@ Result<CalibrationBagContents> readCalibrationBag(const std::string& path, const
       const std::string t = bare(m.getTopic());
       if (t == bare(topics.truth) || t == bare(topics.odometry)) {
         nav_msgs::Odometry::ConstPtr odom = m.instantiate<nav_msgs::Odometry>();
-        if (!odom) continue;
+        if (!odom) {
+          ++unreadable[t];
+          continue;
+        }
         append(t == bare(topics.truth) ? &out.truth : &out.odometry, *odom);
       } else if (t == bare(topics.detections)) {
         mptp::TagDetectionArray::ConstPtr d = m.instantiate<mptp::TagDetectionArray>();
-        if (!d) continue;
+        if (!d) {
+          ++unreadable[t];
+          continue;
+        }
         ++out.detection_messages;
         execution::CalibrationFrame f;
         f.time = d->header.stamp.toSec();
@@ -82,7 +89,13 @@ Result<CalibrationBagContents> readCalibrationBag(const std::string& path, const
     }
   } catch (const rosbag::BagException& e) {
     return Status::inputError(where + ": " + e.what());
+  } catch (const std::exception& e) {
+    return Status::inputError(where + ": cannot read its messages: " + e.what());
   }
+  for (const auto& [topic, count] : unreadable)
+    return Status::inputError(where + ": " + std::to_string(count) + " messages on '" + topic +
+                              "' do not match this build's message definition (recorded with another "
+                              "version of the message?)");
   if (out.truth.size() < 2) return Status::inputError(where + ": fewer than two samples on '" + topics.truth + "'");
   if (out.odometry.size() < 2)
     return Status::inputError(where + ": fewer than two samples on '" + topics.odometry + "'");

@@ -62,6 +62,7 @@ Status CalibrationDriverServer::start() {
   std::string set_pose_service = "sim/set_pose";
   readParam(p, "set_pose_service", set_pose_service);
   readParam(p, "shutdown_when_done", shutdown_when_done_);
+  readParam(p, "start_delay", start_delay_);
   if (stop_options_.stops > 0) set_pose_ = nh_.serviceClient<mptp::SetPose>(set_pose_service);
 
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
@@ -90,20 +91,26 @@ void CalibrationDriverServer::onTruth(const nav_msgs::Odometry::ConstPtr& msg) {
   const Eigen::Vector3d pose(msg->pose.pose.position.x, msg->pose.pose.position.y,
                              tf2::getYaw(msg->pose.pose.orientation));
   const double now = msg->header.stamp.toSec();
+  if (first_truth_ < 0.0) first_truth_ = now;
+  if (now - first_truth_ < start_delay_) {  // let the recorder subscribe first
+    publish(0.0, 0.0);
+    return;
+  }
   if (phase_ == Phase::kRoutine) {
     const execution::CalibrationStep step = driver_->update(pose, now, msg->twist.twist.angular.z);
     if (step.segment_ends && driver_->segmentsDone() % 10 == 0)
       ROS_INFO("calibration_driver: %d of %d segments", driver_->segmentsDone(), driver_->options().segments);
     if (!step.status) {
       // Keep what was recorded: the stops can still run.
-      ROS_WARN("calibration_driver: %s; going on with the stops", step.status.message().c_str());
+      ROS_ERROR("calibration_driver: %s; the recording is partial", step.status.message().c_str());
+      failed_ = true;
     }
     if (!step.finished && step.status) {
       publish(step.command(0), step.command(1));
       return;
     }
     publish(0.0, 0.0);
-    if (stop_options_.stops == 0) return finish("routine done, no stops");
+    if (stop_options_.stops == 0) return finish(failed_ ? "routine stopped early, no stops" : "routine done, no stops");
     phase_ = Phase::kStops;
     next_stop_time_ = now;
   }
@@ -123,9 +130,14 @@ void CalibrationDriverServer::onTruth(const nav_msgs::Odometry::ConstPtr& msg) {
   srv.request.pose.position.x = (*stop)(0);
   srv.request.pose.position.y = (*stop)(1);
   srv.request.pose.orientation = yawToQuaternion((*stop)(2));
-  if (!set_pose_.call(srv) || !srv.response.success) {
+  if (!set_pose_.call(srv)) {
     ++stop_failures_;
-    ROS_WARN_THROTTLE(5.0, "calibration_driver: set_pose failed (%s)", srv.response.message.c_str());
+    ROS_WARN_THROTTLE(5.0, "calibration_driver: the call to %s failed (is the simulator running?)",
+                      set_pose_.getService().c_str());
+  } else if (!srv.response.success) {
+    ++stop_failures_;
+    ROS_WARN_THROTTLE(5.0, "calibration_driver: %s refused the stop: %s", set_pose_.getService().c_str(),
+                      srv.response.message.c_str());
   }
 }
 

@@ -182,6 +182,7 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
     rec.duration += r.duration;
   }
   const size_t moving_frames = rec.frames.size();
+  int stops_placed = 0;
   if (camera && stops.stops > 0 && !world.landmarks().empty()) {
     sim::BulletWorld& sim = **simulator;
     Random rng(routine.seed * 104729 + 3);
@@ -191,6 +192,7 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
       if (!pose) continue;
       Status placed = sim.setRobotPose(*pose);
       if (!placed) continue;
+      ++stops_placed;
       for (int f = 0; f < stops.frames; ++f) {
         for (double t = 0.0; t < 1.0 / camera_rate; t += dt) {
           sim.setCommand(sim::Twist{0.0, 0.0});
@@ -206,9 +208,11 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
   char buf[512];
   std::snprintf(buf, sizeof(buf),
                 "simulator in process: routine (execution::CalibrationDriver) with %zu camera frames while moving, "
-                "then %zu frames at %d observation stops; world %s, sim %s, camera %s at %g Hz, seed %llu",
-                moving_frames, rec.frames.size() - moving_frames, stops.stops, world.sourcePath().c_str(),
-                sim_path.c_str(), camera_path.c_str(), camera_rate, static_cast<unsigned long long>(routine.seed));
+                "then %zu frames at %d observation stops (of %d drawn); world %s, sim %s, camera %s at %g Hz, "
+                "seed %llu%s",
+                moving_frames, rec.frames.size() - moving_frames, stops_placed, stops.stops, world.sourcePath().c_str(),
+                sim_path.c_str(), camera_path.c_str(), camera_rate, static_cast<unsigned long long>(routine.seed),
+                run ? "" : "; the routine stopped early, the recording is partial");
   rec.input = buf;
   return rec;
 }
@@ -345,7 +349,8 @@ int main(int argc, char** argv) {
     << "  frames: " << counts.frames << "\n"
     << "  candidates: " << counts.candidates << "  # (frame, tag) pairs that could have been seen\n"
     << "  detections: " << counts.detections << "\n"
-    << "  unmatched_detections: " << counts.unmatched << "\n";
+    << "  unmatched_detections: " << counts.unmatched << "\n"
+    << "  detections_outside_candidates: " << counts.outside << "  # left out\n";
   if (motion) {
     const belief::MotionNoiseFit& m = *motion;
     y << "motion:\n"
@@ -434,12 +439,19 @@ int main(int argc, char** argv) {
   }
   std::printf("%s", y.str().c_str());
   if (!out_path.empty()) {
-    std::ofstream f(out_path);
+    // belief.yaml can include only a complete calibration: a partial one
+    // goes beside it, named so.
+    const std::string path = exit_code == 0 ? out_path : out_path + ".incomplete";
+    std::ofstream f(path);
     f << y.str();
+    f.close();
     if (!f) {
-      std::fprintf(stderr, "mptp_calibrate: cannot write %s\n", out_path.c_str());
+      std::fprintf(stderr, "mptp_calibrate: cannot write %s\n", path.c_str());
       return 3;
     }
+    if (exit_code != 0)
+      std::fprintf(stderr, "mptp_calibrate: a fit failed; the partial result is in %s, not %s\n", path.c_str(),
+                   out_path.c_str());
   }
   return exit_code;
 }

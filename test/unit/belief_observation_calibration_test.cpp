@@ -7,6 +7,7 @@
 // the envelope or fit the noise are input errors that say why.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct Truth {
   double rate_outside = 0.03;
   double bias_slope = 0.0;     ///< mean range error per metre
   double foreshortening = 0.0; ///< extra range sigma per r (sec psi - 1)
+  double bearing_growth = 0.0; ///< extra bearing sigma per metre
 };
 
 std::vector<ObservationSample> draw(const Truth& t, int n, std::uint64_t seed) {
@@ -40,9 +42,9 @@ std::vector<ObservationSample> draw(const Truth& t, int n, std::uint64_t seed) {
     s.detected = rng.uniform() < (inside ? t.rate_inside : t.rate_outside);
     if (s.detected) {
       const double sec1 = 1.0 / std::cos(s.viewing_angle) - 1.0;
-      const double sr = t.noise.sigmaRange(s.range) + t.foreshortening * s.range * sec1;
+      const double sr = std::max(1e-4, t.noise.sigmaRange(s.range) + t.foreshortening * s.range * sec1);
       s.measured_range = s.range + t.bias_slope * s.range + rng.normal(0.0, sr);
-      s.measured_bearing = s.bearing + rng.normal(0.0, t.noise.sigma_phi);
+      s.measured_bearing = s.bearing + rng.normal(0.0, t.noise.sigma_phi + t.bearing_growth * s.range);
     }
     out.push_back(s);
   }
@@ -131,6 +133,23 @@ TEST(ObservationCalibration, TestsTheViewingAngleEffect) {
   ASSERT_TRUE(steep.isOk());
   EXPECT_TRUE(steep->range_effects[0].significant) << steep->range_effects[0].lr_statistic;
   expectInside(steep->range_effects[0].coefficient, t.foreshortening, "foreshortening");
+  // Noisier face-on than foreshortened: a negative effect, also found.
+  // (sigma = 0.01 + r (0.015 - 0.01 (sec psi - 1)) stays > 0 inside the
+  // envelope: sec(1 rad) - 1 = 0.85.)
+  t.foreshortening = -0.01;
+  auto frontal = fitObservationModel(draw(t, 40000, 11));
+  ASSERT_TRUE(frontal.isOk());
+  EXPECT_TRUE(frontal->range_effects[0].significant) << frontal->range_effects[0].lr_statistic;
+  expectInside(frontal->range_effects[0].coefficient, t.foreshortening, "face-on effect");
+  EXPECT_LT(frontal->range_effects[0].coefficient.upper, 0.0);
+  // A bearing noise growing with distance is found as the "r" effect.
+  Truth far;
+  far.bearing_growth = 0.002;
+  auto growing = fitObservationModel(draw(far, 40000, 12));
+  ASSERT_TRUE(growing.isOk());
+  ASSERT_EQ(growing->bearing_effects[0].term, "r");
+  EXPECT_TRUE(growing->bearing_effects[0].significant) << growing->bearing_effects[0].lr_statistic;
+  expectInside(growing->bearing_effects[0].coefficient, far.bearing_growth, "bearing growth");
 }
 
 TEST(ObservationCalibration, GivesEachTagSizeItsOwnEnvelope) {

@@ -30,10 +30,11 @@
  * the biases by weighted least squares and the sigmas by Fisher scoring,
  * alternated. Intervals are normal ones from the inverse Fisher information
  * (clamped at 0 for the sigmas). The extra effects are likelihood-ratio
- * tests of one more sigma term each: for the range r (sec psi - 1)
- * (foreshortening), for the bearing r and sec psi - 1; an effect is
- * "significant" when its statistic exceeds the chi^2(1) quantile at the
- * fit's confidence.
+ * tests of one more sigma term each, of either sign: for the range
+ * r (sec psi - 1) (positive: noisier when foreshortened; negative: noisier
+ * face-on, where the tag's pose is least well conditioned), for the bearing
+ * r and sec psi - 1; an effect is "significant" when its statistic exceeds
+ * the chi^2(1) quantile at the fit's confidence.
  */
 #ifndef MPTP_BELIEF_OBSERVATION_CALIBRATION_H
 #define MPTP_BELIEF_OBSERVATION_CALIBRATION_H
@@ -91,7 +92,7 @@ struct DetectionEnvelope {
 /// @brief One extra noise term tested against the planner's form.
 struct NoiseEffect {
   std::string term;              ///< e.g. "r*(sec(psi)-1)"
-  Estimate coefficient;          ///< its sigma coefficient in the extended fit
+  Estimate coefficient;          ///< its sigma coefficient in the extended fit (signed)
   double lr_statistic = 0.0;     ///< 2 (logL_extended - logL_base)
   bool significant = false;
 };

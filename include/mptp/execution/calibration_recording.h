@@ -93,15 +93,16 @@ struct SampleCounts {
   int candidates = 0;
   int detections = 0;
   int unmatched = 0;   ///< detections of a tag no landmark carries
-  int outside = 0;     ///< detections outside the candidate set, added anyway
+  int outside = 0;     ///< detections outside the candidate set, left out
 };
 
 /**
  * @brief One sample per (frame, candidate landmark): its true geometry from
  *        the frame's true pose, and the frame's detection of it if any
- *        (matched by landmark id, else by tag id). A detection of a
- *        landmark outside the candidate set is a sample too (it was seen);
- *        one of an unknown tag is counted and dropped.
+ *        (matched by landmark id, else by tag id). Detections of a
+ *        landmark outside the candidate set, and of an unknown tag, are
+ *        counted and left out (a sample there would have no non-detections
+ *        to compare with).
  */
 std::vector<belief::ObservationSample> observationSamples(const std::vector<CalibrationFrame>& frames,
                                                           const world::World& world,

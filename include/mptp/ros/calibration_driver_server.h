@@ -12,8 +12,8 @@
  * segments, min_length, max_length, on_spot_fraction, linear_speed,
  * angular_speed, settle_time, clearance, phase_timeout, seed, area; the
  * stops (stops, stop_dwell, stop_min_range, stop_max_range,
- * stop_max_viewing_angle, stop_max_bearing, set_pose_service); and
- * shutdown_when_done.
+ * stop_max_viewing_angle, stop_max_bearing, set_pose_service); start_delay
+ * and shutdown_when_done.
  */
 #ifndef MPTP_ROS_CALIBRATION_DRIVER_SERVER_H
 #define MPTP_ROS_CALIBRATION_DRIVER_SERVER_H
@@ -40,6 +40,8 @@ class CalibrationDriverServer {
   ///        error says which parameter or file is wrong.
   Status start();
   bool finished() const { return phase_ == Phase::kDone; }
+  /// @brief Whether the routine stopped on an error (the node then exits 1).
+  bool failed() const { return failed_; }
 
  private:
   enum class Phase { kRoutine, kStops, kDone };
@@ -61,6 +63,9 @@ class CalibrationDriverServer {
   double stop_dwell_ = 0.4;  ///< [s] per stop: settle and frames
   double next_stop_time_ = -1.0;
   bool shutdown_when_done_ = true;
+  bool failed_ = false;
+  double start_delay_ = 2.0;  ///< [s] of truth before the routine starts (recorders subscribe)
+  double first_truth_ = -1.0;
 };
 
 }  // namespace ros_adapter
