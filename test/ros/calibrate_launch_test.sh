@@ -11,7 +11,10 @@ fail() { echo "FAIL: $*"; exit 1; }
 export ROS_MASTER_URI="http://localhost:$((20000 + RANDOM % 20000))"
 export ROS_HOME="$tmp/ros"
 port=${ROS_MASTER_URI##*:}
-timeout 400 roslaunch -p "$port" mptp calibrate.launch bag:="$tmp/c.bag" segments:=6 stops:=40 >"$tmp/launch.log" 2>&1 ||
+# By its path: `roslaunch mptp calibrate.launch` is ambiguous once the install
+# space (build/install/share/mptp) exists beside the source tree.
+launch_file="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/calibrate.launch"
+timeout 400 roslaunch -p "$port" "$launch_file" bag:="$tmp/c.bag" segments:=6 stops:=40 >"$tmp/launch.log" 2>&1 ||
   { tail -30 "$tmp/launch.log"; fail "roslaunch mptp calibrate.launch did not end cleanly"; }
 grep -q "calibration_driver: done: 6 segments, 40 observation stops" "$tmp/launch.log" ||
   { tail -30 "$tmp/launch.log"; fail "the driver did not report the routine and the stops done"; }
