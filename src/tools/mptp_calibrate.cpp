@@ -19,7 +19,7 @@
 // at --stops observation stops (default 4000: a random tag, range 0.2-8 m,
 // viewing angle and bearing, as a person would carry it to surveyed spots)
 // and takes a standing frame at each, so that the envelope is measured on
-// both sides of every limit. About 12 minutes with the defaults.
+// both sides of every limit. About 10 minutes with the defaults.
 // --bag reads a recording of the same routine (launch/calibrate.launch
 // records one from the simulator; a real robot's needs odom, tag_detections
 // and a motion-capture pose as nav_msgs/Odometry): segments are the motions
@@ -45,7 +45,6 @@
 #include "mptp/belief/motion_calibration.h"
 #include "mptp/belief/observation_calibration.h"
 #include "mptp/belief/params.h"
-#include "mptp/common/angles.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/execution/calibration_recording.h"
@@ -155,8 +154,7 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
   }
   Recording rec;
   long steps = 0;
-  auto observer = [&](sim::BulletWorld& s) {
-    if (!camera || ++steps % every != 0) return;
+  auto capture = [&](sim::BulletWorld& s) {
     execution::CalibrationFrame f;
     f.time = s.time();
     f.truth = s.groundTruth();
@@ -169,6 +167,9 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
     for (const sim::Detection& d : camera->capture(f.truth, world, camera_rng, nullptr, s.velocity().w))
       f.detections.push_back(execution::FrameDetection{d.tag_id, d.landmark, d.range, d.bearing});
     rec.frames.push_back(std::move(f));
+  };
+  auto observer = [&](sim::BulletWorld& s) {
+    if (camera && ++steps % every == 0) capture(s);
   };
   std::vector<sim::RecordedSegment> recorded;
   auto run = sim::runCalibrationRoutine(**simulator, routine, &recorded, observer);
@@ -198,10 +199,9 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
           sim.setCommand(sim::Twist{0.0, 0.0});
           sim.step(dt);
         }
-        steps = every - 1;  // the observer captures on the next step
         sim.setCommand(sim::Twist{0.0, 0.0});
         sim.step(dt);
-        observer(sim);
+        capture(sim);
       }
     }
   }
