@@ -3,36 +3,59 @@
 # seeds (each seed is one "power-up": its own gyro bias and pixel noise) and
 # prints the fitted values side by side with the hand-set ones, so that what
 # varies from run to run (and what a single run's interval does not cover)
-# is visible (issue 12 items 4-5).
-#   bench/calibration_runs.sh [-s "1 2 3"] [-j 2]
-# Writes bench/out/calibration_sim_seed<S>.yaml (mptp_calibrate's output) and
-# bench/out/calibration_runs.txt (the table). About 10 min per seed; -j runs
-# that many seeds at once (one core each).
+# is visible (issue 12 items 4-5); then fits all seeds together as the runs
+# of one robot (mptp_calibrate --recording ...: alpha and Q pooled, a
+# heading-rate bias per run, their spread the EKF's prior on the bias).
+#   bench/calibration_runs.sh [-s "1 2 3"] [-j 2] [-a "mptp_calibrate options"] [-k]
+# Writes bench/out/calibration_sim_seed<S>.yaml (one run's fit), the runs'
+# recordings (bench/out/calibration_sim_seed<S>.{segments,samples}.csv),
+# bench/out/calibration_sim_pooled.yaml (all runs) and
+# bench/out/calibration_runs.txt (the table). About 10 min per seed with the
+# default routine; -j runs that many seeds at once (one core each); -a passes
+# options to every run (e.g. "--segments 200 --stops 2000"); -k keeps the
+# seeds already recorded in bench/out (their fit and recording) instead of
+# running them again.
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../scripts/env.sh"
 mptp_source_devel
 SEEDS="1 2 3"
 JOBS=1
-while getopts "s:j:" o; do
+EXTRA=""
+KEEP=0
+while getopts "s:j:a:k" o; do
   case "$o" in
     s) SEEDS="$OPTARG" ;;
     j) JOBS="$OPTARG" ;;
-    *) echo "usage: $0 [-s \"1 2 3\"] [-j 2]" >&2; exit 2 ;;
+    a) EXTRA="$OPTARG" ;;
+    k) KEEP=1 ;;
+    *) echo "usage: $0 [-s \"1 2 3\"] [-j 2] [-a \"options\"]" >&2; exit 2 ;;
   esac
 done
 OUT="$MPTP_REPO/bench/out"
 mkdir -p "$OUT"
 files=()
+recordings=()
 running=0
 for s in $SEEDS; do
   f="$OUT/calibration_sim_seed$s.yaml"
   files+=("$f")
-  (cd "$MPTP_REPO" && rosrun mptp mptp_calibrate --simulate --seed "$s" --out "$f" >/dev/null 2>"$OUT/calibration_sim_seed$s.log"
+  recordings+=(--recording "$OUT/calibration_sim_seed$s")
+  if [ "$KEEP" = 1 ] && [ -s "$f" ] && [ -s "$OUT/calibration_sim_seed$s.samples.csv" ]; then
+    echo "seed $s: kept"
+    continue
+  fi
+  # shellcheck disable=SC2086
+  (cd "$MPTP_REPO" && rosrun mptp mptp_calibrate --simulate --seed "$s" $EXTRA --out "$f" \
+     --save-recording "$OUT/calibration_sim_seed$s" >/dev/null 2>"$OUT/calibration_sim_seed$s.log"
    echo "seed $s: exit $?") &
   running=$((running + 1))
   if [ "$running" -ge "$JOBS" ]; then wait -n; running=$((running - 1)); fi
 done
 wait
+pooled="$OUT/calibration_sim_pooled.yaml"
+(cd "$MPTP_REPO" && rosrun mptp mptp_calibrate "${recordings[@]}" --out "$pooled" >/dev/null 2>"$OUT/calibration_sim_pooled.log"
+ echo "pooled: exit $?")
+files+=("$pooled")
 /usr/bin/python3 - "$MPTP_REPO/config/belief.yaml" "${files[@]}" <<'PY' | tee "$OUT/calibration_runs.txt"
 import sys, yaml
 belief = yaml.safe_load(open(sys.argv[1]))
@@ -56,6 +79,7 @@ rows = [
     ("alpha3", ("motion_fit", "alpha3"), belief["motion"]["alpha3"]),
     ("alpha4", ("motion_fit", "alpha4"), belief["motion"]["alpha4"]),
     ("heading drift [rad/s]", ("motion_fit", "heading_drift_rate"), None),
+    ("heading bias stddev [rad/s]", ("motion_fit", "heading_bias_stddev"), belief["motion"].get("heading_bias_stddev")),
     ("translation scale", ("motion_fit", "translation_scale"), None),
     ("sigma_r0 [m]", ("observation_fit", "sigma_r0"), belief["observation"]["sigma_r0"]),
     ("k_r [m/m]", ("observation_fit", "k_r"), belief["observation"]["k_r"]),

@@ -28,7 +28,7 @@ Belief Ekf::predict(const Belief& belief, const Eigen::Vector3d& u) const {
   v << -u(1) * s, c, 0.0,  //
       u(1) * c, s, 0.0,    //
       1.0, 0.0, 1.0;
-  const Eigen::Matrix3d q = v * motion_.controlNoise(u) * v.transpose();
+  const Eigen::Matrix3d q = v * (motion_.controlNoise(u) + motion_.biasNoise(u)) * v.transpose();
   Belief out;
   out.mean = Eigen::Vector3d(x(0) + u(1) * c, x(1) + u(1) * s, wrapAngle(x(2) + u(0) + u(2)));
   out.cov = symmetrise(f * belief.cov * f.transpose() + q);
@@ -42,12 +42,13 @@ Result<Belief> Ekf::update(const Belief& belief, const Eigen::Vector2d& z,
     return Status(StatusCode::kInfeasible,
                   "EKF update: landmark coincides with the predicted robot position");
   }
-  const Eigen::Vector2d z_hat = ObservationModel::observe(belief.mean, landmark);
+  // z_hat = h(x) + the calibrated bias (0 for the paper's unbiased model).
+  const Eigen::Vector2d z_hat = observation_.expected(belief.mean, landmark);
   Eigen::Vector2d innovation = z - z_hat;
   innovation(1) = wrapAngle(innovation(1));
 
-  const Eigen::Matrix<double, 2, 3> h = ObservationModel::jacobian(belief.mean, landmark);
-  const Eigen::Matrix2d q = observation_.noiseCovariance(z_hat(0));
+  const Eigen::Matrix<double, 2, 3> h = observation_.expectedJacobian(belief.mean, landmark);
+  const Eigen::Matrix2d q = observation_.noiseCovariance(ObservationModel::observe(belief.mean, landmark)(0));
   const Eigen::Matrix<double, 2, 3> h_sigma = h * belief.cov;  // H Sigma'
   Eigen::Matrix2d s = h_sigma * h.transpose() + q;
   s = 0.5 * (s + s.transpose());

@@ -51,7 +51,21 @@ Eigen::Matrix3d MotionModel::controlNoise(const Eigen::Vector3d& u) const {
 Eigen::Matrix3d MotionModel::processNoise(const Eigen::Vector3d& x,
                                           const Eigen::Vector3d& u) const {
   const Eigen::Matrix3d v = controlJacobian(x, u);
-  return v * controlNoise(u) * v.transpose();
+  return v * (controlNoise(u) + biasNoise(u)) * v.transpose();
+}
+
+double MotionModel::controlDuration(const Eigen::Vector3d& u) const {
+  return (std::abs(u(0)) + std::abs(u(2))) / noise_.nominal_angular_speed +
+         std::abs(u(1)) / noise_.nominal_linear_speed;
+}
+
+Eigen::Matrix3d MotionModel::biasNoise(const Eigen::Vector3d& u) const {
+  if (!(noise_.heading_bias_stddev > 0.0)) return Eigen::Matrix3d::Zero();
+  const double t = controlDuration(u);
+  const Eigen::Vector3d w =
+      u(1) < kTurnOnSpotThreshold ? Eigen::Vector3d(1.0, 0.0, 0.0) : Eigen::Vector3d(0.5, 0.0, 0.5);
+  const double s = noise_.heading_bias_stddev * t;
+  return (s * s) * w * w.transpose();
 }
 
 Eigen::Vector3d MotionModel::sample(const Eigen::Vector3d& x, const Eigen::Vector3d& u,

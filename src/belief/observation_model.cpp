@@ -30,6 +30,20 @@ Eigen::Matrix<double, 2, 3> ObservationModel::jacobian(const Eigen::Vector3d& x,
   return h;
 }
 
+Eigen::Vector2d ObservationModel::expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const {
+  Eigen::Vector2d z = observe(x, landmark);
+  z += noise_.bias(z(0));
+  z(1) = wrapAngle(z(1));
+  return z;
+}
+
+Eigen::Matrix<double, 2, 3> ObservationModel::expectedJacobian(const Eigen::Vector3d& x,
+                                                               const Eigen::Vector2d& landmark) const {
+  Eigen::Matrix<double, 2, 3> h = jacobian(x, landmark);
+  h.row(0) *= 1.0 + noise_.range_bias_slope;
+  return h;
+}
+
 bool ObservationModel::isDegenerate(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) {
   return !(std::hypot(landmark(0) - x(0), landmark(1) - x(1)) >= kMinRange);
 }
@@ -44,8 +58,8 @@ Eigen::Matrix2d ObservationModel::noiseCovariance(double range) const {
 
 Eigen::Vector2d ObservationModel::simulate(const Eigen::Vector3d& x,
                                            const Eigen::Vector2d& landmark, Random& rng) const {
-  const Eigen::Vector2d z = observe(x, landmark);
-  const Eigen::Matrix2d q = noiseCovariance(z(0));
+  const Eigen::Vector2d z = expected(x, landmark);
+  const Eigen::Matrix2d q = noiseCovariance(observe(x, landmark)(0));
   return Eigen::Vector2d(z(0) + rng.normal(0.0, std::sqrt(q(0, 0))),
                          wrapAngle(z(1) + rng.normal(0.0, std::sqrt(q(1, 1)))));
 }

@@ -77,18 +77,22 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
   const Range positive = Range::above(0.0);
   ConfigTable provenance;
   provenance.text("command", &p->calibration_command).required()
-      .accept("tool").accept("input").accept("date").accept("duration").accept("segments").accept("frames")
+      .accept("tool").accept("input").accept("date").accept("duration").accept("runs").accept("segments").accept("frames")
       .accept("candidates").accept("detections").accept("unmatched_detections")
       .accept("detections_outside_candidates");
   ConfigTable motion;
   motion.number("alpha1", &p->motion.alpha1, non_negative).required()
       .number("alpha2", &p->motion.alpha2, non_negative).required()
       .number("alpha3", &p->motion.alpha3, non_negative).required()
-      .number("alpha4", &p->motion.alpha4, non_negative).required();
+      .number("alpha4", &p->motion.alpha4, non_negative).required()
+      .number("heading_bias_stddev", &p->motion.heading_bias_stddev, non_negative);
   ConfigTable observation;
   observation.number("sigma_r0", &p->observation.sigma_r0, positive).required()
       .number("k_r", &p->observation.k_r, non_negative).required()
-      .number("sigma_phi", &p->observation.sigma_phi, positive).required();
+      .number("sigma_phi", &p->observation.sigma_phi, positive).required()
+      .number("range_bias0", &p->observation.range_bias0)
+      .number("range_bias_slope", &p->observation.range_bias_slope)
+      .number("bearing_bias", &p->observation.bearing_bias);
   SensingLimits& l = p->sensing;
   ConfigTable sensing;
   sensing.number("tag_size", &l.tag_size, positive).required()
@@ -125,11 +129,17 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
   motion.number("alpha1", &p.motion.alpha1, non_negative).required()
       .number("alpha2", &p.motion.alpha2, non_negative).required()
       .number("alpha3", &p.motion.alpha3, non_negative).required()
-      .number("alpha4", &p.motion.alpha4, non_negative).required();
+      .number("alpha4", &p.motion.alpha4, non_negative).required()
+      .number("heading_bias_stddev", &p.motion.heading_bias_stddev, non_negative)
+      .number("nominal_linear_speed", &p.motion.nominal_linear_speed, positive)
+      .number("nominal_angular_speed", &p.motion.nominal_angular_speed, positive);
   ConfigTable observation;
   observation.number("sigma_r0", &p.observation.sigma_r0, positive).required()
       .number("k_r", &p.observation.k_r, non_negative).required()
-      .number("sigma_phi", &p.observation.sigma_phi, positive).required();
+      .number("sigma_phi", &p.observation.sigma_phi, positive).required()
+      .number("range_bias0", &p.observation.range_bias0)
+      .number("range_bias_slope", &p.observation.range_bias_slope)
+      .number("bearing_bias", &p.observation.bearing_bias);
   ConfigTable camera;
   camera.integer("image_width", &p.camera.image_width, 1).required()
       .integer("image_height", &p.camera.image_height, 1).required()

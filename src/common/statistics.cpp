@@ -46,4 +46,46 @@ double twoSidedNormalQuantile(double confidence) {
   return x - u / (1.0 + 0.5 * x * u);
 }
 
+double chiSquareCdf(double x, int dof) {
+  if (!(x > 0.0)) return 0.0;
+  const double a = 0.5 * dof, h = 0.5 * x;
+  const double log_prefix = -h + a * std::log(h) - std::lgamma(a);
+  if (h < a + 1.0) {
+    // Series: P(a, h) = e^-h h^a / Gamma(a + 1) * sum h^n / ((a + 1)...(a + n)).
+    double term = 1.0 / a, sum = term;
+    for (int n = 1; n < 10000; ++n) {
+      term *= h / (a + n);
+      sum += term;
+      if (std::abs(term) < std::abs(sum) * 1e-16) break;
+    }
+    return std::min(1.0, sum * std::exp(log_prefix));
+  }
+  // Continued fraction for Q(a, h) (modified Lentz).
+  const double tiny = 1e-300;
+  double b = h + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, f = d;
+  for (int n = 1; n < 10000; ++n) {
+    const double an = -n * (n - a);
+    b += 2.0;
+    d = an * d + b;
+    if (std::abs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    const double delta = d * c;
+    f *= delta;
+    if (std::abs(delta - 1.0) < 1e-16) break;
+  }
+  return std::max(0.0, 1.0 - std::exp(log_prefix) * f);
+}
+
+double chiSquareQuantile(double p, int dof) {
+  double lo = 0.0, hi = std::max(1.0, static_cast<double>(dof));
+  while (chiSquareCdf(hi, dof) < p) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (chiSquareCdf(mid, dof) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace mptp

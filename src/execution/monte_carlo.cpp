@@ -195,6 +195,9 @@ Result<RunResult> MonteCarlo::run(const ExecutionScenario& sc, int run_index) co
   PathFollowerOptions fo = o.follower;
   fo.robot_radius = world_.robot().radius;
 
+  const double sigma_b = params_.motion.heading_bias_stddev;
+  // The run's heading-rate bias (a gyro's residual bias over one power-up).
+  const double bias = o.motion_noise && sigma_b > 0.0 ? sigma_b * rng.normal() : 0.0;
   belief::Belief est = sc.start;
   Eigen::Vector3d truth = est.mean;
   if (o.sample_start) {
@@ -219,6 +222,7 @@ Result<RunResult> MonteCarlo::run(const ExecutionScenario& sc, int run_index) co
     if (!st) return Status(st.code(), sc.name + " leg " + std::to_string(li) + ": " + st.message());
     size_t segment = follower.currentWaypoint();
     double driven = 0.0;  // S: control size driven on the current edge
+    double edge_time = 0.0;  // tau: time on the current edge
     Eigen::Vector3d xi(rng.normal(), rng.normal(), rng.normal());
     const double leg_start = t;
     while (true) {
@@ -240,27 +244,38 @@ Result<RunResult> MonteCarlo::run(const ExecutionScenario& sc, int run_index) co
       if (follower.currentWaypoint() != segment) {
         segment = follower.currentWaypoint();
         driven = 0.0;
+        edge_time = 0.0;
         xi = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
       }
       const Eigen::Vector3d u(0.5 * cmd.w * o.dt, cmd.v * o.dt, 0.5 * cmd.w * o.dt);
       const double size = u.cwiseAbs().sum();
-      // Truth.
+      // Truth: the odometry's u less the run's heading-rate bias, plus W's noise.
+      const Eigen::Vector3d u_true = u - Eigen::Vector3d(0.5 * bias * o.dt, 0.0, 0.5 * bias * o.dt);
       if (!o.motion_noise) {
         truth = belief::MotionModel::transition(truth, u);
       } else if (o.correlation == NoiseCorrelation::kPerIncrement) {
-        truth = mm.sample(truth, u, rng);
+        truth = mm.sample(truth, u_true, rng);
       } else {
         const Eigen::Vector3d sd = mm.controlNoise(u).diagonal().cwiseMax(0.0).cwiseSqrt();
-        truth = belief::MotionModel::transition(truth, u + sd.cwiseProduct(xi));
+        truth = belief::MotionModel::transition(truth, u_true + sd.cwiseProduct(xi));
       }
       // Estimate (eq:predict, process noise scaled for the edge correlation).
       double k = 1.0;
       if (o.correlation == NoiseCorrelation::kPerEdge && size > 0.0) k = (2.0 * driven + size) / size;
       const Eigen::Matrix3d F = belief::MotionModel::stateJacobian(est.mean, u);
       const Eigen::Matrix3d V = belief::MotionModel::controlJacobian(est.mean, u);
-      est.cov = belief::symmetrise(F * est.cov * F.transpose() + k * V * mm.controlNoise(u) * V.transpose());
+      Eigen::Matrix3d w = k * mm.controlNoise(u);
+      if (sigma_b > 0.0) {
+        // The bias per edge, as the planner takes it: heading variance
+        // sigma_b^2 tau^2 at time tau into the edge, split over both rotations.
+        const double grow = sigma_b * sigma_b * ((edge_time + o.dt) * (edge_time + o.dt) - edge_time * edge_time);
+        const Eigen::Vector3d half(0.5, 0.0, 0.5);
+        w += grow * half * half.transpose();
+      }
+      est.cov = belief::symmetrise(F * est.cov * F.transpose() + V * w * V.transpose());
       est.mean = belief::MotionModel::transition(est.mean, u);
       driven += size;
+      edge_time += o.dt;
       t += o.dt;
       ++r.ticks;
       // Collision of the true robot.

@@ -18,9 +18,11 @@ BeliefPropagator::BeliefPropagator(const world::World& world, const belief::Beli
 
 belief::SensingLimits BeliefPropagator::limitsFor(const world::Landmark& lm) const {
   belief::SensingLimits s = params_.sensing;
-  if (lm.tag_size > 0.0 && params_.camera.tag_size > 0.0) {
+  // s.tag_size: the tag size the limits hold for (the camera's for derived
+  // limits, the calibrated envelope's tag size for a calibration).
+  if (lm.tag_size > 0.0 && s.tag_size > 0.0) {
     // range_max = fx·tag_size/min_tag_pixels is linear in the tag's size.
-    if (!params_.sensing_override.range_max) s.range_max *= lm.tag_size / params_.camera.tag_size;
+    if (!params_.sensing_override.range_max) s.range_max *= lm.tag_size / s.tag_size;
     s.tag_size = lm.tag_size;
   }
   return s;
@@ -59,8 +61,9 @@ Eigen::Vector2d BeliefPropagator::simulateObservation(const Eigen::Vector3d& nod
                                                       std::uint64_t noise_seed, int node) const {
   const auto& lm = world_.landmarks()[static_cast<size_t>(landmark_index)];
   const Eigen::Vector2d l(lm.x, lm.y);
-  Eigen::Vector2d z = belief::ObservationModel::observe(node_pose, l);
-  const Eigen::Matrix2d q = ekf_.observationModel().noiseCovariance(z(0));
+  Eigen::Vector2d z = ekf_.observationModel().expected(node_pose, l);
+  const Eigen::Matrix2d q =
+      ekf_.observationModel().noiseCovariance(belief::ObservationModel::observe(node_pose, l)(0));
   const std::uint64_t key = StableHasher()
                                 .u64(noise_seed)
                                 .i64(node)

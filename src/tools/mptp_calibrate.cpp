@@ -6,10 +6,20 @@
 //   mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]
 //                  [--segments N] [--stops N] [--seed S] [--camera-rate HZ] [--area X0,Y0,X1,Y1]
 //                  [common options]
-//   mptp_calibrate --bag FILE.bag --world W.yaml [--truth-topic T] [--odom-topic T]
-//                  [--detections-topic T] [common options]
+//   mptp_calibrate --bag FILE.bag [--bag FILE2.bag ...] --world W.yaml [--truth-topic T]
+//                  [--odom-topic T] [--detections-topic T] [common options]
+//   mptp_calibrate --recording PREFIX [--recording PREFIX2 ...] [common options]
 //   common options: [--belief belief.yaml] [--rate 0.9] [--out FILE.yaml]
-//                   [--csv SEGMENTS.csv] [--samples-csv SAMPLES.csv]
+//                   [--save-recording PREFIX]
+//
+// Each input is one run: one power-up of the base, with its own gyro bias.
+// Give several (bags, or recordings of earlier --simulate runs with other
+// seeds) to measure the bias's spread across power-ups, which the EKF's prior
+// on it takes (motion.heading_bias_stddev); alpha and Q are fitted to all
+// runs together. --save-recording PREFIX writes what one run recorded
+// (PREFIX.segments.csv: the odometry segments; PREFIX.samples.csv: one row per
+// frame and tag that could have been seen), which --recording reads back, so
+// that runs can be recorded in parallel processes and fitted together.
 //
 // --simulate drives the simulator core in process through the calibration
 // routine (execution::CalibrationDriver: straight controls of 0.3-3 m between
@@ -65,10 +75,10 @@ int usage(const std::string& why) {
                "usage: mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]\n"
                "                      [--segments N] [--stops N] [--seed S] [--camera-rate HZ] [--area X0,Y0,X1,Y1]\n"
                "                      [common]\n"
-               "       mptp_calibrate --bag FILE.bag --world W.yaml [--truth-topic T] [--odom-topic T]\n"
+               "       mptp_calibrate --bag FILE.bag [--bag ...] --world W.yaml [--truth-topic T] [--odom-topic T]\n"
                "                      [--detections-topic T] [common]\n"
-               "common: [--belief belief.yaml] [--rate 0.9] [--out FILE.yaml] [--csv SEGMENTS.csv]\n"
-               "        [--samples-csv SAMPLES.csv]\n",
+               "       mptp_calibrate --recording PREFIX [--recording ...] [--world W.yaml] [common]\n"
+               "common: [--belief belief.yaml] [--rate 0.9] [--out FILE.yaml] [--save-recording PREFIX]\n",
                why.c_str());
   return 3;
 }
@@ -121,13 +131,128 @@ Status parseArea(const std::string& text, Eigen::Vector4d* area) {
   return Status::ok();
 }
 
-/// What both inputs produce.
+/// What every input produces.
 struct Recording {
   std::vector<belief::OdometrySegment> segments;
   std::vector<execution::CalibrationFrame> frames;
+  std::vector<belief::ObservationSample> samples;  ///< from frames, or read back
+  execution::SampleCounts counts;
   double duration = 0.0;  ///< [s]
   std::string input;      ///< for the provenance
 };
+
+/// Turns the frames into observation samples (once).
+void makeSamples(const world::World& world, Recording* rec) {
+  if (rec->frames.empty()) return;
+  std::vector<belief::ObservationSample> s =
+      execution::observationSamples(rec->frames, world, execution::CandidateOptions{}, &rec->counts);
+  rec->samples.insert(rec->samples.end(), s.begin(), s.end());
+  rec->frames.clear();
+}
+
+// The recording files (--save-recording, --recording). The first line of
+// each is a comment with the run's provenance and counts.
+Status saveRecording(const std::string& prefix, const Recording& rec) {
+  const std::string header = "# mptp_calibrate recording; input: " + rec.input + "\n";
+  {
+    std::ofstream csv(prefix + ".segments.csv");
+    csv.precision(17);
+    csv << header << "# duration " << rec.duration << "\n";
+    csv << "truth_x0,truth_y0,truth_th0,truth_x1,truth_y1,truth_th1,odom_x0,odom_y0,odom_th0,odom_x1,odom_y1,"
+           "odom_th1,duration\n";
+    for (const auto& r : rec.segments)
+      csv << r.truth_start(0) << ',' << r.truth_start(1) << ',' << r.truth_start(2) << ',' << r.truth_end(0) << ','
+          << r.truth_end(1) << ',' << r.truth_end(2) << ',' << r.odom_start(0) << ',' << r.odom_start(1) << ','
+          << r.odom_start(2) << ',' << r.odom_end(0) << ',' << r.odom_end(1) << ',' << r.odom_end(2) << ','
+          << r.duration << '\n';
+    if (!csv) return Status::inputError("cannot write " + prefix + ".segments.csv");
+  }
+  std::ofstream csv(prefix + ".samples.csv");
+  csv.precision(17);
+  const execution::SampleCounts& c = rec.counts;
+  csv << header << "# counts " << c.frames << ' ' << c.candidates << ' ' << c.detections << ' ' << c.unmatched << ' '
+      << c.outside << "\n";
+  csv << "tag_size,range,bearing,viewing_angle,detected,measured_range,measured_bearing\n";
+  for (const auto& s : rec.samples)
+    csv << s.tag_size << ',' << s.range << ',' << s.bearing << ',' << s.viewing_angle << ',' << (s.detected ? 1 : 0)
+        << ',' << s.measured_range << ',' << s.measured_bearing << '\n';
+  if (!csv) return Status::inputError("cannot write " + prefix + ".samples.csv");
+  return Status::ok();
+}
+
+/// Reads the numeric rows of a recording file (comment lines and the column
+/// header skipped) with `columns` values each.
+Status readRows(const std::string& path, size_t columns, std::vector<std::vector<double>>* rows,
+                std::vector<std::string>* comments) {
+  std::ifstream in(path);
+  if (!in) return Status(StatusCode::kNotFound, path + ": cannot open the recording file");
+  std::string line;
+  int number = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      comments->push_back(line.substr(1));
+      continue;
+    }
+    if (!header) {  // the column names
+      header = true;
+      continue;
+    }
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string item; std::getline(ss, item, ',');) {
+      char* end = nullptr;
+      const double x = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end != '\0')
+        return Status::inputError(path + ":" + std::to_string(number) + ": '" + item + "' is not a number");
+      v.push_back(x);
+    }
+    if (v.size() != columns)
+      return Status::inputError(path + ":" + std::to_string(number) + ": expected " + std::to_string(columns) +
+                                " values, found " + std::to_string(v.size()));
+    rows->push_back(std::move(v));
+  }
+  return Status::ok();
+}
+
+Result<Recording> readRecording(const std::string& prefix) {
+  Recording rec;
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> comments;
+  Status s = readRows(prefix + ".segments.csv", 13, &rows, &comments);
+  if (!s) return s;
+  for (const auto& v : rows) {
+    belief::OdometrySegment g;
+    g.truth_start << v[0], v[1], v[2];
+    g.truth_end << v[3], v[4], v[5];
+    g.odom_start << v[6], v[7], v[8];
+    g.odom_end << v[9], v[10], v[11];
+    g.duration = v[12];
+    rec.segments.push_back(g);
+  }
+  for (const auto& c : comments)
+    if (c.rfind(" duration ", 0) == 0) rec.duration = std::strtod(c.c_str() + 10, nullptr);
+  rows.clear();
+  comments.clear();
+  s = readRows(prefix + ".samples.csv", 7, &rows, &comments);
+  if (!s) return s;
+  for (const auto& v : rows)
+    rec.samples.push_back(belief::ObservationSample{v[0], v[1], v[2], v[3], v[4] != 0.0, v[5], v[6]});
+  std::string input = "?";
+  for (const auto& c : comments) {
+    if (c.rfind(" counts ", 0) == 0) {
+      std::stringstream ss(c.substr(8));
+      ss >> rec.counts.frames >> rec.counts.candidates >> rec.counts.detections >> rec.counts.unmatched >>
+          rec.counts.outside;
+    }
+    const std::string key = " mptp_calibrate recording; input: ";
+    if (c.rfind(key, 0) == 0) input = c.substr(key.size());
+  }
+  rec.input = "recording " + prefix + " (" + input + ")";
+  return rec;
+}
 
 using StopOptions = execution::ObservationStopOptions;
 
@@ -240,7 +365,8 @@ int main(int argc, char** argv) {
   std::string sim_path = src + "/config/sim.yaml";
   std::string camera_path = src + "/config/camera.yaml";
   std::string belief_path = src + "/config/belief.yaml";
-  std::string out_path, csv_path, samples_csv_path, area_text, bag_path;
+  std::string out_path, save_prefix, area_text;
+  std::vector<std::string> bag_paths, recording_prefixes;
   bool simulate_run = false, world_given = false;
   double camera_rate = 1.0;
   sim::CalibrationRoutineOptions routine;
@@ -257,7 +383,8 @@ int main(int argc, char** argv) {
     const std::string a = args.arg();
     Status s;
     if (a == "--simulate") simulate_run = true;
-    else if (a == "--bag") s = assign(args.value(), &bag_path);
+    else if (a == "--bag") { std::string v; s = assign(args.value(), &v); bag_paths.push_back(v); }
+    else if (a == "--recording") { std::string v; s = assign(args.value(), &v); recording_prefixes.push_back(v); }
     else if (a == "--world") { s = assign(args.value(), &world_path); world_given = true; }
     else if (a == "--sim") s = assign(args.value(), &sim_path);
     else if (a == "--camera") s = assign(args.value(), &camera_path);
@@ -272,13 +399,15 @@ int main(int argc, char** argv) {
     else if (a == "--detections-topic") s = assign(args.value(), &topics.detections);
     else if (a == "--rate") s = assign(args.number(0.0, false, "a rate in (0, 1)"), &obs_options.detection_rate);
     else if (a == "--out") s = assign(args.value(), &out_path);
-    else if (a == "--csv") s = assign(args.value(), &csv_path);
-    else if (a == "--samples-csv") s = assign(args.value(), &samples_csv_path);
+    else if (a == "--save-recording") s = assign(args.value(), &save_prefix);
     else return usage("unknown argument " + a);
     if (!s) return usage(s.message());
   }
-  if (simulate_run == !bag_path.empty()) return usage("give exactly one input: --simulate or --bag FILE.bag");
-  if (!bag_path.empty() && !world_given) return usage("--bag needs --world (the map the tags are on)");
+  const int kinds = (simulate_run ? 1 : 0) + (bag_paths.empty() ? 0 : 1) + (recording_prefixes.empty() ? 0 : 1);
+  if (kinds != 1) return usage("give one kind of input: --simulate, --bag FILE.bag ..., or --recording PREFIX ...");
+  if (!bag_paths.empty() && !world_given) return usage("--bag needs --world (the map the tags are on)");
+  if (!save_prefix.empty() && bag_paths.size() + recording_prefixes.size() > 1)
+    return usage("--save-recording writes one run: give one input");
   if (!(obs_options.detection_rate < 1.0)) return usage("--rate must be below 1");
   if (!area_text.empty()) {
     Status s = parseArea(area_text, &routine.area);
@@ -289,34 +418,50 @@ int main(int argc, char** argv) {
   auto belief = belief::loadBeliefParams(belief_path);
   if (!belief) return usage(belief.status().toString());
 
-  Result<Recording> recording =
-      simulate_run ? simulate(*world, sim_path, camera_path, routine, camera_rate, stops) : readBag(bag_path, topics);
-  if (!recording) {
-    std::fprintf(stderr, "mptp_calibrate: %s\n", recording.status().toString().c_str());
-    return recording.status().code() == StatusCode::kInputError ? 3 : 2;
+  // One Recording per run; then pooled.
+  std::vector<Recording> runs;
+  auto failed = [](const Status& st) {
+    std::fprintf(stderr, "mptp_calibrate: %s\n", st.toString().c_str());
+    return st.code() == StatusCode::kInputError || st.code() == StatusCode::kNotFound ? 3 : 2;
+  };
+  if (simulate_run) {
+    auto r = simulate(*world, sim_path, camera_path, routine, camera_rate, stops);
+    if (!r) return failed(r.status());
+    runs.push_back(std::move(r).value());
   }
-  const Recording& rec = *recording;
-
-  if (!csv_path.empty()) {
-    std::ofstream csv(csv_path);
-    csv << "truth_x0,truth_y0,truth_th0,truth_x1,truth_y1,truth_th1,odom_x0,odom_y0,odom_th0,odom_x1,odom_y1,"
-           "odom_th1,duration\n";
-    for (const auto& r : rec.segments)
-      csv << r.truth_start(0) << ',' << r.truth_start(1) << ',' << r.truth_start(2) << ',' << r.truth_end(0) << ','
-          << r.truth_end(1) << ',' << r.truth_end(2) << ',' << r.odom_start(0) << ',' << r.odom_start(1) << ','
-          << r.odom_start(2) << ',' << r.odom_end(0) << ',' << r.odom_end(1) << ',' << r.odom_end(2) << ','
-          << r.duration << '\n';
+  for (const auto& b : bag_paths) {
+    auto r = readBag(b, topics);
+    if (!r) return failed(r.status());
+    runs.push_back(std::move(r).value());
   }
-  execution::SampleCounts counts;
-  const std::vector<belief::ObservationSample> samples =
-      execution::observationSamples(rec.frames, *world, execution::CandidateOptions{}, &counts);
-  if (!samples_csv_path.empty()) {
-    std::ofstream csv(samples_csv_path);
-    csv << "tag_size,range,bearing,viewing_angle,detected,measured_range,measured_bearing\n";
-    for (const auto& s : samples)
-      csv << s.tag_size << ',' << s.range << ',' << s.bearing << ',' << s.viewing_angle << ',' << (s.detected ? 1 : 0)
-          << ',' << s.measured_range << ',' << s.measured_bearing << '\n';
+  for (const auto& prefix : recording_prefixes) {
+    auto r = readRecording(prefix);
+    if (!r) return failed(r.status());
+    runs.push_back(std::move(r).value());
   }
+  Recording rec;
+  for (size_t k = 0; k < runs.size(); ++k) {
+    Recording& r = runs[k];
+    makeSamples(*world, &r);
+    if (!save_prefix.empty()) {
+      Status st = saveRecording(save_prefix, r);
+      if (!st) return failed(st);
+    }
+    for (auto g : r.segments) {
+      g.run = static_cast<int>(k);
+      rec.segments.push_back(g);
+    }
+    rec.samples.insert(rec.samples.end(), r.samples.begin(), r.samples.end());
+    rec.counts.frames += r.counts.frames;
+    rec.counts.candidates += r.counts.candidates;
+    rec.counts.detections += r.counts.detections;
+    rec.counts.unmatched += r.counts.unmatched;
+    rec.counts.outside += r.counts.outside;
+    rec.duration += r.duration;
+    rec.input += (k ? "; " : "") + std::string(runs.size() > 1 ? "run " + std::to_string(k) + ": " : "") + r.input;
+  }
+  const execution::SampleCounts& counts = rec.counts;
+  const std::vector<belief::ObservationSample>& samples = rec.samples;
 
   int exit_code = 0;
   auto motion = belief::fitMotionNoise(rec.segments);
@@ -345,6 +490,7 @@ int main(int argc, char** argv) {
     << "  input: " << quoted(rec.input) << "\n"
     << "  date: " << quoted(utcNow()) << "\n"
     << "  duration: " << num(rec.duration) << "  # [s] recorded\n"
+    << "  runs: " << runs.size() << "  # power-ups of the base, each with its own heading-rate bias\n"
     << "  segments: " << rec.segments.size() << "\n"
     << "  frames: " << counts.frames << "\n"
     << "  candidates: " << counts.candidates << "  # (frame, tag) pairs that could have been seen\n"
@@ -358,6 +504,8 @@ int main(int argc, char** argv) {
       << "  alpha2: " << num(m.noise.alpha2) << "\n"
       << "  alpha3: " << num(m.noise.alpha3) << "\n"
       << "  alpha4: " << num(m.noise.alpha4) << "\n"
+      << "  heading_bias_stddev: " << num(m.heading_bias_stddev.value) << "  # [rad/s] across the "
+      << m.run_heading_bias.size() << " run(s)\n"
       << "motion_fit:\n"
       << "  segments: " << m.segments << "\n"
       << "  turns_on_spot: " << m.turns_on_spot << "\n"
@@ -368,7 +516,13 @@ int main(int argc, char** argv) {
       << "  # Systematic errors W cannot represent (mean relative residuals):\n"
       << "  translation_scale: " << flowBias(m.translation_scale_bias) << "\n"
       << "  rotation_scale: " << flowBias(m.rotation_scale_bias) << "\n"
-      << "  heading_drift_rate: " << flowBias(m.heading_drift_rate) << "  # [rad/s]\n";
+      << "  heading_drift_rate: " << flowBias(m.heading_drift_rate) << "  # [rad/s] before the bias is removed\n"
+      << "  # The heading-rate bias of each run (odometry minus truth, [rad/s]), fitted with\n"
+      << "  # the alphas; its spread across runs is the EKF's prior (one run: |b|, a wide estimate).\n"
+      << "  heading_bias_stddev: " << flow(m.heading_bias_stddev) << "\n"
+      << "  run_heading_bias:\n";
+    for (const auto& rb : m.run_heading_bias)
+      y << "    - {run: " << rb.run << ", segments: " << rb.segments << ", bias: " << flowBias(rb.bias) << "}\n";
   }
   if (observation) {
     const belief::ObservationModelFit& o = *observation;
@@ -383,6 +537,9 @@ int main(int argc, char** argv) {
       << "  sigma_r0: " << num(o.noise.sigma_r0) << "\n"
       << "  k_r: " << num(o.noise.k_r) << "\n"
       << "  sigma_phi: " << num(o.noise.sigma_phi) << "\n"
+      << "  range_bias0: " << num(o.range_bias0.value) << "  # [m] the EKF expects z = h(x) + bias\n"
+      << "  range_bias_slope: " << num(o.range_bias_slope.value) << "  # [m/m]\n"
+      << "  bearing_bias: " << num(o.bearing_bias.value) << "  # [rad]\n"
       << "sensing:  # detection envelope at rate " << num(obs_options.detection_rate) << " of the "
       << num(main_env->tag_size) << " m tags\n"
       << "  tag_size: " << num(main_env->tag_size) << "\n"

@@ -115,6 +115,27 @@ TEST(BeliefEkf, JosephFormEqualsPaperFormForOptimalGain) {
   }
 }
 
+// With a calibrated measurement bias the filter expects h + bias: a
+// measurement equal to that leaves the mean where it is.
+TEST(BeliefEkf, AMeasurementAtTheBiasedExpectationDoesNotMoveTheMean) {
+  ObservationNoise n{0.02, 0.01, 0.0175};
+  n.range_bias0 = 0.05;
+  n.range_bias_slope = -0.01;
+  n.bearing_bias = 0.01;
+  const Ekf ekf = makeEkf(MotionNoise{}, n);
+  Belief b;
+  b.mean << 1, 1, 0.5;
+  b.cov = Eigen::Vector3d(0.3, 0.2, 0.1).asDiagonal();
+  const Eigen::Vector2d l(3, 2);
+  const Result<Belief> post = ekf.update(b, ekf.observationModel().expected(b.mean, l), l);
+  ASSERT_TRUE(post.isOk());
+  EXPECT_LT((post->mean - b.mean).cwiseAbs().maxCoeff(), 1e-12);
+  // The unbiased h would have moved it.
+  const Result<Belief> moved = ekf.update(b, ObservationModel::observe(b.mean, l), l);
+  ASSERT_TRUE(moved.isOk());
+  EXPECT_GT((moved->mean - b.mean).cwiseAbs().maxCoeff(), 1e-3);
+}
+
 TEST(BeliefEkf, UpdateNeverIncreasesUncertainty) {
   const Ekf ekf = makeEkf(MotionNoise{}, ObservationNoise{0.02, 0.02, 0.0175});
   Belief b;

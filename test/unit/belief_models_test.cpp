@@ -163,6 +163,61 @@ TEST(BeliefMotionModel, ProcessNoiseIsVWVt) {
   }
 }
 
+// The heading-rate bias as per-control noise (what the planner's Ekf adds):
+// duration at the nominal speeds, sigma_b^2 T^2 w w^T with w = (1/2, 0, 1/2)
+// for a straight control and (1, 0, 0) on the spot; none without a bias.
+TEST(BeliefMotionModel, BiasNoiseGrowsWithTheControlsDuration) {
+  MotionNoise n{0.01, 0.001, 0.002, 0.001};
+  EXPECT_EQ(MotionModel(n).biasNoise(Eigen::Vector3d(0.5, 2.0, -0.3)), Eigen::Matrix3d::Zero());
+  n.heading_bias_stddev = 0.002;
+  n.nominal_linear_speed = 0.4;
+  n.nominal_angular_speed = 1.2;
+  const MotionModel m(n);
+  const Eigen::Vector3d u(0.6, 2.0, -0.6);
+  const double t = 1.2 / 1.2 + 2.0 / 0.4;  // 6 s
+  EXPECT_DOUBLE_EQ(m.controlDuration(u), t);
+  const Eigen::Matrix3d b = m.biasNoise(u);
+  const double v = 0.002 * 0.002 * t * t;
+  EXPECT_NEAR(b(0, 0), 0.25 * v, 1e-15);
+  EXPECT_NEAR(b(0, 2), 0.25 * v, 1e-15);
+  EXPECT_NEAR(b(2, 2), 0.25 * v, 1e-15);
+  EXPECT_DOUBLE_EQ(b(1, 1), 0.0);
+  // The heading's variance over the control: (1 1) of b on (rot1, rot2) = sigma_b^2 T^2.
+  EXPECT_NEAR(b(0, 0) + 2 * b(0, 2) + b(2, 2), v, 1e-15);
+  const Eigen::Matrix3d spot = m.biasNoise(Eigen::Vector3d(1.2, 0.0, 0.0));
+  EXPECT_NEAR(spot(0, 0), 0.002 * 0.002 * 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(spot(2, 2), 0.0);
+  // processNoise includes it.
+  const Eigen::Vector3d x(1.0, 2.0, 0.3);
+  const Eigen::Matrix3d vj = MotionModel::controlJacobian(x, u);
+  EXPECT_LT((m.processNoise(x, u) - vj * (m.controlNoise(u) + b) * vj.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// A calibrated measurement bias: expected = h + bias(r), its Jacobian scaled
+// by (1 + slope) in range; simulate draws around it.
+TEST(BeliefObservationModel, ExpectedMeasurementCarriesTheCalibratedBias) {
+  ObservationNoise n{0.01, 0.0, 0.001};
+  n.range_bias0 = 0.01;
+  n.range_bias_slope = -0.005;
+  n.bearing_bias = 0.002;
+  const ObservationModel m(n);
+  const Eigen::Vector3d x(0.0, 0.0, 0.0);
+  const Eigen::Vector2d l(3.0, 4.0);
+  const Eigen::Vector2d h = ObservationModel::observe(x, l);
+  const Eigen::Vector2d e = m.expected(x, l);
+  EXPECT_NEAR(e(0), 5.0 + 0.01 - 0.005 * 5.0, 1e-12);
+  EXPECT_NEAR(e(1), h(1) + 0.002, 1e-12);
+  const Eigen::Matrix<double, 2, 3> j = m.expectedJacobian(x, l);
+  const Eigen::Matrix<double, 2, 3> h0 = ObservationModel::jacobian(x, l);
+  EXPECT_TRUE(j.row(0).isApprox((1.0 - 0.005) * h0.row(0)));
+  EXPECT_TRUE(j.row(1).isApprox(h0.row(1)));
+  Random rng(3);
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 4000; ++i) mean += m.simulate(x, l, rng) / 4000.0;
+  EXPECT_NEAR(mean(0), e(0), 4.0 * 0.01 / std::sqrt(4000.0));
+  EXPECT_NEAR(mean(1), e(1), 4.0 * 0.001 / std::sqrt(4000.0));
+}
+
 TEST(BeliefMotionModel, JacobiansMatchCentralDifferences) {
   Random rng(2024);
   const double h = 1e-6;

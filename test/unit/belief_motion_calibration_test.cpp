@@ -110,6 +110,96 @@ TEST(MotionCalibration, ReportsAScaleErrorAsASystematicBias) {
   EXPECT_FALSE(fit->rotation_scale_bias.excludesZero());
 }
 
+/// Runs of segments as a gyro-fused base records them: W's noise plus a
+/// heading-rate bias b per run (one power-up), which turns the odometry by
+/// b T over a segment of duration T (T from 0.3 m/s and 0.5 rad/s). For a
+/// straight segment at constant speed the drifting heading bends the path:
+/// its chord turns by b T / 2, the heading by b T.
+std::vector<OdometrySegment> drawBiasedRuns(const MotionNoise& noise, int runs, int per_run, double sigma_b,
+                                            std::uint64_t seed, std::vector<double>* biases) {
+  const MotionModel model(noise);
+  mptp::Random rng(seed);
+  std::vector<OdometrySegment> out;
+  for (int k = 0; k < runs; ++k) {
+    const double b = sigma_b * rng.normal();
+    biases->push_back(b);
+    Eigen::Vector3d truth(0, 0, 0), odom(0, 0, 0);
+    for (int i = 0; i < per_run; ++i) {
+      Eigen::Vector3d u;
+      if (i % 5 == 4) {
+        u << rng.uniform(-mptp::kPi, mptp::kPi), 0.0, 0.0;
+      } else {
+        u << rng.uniform(-1.5, 1.5), rng.uniform(0.3, 3.0), rng.uniform(-1.5, 1.5);
+      }
+      const bool on_spot = u(1) == 0.0;
+      const double duration = (std::abs(u(0)) + std::abs(u(2))) / 0.5 + u(1) / 0.3;
+      OdometrySegment s;
+      s.truth_start = truth;
+      s.odom_start = odom;
+      s.duration = duration;
+      s.run = 10 + k;
+      truth = MotionModel::transition(truth, u);
+      // W's noise on the control, then the bias's rotation of it.
+      const Eigen::Vector3d noisy = model.sample(Eigen::Vector3d::Zero(), u, rng);
+      Eigen::Vector3d u_odom = MotionModel::controlBetween(Eigen::Vector3d::Zero(), noisy);
+      if (on_spot) u_odom = Eigen::Vector3d(mptp::wrapAngle(noisy(2)), 0.0, 0.0);
+      const Eigen::Vector3d w = on_spot ? Eigen::Vector3d(1.0, 0.0, 0.0) : Eigen::Vector3d(0.5, 0.0, 0.5);
+      odom = MotionModel::transition(odom, u_odom + b * duration * w);
+      s.truth_end = truth;
+      s.odom_end = odom;
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+TEST(MotionCalibration, SeparatesAPerRunHeadingBiasFromW) {
+  MotionNoise truth;
+  truth.alpha1 = 0.0004;
+  truth.alpha2 = 0.0002;
+  truth.alpha3 = 0.001;
+  truth.alpha4 = 0.0005;
+  const double sigma_b = 0.003;  // [rad/s]: 0.5 rad of heading over a 3 min run
+  std::vector<double> biases;
+  const auto segments = drawBiasedRuns(truth, 8, 400, sigma_b, 21, &biases);
+  auto fit = fitMotionNoise(segments);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  const double t[4] = {truth.alpha1, truth.alpha2, truth.alpha3, truth.alpha4};
+  for (int k = 0; k < 4; ++k) {
+    const Estimate& e = fit->alpha[k];
+    std::printf("alpha%d: true %.6f, fitted %.6f, 99.9 %% [%.6f, %.6f]\n", k + 1, t[k], e.value, e.lower, e.upper);
+    EXPECT_LE(e.lower, t[k]) << "alpha" << k + 1;
+    EXPECT_GE(e.upper, t[k]) << "alpha" << k + 1;
+  }
+  ASSERT_EQ(fit->run_heading_bias.size(), 8u);
+  for (size_t k = 0; k < biases.size(); ++k) {
+    const RunHeadingBias& rb = fit->run_heading_bias[k];
+    EXPECT_EQ(rb.run, 10 + static_cast<int>(k));
+    EXPECT_EQ(rb.segments, 400);
+    EXPECT_LE(rb.bias.lower, biases[k]) << "run " << k;
+    EXPECT_GE(rb.bias.upper, biases[k]) << "run " << k;
+  }
+  const Estimate& sb = fit->heading_bias_stddev;
+  std::printf("heading bias stddev: true %.5f, fitted %.5f, 99.9 %% [%.5f, %.5f]\n", sigma_b, sb.value, sb.lower,
+              sb.upper);
+  EXPECT_LE(sb.lower, sigma_b);
+  EXPECT_GE(sb.upper, sigma_b);
+  EXPECT_GT(sb.lower, 0.0);
+
+  // A fit without the bias term pushes it into W: alpha2 (heading noise per
+  // metre driven; the straight runs last longest) comes out with an interval
+  // above the truth.
+  MotionFitOptions plain;
+  plain.fit_heading_bias = false;
+  auto blind = fitMotionNoise(segments, plain);
+  ASSERT_TRUE(blind.isOk());
+  EXPECT_TRUE(blind->run_heading_bias.empty());
+  for (int k = 0; k < 4; ++k)
+    std::printf("without the bias term: alpha%d %.6f [%.6f, %.6f]\n", k + 1, blind->alpha[k].value,
+                blind->alpha[k].lower, blind->alpha[k].upper);
+  EXPECT_GT(blind->alpha[1].lower, truth.alpha2);
+}
+
 TEST(MotionCalibration, UndeterminedAlphasAreInputErrorsThatSayWhich) {
   MotionNoise truth;
   truth.alpha1 = 0.01;

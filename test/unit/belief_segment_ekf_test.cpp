@@ -137,6 +137,107 @@ TEST(OdometrySegmentEkf, AverageNeesOverMonteCarloRunsIsConsistent) {
               kRuns, nees_mid_sum / kRuns, nees_end_sum / kRuns, bound.lower, bound.upper);
 }
 
+// A gyro-fused base's odometry with a heading-rate bias b per run, drawn from
+// the filter's prior N(0, sigma_b^2) and otherwise exact (W nearly 0): the
+// odometry heading turns by b per second beyond the truth, and the position
+// is integrated along that heading. The same route as above, 1000 runs. With
+// the bias as a state the average NEES lies in its 95 % interval; a filter
+// without it (sigma_b = 0) believes the odometry exact and is far outside.
+TEST(OdometrySegmentEkf, AHeadingRateBiasStateKeepsTheFilterConsistent) {
+  MotionNoise motion{1e-8, 1e-8, 1e-8, 1e-8};
+  motion.heading_bias_stddev = 0.003;  // [rad/s]
+  MotionNoise blind_motion = motion;
+  blind_motion.heading_bias_stddev = 0.0;
+  const Ekf ekf{MotionModel(motion), ObservationModel(kObservation)};
+  const Ekf blind_ekf{MotionModel(blind_motion), ObservationModel(kObservation)};
+  const std::vector<Eigen::Vector2d> landmarks = {{2.5, 2.5}, {3.5, -0.5}, {5.0, 2.0}, {6.5, -0.5}, {8.0, 2.0}};
+  const int kRuns = 1000;
+  double mid = 0.0, end = 0.0, blind_end = 0.0, bias_z2 = 0.0;
+  for (int run = 0; run < kRuns; ++run) {
+    Random rng(5000 + run);
+    const Belief b0 = startBelief();
+    Eigen::Vector3d truth = b0.mean + Eigen::Vector3d(0.1 * rng.normal(), 0.1 * rng.normal(),
+                                                      std::sqrt(0.005) * rng.normal());
+    const double b = motion.heading_bias_stddev * rng.normal();
+    Eigen::Vector3d odom(-3.0, 4.0, 1.0);  // its own frame
+    OdometrySegmentEkf filter(ekf, SegmentOptions{});
+    OdometrySegmentEkf blind(blind_ekf, SegmentOptions{});
+    filter.reset(b0, 0.0, odom);
+    blind.reset(b0, 0.0, odom);
+    double t = 0.0;
+    int step = 0;
+    const double dt = 0.02;
+    auto advance = [&](double v, double w) {
+      t += dt;
+      ++step;
+      truth(0) += v * dt * std::cos(truth(2));
+      truth(1) += v * dt * std::sin(truth(2));
+      truth(2) = wrapAngle(truth(2) + w * dt);
+      odom(0) += v * dt * std::cos(odom(2));
+      odom(1) += v * dt * std::sin(odom(2));
+      odom(2) = wrapAngle(odom(2) + (w + b) * dt);
+      filter.addOdometry(t, odom, v);
+      blind.addOdometry(t, odom, v);
+      if (step % 10 != 0) return;  // 5 Hz camera
+      for (const Eigen::Vector2d& l : landmarks) {
+        const Eigen::Vector2d h = ObservationModel::observe(truth, l);
+        if (h(0) > 3.5 || std::abs(h(1)) > 0.55) continue;
+        const double sr = kObservation.sigmaRange(h(0));
+        const Eigen::Vector2d z(h(0) + sr * rng.normal(), wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()));
+        filter.update(t, z, l, 0.0);
+        blind.update(t, z, l, 0.0);
+      }
+    };
+    for (int i = 0; i < 334; ++i) advance(0.3, 0.0);  // 6 m past the landmarks
+    mid += nees(truth, filter.current()).value();
+    for (int i = 0; i < 79; ++i) advance(0.0, 1.0);   // ~pi/2 on the spot
+    for (int i = 0; i < 667; ++i) advance(0.3, 0.0);  // 4 m without landmarks
+    end += nees(truth, filter.current()).value();
+    blind_end += nees(truth, blind.current()).value();
+    const double zb = (filter.headingBias() - b) / filter.headingBiasStddev();
+    bias_z2 += zb * zb;
+  }
+  const ChiSquareBounds pose = averageNees95(3, kRuns);
+  const ChiSquareBounds bias = averageNees95(1, kRuns);
+  std::printf("average NEES over %d runs: %.2f after the landmarks, %.2f at the end, %.1f without the bias "
+              "state (95%% interval [%.2f, %.2f]); bias NEES %.2f ([%.2f, %.2f])\n",
+              kRuns, mid / kRuns, end / kRuns, blind_end / kRuns, pose.lower, pose.upper, bias_z2 / kRuns,
+              bias.lower, bias.upper);
+  EXPECT_GE(mid / kRuns, pose.lower);
+  EXPECT_LE(mid / kRuns, pose.upper);
+  EXPECT_GE(end / kRuns, pose.lower);
+  EXPECT_LE(end / kRuns, pose.upper);
+  EXPECT_GE(bias_z2 / kRuns, bias.lower);
+  EXPECT_LE(bias_z2 / kRuns, bias.upper);
+  EXPECT_GT(blind_end / kRuns, 10.0 * pose.upper);
+}
+
+// A reset of the pose keeps what the filter has learnt of the bias.
+TEST(OdometrySegmentEkf, ABeliefResetKeepsTheBiasEstimate) {
+  MotionNoise motion = kMotion;
+  motion.heading_bias_stddev = 0.003;
+  const Ekf ekf{MotionModel(motion), ObservationModel(kObservation)};
+  OdometrySegmentEkf filter(ekf, SegmentOptions{});
+  EXPECT_DOUBLE_EQ(filter.headingBiasStddev(), 0.003);
+  filter.reset(startBelief(), 0.0, Eigen::Vector3d::Zero());
+  const Eigen::Vector2d landmark(3.0, 0.5);
+  Eigen::Vector3d truth = startBelief().mean;
+  Eigen::Vector3d odom = Eigen::Vector3d::Zero();
+  for (int i = 1; i <= 500; ++i) {  // on the spot, the odometry turning 0.002 rad/s too fast
+    odom(2) = wrapAngle(odom(2) + 0.02 * (0.3 + 0.002));
+    truth(2) = wrapAngle(truth(2) + 0.02 * 0.3);
+    filter.addOdometry(0.02 * i, odom, 0.0);
+    if (i % 10 == 0 && std::abs(ObservationModel::observe(truth, landmark)(1)) < 0.5)
+      filter.update(0.02 * i, ObservationModel::observe(truth, landmark), landmark, 0.0);
+  }
+  const double learnt = filter.headingBias(), learnt_sd = filter.headingBiasStddev();
+  EXPECT_LT(learnt_sd, 0.003);
+  filter.resetBelief(startBelief());
+  EXPECT_DOUBLE_EQ(filter.headingBias(), learnt);
+  EXPECT_DOUBLE_EQ(filter.headingBiasStddev(), learnt_sd);
+  EXPECT_TRUE(filter.current().mean.isApprox(startBelief().mean, 1e-12));
+}
+
 // After a long landmark-poor stretch the prior is wide (0.7 m, 0.15 rad) and
 // its mean far off; a tag then comes into view 3-4 m ahead and is measured 20
 // times while the robot drives 1.2 m towards it. 1000 independent runs.

@@ -26,3 +26,17 @@ TEST(Statistics, TwoSidedNormalQuantile) {
   EXPECT_NEAR(mptp::twoSidedNormalQuantile(0.999), 3.290526731, 1e-8);
   EXPECT_NEAR(mptp::twoSidedNormalQuantile(0.6826894921), 1.0, 1e-8);
 }
+
+TEST(Statistics, ChiSquareQuantilesAndCdfMatchTables) {
+  // Table values (Abramowitz and Stegun 26.4; chi^2(2) is exact: -2 ln(1 - p)).
+  EXPECT_NEAR(mptp::chiSquareQuantile(0.95, 1), 3.841459, 1e-5);
+  EXPECT_NEAR(mptp::chiSquareQuantile(0.025, 3), 0.2157953, 1e-6);
+  EXPECT_NEAR(mptp::chiSquareQuantile(0.975, 3), 9.348404, 1e-5);
+  EXPECT_NEAR(mptp::chiSquareQuantile(0.975, 10), 20.48318, 1e-4);
+  EXPECT_NEAR(mptp::chiSquareQuantile(0.999, 2), -2.0 * std::log(0.001), 1e-8);
+  EXPECT_NEAR(mptp::chiSquareQuantile(0.0005, 2), -2.0 * std::log(0.9995), 1e-10);
+  EXPECT_NEAR(mptp::chiSquareCdf(3.841459, 1), 0.95, 1e-6);
+  EXPECT_NEAR(mptp::chiSquareCdf(20.48318, 10), 0.975, 1e-6);
+  EXPECT_DOUBLE_EQ(mptp::chiSquareCdf(0.0, 4), 0.0);
+  EXPECT_DOUBLE_EQ(mptp::chiSquareCdf(-1.0, 4), 0.0);
+}

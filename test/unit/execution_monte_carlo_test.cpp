@@ -3,12 +3,14 @@
 // collision test sees walls, and plan JSON files are read back.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
 
 #include "mptp/belief/params.h"
+#include "mptp/common/angles.h"
 #include "mptp/execution/monte_carlo.h"
 #include "mptp/motion/belief_prm.h"
 
@@ -124,6 +126,41 @@ TEST_F(MonteCarloTest, RunsAreDeterministicPerSeed) {
   EXPECT_EQ(s1->collisions, s2->collisions);
   EXPECT_EQ(s1->mean_final_position_error, s2->mean_final_position_error);
   EXPECT_EQ(s1->runs, 3);
+}
+
+// With a heading-rate bias in the model each run draws one b ~ N(0, sigma_b^2)
+// that lasts the run: without W and without the camera the truth's heading
+// falls behind the estimate's by exactly b t, so (error / t)^2 averages
+// sigma_b^2 over the runs.
+TEST_F(MonteCarloTest, AHeadingRateBiasIsDrawnPerRunAndLastsIt) {
+  belief::BeliefParams params = prm_->params();
+  params.motion = belief::MotionNoise{};
+  params.motion.heading_bias_stddev = 0.004;
+  execution::MonteCarloOptions o;
+  o.sample_start = false;
+  o.observation_noise = false;
+  o.observation_period = 1e9;  // no camera
+  o.trace_every = 1;
+  execution::MonteCarlo mc(prm_->world(), params, o);
+  const int kRuns = 400;
+  double sum = 0.0;
+  for (int i = 0; i < kRuns; ++i) {
+    auto r = mc.run(*landmark_route_, i);
+    ASSERT_TRUE(r) << r.status().toString();
+    ASSERT_TRUE(r->completed) << r->failure;
+    const auto& end = r->trace.back();
+    const double rate = wrapAngle(end.truth(2) - end.estimate(2)) / end.t;
+    sum += rate * rate;
+  }
+  const double var = sum / kRuns, expected = 0.004 * 0.004;
+  // The mean of kRuns chi^2(1) draws: standard error sqrt(2 / kRuns) relative.
+  EXPECT_NEAR(var / expected, 1.0, 4.0 * std::sqrt(2.0 / kRuns)) << var;
+  // Without the bias the same runs are exact.
+  params.motion.heading_bias_stddev = 0.0;
+  execution::MonteCarlo exact(prm_->world(), params, o);
+  auto r = exact.run(*landmark_route_, 0);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->trace.back().truth, r->trace.back().estimate);
 }
 
 TEST_F(MonteCarloTest, PerIncrementNoiseIsAlsoReproducible) {

@@ -91,6 +91,23 @@ TEST(BeliefPropagation, RangeUsesEachLandmarksOwnTagSize) {
   EXPECT_FALSE(prop.canObserve(faceOn(lm, range + 0.1), lm, {}));
 }
 
+// A calibrated envelope holds for the tag size it was measured with
+// (sensing.tag_size): landmarks of that size keep its range_max, others
+// scale from it (not from the camera's nominal tag size).
+TEST(BeliefPropagation, ACalibratedEnvelopeScalesFromItsOwnTagSize) {
+  const World w = loadWorld("office");
+  BeliefParams params = loadParams();
+  params.camera.tag_size = 0.16;
+  params.sensing.tag_size = 0.2;
+  params.sensing.range_max = 5.5;
+  const BeliefPropagator prop(w, params);
+  auto lm = *w.findLandmark("water_cooler");
+  ASSERT_DOUBLE_EQ(lm.tag_size, 0.2);
+  EXPECT_DOUBLE_EQ(prop.limitsFor(lm).range_max, 5.5);
+  lm.tag_size = 0.1;
+  EXPECT_DOUBLE_EQ(prop.limitsFor(lm).range_max, 2.75);
+}
+
 TEST(BeliefPropagation, FieldOfViewAndViewingAngleAreRespected) {
   const World w = loadWorld("office");
   const BeliefPropagator prop(w, loadParams());

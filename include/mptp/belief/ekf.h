@@ -5,7 +5,11 @@
  *        (NEES and chi-square bounds) for Monte Carlo tests.
  *
  * predict:  mu' = f(mu, u),  Sigma' = F Sigma F^T + V W V^T            (eq:predict)
- * update:   nu = z - h(mu')  (bearing wrapped),  S = H Sigma' H^T + Q,
+ *           (plus V B V^T, B = MotionModel::biasNoise, for a model with a
+ *           heading-rate bias: this filter does not carry the bias as a
+ *           state, it takes its prior effect per control as noise)
+ * update:   nu = z - (h(mu') + bias)  (bearing wrapped; the calibrated
+ *           measurement bias, 0 for the paper's model),  S = H Sigma' H^T + Q,
  *           K = Sigma' H^T S^-1,  mu = mu' + K nu  (theta wrapped),
  *           Sigma = (I - K H) Sigma' (I - K H)^T + K Q K^T             (eq:update)
  * The covariance update is the Joseph form, algebraically equal to the paper's

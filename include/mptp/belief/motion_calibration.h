@@ -27,12 +27,36 @@
  * the least-squares moment estimate; the confidence intervals are the normal
  * ones from the inverse Fisher information at the estimate (clamped at 0).
  *
- * Systematic error. W is zero-mean per segment and independent across
- * segments; a calibration error of the wheels is neither, nor is a gyro's
- * bias. The fit reports the mean relative residuals (e2 / trans over the
- * straight segments, the heading residual / rotation over all turning) and
- * the mean heading residual per second, with their standard errors; a
- * bias is "significant" when its interval at the fit's confidence excludes 0.
+ * Heading-rate bias. A gyro's residual bias b (rad/s, constant from one
+ * power-up of the base to the next power-up, then drawn anew) turns the
+ * odometry's heading by b T over a segment of duration T beyond the truth:
+ * it is neither zero-mean per segment nor independent across segments, so W
+ * cannot hold it, and a fit that left it in the residuals would report it as
+ * alpha1 (turns) and alpha2 (straight runs). With fit_heading_bias (default)
+ * the model is the paper's W plus a bias b_k per run k (OdometrySegment::run,
+ * one recording between power-ups): the heading residuals are
+ *   turn on the spot: e - b_k T,   straight: e1 - b_k T/2, e3 - b_k T/2
+ * (for a constant forward speed a heading that drifts linearly during the
+ * translation bends the path as a rotation of b T/2 before it, and the rest
+ * b T/2 after it). b_k (weighted least squares given alpha) and alpha (Fisher
+ * scoring given b) are fitted alternately to the joint maximum. Segments of
+ * unknown duration carry no bias term.
+ *
+ * Across runs the bias is a draw of a zero-mean distribution (what is left
+ * after the driver's start-up gyro calibration has no preferred sign): its
+ * standard deviation is estimated as the root mean square of the runs' b_k,
+ * less their estimation variances, with a chi-square interval on as many
+ * degrees of freedom as there are runs (one run gives |b_1|, a wide
+ * estimate; record several power-ups). OdometrySegmentEkf carries b as a
+ * state with that prior.
+ *
+ * Systematic error. Beyond the bias, a calibration error of the wheels is
+ * neither zero-mean nor independent across segments either. The fit reports
+ * the mean relative residuals (e2 / trans over the straight segments, the
+ * heading residual / rotation over all turning, both after the bias is
+ * removed) and the mean heading residual per second before it is removed,
+ * with their standard errors; a bias is "significant" when its interval at
+ * the fit's confidence excludes 0.
  */
 #ifndef MPTP_BELIEF_MOTION_CALIBRATION_H
 #define MPTP_BELIEF_MOTION_CALIBRATION_H
@@ -55,6 +79,7 @@ struct OdometrySegment {
   Eigen::Vector3d odom_start = Eigen::Vector3d::Zero();   ///< odom frame, same instants
   Eigen::Vector3d odom_end = Eigen::Vector3d::Zero();
   double duration = 0.0;  ///< [s] start to end; 0 = unknown (no drift-rate estimate)
+  int run = 0;            ///< recording between power-ups of the base (its own heading-rate bias)
 };
 
 /// @brief An estimate with its standard error and confidence interval.
@@ -72,7 +97,15 @@ struct MotionFitOptions {
   double confidence = 0.999;     ///< two-sided level of the intervals
   double turn_threshold = 0.05;  ///< [m] true translation below this: a turn on the spot
   double min_rotation = 0.05;    ///< [rad] rotations below this carry no rotation bias sample
+  bool fit_heading_bias = true;  ///< a heading-rate bias per run (see the file comment)
   int max_iterations = 100;
+};
+
+/// @brief One run's fitted heading-rate bias.
+struct RunHeadingBias {
+  int run = 0;
+  int segments = 0;   ///< segments of known duration in the run
+  Estimate bias;      ///< [rad/s] b_k: odometry heading rate minus the truth's
 };
 
 /// @brief The fitted alphas, their intervals, and the systematic error.
@@ -92,8 +125,15 @@ struct MotionNoiseFit {
   Estimate rotation_scale_bias;
   /// Mean of (heading residual) / duration over the segments with a known
   /// duration [rad/s]: a heading drift in time, as a gyro's residual bias
-  /// makes (zero stddev when no segment has a duration).
+  /// makes (zero stddev when no segment has a duration). Before the fitted
+  /// bias is removed.
   Estimate heading_drift_rate;
+  /// Per run, the fitted heading-rate bias (empty without fit_heading_bias).
+  std::vector<RunHeadingBias> run_heading_bias;
+  /// The bias's spread across runs [rad/s] (value: the RMS estimate, and its
+  /// interval; 0 without fit_heading_bias or without durations). It is what
+  /// MotionNoise::heading_bias_stddev takes.
+  Estimate heading_bias_stddev;
 };
 
 /**

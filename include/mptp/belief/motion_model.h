@@ -62,7 +62,23 @@ class MotionModel {
    */
   Eigen::Matrix3d controlNoise(const Eigen::Vector3d& u) const;
 
-  /// @brief R = V W V^T, the linearised process noise in state space (eq:predict).
+  /// @brief The time [s] control u takes at the nominal speeds:
+  ///        (|drot1| + |drot2|) / angular + dtrans / linear.
+  double controlDuration(const Eigen::Vector3d& u) const;
+
+  /**
+   * @brief The heading-rate bias's effect on one control, as control-space
+   *        noise: sigma_b^2 T^2 w w^T, T = controlDuration(u), w = (1/2, 0,
+   *        1/2) (the drifting heading bends a straight run as a rotation of
+   *        b T / 2 before and after it) or (1, 0, 0) for a turn on the spot.
+   *        Zero without a bias (heading_bias_stddev 0). This is the bias
+   *        drawn anew for every control, i.e. not tracked as a state: what
+   *        the planner's Ekf assumes (OdometrySegmentEkf tracks it instead).
+   */
+  Eigen::Matrix3d biasNoise(const Eigen::Vector3d& u) const;
+
+  /// @brief R = V (W + biasNoise) V^T, the linearised process noise in state
+  ///        space (eq:predict; V W V^T for the paper's model).
   Eigen::Matrix3d processNoise(const Eigen::Vector3d& x, const Eigen::Vector3d& u) const;
 
   /**

@@ -43,6 +43,13 @@ class ObservationModel {
   static Eigen::Matrix<double, 2, 3> jacobian(const Eigen::Vector3d& x,
                                               const Eigen::Vector2d& landmark);
 
+  /// @brief The expected measurement h(x, l) + bias(r) (ObservationNoise's
+  ///        calibrated bias; = observe for an unbiased model); bearing wrapped.
+  Eigen::Vector2d expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const;
+
+  /// @brief d expected / dx = diag(1 + range_bias_slope, 1) H.
+  Eigen::Matrix<double, 2, 3> expectedJacobian(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const;
+
   /// @brief True if the landmark is (numerically) at the robot's position.
   static bool isDegenerate(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark);
 
@@ -50,7 +57,7 @@ class ObservationModel {
   Eigen::Matrix2d noiseCovariance(double range) const;
 
   /**
-   * @brief A simulated measurement h(x, l) + v, v ~ N(0, Q(r)) with Q taken at
+   * @brief A simulated measurement expected(x, l) + v, v ~ N(0, Q(r)) with Q taken at
    *        the true range; the bearing is wrapped. Used to simulate future
    *        observations while planning (paper Sec. on belief-space PRM).
    */

@@ -12,6 +12,7 @@
 #ifndef MPTP_BELIEF_PARAMS_H
 #define MPTP_BELIEF_PARAMS_H
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 
@@ -34,6 +35,18 @@ struct MotionNoise {
   double alpha2 = 0.0;
   double alpha3 = 0.0;
   double alpha4 = 0.0;
+  /// Standard deviation [rad/s] of the odometry's heading-rate bias, a
+  /// constant per power-up of the base (a gyro's residual bias) with a
+  /// zero-mean prior: the odometry turns by b T beyond the truth in time T.
+  /// W cannot represent it; OdometrySegmentEkf estimates b as a state.
+  /// 0 = no bias (the paper's model).
+  double heading_bias_stddev = 0.0;
+  /// Speeds [m/s, rad/s] at which a control is driven, for its duration
+  /// (MotionModel::controlDuration) where the bias's effect grows with time:
+  /// the executor's cruise speeds, config/path_follower.yaml's
+  /// max_linear_speed and max_angular_speed (so durations are lower bounds).
+  double nominal_linear_speed = 0.4;
+  double nominal_angular_speed = 1.2;
 };
 
 /**
@@ -45,13 +58,25 @@ struct ObservationNoise {
   double sigma_r0 = 0.05;   ///< range standard deviation at zero range [m]
   double k_r = 0.0;         ///< growth of the range standard deviation [m/m]
   double sigma_phi = 0.02;  ///< bearing standard deviation [rad]
+  /// Calibrated measurement bias (measured minus true): range bias
+  /// range_bias0 + range_bias_slope r [m], bearing bias [rad]. The EKF
+  /// predicts z = h(x) + bias; 0 = unbiased (the paper's model).
+  double range_bias0 = 0.0;
+  double range_bias_slope = 0.0;
+  double bearing_bias = 0.0;
 
   /// @brief Range standard deviation at range r [m].
   double sigmaRange(double r) const { return sigma_r0 + k_r * r; }
+  /// @brief The expected measurement bias (range, bearing) at true range r.
+  Eigen::Vector2d bias(double r) const { return Eigen::Vector2d(range_bias0 + range_bias_slope * r, bearing_bias); }
 
   /// @brief Constant (range-independent) noise.
   static ObservationNoise constant(double sigma_r, double sigma_phi) {
-    return ObservationNoise{sigma_r, 0.0, sigma_phi};
+    ObservationNoise n;
+    n.sigma_r0 = sigma_r;
+    n.k_r = 0.0;
+    n.sigma_phi = sigma_phi;
+    return n;
   }
 };
 

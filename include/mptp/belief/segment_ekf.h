@@ -32,6 +32,20 @@
  * With no measurement in a segment this is exactly eq:predict with the
  * segment's control.
  *
+ * Heading-rate bias. A gyro's residual bias b makes the odometry turn by b T
+ * beyond the truth in time T, the same in every segment of a power-up (W
+ * cannot hold it: see belief/motion_calibration.h). With
+ * MotionNoise::heading_bias_stddev > 0, b is a state: y is the 7-vector
+ * (x0, z, b), the control becomes
+ *   u_true(t) = u(t) - s .* z - b tau w,  tau = t - segment start,
+ * w = (1/2, 0, 1/2) for a translating segment (a heading drifting linearly
+ * during a straight run bends it as a rotation of b tau / 2 before and after)
+ * and (1, 0, 0) for a turn on the spot. At a segment's end z is marginalised
+ * and (pose, b) with their cross-covariance carry over into the next; the
+ * prior is b ~ N(0, heading_bias_stddev^2), and a belief reset keeps b's
+ * estimate and variance (the bias belongs to the base, not to the pose). With
+ * stddev 0, b stays 0 and the filter is the one above.
+ *
  * A segment ends where the odometry path stops being rotate-translate-rotate,
  * by the same rules as belief::ModelOdometry's (ModelOdometryOptions: path and
  * rotation tolerances, maximal length), evaluated on the odometry poses; and
@@ -147,10 +161,15 @@ class OdometrySegmentEkf {
   int segmentCount() const { return segments_; }
   double segmentStartTime() const { return t0_; }
 
+  /// @brief The heading-rate bias estimate [rad/s] and its standard deviation
+  ///        (0, 0 when the model has none).
+  double headingBias() const { return y_mean_(6); }
+  double headingBiasStddev() const;
+
  private:
-  using Vector6d = Eigen::Matrix<double, 6, 1>;
-  using Matrix6d = Eigen::Matrix<double, 6, 6>;
-  using Jacobian = Eigen::Matrix<double, 3, 6>;
+  using StateVector = Eigen::Matrix<double, 7, 1>;  // (x0, z, b)
+  using StateMatrix = Eigen::Matrix<double, 7, 7>;
+  using Jacobian = Eigen::Matrix<double, 3, 7>;
   struct Sample {
     double t;
     Eigen::Vector3d odom;
@@ -158,18 +177,23 @@ class OdometrySegmentEkf {
   };
   /// Odometry pose at time t by interpolation of the history (t within it).
   Eigen::Vector3d odometryAt(double t) const;
-  /// The pose at odometry pose `odom` of the segment for segment state y, and its Jacobian in y.
-  Eigen::Vector3d poseAt(const Vector6d& y, const Eigen::Vector3d& odom, Jacobian* jacobian) const;
-  Belief predictTo(const Eigen::Vector3d& odom) const;
-  void startSegment(double t, const Eigen::Vector3d& odom, const Belief& belief);
+  /// The pose at odometry pose `odom` (time t) of the segment for segment state y, and its Jacobian in y.
+  Eigen::Vector3d poseAt(const StateVector& y, const Eigen::Vector3d& odom, double t, Jacobian* jacobian) const;
+  Belief predictTo(const Eigen::Vector3d& odom, double t) const;
+  /// (pose, b) at the latest sample with their 4x4 covariance.
+  void jointAtLatest(Eigen::Vector4d* mean, Eigen::Matrix4d* cov) const;
+  /// Starts a segment at (t, odom) from the joint (pose, b).
+  void startSegment(double t, const Eigen::Vector3d& odom, const Eigen::Vector4d& mean, const Eigen::Matrix4d& cov);
+  /// The joint of `belief` and the current bias estimate (uncorrelated).
+  Eigen::Vector4d withBias(const Belief& belief, Eigen::Matrix4d* cov) const;
   void trimHistory();
 
   Ekf ekf_;
   SegmentOptions options_;
   bool initialised_ = false;
   bool have_odometry_ = false;
-  Vector6d y_mean_ = Vector6d::Zero();  ///< (pose at the segment start, noise draw z)
-  Matrix6d y_cov_ = Matrix6d::Zero();
+  StateVector y_mean_ = StateVector::Zero();  ///< (pose at the segment start, noise draw z, heading-rate bias b)
+  StateMatrix y_cov_ = StateMatrix::Zero();
   Eigen::Vector3d o0_ = Eigen::Vector3d::Zero();  ///< odometry pose at the segment start
   double t0_ = 0.0;
   double path_length_ = 0.0;        ///< odometry path since the segment start [m]

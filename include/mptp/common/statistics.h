@@ -23,6 +23,15 @@ double median(std::vector<double> values);
 ///        in (0, 1): 1.96 for 0.95, 3.29 for 0.999.
 double twoSidedNormalQuantile(double confidence);
 
+/// @brief P(X <= x) for X ~ chi^2(dof), dof >= 1 (the regularised lower
+///        incomplete gamma function P(dof/2, x/2); series below, continued
+///        fraction above a + 1; absolute error below 1e-12).
+double chiSquareCdf(double x, int dof);
+
+/// @brief The p-quantile of chi^2(dof), p in (0, 1), dof >= 1 (bisection on
+///        chiSquareCdf to a relative 1e-12).
+double chiSquareQuantile(double p, int dof);
+
 }  // namespace mptp
 
 #endif  // MPTP_COMMON_STATISTICS_H

@@ -19,12 +19,21 @@
  *     edge's total error has the variance the planner's single per-edge
  *     prediction assumes (W grows with δ², so independent increments would
  *     shrink an edge's noise by the number of ticks); kPerIncrement is
- *     MotionModel::sample per tick (Thrun's sample_motion_model_odometry);
+ *     MotionModel::sample per tick (Thrun's sample_motion_model_odometry).
+ *     With a heading-rate bias in the model (MotionNoise::heading_bias_stddev
+ *     sigma_b > 0) each run draws one b ~ N(0, sigma_b^2), constant over the
+ *     run as a gyro's residual bias is over a power-up: the truth turns by
+ *     b dt less than the odometry's u every tick;
  *  4. the estimate is predicted through u with the EKF (paper eq:predict); for
  *     kPerEdge the process noise of an increment is V·W(u)·Vᵀ·(2S+ℓ)/ℓ, where ℓ
  *     is the increment's size |δrot1|+|δtrans|+|δrot2| and S the size already
  *     driven on the edge, so the predicted variance grows as the truth's does
- *     (∝ S²) and matches it at every edge's end;
+ *     (∝ S²) and matches it at every edge's end; the bias is taken as the
+ *     planner's Ekf takes it (MotionModel::biasNoise: drawn anew per edge, not
+ *     a state), the heading variance growing by sigma_b^2 ((tau + dt)^2 -
+ *     tau^2) per tick at time tau into the edge. The truth's bias lasts the
+ *     whole run, so what this approximation misses shows as collisions and
+ *     NEES here;
  *  5. every observation_period seconds, each landmark detectable from the TRUE
  *     pose (same rules as the planner: per-tag range, field of view, viewing
  *     angle, line of sight — motion::BeliefPropagator::canObserve) gives a

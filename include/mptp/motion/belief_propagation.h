@@ -55,7 +55,8 @@ class BeliefPropagator {
   BeliefPropagator(const world::World& world, const belief::BeliefParams& params);
 
   /// @brief The camera's sensing limits for one landmark: range_max scaled by
-  ///        lm.tag_size / camera.tag_size and the tag's own size for the
+  ///        lm.tag_size / sensing.tag_size (the tag size the limits hold for:
+  ///        the camera's, or the calibrated envelope's) and the tag's own size for the
   ///        field-of-view margin (unless sensing_override fixes range_max).
   belief::SensingLimits limitsFor(const world::Landmark& lm) const;
 
