@@ -331,22 +331,30 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
   }
   if (fit.detections == 0) return Status::inputError("fitObservationModel: no detections in " +
                                                      std::to_string(samples.size()) + " samples");
+  std::string why_none;
   for (const auto& [size, cs] : by_size) {
     auto env = envelopeOf(size, cs, o);
-    if (!env) return env.status();
+    if (!env) {
+      fit.undetermined.emplace_back(size, env.status().message());
+      why_none += (why_none.empty() ? "" : "; ") + env.status().message();
+      continue;
+    }
     fit.envelopes.push_back(*env);
   }
-  auto envelopeFor = [&](double size) -> DetectionEnvelope& {
+  if (fit.envelopes.empty()) return Status::inputError(why_none);
+  auto envelopeFor = [&](double size) -> DetectionEnvelope* {
     for (DetectionEnvelope& e : fit.envelopes)
-      if (e.tag_size == size) return e;
-    return fit.envelopes.front();  // unreachable: every size has one
+      if (e.tag_size == size) return &e;
+    return nullptr;  // an undetermined size
   };
 
   // Rates inside and outside each envelope; the residuals inside.
   std::vector<double> er, ephi, r, sec_minus_1;
   std::map<double, std::pair<int, int>> in_hits, out_hits;  // size -> (hits, n)
   for (const ObservationSample& s : samples) {
-    DetectionEnvelope& env = envelopeFor(s.tag_size);
+    const DetectionEnvelope* found = envelopeFor(s.tag_size);
+    if (!found) continue;
+    const DetectionEnvelope& env = *found;
     const bool inside = env.limits.canDetect(s.range, s.bearing, s.viewing_angle);
     auto& counter = inside ? in_hits[s.tag_size] : out_hits[s.tag_size];
     counter.first += s.detected ? 1 : 0;
@@ -463,7 +471,9 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
   };
   std::map<std::tuple<double, int, int>, Acc> cells;
   for (const ObservationSample& s : samples) {
-    const SensingLimits& l = envelopeFor(s.tag_size).limits;
+    const DetectionEnvelope* env = envelopeFor(s.tag_size);
+    if (!env) continue;
+    const SensingLimits& l = env->limits;
     const double beta = std::abs(mptp::wrapAngle(s.bearing)) + std::atan2(0.5 * s.tag_size, s.range);
     if (beta > 0.5 * l.fov || s.range < l.range_min) continue;
     Acc& a = cells[{s.tag_size, static_cast<int>(s.range / cell_r),

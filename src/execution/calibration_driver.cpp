@@ -109,7 +109,7 @@ CalibrationStep CalibrationDriver::update(const Eigen::Vector3d& x, double time,
         if (elapsed < options_.settle_time) return step;  // standing still
         if (phase_ == Phase::kSettle) {
           step.segment_ends = true;
-          step.on_spot = on_spot_;
+          step.ended_on_spot = on_spot_;
           ++done_;
           if (done_ >= options_.segments) {
             next(Phase::kDone);
@@ -125,7 +125,7 @@ CalibrationStep CalibrationDriver::update(const Eigen::Vector3d& x, double time,
           step.status = s;
           return step;
         }
-        step.on_spot = on_spot_;
+        step.begun_on_spot = on_spot_;
         phase_start_ = time;
         continue;
       }

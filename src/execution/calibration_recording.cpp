@@ -48,29 +48,39 @@ Result<std::vector<belief::OdometrySegment>> segmentsBetweenStandstills(const st
   if (!s) return s;
   s = checkTrack(odometry, "odometry");
   if (!s) return s;
-  // Still intervals: runs of consecutive true poses moving slower than the
-  // limits, lasting min_duration; each is represented by its last instant.
+  // Still intervals: runs of consecutive true poses within the tolerances
+  // of the run's running mean, lasting min_duration; each is represented by
+  // its last instant.
   std::vector<size_t> still_ends;  // indices into truth
   std::vector<size_t> jumps;       // steps i-1 -> i faster than plausible
-  size_t run_start = 0;
-  bool in_run = false;
-  for (size_t i = 1; i <= truth.size(); ++i) {
-    bool still = false;
-    if (i < truth.size()) {
-      const double dt = truth[i].time - truth[i - 1].time;
-      const double v = (truth[i].pose.head<2>() - truth[i - 1].pose.head<2>()).norm() / dt;
-      const double w = std::abs(mptp::wrapAngle(truth[i].pose(2) - truth[i - 1].pose(2))) / dt;
-      still = v <= o.max_speed && w <= o.max_turn_rate;
-      if (v > o.max_plausible_speed || w > o.max_plausible_turn_rate) jumps.push_back(i);
-    }
-    if (still && !in_run) {
-      in_run = true;
-      run_start = i - 1;
-    } else if (!still && in_run) {
-      in_run = false;
-      if (truth[i - 1].time - truth[run_start].time >= o.min_duration) still_ends.push_back(i - 1);
-    }
+  for (size_t i = 1; i < truth.size(); ++i) {
+    const double dt = truth[i].time - truth[i - 1].time;
+    const double v = (truth[i].pose.head<2>() - truth[i - 1].pose.head<2>()).norm() / dt;
+    const double w = std::abs(mptp::wrapAngle(truth[i].pose(2) - truth[i - 1].pose(2))) / dt;
+    if (v > o.max_plausible_speed || w > o.max_plausible_turn_rate) jumps.push_back(i);
   }
+  size_t run_start = 0;
+  Eigen::Vector2d mean_xy = truth.empty() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(truth[0].pose.head<2>());
+  double mean_heading = truth.empty() ? 0.0 : truth[0].pose(2);
+  auto closeRun = [&](size_t last) {
+    if (truth[last].time - truth[run_start].time >= o.min_duration) still_ends.push_back(last);
+  };
+  for (size_t i = 1; i < truth.size(); ++i) {
+    const Eigen::Vector3d& p = truth[i].pose;
+    const bool within = (p.head<2>() - mean_xy).norm() <= o.position_tolerance &&
+                        std::abs(mptp::wrapAngle(p(2) - mean_heading)) <= o.heading_tolerance;
+    if (within) {
+      const double n = static_cast<double>(i - run_start + 1);
+      mean_xy += (p.head<2>() - mean_xy) / n;
+      mean_heading = mptp::wrapAngle(mean_heading + mptp::wrapAngle(p(2) - mean_heading) / n);
+      continue;
+    }
+    closeRun(i - 1);
+    run_start = i;
+    mean_xy = p.head<2>();
+    mean_heading = p(2);
+  }
+  if (!truth.empty()) closeRun(truth.size() - 1);
   std::vector<belief::OdometrySegment> out;
   int skipped = 0;
   for (size_t k = 1; k < still_ends.size(); ++k) {
@@ -80,7 +90,9 @@ Result<std::vector<belief::OdometrySegment>> segmentsBetweenStandstills(const st
     belief::OdometrySegment seg;
     seg.truth_start = truth[a].pose;
     seg.truth_end = truth[b].pose;
-    if (jump || !interpolatePose(odometry, t0, &seg.odom_start) || !interpolatePose(odometry, t1, &seg.odom_end)) {
+    const bool moved = (seg.truth_end.head<2>() - seg.truth_start.head<2>()).norm() > o.position_tolerance ||
+                       std::abs(mptp::wrapAngle(seg.truth_end(2) - seg.truth_start(2))) > o.heading_tolerance;
+    if (jump || !moved || !interpolatePose(odometry, t0, &seg.odom_start) || !interpolatePose(odometry, t1, &seg.odom_end)) {
       ++skipped;
       continue;
     }

@@ -23,7 +23,7 @@ Result<std::vector<RecordedSegment>> runCalibrationRoutine(BulletWorld& sim,
     }
     if (step.segment_begins) {
       current = RecordedSegment{};
-      current.on_spot = step.on_spot;
+      current.on_spot = step.begun_on_spot;
       current.truth_start = sim.groundTruth();
       current.odom_start = sim.odometry();
       t0 = sim.time();

@@ -584,6 +584,9 @@ int main(int argc, char** argv) {
         << "      rate_inside: " << flow(e.rate_inside) << "\n"
         << "      rate_outside: " << flow(e.rate_outside) << "\n";
     }
+    y << "  undetermined:  # tag sizes whose envelope the data cannot place (left out of the fit)\n";
+    for (const auto& [size, why] : o.undetermined)
+      y << "    - {tag_size: " << num(size) << ", reason: " << quoted(why) << "}\n";
     y << "  # [tag_size, range_lo, range_hi, viewing_lo, viewing_hi, candidates, detections,\n"
       << "  #  range_error_mean, range_error_std, bearing_error_mean, bearing_error_std],\n"
       << "  # over the candidates inside the field of view beyond range_min:\n"

@@ -27,7 +27,8 @@ out=$(rosrun mptp mptp_calibrate --bag "$tmp/c.bag" --world "$(rospack find mptp
 segments=$(sed -n 's/^  segments: \([0-9]*\).*/\1/p' <<<"$out" | head -1)
 frames=$(sed -n 's/^  frames: \([0-9]*\).*/\1/p' <<<"$out")
 detections=$(sed -n 's/^  detections: \([0-9]*\).*/\1/p' <<<"$out")
-[ -n "$segments" ] && [ "$segments" -ge 6 ] || fail "expected >= 6 segments in the bag, found '${segments}'"
+# The routine's 6 motions; the observation stops are teleports (set_pose), dropped.
+[ -n "$segments" ] && [ "$segments" -eq 6 ] || fail "expected the routine's 6 segments in the bag, found '${segments}'"
 [ -n "$frames" ] && [ "$frames" -gt 50 ] || fail "expected > 50 camera frames, found '${frames}'"
 [ -n "$detections" ] && [ "$detections" -gt 0 ] || fail "expected detections, found '${detections}'"
 echo "ok: mptp_calibrate --bag found $segments segments, $frames frames, $detections detections"

@@ -167,6 +167,30 @@ TEST(ObservationCalibration, GivesEachTagSizeItsOwnEnvelope) {
   EXPECT_DOUBLE_EQ(fit->envelopes[1].tag_size, 0.32);
   EXPECT_NEAR(fit->envelopes[0].limits.range_max, 3.5, o.range_bin);
   EXPECT_NEAR(fit->envelopes[1].limits.range_max, 7.0, o.range_bin);
+  EXPECT_TRUE(fit->undetermined.empty());
+}
+
+// A tag size that was never detected (here: mounted where the routine never
+// came close) cannot place its envelope: it is listed as undetermined and the
+// other size's fit stands, the same as without it.
+TEST(ObservationCalibration, ATagSizeNeverDetectedIsLeftOutAndNamed) {
+  Truth t, unseen;
+  unseen.limits.tag_size = 0.08;
+  auto samples = draw(t, 30000, 12);
+  const auto alone = fitObservationModel(samples);
+  ASSERT_TRUE(alone.isOk()) << alone.status().toString();
+  auto other = draw(unseen, 3000, 18);
+  for (auto& s : other) s.detected = false;
+  samples.insert(samples.end(), other.begin(), other.end());
+  auto fit = fitObservationModel(samples);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  ASSERT_EQ(fit->envelopes.size(), 1u);
+  EXPECT_DOUBLE_EQ(fit->envelopes[0].tag_size, 0.16);
+  ASSERT_EQ(fit->undetermined.size(), 1u);
+  EXPECT_DOUBLE_EQ(fit->undetermined[0].first, 0.08);
+  EXPECT_NE(fit->undetermined[0].second.find("no detection"), std::string::npos) << fit->undetermined[0].second;
+  EXPECT_DOUBLE_EQ(fit->sigma_phi.value, alone->sigma_phi.value);
+  EXPECT_DOUBLE_EQ(fit->envelopes[0].limits.range_max, alone->envelopes[0].limits.range_max);
 }
 
 TEST(ObservationCalibration, DataThatCannotFitAreInputErrorsThatSayWhy) {

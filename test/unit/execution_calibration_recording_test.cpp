@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 #include "mptp/execution/calibration_recording.h"
 
 namespace mptp {
@@ -62,8 +63,49 @@ TEST(CalibrationRecording, MotionsBetweenStandstillsBecomeSegmentsAndATeleportIs
   const belief::OdometrySegment& turn = (*segments)[1];
   EXPECT_NEAR(mptp::wrapAngle(turn.truth_end(2) - turn.truth_start(2)), 0.5 * mptp::kPi, 1e-9);
   EXPECT_NEAR((turn.truth_end - turn.truth_start).head<2>().norm(), 0.0, 1e-9);
+  // Its first 5 mm step is within the standstill's tolerance: the segment
+  // starts one step later, at the same instant in both tracks.
   const belief::OdometrySegment& last = (*segments)[2];
-  EXPECT_NEAR((last.truth_end - last.truth_start).head<2>().norm(), 0.5, 1e-9);
+  const double driven = (last.truth_end - last.truth_start).head<2>().norm();
+  EXPECT_NEAR(driven, 0.5, StandstillOptions{}.position_tolerance + 1e-9);
+  EXPECT_NEAR((last.odom_end - last.odom_start).head<2>().norm(), 1.02 * driven, 1e-9);
+}
+
+// A motion-capture track at 200 Hz with 0.5 mm / 0.5 mrad of jitter: pose to
+// pose it moves at 0.1 m/s even standing; within the pose tolerances the
+// standstills are still found, and the same three motions come out.
+TEST(CalibrationRecording, StandstillsAreFoundThroughMotionCaptureJitter) {
+  std::vector<StampedPose> clean = scriptedTrack();
+  std::vector<StampedPose> truth, odom;
+  mptp::Random rng(4);
+  for (size_t i = 0; i + 1 < clean.size(); ++i) {
+    for (int k = 0; k < 4; ++k) {  // 50 Hz -> 200 Hz
+      const double f = 0.25 * k;
+      StampedPose s;
+      s.time = clean[i].time + f * (clean[i + 1].time - clean[i].time);
+      s.pose = clean[i].pose + f * (clean[i + 1].pose - clean[i].pose);
+      s.pose(2) = mptp::wrapAngle(clean[i].pose(2) + f * mptp::wrapAngle(clean[i + 1].pose(2) - clean[i].pose(2)));
+      odom.push_back(s);
+      s.pose += Eigen::Vector3d(0.0005 * rng.normal(), 0.0005 * rng.normal(), 0.0005 * rng.normal());
+      truth.push_back(s);
+    }
+  }
+  StandstillOptions tight;
+  tight.position_tolerance = 0.0005;  // at the jitter's level: standstills break up
+  auto broken = segmentsBetweenStandstills(truth, odom, tight);
+  ASSERT_TRUE(broken.isOk());
+  EXPECT_NE(broken->size(), 3u);
+  int dropped = -1;
+  auto segments = segmentsBetweenStandstills(truth, odom, StandstillOptions{}, &dropped);
+  ASSERT_TRUE(segments.isOk()) << segments.status().toString();
+  ASSERT_EQ(segments->size(), 3u);
+  EXPECT_EQ(dropped, 1);
+  // Within the tolerances of the motions (the jitter moves the still instants).
+  const StandstillOptions o;
+  EXPECT_NEAR(((*segments)[0].truth_end - (*segments)[0].truth_start).head<2>().norm(), 1.0,
+              2 * o.position_tolerance);
+  EXPECT_NEAR(mptp::wrapAngle((*segments)[1].truth_end(2) - (*segments)[1].truth_start(2)), 0.5 * mptp::kPi,
+              2 * o.heading_tolerance);
 }
 
 TEST(CalibrationRecording, ATrackOutOfOrderIsAnInputErrorNamingTheSample) {

@@ -40,6 +40,7 @@
 #define MPTP_BELIEF_OBSERVATION_CALIBRATION_H
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mptp/belief/motion_calibration.h"
@@ -116,7 +117,10 @@ struct ObservationModelFit {
   Estimate range_bias_slope;     ///< [m/m] b1
   Estimate bearing_bias;         ///< [rad]
   std::vector<NoiseEffect> range_effects, bearing_effects;
-  std::vector<DetectionEnvelope> envelopes;  ///< one per tag size, ascending
+  std::vector<DetectionEnvelope> envelopes;  ///< one per tag size whose envelope the data place, ascending
+  /// Tag sizes whose envelope the data cannot place (e.g. never detected),
+  /// with the reason; their samples take no part in the fit.
+  std::vector<std::pair<double, std::string>> undetermined;
   std::vector<NoiseCell> cells;  ///< range x viewing-angle bins
   int samples = 0;
   int detections = 0;            ///< in all
@@ -126,9 +130,11 @@ struct ObservationModelFit {
 };
 
 /**
- * @brief Fits the model (see the file comment). kInputError naming the
- *        problem on non-finite or negative values, a tag size <= 0, invalid
- *        options, or too few detections (< 20 inside the envelope) to fit.
+ * @brief Fits the model (see the file comment). A tag size whose envelope
+ *        cannot be placed is left out and listed in `undetermined`.
+ *        kInputError naming the problem on non-finite or negative values, a
+ *        tag size <= 0, invalid options, no tag size with an envelope, or too
+ *        few detections (< 20 inside the envelopes) to fit.
  */
 Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSample>& samples,
                                                 const ObservationFitOptions& options = ObservationFitOptions{});

@@ -85,7 +85,8 @@ struct CalibrationStep {
   Eigen::Vector2d command = Eigen::Vector2d::Zero();  ///< (v [m/s], w [rad/s])
   bool segment_begins = false;  ///< this pose is a segment's start
   bool segment_ends = false;    ///< this pose is a segment's end
-  bool on_spot = false;         ///< the segment begun or ended is a turn on the spot
+  bool ended_on_spot = false;   ///< the segment ended here is a turn on the spot
+  bool begun_on_spot = false;   ///< the segment begun here is a turn on the spot (both may be set in one step)
   bool finished = false;        ///< all segments done; the command is zero
   Status status;                ///< kInfeasible (which segment, which phase) if stuck
 };

@@ -60,9 +60,14 @@ struct CandidateOptions {
 
 /// @brief Standstill detection.
 struct StandstillOptions {
-  double max_speed = 0.01;         ///< [m/s] between consecutive true poses
-  double max_turn_rate = 0.02;     ///< [rad/s]
-  double min_duration = 0.25;      ///< [s] a standstill lasts at least this
+  /// A standstill is a run of true poses lasting at least min_duration that
+  /// all stay within these of the run's mean pose: a tolerance on the pose,
+  /// not on the speed between consecutive poses, so that a motion-capture
+  /// track's jitter (0.5 mm at 100-200 Hz is 0.1 m/s pose to pose) does not
+  /// look like motion. 5 mm and 10 mrad are ten times such jitter.
+  double position_tolerance = 0.005;  ///< [m]
+  double heading_tolerance = 0.01;    ///< [rad]
+  double min_duration = 0.25;         ///< [s] a standstill lasts at least this
   /// A motion with a step faster than these is a teleport (the simulator's
   /// set_pose, a motion-capture glitch), not a control: it is dropped.
   double max_plausible_speed = 3.0;      ///< [m/s]
@@ -74,8 +79,9 @@ struct StandstillOptions {
  *        track: from the last still instant before the motion to the last
  *        still instant after it, with the odometry interpolated at both
  *        (linearly; headings on the circle). Motions the odometry track does
- *        not cover, or with an implausibly fast step (a teleport), are
- *        skipped; `dropped` counts both. kInputError if a track is not increasing in
+ *        not cover, with an implausibly fast step (a teleport), or that
+ *        moved less than the tolerances (a standstill broken by a glitch) are
+ *        skipped; `dropped` counts them. kInputError if a track is not increasing in
  *        time or has a non-finite pose.
  */
 Result<std::vector<belief::OdometrySegment>> segmentsBetweenStandstills(const std::vector<StampedPose>& truth,
