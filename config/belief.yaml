@@ -42,6 +42,19 @@ motion:
   # [m^2/rad^2] translation noise from rotation: sigma = 0.022 m per radian
   # turned — the base centre wanders while turning on the spot (0.23 m track).
   alpha4: 0.0005
+  # [rad/s] (optional, default 0) spread of the odometry's heading-rate bias
+  # over power-ups: a gyro's residual bias b, constant while the base is on,
+  # turns the odometry by b T beyond the truth in time T. W cannot represent
+  # it; the localisation EKF estimates b as a state with prior N(0, this^2),
+  # the planner takes its effect per edge as noise. The hand-set model had
+  # none; the calibration measures it across runs.
+  heading_bias_stddev: 0.0
+  # [m/s], [rad/s] (optional) the speeds an edge is driven at, for its
+  # duration T in the bias's effect: the executor's cruise speeds
+  # (config/path_follower.yaml max_linear_speed, max_angular_speed), so the
+  # durations are lower bounds.
+  nominal_linear_speed: 0.4
+  nominal_angular_speed: 1.2
 
 # ---------------------------------------------------------------------------
 # Range-bearing observation model (paper eq. sensor_model):
@@ -100,3 +113,16 @@ camera:
 # fov [rad] (0, pi), max_viewing_angle [rad] [0, pi/2).
 # ---------------------------------------------------------------------------
 sensing_override: {}
+
+# ---------------------------------------------------------------------------
+# The calibration (issue 12 item 5): the values the planner and the EKF use.
+# Its motion, observation and sensing sections replace the hand-set ones
+# above (which stay as the record of what was assumed before, and as the
+# model for a file without this key). calibration/simulator.yaml is mptp_calibrate's
+# fit to the simulator with its committed defaults, six runs (power-ups,
+# seeds 1-6) fitted together; regenerate it with
+#   bench/calibration_runs.sh -s "1 2 3 4 5 6" -j 2
+#   cp bench/out/calibration_sim_pooled.yaml config/calibration/simulator.yaml
+# and calibrate a real robot the same way from its own recordings (README).
+# ---------------------------------------------------------------------------
+calibration: calibration/simulator.yaml

@@ -6,10 +6,11 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 1 --out /work/main/bench/out/calibration_sim_seed1.yaml"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 1 --out /work/main/bench/out/calibration_sim_seed1.yaml --save-recording /work/main/bench/out/calibration_sim_seed1"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1"
-  date: "2026-12-18T15:36:26Z"
+  date: "2026-12-18T17:23:26Z"
   duration: 4563.59  # [s] recorded
+  runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
   frames: 8564
   candidates: 7016  # (frame, tag) pairs that could have been seen
@@ -17,25 +18,34 @@ provenance:
   unmatched_detections: 0
   detections_outside_candidates: 0  # left out
 motion:
-  alpha1: 4.0624e-05
-  alpha2: 1.71818e-06
+  alpha1: 4.13845e-07
+  alpha2: 3.49644e-07
   alpha3: 1.69199e-07
   alpha4: 1e-12
+  heading_bias_stddev: 0.000554829  # [rad/s] across the 1 run(s)
 motion_fit:
   segments: 400
   turns_on_spot: 81
-  alpha1: {value: 4.0624e-05, stddev: 2.45984e-06, lower: 3.25299e-05, upper: 4.87182e-05}  # hand-set: 0.0001
-  alpha2: {value: 1.71818e-06, stddev: 3.42494e-07, lower: 5.91197e-07, upper: 2.84517e-06}  # hand-set: 0.0001
+  alpha1: {value: 4.13845e-07, stddev: 3.63692e-08, lower: 2.94171e-07, upper: 5.33519e-07}  # hand-set: 0.0001
+  alpha2: {value: 3.49644e-07, stddev: 3.63704e-08, lower: 2.29966e-07, upper: 4.69322e-07}  # hand-set: 0.0001
   alpha3: {value: 1.69199e-07, stddev: 1.49216e-08, lower: 1.20099e-07, upper: 2.18299e-07}  # hand-set: 0.0025
   alpha4: {value: 1e-12, stddev: 8.62342e-10, lower: 0, upper: 2.83856e-09}  # hand-set: 0.0005
   # Systematic errors W cannot represent (mean relative residuals):
   translation_scale: {value: 4.15889e-06, stddev: 2.25908e-05, lower: -7.01767e-05, upper: 7.84945e-05, significant: false}
-  rotation_scale: {value: 0.000130864, stddev: 0.000949521, lower: -0.00299356, upper: 0.00325529, significant: false}
-  heading_drift_rate: {value: -0.000534399, stddev: 3.61965e-06, lower: -0.000546309, upper: -0.000522488, significant: true}  # [rad/s]
+  rotation_scale: {value: 0.00011209, stddev: 0.000101814, lower: -0.000222932, upper: 0.000447112, significant: false}
+  heading_drift_rate: {value: -0.000534399, stddev: 3.61965e-06, lower: -0.000546309, upper: -0.000522488, significant: true}  # [rad/s] before the bias is removed
+  # The heading-rate bias of each run (odometry minus truth, [rad/s]), fitted with
+  # the alphas; its spread across runs is the EKF's prior (one run: |b|, a wide estimate).
+  heading_bias_stddev: {value: 0.000554829, stddev: 0.000392323, lower: 0.000159399, upper: 0.885379}
+  run_heading_bias:
+    - {run: 0, segments: 400, bias: {value: -0.000554834, stddev: 2.40205e-06, lower: -0.000562738, upper: -0.00054693, significant: true}}
 observation:
   sigma_r0: 1.06611e-08
   k_r: 0.00496875
   sigma_phi: 0.000298105
+  range_bias0: 0.00588426  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00555721  # [m/m]
+  bearing_bias: 4.28204e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0.5

@@ -6,10 +6,11 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 2 --out /work/main/bench/out/calibration_sim_seed2.yaml"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 2 --out /work/main/bench/out/calibration_sim_seed2.yaml --save-recording /work/main/bench/out/calibration_sim_seed2"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2"
-  date: "2026-12-18T15:36:06Z"
+  date: "2026-12-18T17:35:19Z"
   duration: 4554.45  # [s] recorded
+  runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
   frames: 8554
   candidates: 6378  # (frame, tag) pairs that could have been seen
@@ -17,25 +18,34 @@ provenance:
   unmatched_detections: 0
   detections_outside_candidates: 0  # left out
 motion:
-  alpha1: 0.000221941
-  alpha2: 3.68612e-06
+  alpha1: 7.23795e-06
+  alpha2: 1.7277e-07
   alpha3: 1.15951e-07
   alpha4: 1e-12
+  heading_bias_stddev: 0.000763961  # [rad/s] across the 1 run(s)
 motion_fit:
   segments: 399
   turns_on_spot: 77
-  alpha1: {value: 0.000221941, stddev: 1.26266e-05, lower: 0.000180392, upper: 0.000263489}  # hand-set: 0.0001
-  alpha2: {value: 3.68612e-06, stddev: 9.49717e-07, lower: 5.61046e-07, upper: 6.81119e-06}  # hand-set: 0.0001
+  alpha1: {value: 7.23795e-06, stddev: 4.18261e-07, lower: 5.86165e-06, upper: 8.61425e-06}  # hand-set: 0.0001
+  alpha2: {value: 1.7277e-07, stddev: 4.12791e-08, lower: 3.69403e-08, upper: 3.086e-07}  # hand-set: 0.0001
   alpha3: {value: 1.15951e-07, stddev: 1.03901e-08, lower: 8.17621e-08, upper: 1.5014e-07}  # hand-set: 0.0025
   alpha4: {value: 1e-12, stddev: 6.14443e-10, lower: 0, upper: 2.02284e-09}  # hand-set: 0.0005
   # Systematic errors W cannot represent (mean relative residuals):
   translation_scale: {value: 2.74081e-05, stddev: 1.7925e-05, lower: -3.15745e-05, upper: 8.63907e-05, significant: false}
-  rotation_scale: {value: -0.00230834, stddev: 0.00174321, lower: -0.00804444, upper: 0.00342775, significant: false}
-  heading_drift_rate: {value: -0.000830034, stddev: 3.83957e-06, lower: -0.000842668, upper: -0.0008174, significant: true}  # [rad/s]
+  rotation_scale: {value: -0.00025023, stddev: 0.000117939, lower: -0.000638311, upper: 0.000137851, significant: false}
+  heading_drift_rate: {value: -0.000830034, stddev: 3.83957e-06, lower: -0.000842668, upper: -0.0008174, significant: true}  # [rad/s] before the bias is removed
+  # The heading-rate bias of each run (odometry minus truth, [rad/s]), fitted with
+  # the alphas; its spread across runs is the EKF's prior (one run: |b|, a wide estimate).
+  heading_bias_stddev: {value: 0.000763961, stddev: 0.000540202, lower: 0.000219481, upper: 1.2191}
+  run_heading_bias:
+    - {run: 0, segments: 399, bias: {value: -0.000763979, stddev: 5.29621e-06, lower: -0.000781406, upper: -0.000746552, significant: true}}
 observation:
   sigma_r0: 1.04469e-08
   k_r: 0.00496525
   sigma_phi: 0.000402829
+  range_bias0: 0.00541133  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00523184  # [m/m]
+  bearing_bias: 2.89521e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0.5

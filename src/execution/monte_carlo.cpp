@@ -296,8 +296,8 @@ Result<RunResult> MonteCarlo::run(const ExecutionScenario& sc, int run_index) co
         for (int idx : prop.observableLandmarks(truth, doors)) {
           const auto& lm = world_.landmarks()[static_cast<size_t>(idx)];
           const Eigen::Vector2d l(lm.x, lm.y);
-          const Eigen::Vector2d z = o.observation_noise ? om.simulate(truth, l, rng)
-                                                        : belief::ObservationModel::observe(truth, l);
+          // The camera as the model has it: h + the calibrated bias (+ Q's noise).
+          const Eigen::Vector2d z = o.observation_noise ? om.simulate(truth, l, rng) : om.expected(truth, l);
           auto upd = ekf.update(est, z, l);
           if (upd) {
             est = *upd;

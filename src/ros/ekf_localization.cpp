@@ -1,5 +1,7 @@
 #include "mptp/ros/ekf_localization.h"
 
+#include <cstdio>
+
 #include <geometry_msgs/TransformStamped.h>
 #include <std_msgs/Time.h>
 #include <tf2/LinearMath/Quaternion.h>
@@ -111,10 +113,15 @@ Status EkfLocalization::start() {
   odom_sub_ = nh_.subscribe("odom", 100, &EkfLocalization::onOdometry, this);
   detections_sub_ = nh_.subscribe("tag_detections", 20, &EkfLocalization::onDetections, this);
   initial_pose_sub_ = nh_.subscribe("initialpose", 2, &EkfLocalization::onInitialPose, this);
+  const std::string model = params->calibration.empty() ? "hand-set" : "calibrated (" + params->calibration + ")";
+  char bias[96] = "not modelled";
+  if (w.heading_bias_stddev > 0.0)
+    std::snprintf(bias, sizeof(bias), "a state, prior sigma %.2e rad/s", w.heading_bias_stddev);
   ROS_INFO(
-      "ekf_localization: world '%s', %zu landmarks; alphas x%.2f, Q sigmas x%.2f, gate %.2f; %s",
-      world_.name().c_str(), landmarks_by_name_.size(), options_.motion_noise_scale,
-      options_.observation_noise_scale, options_.mahalanobis_gate,
+      "ekf_localization: world '%s', %zu landmarks; model %s; alphas x%.2f, Q sigmas x%.2f, gate %.2f; "
+      "heading-rate bias %s; %s",
+      world_.name().c_str(), landmarks_by_name_.size(), model.c_str(), options_.motion_noise_scale,
+      options_.observation_noise_scale, options_.mahalanobis_gate, bias,
       options_.use_world_start ? "starting from the world's start belief"
                                : "waiting for initialpose");
   return Status::ok();
@@ -231,6 +238,9 @@ void EkfLocalization::publish(const ros::Time& stamp) {
   msg.header.frame_id = options_.map_frame;
   msg.pose = beliefToPoseWithCovariance(b);
   belief_pub_.publish(msg);
+  if (filter_->headingBiasStddev() > 0.0)
+    ROS_INFO_THROTTLE(30.0, "ekf_localization: heading-rate bias estimate %.2e +- %.1e rad/s",
+                      filter_->headingBias(), filter_->headingBiasStddev());
 
   if (tf_) {
     // map->odom = (map->base_link estimate) * (odom->base_link)^-1 (REP-105).

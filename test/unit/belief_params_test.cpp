@@ -1,6 +1,8 @@
 // Tests of the belief parameters: sensing limits derived from the camera, and
 // loading config/belief.yaml (every shipped YAML must load) with clear errors.
 #include <gtest/gtest.h>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -95,19 +97,47 @@ TEST(BeliefParams, ValidateCameraRejectsNonsense) {
 }
 
 TEST(BeliefParams, ShippedConfigLoads) {
+  // The hand-set values, config/belief.yaml without its calibration line:
+  // the sensing limits are exactly the ones derived from the camera.
+  std::ifstream in("config/belief.yaml");
+  ASSERT_TRUE(in.good());
+  std::stringstream hand_text;
+  std::string calibration_line;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("calibration:", 0) == 0) calibration_line = line;
+    else hand_text << line << '\n';
+  }
+  const Result<BeliefParams> h = parseBeliefParams(hand_text.str(), "config/belief.yaml");
+  ASSERT_TRUE(h.isOk()) << h.status().toString();
+  EXPECT_GT(h->motion.alpha1, 0.0);
+  EXPECT_FALSE(h->sensing_override.any());
+  const SensingLimits d = deriveSensingLimits(h->camera);
+  EXPECT_EQ(h->sensing.range_max, d.range_max);
+  EXPECT_EQ(h->sensing.range_min, d.range_min);
+  EXPECT_EQ(h->sensing.fov, d.fov);
+  EXPECT_EQ(h->sensing.max_viewing_angle, d.max_viewing_angle);
+  EXPECT_NEAR(h->sensing.range_max, 3.5, 1e-12);
+
+  // The shipped file includes a calibration, whose values it then uses
+  // (read here independently, with yaml-cpp).
+  ASSERT_FALSE(calibration_line.empty()) << "config/belief.yaml ships no calibration";
   const Result<BeliefParams> p = loadBeliefParams("config/belief.yaml");
   ASSERT_TRUE(p.isOk()) << p.status().toString();
-  EXPECT_GT(p->motion.alpha1, 0.0);
+  ASSERT_FALSE(p->calibration.empty());
+  EXPECT_NE(p->calibration_command.find("mptp_calibrate"), std::string::npos) << p->calibration_command;
+  const YAML::Node cal = YAML::LoadFile(p->calibration);
+  EXPECT_DOUBLE_EQ(p->motion.alpha1, cal["motion"]["alpha1"].as<double>());
+  EXPECT_DOUBLE_EQ(p->motion.alpha3, cal["motion"]["alpha3"].as<double>());
+  EXPECT_DOUBLE_EQ(p->motion.heading_bias_stddev, cal["motion"]["heading_bias_stddev"].as<double>());
+  EXPECT_DOUBLE_EQ(p->observation.k_r, cal["observation"]["k_r"].as<double>());
+  EXPECT_DOUBLE_EQ(p->observation.range_bias0, cal["observation"]["range_bias0"].as<double>());
+  EXPECT_DOUBLE_EQ(p->sensing.range_max, cal["sensing"]["range_max"].as<double>());
+  EXPECT_DOUBLE_EQ(p->sensing.tag_size, cal["sensing"]["tag_size"].as<double>());
   EXPECT_GT(p->observation.sigma_r0, 0.0);
   EXPECT_GT(p->observation.sigma_phi, 0.0);
-  EXPECT_FALSE(p->sensing_override.any());
-  // Without overrides the effective limits are exactly the derived ones.
-  const SensingLimits d = deriveSensingLimits(p->camera);
-  EXPECT_EQ(p->sensing.range_max, d.range_max);
-  EXPECT_EQ(p->sensing.range_min, d.range_min);
-  EXPECT_EQ(p->sensing.fov, d.fov);
-  EXPECT_EQ(p->sensing.max_viewing_angle, d.max_viewing_angle);
-  EXPECT_NEAR(p->sensing.range_max, 3.5, 1e-12);
+  // What the calibration does not hold stays the hand-set file's.
+  EXPECT_EQ(p->camera.fx, h->camera.fx);
+  EXPECT_EQ(p->motion.nominal_linear_speed, h->motion.nominal_linear_speed);
 }
 
 TEST(BeliefParams, ParsesValuesAndOverrides) {

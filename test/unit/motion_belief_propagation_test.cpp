@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "mptp/common/angles.h"
 #include "mptp/common/stable_hash.h"
@@ -32,6 +35,19 @@ World loadWorld(const std::string& name) {
 BeliefParams loadParams() {
   auto p = mptp::belief::loadBeliefParams(kRoot + "/config/belief.yaml");
   EXPECT_TRUE(p.isOk()) << p.status().message();
+  return std::move(p).value();
+}
+
+/// config/belief.yaml's own hand-set values, without its calibration: the
+/// sensing limits derived from the camera.
+BeliefParams loadHandSetParams() {
+  std::ifstream in(kRoot + "/config/belief.yaml");
+  std::stringstream text;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("calibration:", 0) != 0) text << line << '\n';
+  auto p = mptp::belief::parseBeliefParams(text.str(), "belief.yaml without its calibration");
+  EXPECT_TRUE(p.isOk()) << p.status().message();
+  EXPECT_TRUE(p->calibration.empty());
   return std::move(p).value();
 }
 
@@ -75,7 +91,7 @@ TEST(BeliefPropagation, OneEdgeIsOneControlAndOnePredict) {
 
 TEST(BeliefPropagation, RangeUsesEachLandmarksOwnTagSize) {
   const World w = loadWorld("office");
-  const BeliefParams params = loadParams();
+  const BeliefParams params = loadHandSetParams();
   const BeliefPropagator prop(w, params);
   for (const auto& lm : w.landmarks()) {
     const auto lim = prop.limitsFor(lm);
@@ -110,7 +126,7 @@ TEST(BeliefPropagation, ACalibratedEnvelopeScalesFromItsOwnTagSize) {
 
 TEST(BeliefPropagation, FieldOfViewAndViewingAngleAreRespected) {
   const World w = loadWorld("office");
-  const BeliefPropagator prop(w, loadParams());
+  const BeliefPropagator prop(w, loadHandSetParams());  // max viewing angle 60 deg
   const auto& lm = *w.findLandmark("water_cooler");
   Eigen::Vector3d p = faceOn(lm, 2.0);
   ASSERT_TRUE(prop.canObserve(p, lm, {}));
@@ -179,15 +195,17 @@ TEST(BeliefPropagation, ObservationNoiseIsKeyedNotSequential) {
   EXPECT_EQ(z1, z2);
   EXPECT_NE(z1, prop.simulateObservation(p, 0, 43, 7));
   EXPECT_NE(z1, prop.simulateObservation(p, 0, 42, 8));
-  // Noise is not zero (no maximum-likelihood observations) and about the right size.
-  const Eigen::Vector2d h = mptp::belief::ObservationModel::observe(p, Eigen::Vector2d(lm.x, lm.y));
+  // Noise is not zero (no maximum-likelihood observations) and about the right
+  // size, around the expected measurement (h + the calibrated bias).
+  const Eigen::Vector2d h = prop.ekf().observationModel().expected(p, Eigen::Vector2d(lm.x, lm.y));
   double s2 = 0;
   const int n = 4000;
   for (int k = 0; k < n; ++k) {
     const double e = prop.simulateObservation(p, 0, 1000 + static_cast<std::uint64_t>(k), 7)(0) - h(0);
     s2 += e * e;
   }
-  const double sigma = prop.ekf().observationModel().noise().sigmaRange(h(0));
+  const double sigma = prop.ekf().observationModel().noise().sigmaRange(
+      mptp::belief::ObservationModel::observe(p, Eigen::Vector2d(lm.x, lm.y))(0));
   EXPECT_NEAR(std::sqrt(s2 / n), sigma, 0.1 * sigma);
 }
 

@@ -214,15 +214,18 @@ TEST_F(OfficePrm, TheBeliefMatters) {
 }
 
 TEST(BeliefSearch, InfeasibleWhenTheGoalTraceExceedsEta) {
-  auto prm = make("office", {{"eta", "0.05"}});  // below any reachable goal trace
+  // Below any reachable goal trace: one tag's range variance alone is
+  // sigma_r(1 m)^2 = 2.5e-5 m^2 with the calibrated Q, 1.6e-3 m^2 with the
+  // hand-set one, and every edge adds W's noise.
+  auto prm = make("office", {{"eta", "1e-8"}});
   ASSERT_NE(prm, nullptr);
-  EXPECT_DOUBLE_EQ(prm->eta(), 0.05);
+  EXPECT_DOUBLE_EQ(prm->eta(), 1e-8);
   EXPECT_TRUE(prm->etaAtRegionGoals());
   for (SearchAlgorithm s : {SearchAlgorithm::kGreedy, SearchAlgorithm::kBestFirst}) {
     const MotionAnswer a = ask(*prm, prm->initialContext(), "c5", CostMode::kMptp, s);
     EXPECT_TRUE(a.found);
     EXPECT_FALSE(a.feasible);
-    EXPECT_GT(a.goal_trace, 0.05);
+    EXPECT_GT(a.goal_trace, 1e-8);
     EXPECT_NE(a.reason.find("exceeds eta"), std::string::npos) << a.reason;
   }
   // The world's η (office: 3 m²) with a very uncertain start belief: PETLON's
