@@ -115,14 +115,17 @@ camera:
 sensing_override: {}
 
 # ---------------------------------------------------------------------------
-# The calibration (issue 12 item 5): the values the planner and the EKF use.
-# Its motion, observation and sensing sections replace the hand-set ones
-# above (which stay as the record of what was assumed before, and as the
-# model for a file without this key). calibration/simulator.yaml is mptp_calibrate's
-# fit to the simulator with its committed defaults, six runs (power-ups,
-# seeds 1-6) fitted together; regenerate it with
+# The calibration (issue 12 item 5). calibration/simulator.yaml is
+# mptp_calibrate's fit to the simulator with its committed defaults, six runs
+# (power-ups, seeds 1-6) fitted together; regenerate it with
 #   bench/calibration_runs.sh -s "1 2 3 4 5 6" -j 2
 #   cp bench/out/calibration_sim_pooled.yaml config/calibration/simulator.yaml
-# and calibrate a real robot the same way from its own recordings (README).
+# Including it (uncomment the key) replaces motion, observation and sensing
+# above. It is NOT included yet: with it the localisation EKF is
+# overconfident where a wide start prior meets the calibrated, very precise
+# tag measurements (ekf_localization.test: run-average NEES 69 against the
+# chi^2(3) bound 9.35; the first updates converge 0.36 m / 0.13 rad off at a
+# claimed 0.03 m / 0.01 rad), and the hand-set values stay the ones used
+# until that is fixed (see the issue 12 note).
 # ---------------------------------------------------------------------------
-calibration: calibration/simulator.yaml
+# calibration: calibration/simulator.yaml

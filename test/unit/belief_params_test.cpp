@@ -118,10 +118,13 @@ TEST(BeliefParams, ShippedConfigLoads) {
   EXPECT_EQ(h->sensing.max_viewing_angle, d.max_viewing_angle);
   EXPECT_NEAR(h->sensing.range_max, 3.5, 1e-12);
 
-  // The shipped file includes a calibration, whose values it then uses
-  // (read here independently, with yaml-cpp).
-  ASSERT_FALSE(calibration_line.empty()) << "config/belief.yaml ships no calibration";
-  const Result<BeliefParams> p = loadBeliefParams("config/belief.yaml");
+  // The shipped calibration, included: its values replace the hand-set ones
+  // (read here independently, with yaml-cpp). calibration_line is the
+  // file's own key when it has one.
+  const std::string with_calibration =
+      hand_text.str() + (calibration_line.empty() ? "calibration: calibration/simulator.yaml" : calibration_line) +
+      "\n";
+  const Result<BeliefParams> p = parseBeliefParams(with_calibration, "config/belief.yaml");
   ASSERT_TRUE(p.isOk()) << p.status().toString();
   ASSERT_FALSE(p->calibration.empty());
   EXPECT_NE(p->calibration_command.find("mptp_calibrate"), std::string::npos) << p->calibration_command;
@@ -138,6 +141,8 @@ TEST(BeliefParams, ShippedConfigLoads) {
   // What the calibration does not hold stays the hand-set file's.
   EXPECT_EQ(p->camera.fx, h->camera.fx);
   EXPECT_EQ(p->motion.nominal_linear_speed, h->motion.nominal_linear_speed);
+  // And the shipped file itself loads.
+  ASSERT_TRUE(loadBeliefParams("config/belief.yaml").isOk());
 }
 
 TEST(BeliefParams, ParsesValuesAndOverrides) {
