@@ -28,7 +28,7 @@ while getopts "s:j:a:k" o; do
     j) JOBS="$OPTARG" ;;
     a) EXTRA="$OPTARG" ;;
     k) KEEP=1 ;;
-    *) echo "usage: $0 [-s \"1 2 3\"] [-j 2] [-a \"options\"]" >&2; exit 2 ;;
+    *) echo "usage: $0 [-s \"1 2 3\"] [-j 2] [-a \"options\"] [-k]" >&2; exit 2 ;;
   esac
 done
 OUT="$MPTP_REPO/bench/out"

@@ -19,6 +19,18 @@ namespace mptp {
 namespace belief {
 namespace {
 
+/// The i-th control of a roadmap-like run: every fifth a turn on the spot,
+/// the others a turn, a straight edge of 0.3-3 m and a turn.
+Eigen::Vector3d drawControl(int i, mptp::Random& rng) {
+  Eigen::Vector3d u;
+  if (i % 5 == 4) {
+    u << rng.uniform(-mptp::kPi, mptp::kPi), 0.0, 0.0;  // on the spot
+  } else {
+    u << rng.uniform(-1.5, 1.5), rng.uniform(0.3, 3.0), rng.uniform(-1.5, 1.5);
+  }
+  return u;
+}
+
 /// Segments as a roadmap run makes them: a turn towards the next node, a
 /// straight edge of 0.3-3 m, a turn at its end; and turns on the spot.
 /// Odometry is drawn from the model (MotionModel::sample from the odometry's
@@ -31,12 +43,7 @@ std::vector<OdometrySegment> drawSegments(const MotionNoise& noise, int n, std::
   std::vector<OdometrySegment> out;
   Eigen::Vector3d truth(0, 0, 0), odom(0, 0, 0);
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d u;
-    if (i % 5 == 4) {
-      u << rng.uniform(-mptp::kPi, mptp::kPi), 0.0, 0.0;  // on the spot
-    } else {
-      u << rng.uniform(-1.5, 1.5), rng.uniform(0.3, 3.0), rng.uniform(-1.5, 1.5);
-    }
+    const Eigen::Vector3d u = drawControl(i, rng);
     OdometrySegment s;
     s.truth_start = truth;
     s.odom_start = odom;
@@ -125,12 +132,7 @@ std::vector<OdometrySegment> drawBiasedRuns(const MotionNoise& noise, int runs, 
     biases->push_back(b);
     Eigen::Vector3d truth(0, 0, 0), odom(0, 0, 0);
     for (int i = 0; i < per_run; ++i) {
-      Eigen::Vector3d u;
-      if (i % 5 == 4) {
-        u << rng.uniform(-mptp::kPi, mptp::kPi), 0.0, 0.0;
-      } else {
-        u << rng.uniform(-1.5, 1.5), rng.uniform(0.3, 3.0), rng.uniform(-1.5, 1.5);
-      }
+      const Eigen::Vector3d u = drawControl(i, rng);
       const bool on_spot = u(1) == 0.0;
       const double duration = (std::abs(u(0)) + std::abs(u(2))) / 0.5 + u(1) / 0.3;
       OdometrySegment s;
