@@ -83,9 +83,11 @@ rows = [
     ("translation scale", ("motion_fit", "translation_scale"), None),
     ("sigma_r0 [m]", ("observation_fit", "sigma_r0"), belief["observation"]["sigma_r0"]),
     ("k_r [m/m]", ("observation_fit", "k_r"), belief["observation"]["k_r"]),
+    ("k_r2 [1/m]", ("observation_fit", "k_r2"), belief["observation"].get("k_r2", 0.0)),
     ("sigma_phi [rad]", ("observation_fit", "sigma_phi"), belief["observation"]["sigma_phi"]),
     ("range bias b0 [m]", ("observation_fit", "range_bias0"), None),
     ("range bias slope [m/m]", ("observation_fit", "range_bias_slope"), None),
+    ("range bias r^2 [1/m]", ("observation_fit", "range_bias_quadratic"), None),
     ("bearing bias [rad]", ("observation_fit", "bearing_bias"), None),
     ("range_min [m]", ("sensing", "range_min"), None),
     ("range_max [m]", ("sensing", "range_max"), None),
@@ -107,6 +109,9 @@ for name, keys, hand in rows:
     print(" | ".join(cells))
 print("(* = significant at the fit's 99.9 %; the hand-set sensing limits are derived from belief.yaml's camera)")
 for path, r in runs:
+    for e in (r.get("observation_fit", {}) or {}).get("quadratic_terms", []) or []:
+        print(f"{path.rsplit('/', 1)[-1]}: {e['quantity']} r^2 term {e['coefficient']['value']:.3g}, "
+              f"LR {e['lr_statistic']:.1f}, {'kept' if e.get('significant') else 'not significant'}")
     for e in (r.get("observation_fit", {}) or {}).get("effects", []) or []:
         if e.get("significant"):
             print(f"{path.rsplit('/', 1)[-1]}: {e['quantity']} noise depends on {e['term']} "

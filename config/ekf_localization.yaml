@@ -44,12 +44,20 @@ max_inflation: 25.0
 # Noise scaling (1.0 = exactly the planner's model in belief.yaml). An
 # inflation > 1 of the process noise would be documented here with its reason.
 motion_noise_scale: 1.0        # [-] multiplies alpha1..alpha4 (double, default 1.0)
-observation_noise_scale: 1.0   # [-] multiplies sigma_r0, k_r, sigma_phi (double, default 1.0)
+observation_noise_scale: 1.0   # [-] multiplies sigma_r0, k_r, k_r2, sigma_phi (double, default 1.0)
 
 # detection_timeout: a detection newer than the latest odometry waits for the
 # odometry of its time at most this long (sim time) before it is dropped. [s]
 # (double, default 1.0)
 detection_timeout: 1.0
+
+# envelope_only: use only the detections inside config/belief.yaml's sensing
+# limits (belief::limitsForTag for the tag's size; the measured range and
+# bearing, the viewing angle from the estimate). Q and the range bias are
+# calibrated inside that envelope (mptp_calibrate fits them on the detections
+# there), so outside it the model is unmeasured; and the planner counts on no
+# detection outside it. false: every detection. (bool, default true)
+envelope_only: true
 
 # publish_tf: broadcast map -> odom. (bool, default true)
 publish_tf: true
@@ -87,6 +95,15 @@ segments:
   # position covariance to Q (second-order EKF): a wide prior's single
   # linearisation otherwise claims more than the curved h gives. (bool, default true)
   second_order: true
+  # update in polar coordinates about the measured landmark: range and bearing
+  # to one tag do not change when the whole trajectory turns about it, yet a
+  # Cartesian EKF linearised at a new estimate each time gains information
+  # about that turn (EKF-SLAM's inconsistency: driving at one tag it ends
+  # 0.1 rad off at a claimed 0.01), and draws the circle a precise tag pins the
+  # robot to as its tangent. In (distance, direction from the tag, heading
+  # relative to it) the turn is one axis the tag says nothing about.
+  # (bool, default true)
+  polar_update: true
 # sim_hold_ahead: [s] lockstep with sim_node (config/sim_node.yaml): after each
 #   odometry message, hold the simulator at its stamp + this, so that it waits
 #   for the filter on a loaded machine. 0 disables. (double, default 0.25)

@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 1 --out /work/main/bench/out/calibration_sim_seed1.yaml --save-recording /work/main/bench/out/calibration_sim_seed1"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1"
-  date: "2026-12-18T17:23:26Z"
+  date: "2026-12-22T00:28:59Z"
   duration: 4563.59  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,11 +40,13 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.000554834, stddev: 2.40205e-06, lower: -0.000562738, upper: -0.00054693, significant: true}}
 observation:
-  sigma_r0: 1.06611e-08
-  k_r: 0.00496875
+  sigma_r0: 8.15755e-09
+  k_r: 0.000508488
+  k_r2: 0.00118661  # [1/m]
   sigma_phi: 0.000298105
-  range_bias0: 0.00588426  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: -0.00555721  # [m/m]
+  range_bias0: -0.00380448  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: 0.00760922  # [m/m]
+  range_bias_quadratic: -0.00310219  # [1/m]
   bearing_bias: 4.28204e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
@@ -55,16 +57,23 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 1688  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 1.06611e-08, stddev: 0.000252625, lower: 0, upper: 0.000831278}  # hand-set: 0.02
-  k_r: {value: 0.00496875, stddev: 0.000155782, lower: 0.00445614, upper: 0.00548135}  # hand-set: 0.02
+  sigma_r0: {value: 8.15755e-09, stddev: 0.000185162, lower: 0, upper: 0.000609287}  # hand-set: 0.02
+  k_r: {value: 0.000508488, stddev: 0.000294493, lower: 0, upper: 0.00147753}  # hand-set: 0.02
+  k_r2: {value: 0.00118661, stddev: 8.82803e-05, lower: 0.000896126, upper: 0.0014771}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000298105, stddev: 5.13059e-06, lower: 0.000281222, upper: 0.000314987}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r.
-  range_bias0: {value: 0.00588426, stddev: 0.000357265, lower: 0.00470867, upper: 0.00705985, significant: true}  # [m]
-  range_bias_slope: {value: -0.00555721, stddev: 0.000220309, lower: -0.00628214, upper: -0.00483228, significant: true}  # [m/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
+  range_bias0: {value: -0.00380448, stddev: 0.00026184, lower: -0.00466608, upper: -0.00294289, significant: true}  # [m]
+  range_bias_slope: {value: 0.00760922, stddev: 0.000416461, lower: 0.00623885, upper: 0.0089796, significant: true}  # [m/m]
+  range_bias_quadratic: {value: -0.00310219, stddev: 0.000124846, lower: -0.003513, upper: -0.00269138, significant: true}  # [1/m]
   bearing_bias: {value: 4.28204e-05, stddev: 7.25575e-06, lower: 1.89451e-05, upper: 6.66956e-05, significant: true}  # [rad]
-  # Extra sigma terms, by likelihood ratio against the planner's form:
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form
+  # (in the model above when significant):
+  quadratic_terms:
+    - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00464162, stddev: 0.000147333, lower: -0.00512642, upper: -0.00415682}, lr_statistic: 780.646, significant: true}
+    - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00165809, stddev: 9.88509e-05, lower: 0.00133282, upper: 0.00198336}, lr_statistic: 915.95, significant: true}
+  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.00219532, stddev: 0.000118808, lower: -0.00258626, upper: -0.00180438}, lr_statistic: 229.09, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000919294, stddev: 5.82933e-05, lower: -0.00111111, upper: -0.000727478}, lr_statistic: 214.294, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -6.75354e-05, stddev: 3.10415e-06, lower: -7.77497e-05, upper: -5.73211e-05}, lr_statistic: 509.03, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -0.000125774, stddev: 6.95154e-06, lower: -0.000148649, upper: -0.0001029}, lr_statistic: 249.249, significant: true}
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
@@ -77,6 +86,7 @@ observation_fit:
       inside: 1745
       rate_inside: {value: 0.967335, stddev: 0.0042553, lower: 0.953333, upper: 0.981337}
       rate_outside: {value: 0.116107, stddev: 0.00441248, lower: 0.101588, upper: 0.130626}
+  undetermined:  # tag sizes whose envelope the data cannot place (left out of the fit)
   # [tag_size, range_lo, range_hi, viewing_lo, viewing_hi, candidates, detections,
   #  range_error_mean, range_error_std, bearing_error_mean, bearing_error_std],
   # over the candidates inside the field of view beyond range_min:

@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 2 --out /work/main/bench/out/calibration_sim_seed2.yaml --save-recording /work/main/bench/out/calibration_sim_seed2"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2"
-  date: "2026-12-18T17:35:19Z"
+  date: "2026-12-22T00:28:48Z"
   duration: 4554.45  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,11 +40,13 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 399, bias: {value: -0.000763979, stddev: 5.29621e-06, lower: -0.000781406, upper: -0.000746552, significant: true}}
 observation:
-  sigma_r0: 1.04469e-08
-  k_r: 0.00496525
+  sigma_r0: 0.000557592
+  k_r: 0
+  k_r2: 0.00121735  # [1/m]
   sigma_phi: 0.000402829
-  range_bias0: 0.00541133  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: -0.00523184  # [m/m]
+  range_bias0: -0.00332997  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: 0.00672937  # [m/m]
+  range_bias_quadratic: -0.00282972  # [1/m]
   bearing_bias: 2.89521e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
@@ -55,16 +57,23 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 1525  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 1.04469e-08, stddev: 0.000255407, lower: 0, upper: 0.000840435}  # hand-set: 0.02
-  k_r: {value: 0.00496525, stddev: 0.000164185, lower: 0.00442499, upper: 0.0055055}  # hand-set: 0.02
+  sigma_r0: {value: 0.000557592, stddev: 0.000218125, lower: 0, upper: 0.00127534}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 0.000322222, lower: 0, upper: 0.00106028}  # hand-set: 0.02
+  k_r2: {value: 0.00121735, stddev: 9.39481e-05, lower: 0.000908208, upper: 0.00152649}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000402829, stddev: 7.29409e-06, lower: 0.000378828, upper: 0.000426831}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r.
-  range_bias0: {value: 0.00541133, stddev: 0.0003612, lower: 0.00422279, upper: 0.00659987, significant: true}  # [m]
-  range_bias_slope: {value: -0.00523184, stddev: 0.000232193, lower: -0.00599587, upper: -0.0044678, significant: true}  # [m/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
+  range_bias0: {value: -0.00332997, stddev: 0.000308476, lower: -0.00434502, upper: -0.00231492, significant: true}  # [m]
+  range_bias_slope: {value: 0.00672937, stddev: 0.000455691, lower: 0.00522991, upper: 0.00822884, significant: true}  # [m/m]
+  range_bias_quadratic: {value: -0.00282972, stddev: 0.000132863, lower: -0.0032669, upper: -0.00239253, significant: true}  # [1/m]
   bearing_bias: {value: 2.89521e-05, stddev: 1.03154e-05, lower: -4.99097e-06, upper: 6.28952e-05, significant: false}  # [rad]
-  # Extra sigma terms, by likelihood ratio against the planner's form:
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form
+  # (in the model above when significant):
+  quadratic_terms:
+    - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00399433, stddev: 0.000161226, lower: -0.00452485, upper: -0.00346381}, lr_statistic: 515.826, significant: true}
+    - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00143782, stddev: 0.000105405, lower: 0.00109099, upper: 0.00178466}, lr_statistic: 1022.35, significant: true}
+  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.0023028, stddev: 0.000128598, lower: -0.00272595, upper: -0.00187965}, lr_statistic: 235.278, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000963834, stddev: 5.47909e-05, lower: -0.00114412, upper: -0.000783543}, lr_statistic: 259.287, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -8.97045e-05, stddev: 3.81908e-06, lower: -0.000102271, upper: -7.71377e-05}, lr_statistic: 657.838, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -0.000203421, stddev: 7.56719e-06, lower: -0.000228321, upper: -0.000178521}, lr_statistic: 360.773, significant: true}
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
@@ -77,6 +86,7 @@ observation_fit:
       inside: 1564
       rate_inside: {value: 0.975064, stddev: 0.00394287, lower: 0.96209, upper: 0.988038}
       rate_outside: {value: 0.135023, stddev: 0.00492553, lower: 0.118815, upper: 0.15123}
+  undetermined:  # tag sizes whose envelope the data cannot place (left out of the fit)
   # [tag_size, range_lo, range_hi, viewing_lo, viewing_hi, candidates, detections,
   #  range_error_mean, range_error_std, bearing_error_mean, bearing_error_std],
   # over the candidates inside the field of view beyond range_min:

@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 3 --out /work/main/bench/out/calibration_sim_seed3.yaml --save-recording /work/main/bench/out/calibration_sim_seed3"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4610 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 3"
-  date: "2026-12-18T18:01:17Z"
+  date: "2026-12-22T00:33:19Z"
   duration: 4609.53  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,11 +40,13 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.00161678, stddev: 7.56971e-06, lower: -0.00164169, upper: -0.00159187, significant: true}}
 observation:
-  sigma_r0: 9.04193e-09
-  k_r: 0.0044643
+  sigma_r0: 7.28092e-09
+  k_r: 0
+  k_r2: 0.00112737  # [1/m]
   sigma_phi: 0.000145865
-  range_bias0: 0.0050556  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: -0.00475  # [m/m]
+  range_bias0: -0.00249973  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: 0.00531039  # [m/m]
+  range_bias_quadratic: -0.00241978  # [1/m]
   bearing_bias: 3.31375e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
@@ -55,16 +57,23 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 1261  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 9.04193e-09, stddev: 0.000269705, lower: 0, upper: 0.000887482}  # hand-set: 0.02
-  k_r: {value: 0.0044643, stddev: 0.000172007, lower: 0.00389831, upper: 0.00503029}  # hand-set: 0.02
+  sigma_r0: {value: 7.28092e-09, stddev: 0.000144038, lower: 0, upper: 0.000473967}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 0.000247649, lower: 0, upper: 0.000814895}  # hand-set: 0.02
+  k_r2: {value: 0.00112737, stddev: 8.35856e-05, lower: 0.000852324, upper: 0.00140241}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000145865, stddev: 2.90455e-06, lower: 0.000136308, upper: 0.000155423}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r.
-  range_bias0: {value: 0.0050556, stddev: 0.000381421, lower: 0.00380053, upper: 0.00631068, significant: true}  # [m]
-  range_bias_slope: {value: -0.00475, stddev: 0.000243255, lower: -0.00555044, upper: -0.00394957, significant: true}  # [m/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
+  range_bias0: {value: -0.00249973, stddev: 0.0002037, lower: -0.00317001, upper: -0.00182945, significant: true}  # [m]
+  range_bias_slope: {value: 0.00531039, stddev: 0.000350228, lower: 0.00415796, upper: 0.00646283, significant: true}  # [m/m]
+  range_bias_quadratic: {value: -0.00241978, stddev: 0.000118208, lower: -0.00280875, upper: -0.00203082, significant: true}  # [1/m]
   bearing_bias: {value: 3.31375e-05, stddev: 4.10766e-06, lower: 1.96211e-05, upper: 4.66539e-05, significant: true}  # [rad]
-  # Extra sigma terms, by likelihood ratio against the planner's form:
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form
+  # (in the model above when significant):
+  quadratic_terms:
+    - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00460477, stddev: 0.000172848, lower: -0.00517353, upper: -0.00403601}, lr_statistic: 563.031, significant: true}
+    - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00130127, stddev: 9.64794e-05, lower: 0.000983802, upper: 0.00161874}, lr_statistic: 1217.64, significant: true}
+  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.0022317, stddev: 0.000121105, lower: -0.0026302, upper: -0.0018332}, lr_statistic: 220.097, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000394098, stddev: 4.73779e-05, lower: -0.000549996, upper: -0.0002382}, lr_statistic: 113.112, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: 7.02475e-06, stddev: 2.70131e-06, lower: -1.86398e-06, upper: 1.59135e-05}, lr_statistic: 6.64825, significant: false}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -2.45846e-05, stddev: 7.09634e-06, lower: -4.79353e-05, upper: -1.2339e-06}, lr_statistic: 10.1026, significant: false}
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
@@ -77,6 +86,7 @@ observation_fit:
       inside: 1283
       rate_inside: {value: 0.982853, stddev: 0.00362434, lower: 0.970927, upper: 0.994779}
       rate_outside: {value: 0.179895, stddev: 0.00516467, lower: 0.162901, upper: 0.19689}
+  undetermined:  # tag sizes whose envelope the data cannot place (left out of the fit)
   # [tag_size, range_lo, range_hi, viewing_lo, viewing_hi, candidates, detections,
   #  range_error_mean, range_error_std, bearing_error_mean, bearing_error_std],
   # over the candidates inside the field of view beyond range_min:

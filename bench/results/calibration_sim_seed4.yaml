@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 4 --out /work/main/bench/out/calibration_sim_seed4.yaml --save-recording /work/main/bench/out/calibration_sim_seed4"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4363 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 4"
-  date: "2026-12-18T18:02:46Z"
+  date: "2026-12-22T00:33:49Z"
   duration: 4363.04  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,11 +40,13 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.000282734, stddev: 5.11826e-06, lower: -0.000299576, upper: -0.000265892, significant: true}}
 observation:
-  sigma_r0: 1.04045e-08
-  k_r: 0.00489282
+  sigma_r0: 8.4809e-09
+  k_r: 0
+  k_r2: 0.00114116  # [1/m]
   sigma_phi: 0.000142514
-  range_bias0: 0.00521102  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: -0.00497651  # [m/m]
+  range_bias0: -0.00243293  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: 0.00512499  # [m/m]
+  range_bias_quadratic: -0.00231579  # [1/m]
   bearing_bias: 3.71633e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
@@ -55,16 +57,23 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 1393  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 1.04045e-08, stddev: 0.000276021, lower: 0, upper: 0.000908267}  # hand-set: 0.02
-  k_r: {value: 0.00489282, stddev: 0.000170019, lower: 0.00433337, upper: 0.00545228}  # hand-set: 0.02
+  sigma_r0: {value: 8.4809e-09, stddev: 0.000135874, lower: 0, upper: 0.000447107}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 0.000232336, lower: 0, upper: 0.000764509}  # hand-set: 0.02
+  k_r2: {value: 0.00114116, stddev: 7.50504e-05, lower: 0.000894204, upper: 0.00138811}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000142514, stddev: 2.70001e-06, lower: 0.000133629, upper: 0.000151398}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r.
-  range_bias0: {value: 0.00521102, stddev: 0.000390353, lower: 0.00392655, upper: 0.00649548, significant: true}  # [m]
-  range_bias_slope: {value: -0.00497651, stddev: 0.000240443, lower: -0.0057677, upper: -0.00418533, significant: true}  # [m/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
+  range_bias0: {value: -0.00243293, stddev: 0.000192155, lower: -0.00306522, upper: -0.00180064, significant: true}  # [m]
+  range_bias_slope: {value: 0.00512499, stddev: 0.000328573, lower: 0.00404381, upper: 0.00620617, significant: true}  # [m/m]
+  range_bias_quadratic: {value: -0.00231579, stddev: 0.000106137, lower: -0.00266504, upper: -0.00196655, significant: true}  # [1/m]
   bearing_bias: {value: 3.71633e-05, stddev: 3.81839e-06, lower: 2.45988e-05, upper: 4.97279e-05, significant: true}  # [rad]
-  # Extra sigma terms, by likelihood ratio against the planner's form:
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form
+  # (in the model above when significant):
+  quadratic_terms:
+    - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00412667, stddev: 0.000167118, lower: -0.00467658, upper: -0.00357677}, lr_statistic: 505.748, significant: true}
+    - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00132185, stddev: 8.6934e-05, lower: 0.00103579, upper: 0.00160791}, lr_statistic: 1354.3, significant: true}
+  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.00237177, stddev: 0.000121584, lower: -0.00277184, upper: -0.00197169}, lr_statistic: 240.053, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000273474, stddev: 5.91424e-05, lower: -0.000468084, upper: -7.88642e-05}, lr_statistic: 67.5671, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: 2.20271e-06, stddev: 2.26138e-06, lower: -5.23842e-06, upper: 9.64384e-06}, lr_statistic: 1.03301, significant: false}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -6.15832e-07, stddev: 7.08951e-06, lower: -2.3944e-05, upper: 2.27124e-05}, lr_statistic: 0.00761984, significant: false}
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
@@ -77,6 +86,7 @@ observation_fit:
       inside: 1418
       rate_inside: {value: 0.98237, stddev: 0.00349487, lower: 0.97087, upper: 0.99387}
       rate_outside: {value: 0.16023, stddev: 0.00491633, lower: 0.144053, upper: 0.176407}
+  undetermined:  # tag sizes whose envelope the data cannot place (left out of the fit)
   # [tag_size, range_lo, range_hi, viewing_lo, viewing_hi, candidates, detections,
   #  range_error_mean, range_error_std, bearing_error_mean, bearing_error_std],
   # over the candidates inside the field of view beyond range_min:

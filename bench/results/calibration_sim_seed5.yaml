@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 5 --out /work/main/bench/out/calibration_sim_seed5.yaml --save-recording /work/main/bench/out/calibration_sim_seed5"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4623 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 5"
-  date: "2026-12-18T18:17:47Z"
+  date: "2026-12-22T00:38:47Z"
   duration: 4622.84  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,11 +40,13 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.000379616, stddev: 6.33498e-06, lower: -0.000400461, upper: -0.00035877, significant: true}}
 observation:
-  sigma_r0: 8.72018e-09
-  k_r: 0.00447704
+  sigma_r0: 7.34088e-09
+  k_r: 0
+  k_r2: 0.0011788  # [1/m]
   sigma_phi: 0.000249792
-  range_bias0: 0.00405173  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: -0.00405728  # [m/m]
+  range_bias0: -0.00204811  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: 0.00448441  # [m/m]
+  range_bias_quadratic: -0.00209942  # [1/m]
   bearing_bias: 5.45978e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
@@ -55,16 +57,23 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 1556  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 8.72018e-09, stddev: 0.000226843, lower: 0, upper: 0.000746441}  # hand-set: 0.02
-  k_r: {value: 0.00447704, stddev: 0.000149432, lower: 0.00398534, upper: 0.00496875}  # hand-set: 0.02
+  sigma_r0: {value: 7.34088e-09, stddev: 0.00012566, lower: 0, upper: 0.000413495}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 0.000223507, lower: 0, upper: 0.000735455}  # hand-set: 0.02
+  k_r2: {value: 0.0011788, stddev: 7.61101e-05, lower: 0.00092836, upper: 0.00142924}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000249792, stddev: 4.47773e-06, lower: 0.000235058, upper: 0.000264526}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r.
-  range_bias0: {value: 0.00405173, stddev: 0.000320804, lower: 0.00299612, upper: 0.00510735, significant: true}  # [m]
-  range_bias_slope: {value: -0.00405728, stddev: 0.000211328, lower: -0.00475266, upper: -0.0033619, significant: true}  # [m/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
+  range_bias0: {value: -0.00204811, stddev: 0.00017771, lower: -0.00263288, upper: -0.00146335, significant: true}  # [m]
+  range_bias_slope: {value: 0.00448441, stddev: 0.000316086, lower: 0.00344432, upper: 0.0055245, significant: true}  # [m/m]
+  range_bias_quadratic: {value: -0.00209942, stddev: 0.000107636, lower: -0.0024536, upper: -0.00174524, significant: true}  # [1/m]
   bearing_bias: {value: 5.45978e-05, stddev: 6.33247e-06, lower: 3.37606e-05, upper: 7.54349e-05, significant: true}  # [rad]
-  # Extra sigma terms, by likelihood ratio against the planner's form:
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form
+  # (in the model above when significant):
+  quadratic_terms:
+    - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00360086, stddev: 0.000168938, lower: -0.00415676, upper: -0.00304497}, lr_statistic: 398.606, significant: true}
+    - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00131504, stddev: 8.49062e-05, lower: 0.00103565, upper: 0.00159442}, lr_statistic: 1489.74, significant: true}
+  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.00222675, stddev: 0.00010079, lower: -0.00255841, upper: -0.0018951}, lr_statistic: 286.323, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000476509, stddev: 3.54598e-05, lower: -0.000593191, upper: -0.000359828}, lr_statistic: 176.497, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -5.7491e-05, stddev: 3.30958e-06, lower: -6.83813e-05, upper: -4.66007e-05}, lr_statistic: 261.451, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -0.000103381, stddev: 7.39243e-06, lower: -0.000127706, upper: -7.90559e-05}, lr_statistic: 157.171, significant: true}
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472

@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --simulate --seed 6 --out /work/main/bench/out/calibration_sim_seed6.yaml --save-recording /work/main/bench/out/calibration_sim_seed6"
   input: "simulator in process: routine (execution::CalibrationDriver) with 4639 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 6"
-  date: "2026-12-18T18:19:16Z"
+  date: "2026-12-22T00:39:16Z"
   duration: 4639  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,11 +40,13 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: 0.000431994, stddev: 3.99097e-06, lower: 0.000418861, upper: 0.000445126, significant: true}}
 observation:
-  sigma_r0: 7.82128e-09
-  k_r: 0.00395066
+  sigma_r0: 0.00037378
+  k_r: 0
+  k_r2: 0.00112278  # [1/m]
   sigma_phi: 0.000470516
-  range_bias0: 0.00253913  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: -0.00329338  # [m/m]
+  range_bias0: -0.00146659  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: 0.00380941  # [m/m]
+  range_bias_quadratic: -0.00197701  # [1/m]
   bearing_bias: 4.68562e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
@@ -55,16 +57,23 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 1490  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 7.82128e-09, stddev: 0.000153404, lower: 0, upper: 0.000504787}  # hand-set: 0.02
-  k_r: {value: 0.00395066, stddev: 0.000118938, lower: 0.00355929, upper: 0.00434203}  # hand-set: 0.02
+  sigma_r0: {value: 0.00037378, stddev: 0.000119099, lower: 0, upper: 0.000765679}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 0.000222969, lower: 0, upper: 0.000733685}  # hand-set: 0.02
+  k_r2: {value: 0.00112278, stddev: 7.7247e-05, lower: 0.000868594, upper: 0.00137696}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000470516, stddev: 8.61918e-06, lower: 0.000442154, upper: 0.000498877}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r.
-  range_bias0: {value: 0.00253913, stddev: 0.000216946, lower: 0.00182526, upper: 0.00325299, significant: true}  # [m]
-  range_bias_slope: {value: -0.00329338, stddev: 0.000168204, lower: -0.00384686, upper: -0.0027399, significant: true}  # [m/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
+  range_bias0: {value: -0.00146659, stddev: 0.000168432, lower: -0.00202081, upper: -0.000912356, significant: true}  # [m]
+  range_bias_slope: {value: 0.00380941, stddev: 0.000315326, lower: 0.00277182, upper: 0.004847, significant: true}  # [m/m]
+  range_bias_quadratic: {value: -0.00197701, stddev: 0.000109244, lower: -0.00233648, upper: -0.00161754, significant: true}  # [1/m]
   bearing_bias: {value: 4.68562e-05, stddev: 1.21894e-05, lower: 6.74674e-06, upper: 8.69656e-05, significant: true}  # [rad]
-  # Extra sigma terms, by likelihood ratio against the planner's form:
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form
+  # (in the model above when significant):
+  quadratic_terms:
+    - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00295518, stddev: 0.000140009, lower: -0.00341588, upper: -0.00249448}, lr_statistic: 389.776, significant: true}
+    - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00126735, stddev: 8.40051e-05, lower: 0.000990929, upper: 0.00154377}, lr_statistic: 958.675, significant: true}
+  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.00183351, stddev: 9.42493e-05, lower: -0.00214364, upper: -0.00152338}, lr_statistic: 226.81, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000667677, stddev: 4.91367e-05, lower: -0.000829363, upper: -0.000505991}, lr_statistic: 182.239, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -0.000130671, stddev: 4.61774e-06, lower: -0.000145866, upper: -0.000115476}, lr_statistic: 1168.24, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -0.000227391, stddev: 9.01432e-06, lower: -0.000257053, upper: -0.000197729}, lr_statistic: 301.535, significant: true}
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472

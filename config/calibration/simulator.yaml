@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed1 --recording /work/main/bench/out/calibration_sim_seed2 --recording /work/main/bench/out/calibration_sim_seed3 --recording /work/main/bench/out/calibration_sim_seed4 --recording /work/main/bench/out/calibration_sim_seed5 --recording /work/main/bench/out/calibration_sim_seed6 --out /work/main/bench/out/calibration_sim_pooled.yaml"
   input: "run 0: recording /work/main/bench/out/calibration_sim_seed1 (simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1); run 1: recording /work/main/bench/out/calibration_sim_seed2 (simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2); run 2: recording /work/main/bench/out/calibration_sim_seed3 (simulator in process: routine (execution::CalibrationDriver) with 4610 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 3); run 3: recording /work/main/bench/out/calibration_sim_seed4 (simulator in process: routine (execution::CalibrationDriver) with 4363 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 4); run 4: recording /work/main/bench/out/calibration_sim_seed5 (simulator in process: routine (execution::CalibrationDriver) with 4623 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 5); run 5: recording /work/main/bench/out/calibration_sim_seed6 (simulator in process: routine (execution::CalibrationDriver) with 4639 camera frames while moving, then 4000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 6)"
-  date: "2026-12-18T18:19:18Z"
+  date: "2026-12-22T00:39:17Z"
   duration: 27352.5  # [s] recorded
   runs: 6  # power-ups of the base, each with its own heading-rate bias
   segments: 2400
@@ -45,11 +45,13 @@ motion_fit:
     - {run: 4, segments: 400, bias: {value: -0.000382419, stddev: 9.41891e-06, lower: -0.000413412, upper: -0.000351426, significant: true}}
     - {run: 5, segments: 400, bias: {value: 0.000424169, stddev: 1.18134e-05, lower: 0.000385297, upper: 0.000463042, significant: true}}
 observation:
-  sigma_r0: 1.09365e-08
-  k_r: 0.0051181
+  sigma_r0: 0.000221003
+  k_r: 0
+  k_r2: 0.00127407  # [1/m]
   sigma_phi: 0.000342857
-  range_bias0: 0.00414601  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: -0.00472986  # [m/m]
+  range_bias0: -0.00178794  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: 0.0045761  # [m/m]
+  range_bias_quadratic: -0.00228895  # [1/m]
   bearing_bias: 3.95009e-05  # [rad]
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
@@ -60,16 +62,23 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 10310  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 1.09365e-08, stddev: 8.39106e-05, lower: 0, upper: 0.000276121}  # hand-set: 0.02
-  k_r: {value: 0.0051181, stddev: 5.90141e-05, lower: 0.00492391, upper: 0.00531229}  # hand-set: 0.02
+  sigma_r0: {value: 0.000221003, stddev: 4.32367e-05, lower: 7.87316e-05, upper: 0.000363275}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 8.10883e-05, lower: 0, upper: 0.000266823}  # hand-set: 0.02
+  k_r2: {value: 0.00127407, stddev: 2.80499e-05, lower: 0.00118177, upper: 0.00136637}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000342857, stddev: 2.38764e-06, lower: 0.000335, upper: 0.000350713}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r.
-  range_bias0: {value: 0.00414601, stddev: 0.000118668, lower: 0.00375553, upper: 0.00453649, significant: true}  # [m]
-  range_bias_slope: {value: -0.00472986, stddev: 8.34585e-05, lower: -0.00500449, upper: -0.00445524, significant: true}  # [m/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
+  range_bias0: {value: -0.00178794, stddev: 6.11283e-05, lower: -0.00198909, upper: -0.0015868, significant: true}  # [m]
+  range_bias_slope: {value: 0.0045761, stddev: 0.000114658, lower: 0.00419882, upper: 0.00495339, significant: true}  # [m/m]
+  range_bias_quadratic: {value: -0.00228895, stddev: 3.96658e-05, lower: -0.00241947, upper: -0.00215842, significant: true}  # [1/m]
   bearing_bias: {value: 3.95009e-05, stddev: 3.37663e-06, lower: 2.83901e-05, upper: 5.06118e-05, significant: true}  # [rad]
-  # Extra sigma terms, by likelihood ratio against the planner's form:
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form
+  # (in the model above when significant):
+  quadratic_terms:
+    - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00389745, stddev: 5.39034e-05, lower: -0.00407482, upper: -0.00372008}, lr_statistic: 4228.84, significant: true}
+    - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00151613, stddev: 3.07011e-05, lower: 0.0014151, upper: 0.00161715}, lr_statistic: 8319.56, significant: true}
+  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.00109794, stddev: 2.52954e-05, lower: -0.00118117, upper: -0.0010147}, lr_statistic: 1024.05, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000293856, stddev: 9.86415e-06, lower: -0.000326314, upper: -0.000261398}, lr_statistic: 637.613, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -7.35426e-05, stddev: 1.27693e-06, lower: -7.77444e-05, upper: -6.93408e-05}, lr_statistic: 4364.26, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -6.73392e-05, stddev: 2.6252e-06, lower: -7.59775e-05, upper: -5.87009e-05}, lr_statistic: 910.456, significant: true}
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472

@@ -120,6 +120,58 @@ SigmaFit fitSigma(const std::vector<double>& e, const std::vector<Eigen::VectorX
   return fit;
 }
 
+/// (1, r, r^2), the first `terms` of them.
+Eigen::VectorXd rangeFeatures(double r, int terms) {
+  Eigen::VectorXd f(terms);
+  for (int j = 0; j < terms; ++j) f(j) = std::pow(r, j);
+  return f;
+}
+
+/// The range error model: bias = x . beta and sigma = f . theta, both in
+/// (1, r, r^2)'s first terms; alternated WLS and Fisher scoring.
+struct RangeFit {
+  Eigen::VectorXd bias;
+  Eigen::MatrixXd bias_cov;
+  SigmaFit sigma;             ///< on the residuals minus the final bias
+  std::vector<double> centred;
+  int iterations = 0;
+};
+
+RangeFit fitRange(const std::vector<double>& er, const std::vector<double>& r, int bias_terms, int sigma_terms,
+                  int max_iterations) {
+  const size_t n = er.size();
+  std::vector<Eigen::VectorXd> f(n), x(n);
+  for (size_t i = 0; i < n; ++i) {
+    f[i] = rangeFeatures(r[i], sigma_terms);
+    x[i] = rangeFeatures(r[i], bias_terms);
+  }
+  RangeFit fit;
+  fit.bias = Eigen::VectorXd::Zero(bias_terms);
+  fit.centred.assign(n, 0.0);
+  auto centre = [&] {
+    for (size_t i = 0; i < n; ++i) fit.centred[i] = er[i] - x[i].dot(fit.bias);
+  };
+  for (int round = 0; round < 6; ++round) {
+    centre();
+    fit.sigma = fitSigma(fit.centred, f, max_iterations);
+    fit.iterations += fit.sigma.iterations;
+    Eigen::MatrixXd xtwx = Eigen::MatrixXd::Zero(bias_terms, bias_terms);
+    Eigen::VectorXd xtwe = Eigen::VectorXd::Zero(bias_terms);
+    for (size_t i = 0; i < n; ++i) {
+      const double s = f[i].dot(fit.sigma.theta);
+      xtwx += x[i] * x[i].transpose() / (s * s);
+      xtwe += x[i] * er[i] / (s * s);
+    }
+    fit.bias_cov = xtwx.inverse();
+    fit.bias = fit.bias_cov * xtwe;
+  }
+  // The sigmas (and the likelihood of the tests) on the final residuals.
+  centre();
+  fit.sigma = fitSigma(fit.centred, f, max_iterations);
+  fit.iterations += fit.sigma.iterations;
+  return fit;
+}
+
 Estimate estimate(double value, double variance, double z, bool nonnegative) {
   Estimate est;
   est.value = value;
@@ -384,46 +436,51 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
                               " detections inside the envelope (need >= 20) to fit the noise");
   const size_t n = er.size();
 
-  // Range: bias b0 + b1 r (weighted least squares) alternated with
-  // sigma = sigma_r0 + k_r r (Fisher scoring).
-  std::vector<Eigen::VectorXd> f_range(n), f_range_ext(n);
-  for (size_t i = 0; i < n; ++i) {
-    f_range[i] = Eigen::Vector2d(1.0, r[i]);
-    f_range_ext[i] = Eigen::Vector3d(1.0, r[i], r[i] * sec_minus_1[i]);
-  }
-  Eigen::Vector2d bias = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d bias_cov = Eigen::Matrix2d::Zero();
-  std::vector<double> centred(n);
-  SigmaFit range_fit;
-  for (int round = 0; round < 6; ++round) {
-    for (size_t i = 0; i < n; ++i) centred[i] = er[i] - bias(0) - bias(1) * r[i];
-    range_fit = fitSigma(centred, f_range, o.max_iterations);
-    fit.iterations += range_fit.iterations;
-    Eigen::Matrix2d xtwx = Eigen::Matrix2d::Zero();
-    Eigen::Vector2d xtwe = Eigen::Vector2d::Zero();
-    for (size_t i = 0; i < n; ++i) {
-      const double s = f_range[i].dot(range_fit.theta);
-      const Eigen::Vector2d x(1.0, r[i]);
-      xtwx += x * x.transpose() / (s * s);
-      xtwe += x * er[i] / (s * s);
-    }
-    bias_cov = xtwx.inverse();
-    bias = bias_cov * xtwe;
-  }
-  // The sigmas (and the base likelihood of the tests) on the final residuals.
-  for (size_t i = 0; i < n; ++i) centred[i] = er[i] - bias(0) - bias(1) * r[i];
-  range_fit = fitSigma(centred, f_range, o.max_iterations);
-  fit.iterations += range_fit.iterations;
+  // Range: bias b0 + b1 r [+ b2 r^2] (weighted least squares) alternated
+  // with sigma = sigma_r0 + k_r r [+ k_r2 r^2] (Fisher scoring); each r^2
+  // term is kept when its likelihood-ratio test against the linear form is
+  // significant.
+  const double chi2 = z * z;  // chi^2(1) quantile at the confidence
+  const RangeFit base = fitRange(er, r, 2, 2, o.max_iterations);
+  const RangeFit quad_bias = fitRange(er, r, 3, 2, o.max_iterations);
+  const RangeFit quad_sigma = fitRange(er, r, 2, 3, o.max_iterations);
+  auto test = [&](const char* term, const RangeFit& ext, const Estimate& coefficient) {
+    NoiseEffect effect;
+    effect.term = term;
+    effect.coefficient = coefficient;
+    effect.lr_statistic = std::max(0.0, 2.0 * (ext.sigma.log_likelihood - base.sigma.log_likelihood));
+    effect.significant = effect.lr_statistic > chi2;
+    return effect;
+  };
+  fit.bias_quadratic_test =
+      test("r^2", quad_bias, estimate(quad_bias.bias(2), quad_bias.bias_cov(2, 2), z, false));
+  fit.sigma_quadratic_test = test(
+      "r^2", quad_sigma, estimate(quad_sigma.sigma.theta(2), quad_sigma.sigma.covariance(2, 2), z, true));
+  const int bias_terms = fit.bias_quadratic_test.significant ? 3 : 2;
+  const int sigma_terms = fit.sigma_quadratic_test.significant ? 3 : 2;
+  const RangeFit range = fitRange(er, r, bias_terms, sigma_terms, o.max_iterations);
+  fit.iterations += base.iterations + quad_bias.iterations + quad_sigma.iterations + range.iterations;
+  const SigmaFit& range_fit = range.sigma;
+  const std::vector<double>& centred = range.centred;
   fit.sigma_r0 = estimate(range_fit.theta(0), range_fit.covariance(0, 0), z, true);
   fit.k_r = estimate(range_fit.theta(1), range_fit.covariance(1, 1), z, true);
-  fit.range_bias0 = estimate(bias(0), bias_cov(0, 0), z, false);
-  fit.range_bias_slope = estimate(bias(1), bias_cov(1, 1), z, false);
-  const double chi2 = z * z;  // chi^2(1) quantile at the confidence
+  fit.k_r2 = sigma_terms == 3 ? estimate(range_fit.theta(2), range_fit.covariance(2, 2), z, true)
+                              : Estimate{0.0, 0.0, 0.0, 0.0};
+  fit.range_bias0 = estimate(range.bias(0), range.bias_cov(0, 0), z, false);
+  fit.range_bias_slope = estimate(range.bias(1), range.bias_cov(1, 1), z, false);
+  fit.range_bias_quadratic = bias_terms == 3 ? estimate(range.bias(2), range.bias_cov(2, 2), z, false)
+                                             : Estimate{0.0, 0.0, 0.0, 0.0};
   {
-    SigmaFit ext = fitSigma(centred, f_range_ext, o.max_iterations, 2);
+    std::vector<Eigen::VectorXd> f_range_ext(n);
+    for (size_t i = 0; i < n; ++i) {
+      f_range_ext[i] = Eigen::VectorXd(sigma_terms + 1);
+      f_range_ext[i].head(sigma_terms) = rangeFeatures(r[i], sigma_terms);
+      f_range_ext[i](sigma_terms) = r[i] * sec_minus_1[i];
+    }
+    SigmaFit ext = fitSigma(centred, f_range_ext, o.max_iterations, sigma_terms);
     NoiseEffect effect;
     effect.term = "r*(sec(psi)-1)";
-    effect.coefficient = estimate(ext.theta(2), ext.covariance(2, 2), z, false);
+    effect.coefficient = estimate(ext.theta(sigma_terms), ext.covariance(sigma_terms, sigma_terms), z, false);
     effect.lr_statistic = std::max(0.0, 2.0 * (ext.log_likelihood - range_fit.log_likelihood));
     effect.significant = effect.lr_statistic > chi2;
     fit.range_effects.push_back(effect);
@@ -455,9 +512,14 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
   }
   fit.noise.sigma_r0 = fit.sigma_r0.value;
   fit.noise.k_r = fit.k_r.value;
+  fit.noise.k_r2 = fit.k_r2.value;
+  fit.noise.range_bias0 = fit.range_bias0.value;
+  fit.noise.range_bias_slope = fit.range_bias_slope.value;
+  fit.noise.range_bias_quadratic = fit.range_bias_quadratic.value;
   fit.noise.sigma_phi = fit.sigma_phi.value;
-  for (const Estimate* e : {&fit.sigma_r0, &fit.k_r, &fit.sigma_phi, &fit.range_bias0, &fit.range_bias_slope,
-                            &fit.bearing_bias})
+  fit.noise.bearing_bias = fit.bearing_bias.value;
+  for (const Estimate* e : {&fit.sigma_r0, &fit.k_r, &fit.k_r2, &fit.sigma_phi, &fit.range_bias0,
+                            &fit.range_bias_slope, &fit.range_bias_quadratic, &fit.bearing_bias})
     if (!std::isfinite(e->value) || !std::isfinite(e->stddev))
       return Status::inputError("fitObservationModel: the noise fit is degenerate (a non-finite estimate or "
                                 "interval): the detections do not vary enough in range");

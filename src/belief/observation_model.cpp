@@ -40,7 +40,7 @@ Eigen::Vector2d ObservationModel::expected(const Eigen::Vector3d& x, const Eigen
 Eigen::Matrix<double, 2, 3> ObservationModel::expectedJacobian(const Eigen::Vector3d& x,
                                                                const Eigen::Vector2d& landmark) const {
   Eigen::Matrix<double, 2, 3> h = jacobian(x, landmark);
-  h.row(0) *= 1.0 + noise_.range_bias_slope;
+  h.row(0) *= 1.0 + noise_.rangeBiasDerivative(observe(x, landmark)(0));
   return h;
 }
 

@@ -56,6 +56,15 @@ SensingLimits deriveSensingLimits(const CameraParams& c) {
   return s;
 }
 
+SensingLimits limitsForTag(const BeliefParams& params, double tag_size) {
+  SensingLimits s = params.sensing;
+  if (tag_size > 0.0 && s.tag_size > 0.0) {
+    if (!params.sensing_override.range_max) s.range_max *= tag_size / s.tag_size;
+    s.tag_size = tag_size;
+  }
+  return s;
+}
+
 SensingLimits applyOverride(SensingLimits s, const SensingOverride& o) {
   if (o.range_min) s.range_min = *o.range_min;
   if (o.range_max) s.range_max = *o.range_max;
@@ -89,9 +98,11 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
   ConfigTable observation;
   observation.number("sigma_r0", &p->observation.sigma_r0, positive).required()
       .number("k_r", &p->observation.k_r, non_negative).required()
+      .number("k_r2", &p->observation.k_r2, non_negative)
       .number("sigma_phi", &p->observation.sigma_phi, positive).required()
       .number("range_bias0", &p->observation.range_bias0)
       .number("range_bias_slope", &p->observation.range_bias_slope)
+      .number("range_bias_quadratic", &p->observation.range_bias_quadratic)
       .number("bearing_bias", &p->observation.bearing_bias);
   SensingLimits& l = p->sensing;
   ConfigTable sensing;
@@ -136,9 +147,11 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
   ConfigTable observation;
   observation.number("sigma_r0", &p.observation.sigma_r0, positive).required()
       .number("k_r", &p.observation.k_r, non_negative).required()
+      .number("k_r2", &p.observation.k_r2, non_negative)
       .number("sigma_phi", &p.observation.sigma_phi, positive).required()
       .number("range_bias0", &p.observation.range_bias0)
       .number("range_bias_slope", &p.observation.range_bias_slope)
+      .number("range_bias_quadratic", &p.observation.range_bias_quadratic)
       .number("bearing_bias", &p.observation.bearing_bias);
   ConfigTable camera;
   camera.integer("image_width", &p.camera.image_width, 1).required()

@@ -17,15 +17,7 @@ BeliefPropagator::BeliefPropagator(const world::World& world, const belief::Beli
 }
 
 belief::SensingLimits BeliefPropagator::limitsFor(const world::Landmark& lm) const {
-  belief::SensingLimits s = params_.sensing;
-  // s.tag_size: the tag size the limits hold for (the camera's for derived
-  // limits, the calibrated envelope's tag size for a calibration).
-  if (lm.tag_size > 0.0 && s.tag_size > 0.0) {
-    // range_max = fx·tag_size/min_tag_pixels is linear in the tag's size.
-    if (!params_.sensing_override.range_max) s.range_max *= lm.tag_size / s.tag_size;
-    s.tag_size = lm.tag_size;
-  }
-  return s;
+  return belief::limitsForTag(params_, lm.tag_size);
 }
 
 bool BeliefPropagator::canObserve(const Eigen::Vector3d& pose, const world::Landmark& lm,

@@ -44,6 +44,7 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "motion_noise_scale", o.motion_noise_scale);
   readParam(nh, "observation_noise_scale", o.observation_noise_scale);
   readParam(nh, "detection_timeout", o.detection_timeout);
+  readParam(nh, "envelope_only", o.envelope_only);
   readParam(nh, "publish_tf", o.publish_tf);
   readParam(nh, "transform_tolerance", o.transform_tolerance);
   readParam(nh, "sim_hold_ahead", o.sim_hold_ahead);
@@ -55,6 +56,7 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "segments/turn_in_place_speed", o.segments.turn_in_place_speed);
   readParam(nh, "segments/update_iterations", o.segments.update_iterations);
   readParam(nh, "segments/second_order", o.segments.second_order);
+  readParam(nh, "segments/polar_update", o.segments.polar_update);
   return o;
 }
 
@@ -68,9 +70,11 @@ EkfLocalization::EkfLocalization(ros::NodeHandle nh, ros::NodeHandle private_nh)
 EkfLocalization::~EkfLocalization() {
   ROS_INFO(
       "ekf_localization: %ld odometry messages, %ld detections: %ld accepted, %ld gated, %ld "
-      "stale, %ld failed, %ld unknown landmark; %ld covariance inflations; %d segments",
-      stats_.odometry, stats_.detections, stats_.accepted, stats_.gated, stats_.stale,
-      stats_.failed, stats_.unknown_landmark, stats_.inflations, filter_ ? filter_->segmentCount() : 0);
+      "stale, %ld failed, %ld unknown landmark, %ld outside the sensing envelope; %ld covariance inflations; "
+      "%d segments",
+      stats_.odometry, stats_.detections, stats_.accepted, stats_.gated, stats_.stale, stats_.failed,
+      stats_.unknown_landmark, stats_.outside_envelope, stats_.inflations,
+      filter_ ? filter_->segmentCount() : 0);
 }
 
 Status EkfLocalization::start() {
@@ -91,14 +95,18 @@ Status EkfLocalization::start() {
   belief::ObservationNoise q = params->observation;
   q.sigma_r0 *= options_.observation_noise_scale;
   q.k_r *= options_.observation_noise_scale;
+  q.k_r2 *= options_.observation_noise_scale;
   q.sigma_phi *= options_.observation_noise_scale;
   filter_ = std::make_unique<OdometrySegmentEkf>(
       belief::Ekf(belief::MotionModel(w), belief::ObservationModel(q)), options_.segments);
   gate_watch_ = std::make_unique<belief::GatedRunWatch>(options_.inflate_after_gated, options_.max_inflation);
 
   for (const world::Landmark& lm : world_.landmarks()) {
-    landmarks_by_name_[lm.id] = Eigen::Vector2d(lm.x, lm.y);
-    landmarks_by_tag_.emplace(lm.tag_id, Eigen::Vector2d(lm.x, lm.y));
+    MapTag& tag = landmarks_by_name_[lm.id];
+    tag.xy = Eigen::Vector2d(lm.x, lm.y);
+    tag.yaw = lm.yaw;
+    tag.limits = belief::limitsForTag(*params, lm.tag_size);
+    landmarks_by_tag_.emplace(lm.tag_id, &tag);
   }
   if (options_.use_world_start) {
     belief::Belief start;
@@ -119,9 +127,10 @@ Status EkfLocalization::start() {
     std::snprintf(bias, sizeof(bias), "a state, prior sigma %.2e rad/s", w.heading_bias_stddev);
   ROS_INFO(
       "ekf_localization: world '%s', %zu landmarks; model %s; alphas x%.2f, Q sigmas x%.2f, gate %.2f; "
-      "heading-rate bias %s; %s",
+      "heading-rate bias %s; %s; %s",
       world_.name().c_str(), landmarks_by_name_.size(), model.c_str(), options_.motion_noise_scale,
       options_.observation_noise_scale, options_.mahalanobis_gate, bias,
+      options_.envelope_only ? "detections inside the sensing envelope only" : "every detection",
       options_.use_world_start ? "starting from the world's start belief"
                                : "waiting for initialpose");
   return Status::ok();
@@ -152,12 +161,12 @@ void EkfLocalization::onDetections(const mptp::TagDetectionArray::ConstPtr& msg)
   for (const mptp::TagDetection& d : msg->detections) {
     ++stats_.detections;
     auto it = landmarks_by_name_.find(d.landmark);
-    const Eigen::Vector2d* lm = nullptr;
+    const MapTag* lm = nullptr;
     if (it != landmarks_by_name_.end()) {
       lm = &it->second;
     } else {
       auto jt = landmarks_by_tag_.find(d.tag_id);
-      if (jt != landmarks_by_tag_.end()) lm = &jt->second;
+      if (jt != landmarks_by_tag_.end()) lm = jt->second;
     }
     if (!lm) {
       ++stats_.unknown_landmark;
@@ -165,7 +174,7 @@ void EkfLocalization::onDetections(const mptp::TagDetectionArray::ConstPtr& msg)
                         d.tag_id, d.landmark.c_str());
       continue;
     }
-    pending_.push_back(Pending{t, Eigen::Vector2d(d.range, d.bearing), *lm, d.landmark});
+    pending_.push_back(Pending{t, Eigen::Vector2d(d.range, d.bearing), lm, d.landmark});
   }
   processPending();
 }
@@ -204,8 +213,16 @@ void EkfLocalization::processPending() {
 }
 
 void EkfLocalization::apply(const Pending& p) {
+  if (options_.envelope_only) {
+    // The measured range and bearing, the viewing angle from the estimate.
+    const double psi = belief::viewingAngle(filter_->current().mean.head<2>(), p.tag->xy, p.tag->yaw);
+    if (!p.tag->limits.canDetect(p.z(0), p.z(1), psi)) {
+      ++stats_.outside_envelope;
+      return;
+    }
+  }
   double d2 = 0.0;
-  switch (filter_->update(p.t, p.z, p.landmark, options_.mahalanobis_gate, &d2)) {
+  switch (filter_->update(p.t, p.z, p.tag->xy, options_.mahalanobis_gate, &d2)) {
     case UpdateOutcome::kAccepted:
       ++stats_.accepted;
       gate_watch_->accepted();

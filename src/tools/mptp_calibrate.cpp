@@ -536,10 +536,12 @@ int main(int argc, char** argv) {
     y << "observation:\n"
       << "  sigma_r0: " << num(o.noise.sigma_r0) << "\n"
       << "  k_r: " << num(o.noise.k_r) << "\n"
+      << "  k_r2: " << num(o.noise.k_r2) << "  # [1/m]\n"
       << "  sigma_phi: " << num(o.noise.sigma_phi) << "\n"
-      << "  range_bias0: " << num(o.range_bias0.value) << "  # [m] the EKF expects z = h(x) + bias\n"
-      << "  range_bias_slope: " << num(o.range_bias_slope.value) << "  # [m/m]\n"
-      << "  bearing_bias: " << num(o.bearing_bias.value) << "  # [rad]\n"
+      << "  range_bias0: " << num(o.noise.range_bias0) << "  # [m] the EKF expects z = h(x) + bias\n"
+      << "  range_bias_slope: " << num(o.noise.range_bias_slope) << "  # [m/m]\n"
+      << "  range_bias_quadratic: " << num(o.noise.range_bias_quadratic) << "  # [1/m]\n"
+      << "  bearing_bias: " << num(o.noise.bearing_bias) << "  # [rad]\n"
       << "sensing:  # detection envelope at rate " << num(obs_options.detection_rate) << " of the "
       << num(main_env->tag_size) << " m tags\n"
       << "  tag_size: " << num(main_env->tag_size) << "\n"
@@ -552,12 +554,21 @@ int main(int argc, char** argv) {
       << "  outliers: " << o.outliers << "\n"
       << "  sigma_r0: " << flow(o.sigma_r0) << "  # hand-set: " << num(old.observation.sigma_r0) << "\n"
       << "  k_r: " << flow(o.k_r) << "  # hand-set: " << num(old.observation.k_r) << "\n"
+      << "  k_r2: " << flow(o.k_r2) << "  # [1/m] hand-set: " << num(old.observation.k_r2) << "\n"
       << "  sigma_phi: " << flow(o.sigma_phi) << "  # hand-set: " << num(old.observation.sigma_phi) << "\n"
-      << "  # Biases Q cannot represent: range error = bias0 + bias_slope r.\n"
+      << "  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.\n"
       << "  range_bias0: " << flowBias(o.range_bias0) << "  # [m]\n"
       << "  range_bias_slope: " << flowBias(o.range_bias_slope) << "  # [m/m]\n"
+      << "  range_bias_quadratic: " << flowBias(o.range_bias_quadratic) << "  # [1/m]\n"
       << "  bearing_bias: " << flowBias(o.bearing_bias) << "  # [rad]\n"
-      << "  # Extra sigma terms, by likelihood ratio against the planner's form:\n"
+      << "  # The r^2 terms of the range model, each by likelihood ratio against the linear form\n"
+      << "  # (in the model above when significant):\n"
+      << "  quadratic_terms:\n";
+    for (const auto* e : {&o.bias_quadratic_test, &o.sigma_quadratic_test})
+      y << "    - {quantity: " << (e == &o.bias_quadratic_test ? "range_bias" : "range_sigma") << ", term: "
+        << quoted(e->term) << ", coefficient: " << flow(e->coefficient) << ", lr_statistic: " << num(e->lr_statistic)
+        << ", significant: " << (e->significant ? "true" : "false") << "}\n";
+    y << "  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):\n"
       << "  effects:\n";
     for (const auto& e : o.range_effects)
       y << "    - {quantity: range, term: " << quoted(e.term) << ", coefficient: " << flow(e.coefficient)

@@ -218,6 +218,33 @@ TEST(BeliefObservationModel, ExpectedMeasurementCarriesTheCalibratedBias) {
   EXPECT_NEAR(mean(1), e(1), 4.0 * 0.001 / std::sqrt(4000.0));
 }
 
+// A bias and a sigma quadratic in range: expected's Jacobian is its central
+// difference, and Q grows like r^2.
+TEST(BeliefObservationModel, QuadraticRangeBiasAndNoise) {
+  ObservationNoise n{0.01, 0.002, 0.001};
+  n.k_r2 = 0.003;
+  n.range_bias0 = 0.004;
+  n.range_bias_slope = -0.005;
+  n.range_bias_quadratic = -0.004;
+  const ObservationModel m(n);
+  EXPECT_NEAR(std::sqrt(m.noiseCovariance(4.0)(0, 0)), 0.01 + 0.002 * 4.0 + 0.003 * 16.0, 1e-12);
+  Random rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector3d x = randomPose(rng);
+    const Eigen::Vector2d l(rng.uniform(-6.0, 6.0), rng.uniform(-6.0, 6.0));
+    const double r = (l - x.head<2>()).norm();
+    EXPECT_NEAR(m.expected(x, l)(0), r + 0.004 - 0.005 * r - 0.004 * r * r, 1e-12);
+    const Eigen::Matrix<double, 2, 3> j = m.expectedJacobian(x, l);
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d d = Eigen::Vector3d::Unit(k) * 1e-6;
+      Eigen::Vector2d diff = m.expected(x + d, l) - m.expected(x - d, l);
+      diff(1) = wrapAngle(diff(1));
+      EXPECT_NEAR(j(0, k), diff(0) / 2e-6, 1e-6) << trial << " " << k;
+      EXPECT_NEAR(j(1, k), diff(1) / 2e-6, 1e-6) << trial << " " << k;
+    }
+  }
+}
+
 TEST(BeliefMotionModel, JacobiansMatchCentralDifferences) {
   Random rng(2024);
   const double h = 1e-6;

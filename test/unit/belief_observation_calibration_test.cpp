@@ -25,6 +25,7 @@ struct Truth {
   double rate_inside = 0.97;
   double rate_outside = 0.03;
   double bias_slope = 0.0;     ///< mean range error per metre
+  double bias_quadratic = 0.0; ///< and per square metre
   double foreshortening = 0.0; ///< extra range sigma per r (sec psi - 1)
   double bearing_growth = 0.0; ///< extra bearing sigma per metre
 };
@@ -43,7 +44,8 @@ std::vector<ObservationSample> draw(const Truth& t, int n, std::uint64_t seed) {
     if (s.detected) {
       const double sec1 = 1.0 / std::cos(s.viewing_angle) - 1.0;
       const double sr = std::max(1e-4, t.noise.sigmaRange(s.range) + t.foreshortening * s.range * sec1);
-      s.measured_range = s.range + t.bias_slope * s.range + rng.normal(0.0, sr);
+      s.measured_range =
+          s.range + (t.bias_slope + t.bias_quadratic * s.range) * s.range + rng.normal(0.0, sr);
       s.measured_bearing = s.bearing + rng.normal(0.0, t.noise.sigma_phi + t.bearing_growth * s.range);
     }
     out.push_back(s);
@@ -71,6 +73,37 @@ TEST(ObservationCalibration, RecoversKnownNoiseWithinTheir999Intervals) {
   EXPECT_LT(fit->sigma_phi.upper - fit->sigma_phi.lower, 0.1 * t.noise.sigma_phi);
   EXPECT_DOUBLE_EQ(fit->noise.k_r, fit->k_r.value);
   EXPECT_GT(fit->used, 5000);
+  // Linear data: the r^2 terms are tested and left out.
+  EXPECT_FALSE(fit->bias_quadratic_test.significant) << fit->bias_quadratic_test.lr_statistic;
+  EXPECT_FALSE(fit->sigma_quadratic_test.significant) << fit->sigma_quadratic_test.lr_statistic;
+  EXPECT_EQ(fit->noise.k_r2, 0.0);
+  EXPECT_EQ(fit->noise.range_bias_quadratic, 0.0);
+}
+
+// Noise and bias growing like r^2, as a range read from the tag's apparent
+// size has them: both terms are found, kept, and their intervals hold the
+// truth, with the linear terms' still holding theirs.
+TEST(ObservationCalibration, FitsRangeTermsQuadraticInRange) {
+  Truth t;
+  t.noise.k_r = 0.002;
+  t.noise.k_r2 = 0.003;
+  t.bias_slope = 0.004;
+  t.bias_quadratic = -0.003;
+  auto fit = fitObservationModel(draw(t, 40000, 17));
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  EXPECT_TRUE(fit->bias_quadratic_test.significant) << fit->bias_quadratic_test.lr_statistic;
+  EXPECT_TRUE(fit->sigma_quadratic_test.significant) << fit->sigma_quadratic_test.lr_statistic;
+  expectInside(fit->range_bias_quadratic, t.bias_quadratic, "range_bias_quadratic");
+  expectInside(fit->range_bias_slope, t.bias_slope, "range_bias_slope");
+  expectInside(fit->range_bias0, 0.0, "range_bias0");
+  expectInside(fit->k_r2, t.noise.k_r2, "k_r2");
+  expectInside(fit->k_r, t.noise.k_r, "k_r");
+  expectInside(fit->sigma_r0, t.noise.sigma_r0, "sigma_r0");
+  EXPECT_DOUBLE_EQ(fit->noise.k_r2, fit->k_r2.value);
+  EXPECT_DOUBLE_EQ(fit->noise.range_bias_quadratic, fit->range_bias_quadratic.value);
+  // The viewing-angle test runs on top of the quadratic model: no effect here.
+  ASSERT_EQ(fit->range_effects.size(), 1u);
+  EXPECT_FALSE(fit->range_effects[0].significant) << fit->range_effects[0].lr_statistic;
 }
 
 TEST(ObservationCalibration, FindsTheDetectionEnvelopeToWithinOneBin) {

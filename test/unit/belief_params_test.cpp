@@ -237,20 +237,25 @@ TEST(BeliefParams, AnIncludedCalibrationReplacesTheHandSetValues) {
   // The optional bias terms default to none...
   EXPECT_DOUBLE_EQ(p->motion.heading_bias_stddev, 0.0);
   EXPECT_DOUBLE_EQ(p->observation.range_bias0, 0.0);
+  EXPECT_DOUBLE_EQ(p->observation.range_bias_quadratic, 0.0);
+  EXPECT_DOUBLE_EQ(p->observation.k_r2, 0.0);
   EXPECT_DOUBLE_EQ(p->observation.bearing_bias, 0.0);
   // ...and are read where given.
   writeTemp("mptp_cal_bias.yaml",
             replace(replace(kCalibration, "alpha4: 4e-8}", "alpha4: 4e-8, heading_bias_stddev: 0.0012}"),
                     "sigma_phi: 0.002}", "sigma_phi: 0.002, range_bias0: 0.006, range_bias_slope: -0.005, "
-                                         "bearing_bias: 4e-5}"));
+                                         "range_bias_quadratic: -0.001, k_r2: 0.0007, bearing_bias: 4e-5}"));
   const Result<BeliefParams> b = loadBeliefParams(
       writeTemp("mptp_belief_bias.yaml", std::string(kValid) + "calibration: mptp_cal_bias.yaml\n"));
   ASSERT_TRUE(b.isOk()) << b.status().toString();
   EXPECT_DOUBLE_EQ(b->motion.heading_bias_stddev, 0.0012);
   EXPECT_DOUBLE_EQ(b->observation.range_bias0, 0.006);
   EXPECT_DOUBLE_EQ(b->observation.range_bias_slope, -0.005);
+  EXPECT_DOUBLE_EQ(b->observation.range_bias_quadratic, -0.001);
+  EXPECT_DOUBLE_EQ(b->observation.k_r2, 0.0007);
   EXPECT_DOUBLE_EQ(b->observation.bearing_bias, 4e-5);
-  EXPECT_TRUE(b->observation.bias(2.0).isApprox(Eigen::Vector2d(-0.004, 4e-5), 1e-12));
+  EXPECT_TRUE(b->observation.bias(2.0).isApprox(Eigen::Vector2d(0.006 - 0.01 - 0.004, 4e-5), 1e-12));
+  EXPECT_DOUBLE_EQ(b->observation.sigmaRange(2.0), 0.004 + 0.003 * 2.0 + 0.0007 * 4.0);
   // An explicit override still applies on top.
   const std::string over = writeTemp(
       "mptp_belief2.yaml", std::string(kValid) + "calibration: mptp_cal.yaml\nsensing_override: {range_max: 3.0}\n");

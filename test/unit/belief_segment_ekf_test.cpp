@@ -246,15 +246,20 @@ TEST(OdometrySegmentEkf, ABeliefResetKeepsTheBiasEstimate) {
 // linearised at a different estimate each time, the EKF gains information in
 // it that the measurements do not hold, and ends overconfident (the known
 // EKF-SLAM inconsistency; plain EKF average NEES 8.6 against [2.85, 3.15]).
-// The second-order term and the iterated update take it down to about 5.8,
-// not into the bound: asserted is the improvement, and that with a tight prior
-// the same scenario is consistent.
+// The second-order term and the iterated update take it down to about 5.8;
+// the update in polar coordinates about the landmark (no information about
+// the turn about it, the circle it pins the robot to followed exactly) to
+// about 4.5: what remains is the curvature of h along the 1.2 m driven with
+// a 0.15 rad heading prior, relinearised at each new estimate. Asserted:
+// each step's improvement, and that with a tight prior the same scenario is
+// consistent.
 double averageNeesAfterAWidePrior(double sigma_xy, double sigma_theta, int iterations, bool second_order,
-                                  int runs) {
+                                  int runs, bool polar = false) {
   const Ekf ekf{MotionModel(kMotion), ObservationModel(kObservation)};
   SegmentOptions options;
   options.update_iterations = iterations;
   options.second_order = second_order;
+  options.polar_update = polar;
   const Eigen::Vector2d landmark(4.0, 0.6);
   double sum = 0.0;
   for (int run = 0; run < runs; ++run) {
@@ -291,11 +296,13 @@ TEST(OdometrySegmentEkf, SecondOrderIteratedUpdatesAreLessOverconfidentAfterAWid
   const ChiSquareBounds bound = averageNees95(3, kRuns);
   const double plain = averageNeesAfterAWidePrior(0.7, 0.15, 1, false, kRuns);
   const double improved = averageNeesAfterAWidePrior(0.7, 0.15, 5, true, kRuns);
-  const double tight = averageNeesAfterAWidePrior(0.2, 0.05, 5, true, kRuns);
-  std::printf("average NEES after a wide prior: plain EKF %.2f, second-order iterated %.2f; after a tight prior %.2f "
-              "(95%% interval [%.2f, %.2f])\n",
-              plain, improved, tight, bound.lower, bound.upper);
+  const double polar = averageNeesAfterAWidePrior(0.7, 0.15, 5, true, kRuns, true);
+  const double tight = averageNeesAfterAWidePrior(0.2, 0.05, 5, true, kRuns, true);
+  std::printf("average NEES after a wide prior: plain EKF %.2f, second-order iterated %.2f, polar %.2f; after a "
+              "tight prior %.2f (95%% interval [%.2f, %.2f])\n",
+              plain, improved, polar, tight, bound.lower, bound.upper);
   EXPECT_LT(improved, 0.75 * plain);
+  EXPECT_LT(polar, improved);
   EXPECT_GE(tight, bound.lower);
   EXPECT_LE(tight, bound.upper);
 }

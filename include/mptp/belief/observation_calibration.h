@@ -26,9 +26,12 @@
  *
  * Noise. Over the detections inside the envelope (the planner predicts only
  * those), with residuals e_r = z_r - r, e_phi = wrap(z_phi - phi):
- *   e_r ~ N(b0 + b1 r, sigma_r(r)^2),  e_phi ~ N(b_phi, sigma_phi^2),
+ *   e_r ~ N(b0 + b1 r [+ b2 r^2], sigma_r(r)^2),  e_phi ~ N(b_phi, sigma_phi^2),
+ *   sigma_r(r) = sigma_r0 + k_r r [+ k_r2 r^2],
  * the biases by weighted least squares and the sigmas by Fisher scoring,
- * alternated. Intervals are normal ones from the inverse Fisher information
+ * alternated. Each r^2 term (a range read from the tag's apparent size has
+ * its pixel noise and pixel bias grow like r^2) is a likelihood-ratio test
+ * against the linear form, and is part of the fitted model when significant. Intervals are normal ones from the inverse Fisher information
  * (clamped at 0 for the sigmas). The extra effects are likelihood-ratio
  * tests of one more sigma term each, of either sign: for the range
  * r (sec psi - 1) (positive: noisier when foreshortened; negative: noisier
@@ -111,10 +114,15 @@ struct NoiseCell {
 
 /// @brief The fitted observation model.
 struct ObservationModelFit {
-  ObservationNoise noise;        ///< the planner's form, maximum likelihood
+  ObservationNoise noise;        ///< the planner's form with its biases, maximum likelihood
   Estimate sigma_r0, k_r, sigma_phi;
   Estimate range_bias0;          ///< [m] mean range error b0 + b1 r: b0
   Estimate range_bias_slope;     ///< [m/m] b1
+  Estimate range_bias_quadratic; ///< [1/m] b2 (0 when its test is not significant)
+  Estimate k_r2;                 ///< [1/m] sigma_r's r^2 term (0 when its test is not significant)
+  /// The likelihood-ratio tests of the r^2 terms, each alone against the
+  /// linear bias and sigma; coefficient = its value in that test's fit.
+  NoiseEffect bias_quadratic_test, sigma_quadratic_test;
   Estimate bearing_bias;         ///< [rad]
   std::vector<NoiseEffect> range_effects, bearing_effects;
   std::vector<DetectionEnvelope> envelopes;  ///< one per tag size whose envelope the data place, ascending

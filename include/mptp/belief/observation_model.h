@@ -9,7 +9,7 @@
  *   r   = sqrt(dx^2 + dy^2)                      [m]
  *   phi = wrap(atan2(dy, dx) - theta)            [rad], in (-pi, pi]
  * with noise v ~ N(0, Q), Q = diag(sigma_r(r)^2, sigma_phi^2),
- * sigma_r(r) = sigma_r0 + k_r r (k_r = 0: the paper's constant Q).
+ * sigma_r(r) = sigma_r0 + k_r r + k_r2 r^2 (k_r = k_r2 = 0: the paper's constant Q).
  */
 #ifndef MPTP_BELIEF_OBSERVATION_MODEL_H
 #define MPTP_BELIEF_OBSERVATION_MODEL_H
@@ -47,13 +47,13 @@ class ObservationModel {
   ///        calibrated bias; = observe for an unbiased model); bearing wrapped.
   Eigen::Vector2d expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const;
 
-  /// @brief d expected / dx = diag(1 + range_bias_slope, 1) H.
+  /// @brief d expected / dx = diag(1 + d(range bias)/dr, 1) H.
   Eigen::Matrix<double, 2, 3> expectedJacobian(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const;
 
   /// @brief True if the landmark is (numerically) at the robot's position.
   static bool isDegenerate(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark);
 
-  /// @brief Q at range r: diag((sigma_r0 + k_r r)^2, sigma_phi^2).
+  /// @brief Q at range r: diag(sigma_r(r)^2, sigma_phi^2), sigma_r(r) = sigma_r0 + k_r r + k_r2 r^2.
   Eigen::Matrix2d noiseCovariance(double range) const;
 
   /**

@@ -59,16 +59,28 @@ struct ObservationNoise {
   double k_r = 0.0;         ///< growth of the range standard deviation [m/m]
   double sigma_phi = 0.02;  ///< bearing standard deviation [rad]
   /// Calibrated measurement bias (measured minus true): range bias
-  /// range_bias0 + range_bias_slope r [m], bearing bias [rad]. The EKF
-  /// predicts z = h(x) + bias; 0 = unbiased (the paper's model).
+  /// range_bias0 + range_bias_slope r + range_bias_quadratic r^2 [m] (a
+  /// constant bias of the apparent size in pixels biases the range like
+  /// r^2), bearing bias [rad]. The EKF predicts z = h(x) + bias; 0 = unbiased
+  /// (the paper's model).
   double range_bias0 = 0.0;
   double range_bias_slope = 0.0;
+  double range_bias_quadratic = 0.0;  ///< [1/m]
   double bearing_bias = 0.0;
+  /// Quadratic growth of the range standard deviation [1/m]: a range read
+  /// from the tag's apparent size p = fx s / r has sigma_r = r^2 sigma_p /
+  /// (fx s), so pixel noise grows it like r^2 (0 = the paper's form).
+  /// (Last, so that brace initialisation {sigma_r0, k_r, sigma_phi} keeps its meaning.)
+  double k_r2 = 0.0;
 
   /// @brief Range standard deviation at range r [m].
-  double sigmaRange(double r) const { return sigma_r0 + k_r * r; }
+  double sigmaRange(double r) const { return sigma_r0 + (k_r + k_r2 * r) * r; }
   /// @brief The expected measurement bias (range, bearing) at true range r.
-  Eigen::Vector2d bias(double r) const { return Eigen::Vector2d(range_bias0 + range_bias_slope * r, bearing_bias); }
+  Eigen::Vector2d bias(double r) const {
+    return Eigen::Vector2d(range_bias0 + (range_bias_slope + range_bias_quadratic * r) * r, bearing_bias);
+  }
+  /// @brief d(range bias)/dr at range r [m/m].
+  double rangeBiasDerivative(double r) const { return range_bias_slope + 2.0 * range_bias_quadratic * r; }
 
   /// @brief Constant (range-independent) noise.
   static ObservationNoise constant(double sigma_r, double sigma_phi) {
@@ -152,6 +164,17 @@ struct BeliefParams {
   std::string calibration;
   std::string calibration_command;
 };
+
+/**
+ * @brief The sensing limits for a tag of edge `tag_size` [m]: params.sensing
+ *        with range_max scaled by tag_size / sensing.tag_size (range_max =
+ *        fx tag_size / min_tag_pixels is linear in the size; sensing.tag_size
+ *        is the size the limits hold for: the camera's for derived limits,
+ *        the envelope's for a calibration) unless sensing_override fixes it,
+ *        and the tag's own size for the field-of-view margin. tag_size <= 0:
+ *        params.sensing unchanged. The planner and the localisation EKF use it alike.
+ */
+SensingLimits limitsForTag(const BeliefParams& params, double tag_size);
 
 /**
  * @brief Loads BeliefParams from a YAML file (format: config/belief.yaml).

@@ -37,10 +37,12 @@
  * cannot hold it: see belief/motion_calibration.h). With
  * MotionNoise::heading_bias_stddev > 0, b is a state: y is the 7-vector
  * (x0, z, b), the control becomes
- *   u_true(t) = u(t) - s .* z - b tau w,  tau = t - segment start,
- * w = (1/2, 0, 1/2) for a translating segment (a heading drifting linearly
- * during a straight run bends it as a rotation of b tau / 2 before and after)
- * and (1, 0, 0) for a turn on the spot. At a segment's end z is marginalised
+ *   u_true(t) = u(t) - s .* z - b w,  tau = t - segment start,
+ * w = (sbar, 0, tau - sbar) for a translating segment, sbar the path's mean
+ * time since the segment start weighted by distance (a heading drifting
+ * linearly during a straight run bends it as a rotation of b sbar before it
+ * and the rest after; at constant speed sbar = tau / 2, and a base standing
+ * after the motion only turns), and (tau, 0, 0) for a turn on the spot. At a segment's end z is marginalised
  * and (pose, b) with their cross-covariance carry over into the next; the
  * prior is b ~ N(0, heading_bias_stddev^2), and a belief reset keeps b's
  * estimate and variance (the bias belongs to the base, not to the pose). With
@@ -55,6 +57,23 @@
  * centimetres of alpha4 translation noise, which controlBetween would turn
  * into two large arbitrary rotations with a W orders of magnitude too large);
  * its mean follows the odometry displacement.
+ *
+ * Polar update. Range and bearing to one known landmark l do not change when
+ * the whole trajectory is turned about l (odometry is relative, so are the
+ * measurements): along the turn, N_l = (-(y0 - l_y), x0 - l_x, 1, 0, 0, 0, 0)
+ * in y, a single landmark observes nothing. An EKF in Cartesian coordinates
+ * linearises each measurement at a different estimate, the rows of
+ * successive H then span N_l too, and the filter gains information about
+ * the turn that the measurements never held (the EKF-SLAM inconsistency,
+ * Huang, Mourikis and Roumeliotis, IJRR 2010); and a tag measured precisely
+ * pins the robot to a circle about it, which a Gaussian in (x, y) can only
+ * draw as its tangent. With polar_update, each measurement of l updates y
+ * with x0 in polar coordinates about l, (rho, beta, psi) = (|p0 - l|,
+ * atan2(p0 - l), theta0 - beta): the turn about l is the beta axis, h does
+ * not depend on beta at any linearisation point (its column of H is 0), and
+ * the circle is a line. The chart's mean and covariance are mapped back to y
+ * at the posterior mean, where the next update of l starts from again, so a
+ * run of measurements of one landmark is one filter in its chart.
  *
  * Measurements are applied at their own stamp: the odometry pose at that time
  * is interpolated from a short history. Times are seconds.
@@ -84,6 +103,10 @@ struct SegmentOptions {
   /// Add the second-order term of h over the prior (second-order EKF) to the
   /// measurement noise: keeps updates after a wide prior consistent.
   bool second_order = true;
+  /// Update in polar coordinates about the measured landmark (see the file
+  /// comment): no information about the turn about a single landmark, and
+  /// its circle followed exactly. false: Cartesian (x0 as it is).
+  bool polar_update = true;
 };
 
 /// @brief The outcome of one measurement.
@@ -173,8 +196,12 @@ class OdometrySegmentEkf {
   struct Sample {
     double t;
     Eigen::Vector3d odom;
-    double speed;  ///< |v| [m/s]
+    double speed;         ///< |v| [m/s]
+    double path = 0.0;    ///< the segment's odometry path up to t [m]
+    double moment = 0.0;  ///< its integral of (s - t0) over the path [m s]
   };
+  /// The segment's path and path moment at time t (interpolated; 0 at its start).
+  void motionAt(double t, double* path, double* moment) const;
   /// Odometry pose at time t by interpolation of the history (t within it).
   Eigen::Vector3d odometryAt(double t) const;
   /// The pose at odometry pose `odom` (time t) of the segment for segment state y, and its Jacobian in y.
@@ -197,6 +224,7 @@ class OdometrySegmentEkf {
   Eigen::Vector3d o0_ = Eigen::Vector3d::Zero();  ///< odometry pose at the segment start
   double t0_ = 0.0;
   double path_length_ = 0.0;        ///< odometry path since the segment start [m]
+  double path_moment_ = 0.0;        ///< integral of (s - t0) over that path [m s]
   double rotation_sum_ = 0.0;       ///< summed |dtheta| since the segment start [rad]
   double max_speed_ = 0.0;          ///< largest |v| since the segment start [m/s]
   double latest_t_ = 0.0;

@@ -54,10 +54,8 @@ class BeliefPropagator {
   /// Keeps a reference to `world`: it must outlive the propagator.
   BeliefPropagator(const world::World& world, const belief::BeliefParams& params);
 
-  /// @brief The camera's sensing limits for one landmark: range_max scaled by
-  ///        lm.tag_size / sensing.tag_size (the tag size the limits hold for:
-  ///        the camera's, or the calibrated envelope's) and the tag's own size for the
-  ///        field-of-view margin (unless sensing_override fixes range_max).
+  /// @brief The camera's sensing limits for one landmark: belief::limitsForTag
+  ///        for its tag size.
   belief::SensingLimits limitsFor(const world::Landmark& lm) const;
 
   /// @brief Whether a robot at `pose` detects landmark `lm` (range, FoV,

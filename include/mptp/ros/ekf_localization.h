@@ -62,6 +62,10 @@ struct EkfLocalizationOptions {
   double motion_noise_scale = 1.0;    ///< multiplies belief.yaml's alpha1..alpha4 [-]
   double observation_noise_scale = 1.0;  ///< multiplies sigma_r0, k_r, sigma_phi [-]
   double detection_timeout = 1.0;     ///< [s] detections waiting longer for odometry are dropped
+  /// Use only detections inside belief.yaml's sensing limits (for the tag's
+  /// size, viewing angle from the estimate): Q and the bias are measured
+  /// inside that envelope and the planner counts on no other detection.
+  bool envelope_only = true;
   bool publish_tf = true;             ///< broadcast map->odom
   double transform_tolerance = 0.0;   ///< [s] added to the map->odom stamp
   SegmentOptions segments;
@@ -87,15 +91,21 @@ class EkfLocalization {
   /// @brief Counters of measurement outcomes since start.
   struct Statistics {
     long odometry = 0, detections = 0, accepted = 0, gated = 0, stale = 0, failed = 0,
-         unknown_landmark = 0, inflations = 0;
+         unknown_landmark = 0, inflations = 0, outside_envelope = 0;
   };
   const Statistics& statistics() const { return stats_; }
 
  private:
+  /// A landmark of the map as the filter uses it.
+  struct MapTag {
+    Eigen::Vector2d xy;
+    double yaw = 0.0;
+    belief::SensingLimits limits;  ///< for its tag size
+  };
   struct Pending {
     double t;
     Eigen::Vector2d z;
-    Eigen::Vector2d landmark;
+    const MapTag* tag;
     std::string name;
   };
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
@@ -108,8 +118,8 @@ class EkfLocalization {
   ros::NodeHandle nh_, private_nh_;
   EkfLocalizationOptions options_;
   world::World world_;
-  std::map<std::string, Eigen::Vector2d> landmarks_by_name_;
-  std::map<int, Eigen::Vector2d> landmarks_by_tag_;
+  std::map<std::string, MapTag> landmarks_by_name_;
+  std::map<int, const MapTag*> landmarks_by_tag_;
   std::unique_ptr<OdometrySegmentEkf> filter_;
   std::optional<belief::Belief> initial_;  ///< waiting for the first odometry
   std::vector<Pending> pending_;
