@@ -238,6 +238,33 @@ TEST(OdometrySegmentEkf, ABeliefResetKeepsTheBiasEstimate) {
   EXPECT_TRUE(filter.current().mean.isApprox(startBelief().mean, 1e-12));
 }
 
+// The bias turns the heading in time, but bends only the part of the path
+// driven after it: a base that drives 1 m and then stands for 10 s (one
+// segment: it never turned) has the bias's position uncertainty of the drive
+// alone, and its heading's grows with the whole time, (sigma_b T)^2.
+TEST(OdometrySegmentEkf, TheBiasBendsThePathByWhenItWasDriven) {
+  MotionNoise motion{0.0, 0.0, 0.0, 0.0};
+  motion.heading_bias_stddev = 0.003;
+  const Ekf ekf{MotionModel(motion), ObservationModel(kObservation)};
+  OdometrySegmentEkf filter(ekf, SegmentOptions{});
+  Belief start;
+  start.mean = Eigen::Vector3d::Zero();
+  start.cov = Eigen::Vector3d(1e-8, 1e-8, 1e-8).asDiagonal();
+  filter.reset(start, 0.0, Eigen::Vector3d::Zero());
+  int i = 0;
+  for (; i < 100; ++i) filter.addOdometry(0.02 * (i + 1), Eigen::Vector3d(0.01 * (i + 1), 0.0, 0.0), 0.5);
+  const Belief moved = filter.current();
+  for (; i < 600; ++i) filter.addOdometry(0.02 * (i + 1), Eigen::Vector3d(1.0, 0.0, 0.0), 0.0);
+  const Belief stood = filter.current();
+  EXPECT_EQ(filter.segmentCount(), 1);
+  // Lateral: the heading was b s off at time s of the drive, y = b * int s ds
+  // = b * 1 m * 1 s, variance sigma_b^2 (m s)^2; plus the start's y and its
+  // heading over the 1 m.
+  EXPECT_NEAR(moved.cov(1, 1), 2e-8 + 0.003 * 0.003 * 1.0 * 1.0, 1e-10);
+  EXPECT_NEAR(stood.cov(1, 1), moved.cov(1, 1), 1e-12);
+  EXPECT_NEAR(stood.cov(2, 2), 1e-8 + 0.003 * 0.003 * 12.0 * 12.0, 1e-10);
+}
+
 // After a long landmark-poor stretch the prior is wide (0.7 m, 0.15 rad) and
 // its mean far off; a tag then comes into view 3-4 m ahead and is measured 20
 // times while the robot drives 1.2 m towards it. 1000 independent runs.
