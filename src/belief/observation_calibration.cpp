@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -402,6 +403,7 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
 
   // Rates inside and outside each envelope; the residuals inside.
   std::vector<double> er, ephi, r, sec_minus_1;
+  std::vector<const ObservationSample*> used_samples;  // parallel to er
   std::map<double, std::pair<int, int>> in_hits, out_hits;  // size -> (hits, n)
   for (const ObservationSample& s : samples) {
     const DetectionEnvelope* found = envelopeFor(s.tag_size);
@@ -420,6 +422,7 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
     }
     er.push_back(e_r);
     ephi.push_back(e_phi);
+    used_samples.push_back(&s);
     r.push_back(s.range);
     sec_minus_1.push_back(1.0 / std::cos(std::abs(s.viewing_angle)) - 1.0);
   }
@@ -523,6 +526,90 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
     if (!std::isfinite(e->value) || !std::isfinite(e->stddev))
       return Status::inputError("fitObservationModel: the noise fit is degenerate (a non-finite estimate or "
                                 "interval): the detections do not vary enough in range");
+
+  // Repeat pairs: the same tag from (nearly) the same true geometry in two
+  // frames close in time; their normalised errors' correlation.
+  {
+    std::vector<size_t> order(n);
+    for (size_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+      const ObservationSample& x = *used_samples[a];
+      const ObservationSample& y = *used_samples[b];
+      return x.landmark != y.landmark ? x.landmark < y.landmark : x.time < y.time;
+    });
+    RepeatCorrelation& rc = fit.repeats;
+    const double edges[] = {0.0, 0.005, 0.05, 0.15, 0.3, 0.6, 1.2};
+    for (size_t b = 0; b + 1 < std::size(edges); ++b) rc.by_displacement.push_back({edges[b], edges[b + 1], 0, 0.0, 0.0});
+    std::vector<std::array<double, 6>> sums(rc.by_displacement.size(), std::array<double, 6>{});
+    auto normalised = [&](size_t i) {
+      const ObservationNoise& q = fit.noise;
+      return Eigen::Vector2d((er[i] - q.bias(r[i])(0)) / q.sigmaRange(r[i]), (ephi[i] - q.bearing_bias) / q.sigma_phi);
+    };
+    std::vector<std::pair<size_t, size_t>> pairs;
+    for (size_t k = 1; k < n; ++k) {
+      const ObservationSample& x = *used_samples[order[k - 1]];
+      const ObservationSample& y = *used_samples[order[k]];
+      if (x.landmark < 0 || x.landmark != y.landmark || !(y.time - x.time <= o.repeat_time)) continue;
+      if (std::abs(x.range - y.range) <= o.repeat_range &&
+          std::abs(mptp::wrapAngle(x.bearing - y.bearing)) <= o.repeat_angle &&
+          std::abs(x.viewing_angle - y.viewing_angle) <= o.repeat_angle)
+        pairs.emplace_back(order[k - 1], order[k]);
+      const Eigen::Vector2d px(x.range * std::cos(x.viewing_angle), x.range * std::sin(x.viewing_angle));
+      const Eigen::Vector2d py(y.range * std::cos(y.viewing_angle), y.range * std::sin(y.viewing_angle));
+      const double d = (px - py).norm();
+      for (size_t b = 0; b < rc.by_displacement.size(); ++b) {
+        if (d < rc.by_displacement[b].lo || d >= rc.by_displacement[b].hi) continue;
+        const Eigen::Vector2d ea = normalised(order[k - 1]), eb = normalised(order[k]);
+        ++rc.by_displacement[b].pairs;
+        std::array<double, 6>& a = sums[b];
+        a[0] += ea(0) * eb(0), a[1] += ea(0) * ea(0), a[2] += eb(0) * eb(0);
+        a[3] += ea(1) * eb(1), a[4] += ea(1) * ea(1), a[5] += eb(1) * eb(1);
+      }
+    }
+    for (size_t b = 0; b < rc.by_displacement.size(); ++b) {
+      if (rc.by_displacement[b].pairs < 20) continue;
+      const std::array<double, 6>& a = sums[b];
+      rc.by_displacement[b].range = a[0] / std::sqrt(a[1] * a[2]);
+      rc.by_displacement[b].bearing = a[3] / std::sqrt(a[4] * a[5]);
+    }
+    rc.pairs = static_cast<int>(pairs.size());
+    if (rc.pairs >= 20) {
+      const double m = static_cast<double>(pairs.size());
+      double s12 = 0.0, s11 = 0.0, s22 = 0.0, p12 = 0.0, p11 = 0.0, p22 = 0.0, dphi2 = 0.0;
+      std::vector<double> d_range(pairs.size());
+      std::vector<Eigen::VectorXd> f(pairs.size());
+      for (size_t k = 0; k < pairs.size(); ++k) {
+        const auto [a, b] = pairs[k];
+        const Eigen::Vector2d ea = normalised(a), eb = normalised(b);
+        const double ra = ea(0), rb = eb(0), pa = ea(1), pb = eb(1);
+        s12 += ra * rb;
+        s11 += ra * ra;
+        s22 += rb * rb;
+        p12 += pa * pb;
+        p11 += pa * pa;
+        p22 += pb * pb;
+        d_range[k] = (er[a] - er[b]) / std::sqrt(2.0);
+        f[k] = rangeFeatures(0.5 * (r[a] + r[b]), 3);
+        const double dphi = mptp::wrapAngle(ephi[a] - ephi[b]) / std::sqrt(2.0);
+        dphi2 += dphi * dphi;
+      }
+      auto correlation = [&](double c12, double c11, double c22) {
+        const double rho = std::clamp(c12 / std::sqrt(c11 * c22), -0.999999, 0.999999);
+        const double se = 1.0 / std::sqrt(m - 3.0);  // Fisher z
+        return Estimate{rho, (1.0 - rho * rho) * se, std::tanh(std::atanh(rho) - z * se),
+                        std::tanh(std::atanh(rho) + z * se)};
+      };
+      rc.range = correlation(s12, s11, s22);
+      rc.bearing = correlation(p12, p11, p22);
+      const SigmaFit frame = fitSigma(d_range, f, o.max_iterations);
+      fit.iterations += frame.iterations;
+      rc.frame_sigma_r0 = estimate(frame.theta(0), frame.covariance(0, 0), z, true);
+      rc.frame_k_r = estimate(frame.theta(1), frame.covariance(1, 1), z, true);
+      rc.frame_k_r2 = estimate(frame.theta(2), frame.covariance(2, 2), z, true);
+      const double sphi = std::sqrt(dphi2 / m);  // ML of a constant sigma
+      rc.frame_sigma_phi = estimate(sphi, sphi * sphi / (2.0 * m), z, true);
+    }
+  }
 
   // Cells: range x viewing angle, over the candidates inside the field of
   // view and beyond range_min of their size (where range and angle decide).

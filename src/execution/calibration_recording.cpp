@@ -130,6 +130,8 @@ std::vector<belief::ObservationSample> observationSamples(const std::vector<Cali
       const world::Landmark& lm = landmarks[i];
       const Eigen::Vector2d d(lm.x - f.truth(0), lm.y - f.truth(1));
       belief::ObservationSample s;
+      s.landmark = static_cast<int>(i);
+      s.time = f.time;
       s.tag_size = lm.tag_size;
       s.range = d.norm();
       s.bearing = mptp::wrapAngle(std::atan2(d.y(), d.x()) - f.truth(2));

@@ -4,7 +4,8 @@
 // `calibration`).
 //
 //   mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]
-//                  [--segments N] [--stops N] [--seed S] [--camera-rate HZ] [--area X0,Y0,X1,Y1]
+//                  [--segments N] [--stops N] [--frames-per-stop N] [--seed S] [--camera-rate HZ]
+//                  [--area X0,Y0,X1,Y1]
 //                  [common options]
 //   mptp_calibrate --bag FILE.bag [--bag FILE2.bag ...] --world W.yaml [--truth-topic T]
 //                  [--odom-topic T] [--detections-topic T] [common options]
@@ -28,8 +29,9 @@
 // 1 Hz: a frame costs ~0.1 s to render and detect); then it places the robot
 // at --stops observation stops (default 4000: a random tag, range 0.2-8 m,
 // viewing angle and bearing, as a person would carry it to surveyed spots)
-// and takes a standing frame at each, so that the envelope is measured on
-// both sides of every limit. About 10 minutes with the defaults.
+// and takes standing frames at each (--frames-per-stop N, default 2, 1/rate
+// apart, whose shared error the fit reports), so that the envelope is
+// measured on both sides of every limit. About 10 minutes with the defaults.
 // --bag reads a recording of the same routine (launch/calibrate.launch
 // records one from the simulator; a real robot's needs odom, tag_detections
 // and a motion-capture pose as nav_msgs/Odometry): segments are the motions
@@ -73,7 +75,8 @@ int usage(const std::string& why) {
   std::fprintf(stderr,
                "mptp_calibrate: %s\n"
                "usage: mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]\n"
-               "                      [--segments N] [--stops N] [--seed S] [--camera-rate HZ] [--area X0,Y0,X1,Y1]\n"
+               "                      [--segments N] [--stops N] [--frames-per-stop N] [--seed S] [--camera-rate HZ]\n"
+               "                      [--area X0,Y0,X1,Y1]\n"
                "                      [common]\n"
                "       mptp_calibrate --bag FILE.bag [--bag ...] --world W.yaml [--truth-topic T] [--odom-topic T]\n"
                "                      [--detections-topic T] [common]\n"
@@ -172,18 +175,19 @@ Status saveRecording(const std::string& prefix, const Recording& rec) {
   const execution::SampleCounts& c = rec.counts;
   csv << header << "# counts " << c.frames << ' ' << c.candidates << ' ' << c.detections << ' ' << c.unmatched << ' '
       << c.outside << "\n";
-  csv << "tag_size,range,bearing,viewing_angle,detected,measured_range,measured_bearing\n";
+  csv << "tag_size,range,bearing,viewing_angle,detected,measured_range,measured_bearing,landmark,time\n";
   for (const auto& s : rec.samples)
     csv << s.tag_size << ',' << s.range << ',' << s.bearing << ',' << s.viewing_angle << ',' << (s.detected ? 1 : 0)
-        << ',' << s.measured_range << ',' << s.measured_bearing << '\n';
+        << ',' << s.measured_range << ',' << s.measured_bearing << ',' << s.landmark << ',' << s.time << '\n';
   if (!csv) return Status::inputError("cannot write " + prefix + ".samples.csv");
   return Status::ok();
 }
 
 /// Reads the numeric rows of a recording file (comment lines and the column
-/// header skipped) with `columns` values each.
+/// header skipped) with `columns` values each (or `old_columns`, an earlier
+/// format's, when > 0).
 Status readRows(const std::string& path, size_t columns, std::vector<std::vector<double>>* rows,
-                std::vector<std::string>* comments) {
+                std::vector<std::string>* comments, size_t old_columns = 0) {
   std::ifstream in(path);
   if (!in) return Status(StatusCode::kNotFound, path + ": cannot open the recording file");
   std::string line;
@@ -209,8 +213,9 @@ Status readRows(const std::string& path, size_t columns, std::vector<std::vector
         return Status::inputError(path + ":" + std::to_string(number) + ": '" + item + "' is not a number");
       v.push_back(x);
     }
-    if (v.size() != columns)
+    if (v.size() != columns && (old_columns == 0 || v.size() != old_columns))
       return Status::inputError(path + ":" + std::to_string(number) + ": expected " + std::to_string(columns) +
+                                (old_columns ? " (or " + std::to_string(old_columns) + ")" : std::string()) +
                                 " values, found " + std::to_string(v.size()));
     rows->push_back(std::move(v));
   }
@@ -236,10 +241,16 @@ Result<Recording> readRecording(const std::string& prefix) {
     if (c.rfind(" duration ", 0) == 0) rec.duration = std::strtod(c.c_str() + 10, nullptr);
   rows.clear();
   comments.clear();
-  s = readRows(prefix + ".samples.csv", 7, &rows, &comments);
+  s = readRows(prefix + ".samples.csv", 9, &rows, &comments, 7);  // 7: before landmark and time were kept
   if (!s) return s;
-  for (const auto& v : rows)
-    rec.samples.push_back(belief::ObservationSample{v[0], v[1], v[2], v[3], v[4] != 0.0, v[5], v[6]});
+  for (const auto& v : rows) {
+    belief::ObservationSample sample{v[0], v[1], v[2], v[3], v[4] != 0.0, v[5], v[6]};
+    if (v.size() == 9) {
+      sample.landmark = static_cast<int>(v[7]);
+      sample.time = v[8];
+    }
+    rec.samples.push_back(sample);
+  }
   std::string input = "?";
   for (const auto& c : comments) {
     if (c.rfind(" counts ", 0) == 0) {
@@ -373,7 +384,7 @@ int main(int argc, char** argv) {
   routine.segments = 400;
   StopOptions stops;
   stops.stops = 4000;
-  stops.frames = 1;
+  stops.frames = 2;  // two frames per stop: the repeat pairs (what frames at one geometry share)
   ros_adapter::CalibrationBagTopics topics;
   belief::ObservationFitOptions obs_options;
   std::ostringstream command;
@@ -392,6 +403,7 @@ int main(int argc, char** argv) {
     else if (a == "--segments") s = assign(args.integer(1), &routine.segments);
     else if (a == "--seed") s = assign(args.integer(0), &routine.seed);
     else if (a == "--stops") s = assign(args.integer(0), &stops.stops);
+    else if (a == "--frames-per-stop") s = assign(args.integer(1), &stops.frames);
     else if (a == "--camera-rate") s = assign(args.number(0.0, true, "a rate >= 0 Hz"), &camera_rate);
     else if (a == "--area") s = assign(args.value(), &area_text);
     else if (a == "--truth-topic") s = assign(args.value(), &topics.truth);
@@ -578,6 +590,28 @@ int main(int argc, char** argv) {
       y << "    - {quantity: bearing, term: " << quoted(e.term) << ", coefficient: " << flow(e.coefficient)
         << ", lr_statistic: " << num(e.lr_statistic) << ", significant: " << (e.significant ? "true" : "false")
         << "}\n";
+    if (o.repeats.pairs >= 20) {
+      const belief::RepeatCorrelation& rc = o.repeats;
+      y << "  # Frames of one tag from the same true geometry (observation stops of several frames):\n"
+        << "  # the correlation of their normalised errors is the part of Q's variance the frames share\n"
+        << "  # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).\n"
+        << "  repeats:\n"
+        << "    pairs: " << rc.pairs << "\n"
+        << "    range_correlation: " << flow(rc.range) << "\n"
+        << "    bearing_correlation: " << flow(rc.bearing) << "\n"
+        << "    frame_sigma_r0: " << flow(rc.frame_sigma_r0) << "  # the per-frame part alone\n"
+        << "    frame_k_r: " << flow(rc.frame_k_r) << "\n"
+        << "    frame_k_r2: " << flow(rc.frame_k_r2) << "  # [1/m]\n"
+        << "    frame_sigma_phi: " << flow(rc.frame_sigma_phi) << "\n";
+    } else {
+      y << "  repeats: {pairs: " << o.repeats.pairs << "}  # too few frames at one geometry to tell (--frames-per-stop 2)\n";
+    }
+    y << "  # Consecutive detections of one tag: their error correlation by the robot's displacement\n"
+      << "  # relative to the tag between them [lo, hi) m (0 when < 20 pairs):\n"
+      << "  correlation_by_displacement:  # [lo, hi, pairs, range, bearing]\n";
+    for (const auto& b : o.repeats.by_displacement)
+      y << "    - [" << num(b.lo) << ", " << num(b.hi) << ", " << b.pairs << ", " << num(b.range) << ", "
+        << num(b.bearing) << "]\n";
     y << "  envelopes:  # hand-set (derived from belief.yaml's camera): range_min " << num(old.sensing.range_min)
       << ", range_max " << num(old.sensing.range_max) << ", fov " << num(old.sensing.fov)
       << ", max_viewing_angle " << num(old.sensing.max_viewing_angle) << "\n";

@@ -106,6 +106,75 @@ TEST(ObservationCalibration, FitsRangeTermsQuadraticInRange) {
   EXPECT_FALSE(fit->range_effects[0].significant) << fit->range_effects[0].lr_statistic;
 }
 
+// Stops of two frames: each frame's error is a part shared by the frames at
+// that geometry plus a part of its own. The repeat pairs' correlation holds
+// the shared fraction, and the per-frame sigma the own part's; with frames
+// that share nothing, the interval holds 0.
+std::vector<ObservationSample> drawRepeats(double shared_fraction, int stops, std::uint64_t seed) {
+  const ObservationNoise q{0.01, 0.015, 0.004};
+  mptp::Random rng(seed);
+  std::vector<ObservationSample> out;
+  for (int k = 0; k < stops; ++k) {
+    ObservationSample s;
+    s.tag_size = 0.16;
+    s.range = rng.uniform(0.5, 3.0);
+    s.bearing = rng.uniform(-0.3, 0.3);
+    s.viewing_angle = rng.uniform(-0.8, 0.8);
+    s.landmark = k % 7;
+    s.detected = true;
+    const double sr = q.sigmaRange(s.range);
+    const double shared_r = std::sqrt(shared_fraction) * sr * rng.normal();
+    const double shared_phi = std::sqrt(shared_fraction) * q.sigma_phi * rng.normal();
+    for (int f = 0; f < 2; ++f) {
+      ObservationSample x = s;
+      x.time = 10.0 * k + f;
+      x.measured_range = s.range + shared_r + std::sqrt(1.0 - shared_fraction) * sr * rng.normal();
+      x.measured_bearing = s.bearing + shared_phi + std::sqrt(1.0 - shared_fraction) * q.sigma_phi * rng.normal();
+      out.push_back(x);
+    }
+  }
+  // The envelope needs misses beyond it: candidates far out, not detected.
+  for (int k = 0; k < 4000; ++k) {
+    ObservationSample s;
+    s.tag_size = 0.16;
+    s.range = rng.uniform(3.5, 8.0);
+    s.bearing = rng.uniform(-0.3, 0.3);
+    s.viewing_angle = rng.uniform(-0.8, 0.8);
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(ObservationCalibration, RepeatPairsMeasureTheSharedPartOfTheError) {
+  auto shared = fitObservationModel(drawRepeats(0.7, 6000, 21));
+  ASSERT_TRUE(shared.isOk()) << shared.status().toString();
+  const RepeatCorrelation& rc = shared->repeats;
+  EXPECT_GT(rc.pairs, 5000);
+  expectInside(rc.range, 0.7, "range correlation");
+  expectInside(rc.bearing, 0.7, "bearing correlation");
+  // The own part: sqrt(0.3) of Q's sigmas.
+  expectInside(rc.frame_sigma_phi, std::sqrt(0.3) * 0.004, "frame_sigma_phi");
+  expectInside(rc.frame_k_r, std::sqrt(0.3) * 0.015, "frame_k_r");
+  expectInside(rc.frame_sigma_r0, std::sqrt(0.3) * 0.01, "frame_sigma_r0");
+  // By displacement: the repeats are in the first bin, with its correlation;
+  // the next stop's frame (10 s later) is no pair.
+  ASSERT_FALSE(rc.by_displacement.empty());
+  EXPECT_EQ(rc.by_displacement.front().pairs, rc.pairs);
+  EXPECT_NEAR(rc.by_displacement.front().range, rc.range.value, 1e-12);
+
+  auto white = fitObservationModel(drawRepeats(0.0, 6000, 22));
+  ASSERT_TRUE(white.isOk()) << white.status().toString();
+  expectInside(white->repeats.range, 0.0, "range correlation");
+  expectInside(white->repeats.bearing, 0.0, "bearing correlation");
+
+  // Frames of different tags, or far apart in time, are no pairs.
+  auto samples = drawRepeats(0.7, 500, 23);
+  for (auto& x : samples) x.landmark = -1;
+  auto unknown = fitObservationModel(samples);
+  ASSERT_TRUE(unknown.isOk()) << unknown.status().toString();
+  EXPECT_EQ(unknown->repeats.pairs, 0);
+}
+
 TEST(ObservationCalibration, FindsTheDetectionEnvelopeToWithinOneBin) {
   const Truth t;
   ObservationFitOptions o;

@@ -14,6 +14,11 @@
  * "Could have been seen" is the caller's wide candidate set (in front of the
  * camera, facing it, in line of sight); the envelope is found inside it.
  *
+ * Repeats. Where the data hold several frames of one tag at the same true
+ * geometry (observation stops of more than one frame), the correlation of
+ * their normalised errors says how much of Q is shared by the frames: an
+ * EKF that takes every frame as independent is overconfident by up to that.
+ *
  * Envelope. With rho = r / cos(psi) (SensingLimits' range limit is
  * range_max cos(psi)) and the tag's outer bearing beta = |phi| +
  * atan(tag_size / 2r), the samples are binned along one of rho, |psi| and
@@ -62,6 +67,8 @@ struct ObservationSample {
   bool detected = false;
   double measured_range = 0.0;    ///< [m] when detected
   double measured_bearing = 0.0;  ///< [rad] when detected
+  int landmark = -1;              ///< which tag (-1: unknown; then no repeat pairs)
+  double time = 0.0;              ///< [s] of the frame
 };
 
 /// @brief Options of fitObservationModel.
@@ -77,6 +84,35 @@ struct ObservationFitOptions {
   double outlier_range = 1.0;    ///< [m]
   double outlier_bearing = 0.2;  ///< [rad]
   int max_iterations = 100;
+  /// Repeat pairs: two detections of one tag from frames at most
+  /// `repeat_time` apart whose true geometry differs by at most these (a
+  /// robot standing at one stop for several frames).
+  double repeat_time = 2.0;       ///< [s]
+  double repeat_range = 0.005;    ///< [m]
+  double repeat_angle = 0.002;    ///< [rad] bearing and viewing angle
+};
+
+/// @brief How much of the measurement error frames at the same geometry share.
+struct RepeatCorrelation {
+  int pairs = 0;        ///< repeat pairs inside the envelope
+  /// Correlation of the two frames' errors (after the fitted bias, each
+  /// divided by the fitted sigma at its range), with a Fisher-z interval:
+  /// the fraction of Q's variance that is a function of the geometry, not
+  /// drawn afresh in each frame. 0 = white noise, the EKF's assumption.
+  Estimate range, bearing;
+  /// Per-frame part alone: sigma of (e1 - e2) / sqrt(2), fitted as
+  /// sigma_r0 + k_r r + k_r2 r^2 (range) and a constant (bearing).
+  Estimate frame_sigma_r0, frame_k_r, frame_k_r2, frame_sigma_phi;
+  /// How the sharing fades as the robot moves relative to the tag: the
+  /// correlation over consecutive detections of one tag (at most
+  /// repeat_time apart), binned by the robot's displacement in the tag's
+  /// frame, p = r (cos psi, sin psi).
+  struct Bin {
+    double lo = 0.0, hi = 0.0;  ///< [m]
+    int pairs = 0;
+    double range = 0.0, bearing = 0.0;  ///< correlations (0 when pairs < 20)
+  };
+  std::vector<Bin> by_displacement;
 };
 
 /// @brief The detection envelope of one tag size.
@@ -130,6 +166,7 @@ struct ObservationModelFit {
   /// with the reason; their samples take no part in the fit.
   std::vector<std::pair<double, std::string>> undetermined;
   std::vector<NoiseCell> cells;  ///< range x viewing-angle bins
+  RepeatCorrelation repeats;     ///< pairs = 0 when the data hold none
   int samples = 0;
   int detections = 0;            ///< in all
   int used = 0;                  ///< inside an envelope and not outliers: the noise fit's
