@@ -89,6 +89,8 @@ rows = [
     ("range bias slope [m/m]", ("observation_fit", "range_bias_slope"), None),
     ("range bias r^2 [1/m]", ("observation_fit", "range_bias_quadratic"), None),
     ("bearing bias [rad]", ("observation_fit", "bearing_bias"), None),
+    ("frames share, range", ("observation_fit", "repeats", "range_correlation"), 0.0),
+    ("frames share, bearing", ("observation_fit", "repeats", "bearing_correlation"), 0.0),
     ("range_min [m]", ("sensing", "range_min"), None),
     ("range_max [m]", ("sensing", "range_max"), None),
     ("fov [rad]", ("sensing", "fov"), None),

@@ -350,7 +350,69 @@ Result<DetectionEnvelope> envelopeOf(double tag_size, const std::vector<Candidat
   return env;
 }
 
+/// rho0 exp(-d / L) by maximum likelihood over pairs (a, b, d) of unit
+/// normals; L's profile-likelihood interval at chi^2(1) quantile `chi2`.
+void fitCorrelationLength(const std::vector<std::array<double, 3>>& pairs, double chi2, Estimate* rho0,
+                          Estimate* length, bool* censored) {
+  constexpr double kMin = 1e-3, kMax = 20.0;
+  constexpr int kLengths = 241;
+  auto logLikelihood = [&](double r0, double l) {
+    double ll = 0.0;
+    for (const auto& p : pairs) {
+      const double rho = r0 * std::exp(-p[2] / l);
+      const double one = 1.0 - rho * rho;
+      ll += -0.5 * std::log(one) - (p[0] * p[0] - 2.0 * rho * p[0] * p[1] + p[1] * p[1]) / (2.0 * one);
+    }
+    return ll;
+  };
+  std::vector<double> lengths(kLengths), profile(kLengths), best_rho(kLengths);
+  for (int i = 0; i < kLengths; ++i) {
+    lengths[i] = kMin * std::pow(kMax / kMin, static_cast<double>(i) / (kLengths - 1));
+    // rho0 by golden-section search (the likelihood is unimodal in it).
+    double a = -0.995, b = 0.995;
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double c = b - g * (b - a), d = a + g * (b - a);
+    double fc = logLikelihood(c, lengths[i]), fd = logLikelihood(d, lengths[i]);
+    for (int it = 0; it < 40; ++it) {
+      if (fc > fd) {
+        b = d, d = c, fd = fc;
+        c = b - g * (b - a);
+        fc = logLikelihood(c, lengths[i]);
+      } else {
+        a = c, c = d, fc = fd;
+        d = a + g * (b - a);
+        fd = logLikelihood(d, lengths[i]);
+      }
+    }
+    best_rho[i] = 0.5 * (a + b);
+    profile[i] = logLikelihood(best_rho[i], lengths[i]);
+  }
+  const int best = static_cast<int>(std::max_element(profile.begin(), profile.end()) - profile.begin());
+  int lo = best, hi = best;
+  while (lo > 0 && profile[best] - profile[lo - 1] <= 0.5 * chi2) --lo;
+  while (hi + 1 < kLengths && profile[best] - profile[hi + 1] <= 0.5 * chi2) ++hi;
+  *censored = lo == 0 || hi == kLengths - 1;
+  const double z = std::sqrt(chi2);
+  *length = Estimate{lengths[best], (lengths[hi] - lengths[lo]) / (2.0 * z), lengths[lo], lengths[hi]};
+  // rho0 at the best L, with its profile interval along rho0 (L fixed).
+  const double l = lengths[best];
+  double r_lo = best_rho[best], r_hi = best_rho[best];
+  const double top = profile[best];
+  for (double r = best_rho[best]; r > -0.995 && top - logLikelihood(r, l) <= 0.5 * chi2; r -= 0.002) r_lo = r;
+  for (double r = best_rho[best]; r < 0.995 && top - logLikelihood(r, l) <= 0.5 * chi2; r += 0.002) r_hi = r;
+  *rho0 = Estimate{best_rho[best], (r_hi - r_lo) / (2.0 * z), r_lo, r_hi};
+}
+
 }  // namespace
+
+double viewDistance(double range_a, double bearing_a, double viewing_a, double range_b, double bearing_b,
+                    double viewing_b) {
+  const Eigen::Vector2d pa(range_a * std::cos(viewing_a), range_a * std::sin(viewing_a));
+  const Eigen::Vector2d pb(range_b * std::cos(viewing_b), range_b * std::sin(viewing_b));
+  const Eigen::Vector2d qa(range_a * std::cos(bearing_a), range_a * std::sin(bearing_a));
+  const Eigen::Vector2d qb(range_b * std::cos(bearing_b), range_b * std::sin(bearing_b));
+  return std::sqrt(0.5 * ((pa - pb).squaredNorm() + (qa - qb).squaredNorm()));
+}
 
 Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSample>& samples,
                                                 const ObservationFitOptions& o) {
@@ -546,6 +608,7 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
       return Eigen::Vector2d((er[i] - q.bias(r[i])(0)) / q.sigmaRange(r[i]), (ephi[i] - q.bearing_bias) / q.sigma_phi);
     };
     std::vector<std::pair<size_t, size_t>> pairs;
+    std::vector<std::array<double, 3>> range_pairs, bearing_pairs;  // (e_a, e_b, view distance)
     for (size_t k = 1; k < n; ++k) {
       const ObservationSample& x = *used_samples[order[k - 1]];
       const ObservationSample& y = *used_samples[order[k]];
@@ -554,17 +617,24 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
           std::abs(mptp::wrapAngle(x.bearing - y.bearing)) <= o.repeat_angle &&
           std::abs(x.viewing_angle - y.viewing_angle) <= o.repeat_angle)
         pairs.emplace_back(order[k - 1], order[k]);
-      const Eigen::Vector2d px(x.range * std::cos(x.viewing_angle), x.range * std::sin(x.viewing_angle));
-      const Eigen::Vector2d py(y.range * std::cos(y.viewing_angle), y.range * std::sin(y.viewing_angle));
-      const double d = (px - py).norm();
+      const double d = viewDistance(x.range, x.bearing, x.viewing_angle, y.range, y.bearing, y.viewing_angle);
+      const Eigen::Vector2d ea = normalised(order[k - 1]), eb = normalised(order[k]);
+      range_pairs.push_back({ea(0), eb(0), d});
+      bearing_pairs.push_back({ea(1), eb(1), d});
       for (size_t b = 0; b < rc.by_displacement.size(); ++b) {
         if (d < rc.by_displacement[b].lo || d >= rc.by_displacement[b].hi) continue;
-        const Eigen::Vector2d ea = normalised(order[k - 1]), eb = normalised(order[k]);
         ++rc.by_displacement[b].pairs;
         std::array<double, 6>& a = sums[b];
         a[0] += ea(0) * eb(0), a[1] += ea(0) * ea(0), a[2] += eb(0) * eb(0);
         a[3] += ea(1) * eb(1), a[4] += ea(1) * ea(1), a[5] += eb(1) * eb(1);
       }
+    }
+    rc.pairs_fitted = static_cast<int>(range_pairs.size());
+    if (rc.pairs_fitted >= 50) {
+      fitCorrelationLength(range_pairs, z * z, &rc.range_rho0, &rc.range_length, &rc.range_length_censored);
+      fitCorrelationLength(bearing_pairs, z * z, &rc.bearing_rho0, &rc.bearing_length, &rc.bearing_length_censored);
+    } else {
+      rc.pairs_fitted = 0;
     }
     for (size_t b = 0; b < rc.by_displacement.size(); ++b) {
       if (rc.by_displacement[b].pairs < 20) continue;

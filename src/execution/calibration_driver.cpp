@@ -39,6 +39,19 @@ Result<Eigen::Vector3d> drawObservationStop(const world::World& world, const Obs
   return Status(StatusCode::kInfeasible, "observation stop: no free pose in line of sight found in 200 draws");
 }
 
+Result<Eigen::Vector3d> displaceStop(const world::World& world, const Eigen::Vector3d& stop,
+                                     const ObservationStopOptions& o, mptp::Random& rng) {
+  const double keep = world.robot().radius + o.clearance;
+  for (int tries = 0; tries < 50; ++tries) {
+    const double d = rng.uniform(0.0, o.max_displacement);
+    const double a = rng.uniform(-mptp::kPi, mptp::kPi);
+    const Eigen::Vector2d p = stop.head<2>() + d * Eigen::Vector2d(std::cos(a), std::sin(a));
+    if (!world.isPointFree(p, keep)) continue;
+    return Eigen::Vector3d(p.x(), p.y(), stop(2));
+  }
+  return Status(StatusCode::kInfeasible, "observation stop: no free displaced pose found in 50 draws");
+}
+
 Result<CalibrationDriver> CalibrationDriver::create(const world::World& world,
                                                     const CalibrationRoutineOptions& options) {
   Status s = validateCalibrationRoutine(options);

@@ -4,7 +4,8 @@
 // `calibration`).
 //
 //   mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]
-//                  [--segments N] [--stops N] [--frames-per-stop N] [--seed S] [--camera-rate HZ]
+//                  [--segments N] [--stops N] [--frames-per-stop N] [--displaced-frames N] [--seed S]
+//                  [--camera-rate HZ]
 //                  [--area X0,Y0,X1,Y1]
 //                  [common options]
 //   mptp_calibrate --bag FILE.bag [--bag FILE2.bag ...] --world W.yaml [--truth-topic T]
@@ -30,8 +31,9 @@
 // at --stops observation stops (default 4000: a random tag, range 0.2-8 m,
 // viewing angle and bearing, as a person would carry it to surveyed spots)
 // and takes standing frames at each (--frames-per-stop N, default 2, 1/rate
-// apart, whose shared error the fit reports), so that the envelope is
-// measured on both sides of every limit. About 10 minutes with the defaults.
+// apart, whose shared error the fit reports) and --displaced-frames (default
+// 1) from poses up to 0.6 m away (how the sharing fades with the view), so
+// that the envelope is measured on both sides of every limit. About 10 minutes with the defaults.
 // --bag reads a recording of the same routine (launch/calibrate.launch
 // records one from the simulator; a real robot's needs odom, tag_detections
 // and a motion-capture pose as nav_msgs/Odometry): segments are the motions
@@ -75,8 +77,8 @@ int usage(const std::string& why) {
   std::fprintf(stderr,
                "mptp_calibrate: %s\n"
                "usage: mptp_calibrate --simulate [--world W.yaml] [--sim sim.yaml] [--camera camera.yaml]\n"
-               "                      [--segments N] [--stops N] [--frames-per-stop N] [--seed S] [--camera-rate HZ]\n"
-               "                      [--area X0,Y0,X1,Y1]\n"
+               "                      [--segments N] [--stops N] [--frames-per-stop N] [--displaced-frames N] [--seed S]\n"
+               "                      [--camera-rate HZ] [--area X0,Y0,X1,Y1]\n"
                "                      [common]\n"
                "       mptp_calibrate --bag FILE.bag [--bag ...] --world W.yaml [--truth-topic T] [--odom-topic T]\n"
                "                      [--detections-topic T] [common]\n"
@@ -330,7 +332,7 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
       Status placed = sim.setRobotPose(*pose);
       if (!placed) continue;
       ++stops_placed;
-      for (int f = 0; f < stops.frames; ++f) {
+      auto frameHere = [&] {
         for (double t = 0.0; t < 1.0 / camera_rate; t += dt) {
           sim.setCommand(sim::Twist{0.0, 0.0});
           sim.step(dt);
@@ -338,6 +340,11 @@ Result<Recording> simulate(const world::World& world, const std::string& sim_pat
         sim.setCommand(sim::Twist{0.0, 0.0});
         sim.step(dt);
         capture(sim);
+      };
+      for (int f = 0; f < stops.frames; ++f) frameHere();
+      for (int f = 0; f < stops.displaced_frames; ++f) {
+        auto displaced = execution::displaceStop(world, *pose, stops, rng);
+        if (displaced && sim.setRobotPose(*displaced)) frameHere();
       }
     }
   }
@@ -404,6 +411,7 @@ int main(int argc, char** argv) {
     else if (a == "--seed") s = assign(args.integer(0), &routine.seed);
     else if (a == "--stops") s = assign(args.integer(0), &stops.stops);
     else if (a == "--frames-per-stop") s = assign(args.integer(1), &stops.frames);
+    else if (a == "--displaced-frames") s = assign(args.integer(0), &stops.displaced_frames);
     else if (a == "--camera-rate") s = assign(args.number(0.0, true, "a rate >= 0 Hz"), &camera_rate);
     else if (a == "--area") s = assign(args.value(), &area_text);
     else if (a == "--truth-topic") s = assign(args.value(), &topics.truth);
@@ -606,8 +614,21 @@ int main(int argc, char** argv) {
     } else {
       y << "  repeats: {pairs: " << o.repeats.pairs << "}  # too few frames at one geometry to tell (--frames-per-stop 2)\n";
     }
-    y << "  # Consecutive detections of one tag: their error correlation by the robot's displacement\n"
-      << "  # relative to the tag between them [lo, hi) m (0 when < 20 pairs):\n"
+    if (o.repeats.pairs_fitted > 0) {
+      const belief::RepeatCorrelation& rc = o.repeats;
+      y << "  # The sharing as rho0 exp(-d / L) in the view distance d between consecutive detections of\n"
+        << "  # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:\n"
+        << "  correlation_length:\n"
+        << "    pairs: " << rc.pairs_fitted << "\n"
+        << "    range_rho0: " << flow(rc.range_rho0) << "\n"
+        << "    range_length: " << flow(rc.range_length) << "  # [m]"
+        << (rc.range_length_censored ? " censored: a bound at the searched edge (1 mm, 20 m)" : "") << "\n"
+        << "    bearing_rho0: " << flow(rc.bearing_rho0) << "\n"
+        << "    bearing_length: " << flow(rc.bearing_length) << "  # [m]"
+        << (rc.bearing_length_censored ? " censored: a bound at the searched edge (1 mm, 20 m)" : "") << "\n";
+    }
+    y << "  # Consecutive detections of one tag: their error correlation by their view distance\n"
+      << "  # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):\n"
       << "  correlation_by_displacement:  # [lo, hi, pairs, range, bearing]\n";
     for (const auto& b : o.repeats.by_displacement)
       y << "    - [" << num(b.lo) << ", " << num(b.hi) << ", " << b.pairs << ", " << num(b.range) << ", "

@@ -1,4 +1,5 @@
 // mptp_monte_carlo [--scenario office_c3|corridor_r2_r3|all] [--modes petlon,mptp]
+//                  [--belief belief.yaml]
 //                  [--plan-json NAME=FILE --world W ...] [--runs N] [--seed N] [--dt S]
 //                  [--observation-period S] [--correlation per_edge|per_increment]
 //                  [--no-stop-on-collision] [--no-noise] [--set KEY=VALUE ...]
@@ -14,6 +15,9 @@
 //
 // --no-noise: exact start, noise-free motion and measurements (the nominal
 // execution; truth == estimate), e.g. to check the follower's own tracking.
+// --belief: the planner's and the runs' models (default config/belief.yaml;
+// e.g. one that includes a calibration): the plans are made, the truth drawn
+// and the estimate filtered with it.
 // Scenarios: office_c3 — s -> c3 in the office, one BeliefPrm query per mode;
 // corridor_r2_r3 — the temporal planner with the belief_prm attachment on
 // pddl/corridor/problems/corridor_r2_r3.pddl, one plan per mode; or any plan
@@ -48,8 +52,15 @@ std::string src(const std::string& rel) {
   return mptp::resolveResource(rel);
 }
 
+/// A file the user names: as given when it exists from here, else in the package.
+std::string userFile(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) ? std::filesystem::absolute(path, ec).string() : src(path);
+}
+
 int usage() {
   std::cerr << "usage: mptp_monte_carlo [--scenario office_c3|corridor_r2_r3|all] [--modes petlon,mptp]\n"
+               "         [--belief belief.yaml]\n"
                "         [--plan-json NAME=FILE --world W ...] [--runs N] [--seed N] [--dt S]\n"
                "         [--observation-period S] [--correlation per_edge|per_increment]\n"
                "         [--no-stop-on-collision] [--no-noise] [--set KEY=VALUE ...] [--csv FILE] [--runs-csv FILE]\n"
@@ -80,9 +91,9 @@ double legLength(const ex::PlanLeg& l) {
   return len;
 }
 
-Result<Job> officeJob(const std::string& mode, const std::vector<std::string>& sets) {
+Result<Job> officeJob(const std::string& mode, const std::string& belief, const std::vector<std::string>& sets) {
   auto overrides = toMap(sets);
-  auto prm = mptp::motion::BeliefPrm::create(src("config/worlds/office.yaml"), src("config/belief.yaml"),
+  auto prm = mptp::motion::BeliefPrm::create(src("config/worlds/office.yaml"), belief,
                                              src("config/belief_prm.yaml"), overrides);
   if (!prm) return prm.status();
   auto m = mptp::motion::parseCostMode(mode);
@@ -102,11 +113,12 @@ Result<Job> officeJob(const std::string& mode, const std::vector<std::string>& s
   return j;
 }
 
-Result<Job> corridorJob(const std::string& mode, const std::vector<std::string>& sets) {
+Result<Job> corridorJob(const std::string& mode, const std::string& belief, const std::vector<std::string>& sets) {
   mptp::task::PlanningSetup setup;
   setup.domain_file = src("pddl/corridor/domain.pddl");
   setup.attachment = {"belief_prm", src("config/belief_prm.yaml"), sets};
   setup.attachment.overrides.push_back("world_file=config/worlds/corridor.yaml");
+  setup.attachment.overrides.push_back("belief_file=" + belief);
   auto facade = mptp::task::PlanningFacade::create(setup);
   if (!facade) return facade.status();
   mptp::task::PlanRequest req;
@@ -135,7 +147,7 @@ Result<Job> corridorJob(const std::string& mode, const std::vector<std::string>&
 
 int main(int argc, char** argv) {
   std::string scenario = "all", modes = "petlon,mptp", world_path, csv = src("bench/out/monte_carlo.csv");
-  std::string runs_csv, traces_dir = src("bench/out");
+  std::string runs_csv, traces_dir = src("bench/out"), belief = "config/belief.yaml";
   std::vector<std::string> sets, plan_jsons;
   ex::MonteCarloOptions mc;
   mptp::ArgReader args(argc, argv);
@@ -145,6 +157,7 @@ int main(int argc, char** argv) {
     Status s;
     if (a == "--scenario") s = mptp::assign(args.value(), &scenario);
     else if (a == "--modes") s = mptp::assign(args.value(), &modes);
+    else if (a == "--belief") s = mptp::assign(args.value(), &belief);
     else if (a == "--plan-json") { s = mptp::assign(args.value(), &v); plan_jsons.push_back(v); }
     else if (a == "--world") s = mptp::assign(args.value(), &world_path);
     else if (a == "--runs") s = mptp::assign(args.integer(1), &mc.runs);
@@ -165,10 +178,11 @@ int main(int argc, char** argv) {
     if (!s) { std::cerr << "error: " << s.message() << "\n"; return 3; }
   }
   if (Status v = ex::validateMonteCarloOptions(mc); !v) { std::cerr << "error: " << v.message() << "\n"; return 3; }
+  belief = userFile(belief);
   auto follower = mptp::execution::loadPathFollowerOptions(src("config/path_follower.yaml"));
   if (!follower) { std::cerr << "error: " << follower.status().message() << "\n"; return 3; }
   mc.follower = *follower;
-  auto params = mptp::belief::loadBeliefParams(src("config/belief.yaml"));
+  auto params = mptp::belief::loadBeliefParams(belief);
   if (!params) { std::cerr << "error: " << params.status().message() << "\n"; return 3; }
 
   std::vector<Job> jobs;
@@ -198,10 +212,10 @@ int main(int argc, char** argv) {
     }
   } else {
     for (const auto& m : mptp::splitList(modes)) {
-      if ((scenario == "all" || scenario == "office_c3") && !add(officeJob(m, sets))) return 3;
+      if ((scenario == "all" || scenario == "office_c3") && !add(officeJob(m, belief, sets))) return 3;
     }
     for (const auto& m : mptp::splitList(modes)) {
-      if ((scenario == "all" || scenario == "corridor_r2_r3") && !add(corridorJob(m, sets))) return 3;
+      if ((scenario == "all" || scenario == "corridor_r2_r3") && !add(corridorJob(m, belief, sets))) return 3;
     }
     if (jobs.empty()) { std::cerr << "error: unknown scenario '" << scenario << "'\n"; return usage(); }
   }

@@ -175,6 +175,63 @@ TEST(ObservationCalibration, RepeatPairsMeasureTheSharedPartOfTheError) {
   EXPECT_EQ(unknown->repeats.pairs, 0);
 }
 
+// Pairs of views of one tag at a known view distance d, their errors
+// correlated rho0 exp(-d / L): the fit's intervals hold rho0 and L.
+TEST(ObservationCalibration, FitsHowTheSharingFadesWithTheView) {
+  const ObservationNoise q{0.01, 0.015, 0.004};
+  const double rho0 = 0.8, length = 0.3;
+  mptp::Random rng(31);
+  std::vector<ObservationSample> samples;
+  for (int k = 0; k < 4000; ++k) {
+    ObservationSample a;
+    a.tag_size = 0.16;
+    a.range = rng.uniform(1.0, 3.0);
+    a.bearing = rng.uniform(-0.3, 0.3);
+    a.viewing_angle = rng.uniform(-0.7, 0.7);
+    a.landmark = k % 5;
+    a.time = 10.0 * k;
+    a.detected = true;
+    ObservationSample b = a;  // moved by up to about 1 m
+    b.range = a.range + rng.uniform(-0.5, 0.5);
+    b.bearing = a.bearing + rng.uniform(-0.1, 0.1);
+    b.viewing_angle = a.viewing_angle + rng.uniform(-0.2, 0.2);
+    b.time = a.time + 1.0;
+    const double d = viewDistance(a.range, a.bearing, a.viewing_angle, b.range, b.bearing, b.viewing_angle);
+    const double c = rho0 * std::exp(-d / length);
+    for (int quantity = 0; quantity < 2; ++quantity) {
+      const double u = rng.normal(), w = rng.normal();
+      const double ea = u, eb = c * u + std::sqrt(1.0 - c * c) * w;
+      if (quantity == 0) {
+        a.measured_range = a.range + q.sigmaRange(a.range) * ea;
+        b.measured_range = b.range + q.sigmaRange(b.range) * eb;
+      } else {
+        a.measured_bearing = a.bearing + q.sigma_phi * ea;
+        b.measured_bearing = b.bearing + q.sigma_phi * eb;
+      }
+    }
+    samples.push_back(a);
+    samples.push_back(b);
+  }
+  for (int k = 0; k < 4000; ++k) {  // misses beyond the envelope
+    ObservationSample s;
+    s.tag_size = 0.16;
+    s.range = rng.uniform(3.6, 8.0);
+    samples.push_back(s);
+  }
+  auto fit = fitObservationModel(samples);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  const RepeatCorrelation& rc = fit->repeats;
+  EXPECT_GT(rc.pairs_fitted, 3000);
+  expectInside(rc.range_length, length, "range correlation length");
+  expectInside(rc.bearing_length, length, "bearing correlation length");
+  expectInside(rc.range_rho0, rho0, "range rho0");
+  expectInside(rc.bearing_rho0, rho0, "bearing rho0");
+  EXPECT_FALSE(rc.range_length_censored);
+  // Informative: the interval is narrower than a factor of 2 either way.
+  EXPECT_GT(rc.range_length.lower, 0.5 * length);
+  EXPECT_LT(rc.range_length.upper, 2.0 * length);
+}
+
 TEST(ObservationCalibration, FindsTheDetectionEnvelopeToWithinOneBin) {
   const Truth t;
   ObservationFitOptions o;

@@ -103,17 +103,34 @@ struct RepeatCorrelation {
   /// Per-frame part alone: sigma of (e1 - e2) / sqrt(2), fitted as
   /// sigma_r0 + k_r r + k_r2 r^2 (range) and a constant (bearing).
   Estimate frame_sigma_r0, frame_k_r, frame_k_r2, frame_sigma_phi;
-  /// How the sharing fades as the robot moves relative to the tag: the
-  /// correlation over consecutive detections of one tag (at most
-  /// repeat_time apart), binned by the robot's displacement in the tag's
-  /// frame, p = r (cos psi, sin psi).
+  /// How the sharing fades with the view: the correlation over consecutive
+  /// detections of one tag (at most repeat_time apart), binned by their
+  /// viewDistance.
   struct Bin {
     double lo = 0.0, hi = 0.0;  ///< [m]
     int pairs = 0;
     double range = 0.0, bearing = 0.0;  ///< correlations (0 when pairs < 20)
   };
   std::vector<Bin> by_displacement;
+  /// The correlation as rho(d) = rho0 exp(-d / L) in the view distance d,
+  /// by maximum likelihood over those pairs (each a bivariate normal of the
+  /// normalised errors); L's interval from the profile likelihood. pairs_fitted
+  /// = 0: too few pairs (< 50). A bound at the searched range's edge [1 mm,
+  /// 20 m] is marked censored.
+  int pairs_fitted = 0;
+  Estimate range_rho0, range_length, bearing_rho0, bearing_length;
+  bool range_length_censored = false, bearing_length_censored = false;
 };
+
+/**
+ * @brief How far apart two views of one tag are [m]: the root mean square of
+ *        the robot's displacement in the tag's frame (r (cos psi, sin psi))
+ *        and the tag's displacement in the robot's frame (r (cos phi, sin
+ *        phi)). A translation by delta gives about delta; a turn on the spot
+ *        by dtheta, r dtheta / sqrt(2).
+ */
+double viewDistance(double range_a, double bearing_a, double viewing_a, double range_b, double bearing_b,
+                    double viewing_b);
 
 /// @brief The detection envelope of one tag size.
 struct DetectionEnvelope {

@@ -70,7 +70,21 @@ struct ObservationStopOptions {
   double max_viewing_angle = 1.4;  ///< [rad] drawn from +-
   double max_bearing = 0.7;        ///< [rad] drawn from +-
   double clearance = 0.15;         ///< [m] beyond the robot radius, to walls
+  /// After the standing frames, this many frames each from a pose displaced
+  /// from the stop by a distance drawn from [0, max_displacement] in a random
+  /// direction (heading kept): how the error's sharing fades with the view.
+  int displaced_frames = 1;
+  double max_displacement = 0.6;   ///< [m]
 };
+
+/**
+ * @brief A pose displaced from `stop` by a distance drawn from [0,
+ *        max_displacement] in a random direction, heading kept, free of the
+ *        map's walls (kInfeasible after 50 draws); which tags it sees is the
+ *        camera's business.
+ */
+Result<Eigen::Vector3d> displaceStop(const world::World& world, const Eigen::Vector3d& stop,
+                                     const ObservationStopOptions& options, mptp::Random& rng);
 
 /**
  * @brief Draws one stop: a free robot pose (x, y, heading) in line of sight
