@@ -106,6 +106,19 @@ TEST(ObservationCalibration, FitsRangeTermsQuadraticInRange) {
   EXPECT_FALSE(fit->range_effects[0].significant) << fit->range_effects[0].lr_statistic;
 }
 
+// The envelope needs misses beyond it: 4000 candidates of 0.16 m tags from
+// `beyond` to 8 m, not detected.
+void addMissesBeyond(double beyond, mptp::Random& rng, std::vector<ObservationSample>* out) {
+  for (int k = 0; k < 4000; ++k) {
+    ObservationSample s;
+    s.tag_size = 0.16;
+    s.range = rng.uniform(beyond, 8.0);
+    s.bearing = rng.uniform(-0.3, 0.3);
+    s.viewing_angle = rng.uniform(-0.8, 0.8);
+    out->push_back(s);
+  }
+}
+
 // Stops of two frames: each frame's error is a part shared by the frames at
 // that geometry plus a part of its own. The repeat pairs' correlation holds
 // the shared fraction, and the per-frame sigma the own part's; with frames
@@ -133,15 +146,7 @@ std::vector<ObservationSample> drawRepeats(double shared_fraction, int stops, st
       out.push_back(x);
     }
   }
-  // The envelope needs misses beyond it: candidates far out, not detected.
-  for (int k = 0; k < 4000; ++k) {
-    ObservationSample s;
-    s.tag_size = 0.16;
-    s.range = rng.uniform(3.5, 8.0);
-    s.bearing = rng.uniform(-0.3, 0.3);
-    s.viewing_angle = rng.uniform(-0.8, 0.8);
-    out.push_back(s);
-  }
+  addMissesBeyond(3.5, rng, &out);
   return out;
 }
 
@@ -212,12 +217,7 @@ TEST(ObservationCalibration, FitsHowTheSharingFadesWithTheView) {
     samples.push_back(a);
     samples.push_back(b);
   }
-  for (int k = 0; k < 4000; ++k) {  // misses beyond the envelope
-    ObservationSample s;
-    s.tag_size = 0.16;
-    s.range = rng.uniform(3.6, 8.0);
-    samples.push_back(s);
-  }
+  addMissesBeyond(3.6, rng, &samples);
   auto fit = fitObservationModel(samples);
   ASSERT_TRUE(fit.isOk()) << fit.status().toString();
   const RepeatCorrelation& rc = fit->repeats;
