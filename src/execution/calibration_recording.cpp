@@ -96,6 +96,15 @@ Result<std::vector<belief::OdometrySegment>> segmentsBetweenStandstills(const st
       ++skipped;
       continue;
     }
+    // A motion the base's odometry does not see at all (within the same
+    // tolerances) was not driven: the body settling after it was placed,
+    // or a push. W describes the error of a driven control, not of these.
+    const bool driven = (seg.odom_end.head<2>() - seg.odom_start.head<2>()).norm() > o.position_tolerance ||
+                        std::abs(mptp::wrapAngle(seg.odom_end(2) - seg.odom_start(2))) > o.heading_tolerance;
+    if (!driven) {
+      ++skipped;
+      continue;
+    }
     seg.duration = t1 - t0;
     out.push_back(seg);
   }

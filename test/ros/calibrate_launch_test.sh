@@ -27,9 +27,12 @@ out=$(rosrun mptp mptp_calibrate --bag "$tmp/c.bag" --world "$(rospack find mptp
 segments=$(sed -n 's/^  segments: \([0-9]*\).*/\1/p' <<<"$out" | head -1)
 frames=$(sed -n 's/^  frames: \([0-9]*\).*/\1/p' <<<"$out")
 detections=$(sed -n 's/^  detections: \([0-9]*\).*/\1/p' <<<"$out")
-# The routine's 6 motions, and more: after a teleport to an observation stop
-# (set_pose) the body can settle by more than the standstill tolerance, which
-# reads as a motion of its own (16 segments found at 0286140; issue 12 note).
+# The routine's 6 motions, and more: the base comes to a standstill between
+# the phases of a routine segment (turn, drive, the last centimetre of the
+# approach, turn), and each phase between standstills is a driven motion of
+# its own (18-19 found for 6 segments in session 13: 0.0-0.005 m turns of
+# 0.3-2.8 rad, drives of 0.34-2.45 m, 12 mm approaches; the odometry sees
+# every one, so none is a body settling after set_pose).
 [ -n "$segments" ] && [ "$segments" -ge 6 ] || fail "expected >= 6 segments in the bag, found '${segments}'"
 [ -n "$frames" ] && [ "$frames" -gt 50 ] || fail "expected > 50 camera frames, found '${frames}'"
 [ -n "$detections" ] && [ "$detections" -gt 0 ] || fail "expected detections, found '${detections}'"

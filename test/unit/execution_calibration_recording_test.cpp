@@ -71,6 +71,33 @@ TEST(CalibrationRecording, MotionsBetweenStandstillsBecomeSegmentsAndATeleportIs
   EXPECT_NEAR((last.odom_end - last.odom_start).head<2>().norm(), 1.02 * driven, 1e-9);
 }
 
+// The body settling after it was placed: the truth moves 8 mm (beyond the
+// 5 mm standstill tolerance) while the odometry shows nothing. Not driven,
+// so not a segment; the drive after it is.
+TEST(CalibrationRecording, AMotionTheOdometryDoesNotSeeIsNoSegment) {
+  std::vector<StampedPose> truth, odom;
+  double time = 0.0;
+  Eigen::Vector3d p(1.0, 2.0, 0.0), o(0.0, 0.0, 0.0);
+  auto step = [&](const Eigen::Vector3d& dp, const Eigen::Vector3d& dodom) {
+    p += dp;
+    o += dodom;
+    time += 0.02;
+    truth.push_back({time, p});
+    odom.push_back({time, o});
+  };
+  for (int i = 0; i < 50; ++i) step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < 15; ++i) step(Eigen::Vector3d(0.008 / 15, 0.0, 0.0), Eigen::Vector3d::Zero());  // settling
+  for (int i = 0; i < 50; ++i) step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < 150; ++i) step(Eigen::Vector3d(1.0 / 150, 0.0, 0.0), Eigen::Vector3d(1.0 / 150, 0.0, 0.0));
+  for (int i = 0; i < 50; ++i) step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  int dropped = -1;
+  auto segments = segmentsBetweenStandstills(truth, odom, StandstillOptions{}, &dropped);
+  ASSERT_TRUE(segments.isOk()) << segments.status().toString();
+  ASSERT_EQ(segments->size(), 1u);
+  EXPECT_EQ(dropped, 1);
+  EXPECT_NEAR(((*segments)[0].odom_end - (*segments)[0].odom_start).head<2>().norm(), 1.0, 0.01);
+}
+
 // A motion-capture track at 200 Hz with 0.5 mm / 0.5 mrad of jitter: pose to
 // pose it moves at 0.1 m/s even standing; within the pose tolerances the
 // standstills are still found, and the same three motions come out.

@@ -79,9 +79,11 @@ struct StandstillOptions {
  *        track: from the last still instant before the motion to the last
  *        still instant after it, with the odometry interpolated at both
  *        (linearly; headings on the circle). Motions the odometry track does
- *        not cover, with an implausibly fast step (a teleport), or that
- *        moved less than the tolerances (a standstill broken by a glitch) are
- *        skipped; `dropped` counts them. kInputError if a track is not increasing in
+ *        not cover, with an implausibly fast step (a teleport), that moved
+ *        less than the tolerances (a standstill broken by a glitch), or that
+ *        the odometry does not see (within the same tolerances: not driven,
+ *        e.g. the body settling after it was placed) are skipped; `dropped`
+ *        counts them. kInputError if a track is not increasing in
  *        time or has a non-finite pose.
  */
 Result<std::vector<belief::OdometrySegment>> segmentsBetweenStandstills(const std::vector<StampedPose>& truth,
