@@ -594,9 +594,10 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
   {
     std::vector<size_t> order(n);
     for (size_t i = 0; i < n; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
       const ObservationSample& x = *used_samples[a];
       const ObservationSample& y = *used_samples[b];
+      if (x.run != y.run) return x.run < y.run;
       return x.landmark != y.landmark ? x.landmark < y.landmark : x.time < y.time;
     });
     RepeatCorrelation& rc = fit.repeats;
@@ -612,10 +613,11 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
     for (size_t k = 1; k < n; ++k) {
       const ObservationSample& x = *used_samples[order[k - 1]];
       const ObservationSample& y = *used_samples[order[k]];
-      if (x.landmark < 0 || x.landmark != y.landmark || !(y.time - x.time <= o.repeat_time)) continue;
+      if (x.landmark < 0 || x.run != y.run || x.landmark != y.landmark || !(y.time - x.time <= o.repeat_time))
+        continue;
       if (std::abs(x.range - y.range) <= o.repeat_range &&
           std::abs(mptp::wrapAngle(x.bearing - y.bearing)) <= o.repeat_angle &&
-          std::abs(x.viewing_angle - y.viewing_angle) <= o.repeat_angle)
+          std::abs(mptp::wrapAngle(x.viewing_angle - y.viewing_angle)) <= o.repeat_angle)
         pairs.emplace_back(order[k - 1], order[k]);
       const double d = viewDistance(x.range, x.bearing, x.viewing_angle, y.range, y.bearing, y.viewing_angle);
       const Eigen::Vector2d ea = normalised(order[k - 1]), eb = normalised(order[k]);

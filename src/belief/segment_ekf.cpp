@@ -316,6 +316,11 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
   Chart chart;
   chart.l = landmark;
   chart.polar = options_.polar_update && (y_mean_.head<2>() - landmark).norm() > 1e-6;
+  // The prior in the chart's coordinates c.
+  const StateVector c0 = chart.to(y_mean_);
+  const StateMatrix to_c = chart.fromJacobian(c0).inverse();
+  StateMatrix c_cov = to_c * y_cov_ * to_c.transpose();
+  c_cov = 0.5 * (c_cov + c_cov.transpose());
   if (options_.second_order) {
     // Second-order EKF term (Bar-Shalom et al. 2001, Sec. 10.3): the spread of
     // h over the prior's position uncertainty beyond its linearisation,
@@ -328,10 +333,14 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
     // the position covariance given that turn.
     Eigen::Matrix3d sigma = g * y_cov_ * g.transpose();  // g: at the prior
     if (chart.polar) {
-      const Eigen::Vector3d n(-(x.y() - landmark.y()), x.x() - landmark.x(), 1.0);
-      const Eigen::Vector3d sn = sigma * n;
-      const double nsn = n.dot(sn);
-      if (nsn > 0.0) sigma -= sn * sn.transpose() / nsn;
+      // Given beta (the chart's turn coordinate c(1)): Sigma - v v^T / C_bb,
+      // v = dx/dc C e_beta.
+      const Eigen::Matrix<double, 3, 7> gc = g * chart.fromJacobian(c0);
+      const double c_bb = c_cov(1, 1);
+      if (c_bb > 0.0) {
+        const Eigen::Vector3d v = gc * c_cov.col(1);
+        sigma -= v * v.transpose() / c_bb;
+      }
     }
     const Eigen::Matrix2d p = sigma.topLeftCorner<2, 2>();
     const double dx = landmark.x() - x.x(), dy = landmark.y() - x.y();
@@ -345,11 +354,6 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) q(i, j) += 0.5 * (ap[i] * ap[j]).trace();
   }
-  // The prior in the chart's coordinates c.
-  const StateVector c0 = chart.to(y_mean_);
-  const StateMatrix to_c = chart.fromJacobian(c0).inverse();
-  StateMatrix c_cov = to_c * y_cov_ * to_c.transpose();
-  c_cov = 0.5 * (c_cov + c_cov.transpose());
   // Iterated EKF (Gauss-Newton on the MAP estimate of c): relinearise h at
   // the updated mean until it settles. After a long landmark-poor stretch
   // the prior mean can be a metre off, and one linearisation at it turns a

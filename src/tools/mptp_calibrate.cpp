@@ -471,7 +471,10 @@ int main(int argc, char** argv) {
       g.run = static_cast<int>(k);
       rec.segments.push_back(g);
     }
-    rec.samples.insert(rec.samples.end(), r.samples.begin(), r.samples.end());
+    for (auto sample : r.samples) {
+      sample.run = static_cast<int>(k);
+      rec.samples.push_back(sample);
+    }
     rec.counts.frames += r.counts.frames;
     rec.counts.candidates += r.counts.candidates;
     rec.counts.detections += r.counts.detections;

@@ -148,6 +148,7 @@ Result<Job> corridorJob(const std::string& mode, const std::string& belief, cons
 int main(int argc, char** argv) {
   std::string scenario = "all", modes = "petlon,mptp", world_path, csv = src("bench/out/monte_carlo.csv");
   std::string runs_csv, traces_dir = src("bench/out"), belief = "config/belief.yaml";
+  bool belief_given = false;
   std::vector<std::string> sets, plan_jsons;
   ex::MonteCarloOptions mc;
   mptp::ArgReader args(argc, argv);
@@ -157,7 +158,10 @@ int main(int argc, char** argv) {
     Status s;
     if (a == "--scenario") s = mptp::assign(args.value(), &scenario);
     else if (a == "--modes") s = mptp::assign(args.value(), &modes);
-    else if (a == "--belief") s = mptp::assign(args.value(), &belief);
+    else if (a == "--belief") {
+      s = mptp::assign(args.value(), &belief);
+      belief_given = true;
+    }
     else if (a == "--plan-json") { s = mptp::assign(args.value(), &v); plan_jsons.push_back(v); }
     else if (a == "--world") s = mptp::assign(args.value(), &world_path);
     else if (a == "--runs") s = mptp::assign(args.integer(1), &mc.runs);
@@ -178,7 +182,7 @@ int main(int argc, char** argv) {
     if (!s) { std::cerr << "error: " << s.message() << "\n"; return 3; }
   }
   if (Status v = ex::validateMonteCarloOptions(mc); !v) { std::cerr << "error: " << v.message() << "\n"; return 3; }
-  belief = userFile(belief);
+  belief = belief_given ? userFile(belief) : src(belief);
   auto follower = mptp::execution::loadPathFollowerOptions(src("config/path_follower.yaml"));
   if (!follower) { std::cerr << "error: " << follower.status().message() << "\n"; return 3; }
   mc.follower = *follower;

@@ -172,7 +172,19 @@ TEST(ObservationCalibration, RepeatPairsMeasureTheSharedPartOfTheError) {
   expectInside(white->repeats.range, 0.0, "range correlation");
   expectInside(white->repeats.bearing, 0.0, "bearing correlation");
 
-  // Frames of different tags, or far apart in time, are no pairs.
+  // Two runs pooled, at the same times and tags (as --recording twice):
+  // pairs are taken within each run, so both runs' repeats count.
+  auto run0 = drawRepeats(0.7, 3000, 24), run1 = drawRepeats(0.7, 3000, 25);
+  for (auto& x : run1) x.run = 1;
+  run0.insert(run0.end(), run1.begin(), run1.end());
+  auto pooled = fitObservationModel(run0);
+  ASSERT_TRUE(pooled.isOk()) << pooled.status().toString();
+  // (Mixed up, the runs' frames at equal times would interleave and break
+  // every pair: none would be found.)
+  EXPECT_GT(pooled->repeats.pairs, 5000);
+  expectInside(pooled->repeats.range, 0.7, "pooled range correlation");
+
+  // Frames of unknown tags are no pairs.
   auto samples = drawRepeats(0.7, 500, 23);
   for (auto& x : samples) x.landmark = -1;
   auto unknown = fitObservationModel(samples);

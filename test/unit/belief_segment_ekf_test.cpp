@@ -330,6 +330,7 @@ TEST(OdometrySegmentEkf, SecondOrderIteratedUpdatesAreLessOverconfidentAfterAWid
               plain, improved, polar, tight, bound.lower, bound.upper);
   EXPECT_LT(improved, 0.75 * plain);
   EXPECT_LT(polar, improved);
+  EXPECT_GE(polar, bound.lower);  // better by being right, not by being wide
   EXPECT_GE(tight, bound.lower);
   EXPECT_LE(tight, bound.upper);
 }

@@ -71,9 +71,9 @@ TEST(CalibrationRecording, MotionsBetweenStandstillsBecomeSegmentsAndATeleportIs
   EXPECT_NEAR((last.odom_end - last.odom_start).head<2>().norm(), 1.02 * driven, 1e-9);
 }
 
-// The body settling after it was placed: the truth moves 8 mm (beyond the
-// 5 mm standstill tolerance) while the odometry shows nothing. Not driven,
-// so not a segment; the drive after it is.
+// The body settling after it was placed: the truth slips 12 mm in one step
+// (beyond the 5 mm standstill tolerance, below a teleport's speed) while the
+// odometry shows nothing. Not driven, so not a segment; the drive after it is.
 TEST(CalibrationRecording, AMotionTheOdometryDoesNotSeeIsNoSegment) {
   std::vector<StampedPose> truth, odom;
   double time = 0.0;
@@ -86,7 +86,7 @@ TEST(CalibrationRecording, AMotionTheOdometryDoesNotSeeIsNoSegment) {
     odom.push_back({time, o});
   };
   for (int i = 0; i < 50; ++i) step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  for (int i = 0; i < 15; ++i) step(Eigen::Vector3d(0.008 / 15, 0.0, 0.0), Eigen::Vector3d::Zero());  // settling
+  step(Eigen::Vector3d(0.012, 0.0, 0.0), Eigen::Vector3d::Zero());  // settling: 0.6 m/s for one step
   for (int i = 0; i < 50; ++i) step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   for (int i = 0; i < 150; ++i) step(Eigen::Vector3d(1.0 / 150, 0.0, 0.0), Eigen::Vector3d(1.0 / 150, 0.0, 0.0));
   for (int i = 0; i < 50; ++i) step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());

@@ -69,6 +69,7 @@ struct ObservationSample {
   double measured_bearing = 0.0;  ///< [rad] when detected
   int landmark = -1;              ///< which tag (-1: unknown; then no repeat pairs)
   double time = 0.0;              ///< [s] of the frame
+  int run = 0;                    ///< which recording (pairs are taken within one)
 };
 
 /// @brief Options of fitObservationModel.
@@ -93,6 +94,9 @@ struct ObservationFitOptions {
 };
 
 /// @brief How much of the measurement error frames at the same geometry share.
+///        Pairs are consecutive detections of one tag in one run; they
+///        overlap (a-b, b-c), so the intervals, which take them as
+///        independent, are somewhat too narrow.
 struct RepeatCorrelation {
   int pairs = 0;        ///< repeat pairs inside the envelope
   /// Correlation of the two frames' errors (after the fitted bias, each
