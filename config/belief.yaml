@@ -122,15 +122,17 @@ sensing_override: {}
 #   cp bench/out/calibration_sim_pooled.yaml config/calibration/simulator.yaml
 # Including it (uncomment the key) replaces motion, observation and sensing
 # above. It is NOT included yet: with it the localisation EKF is
-# overconfident (ekf_localization.test: run-average NEES 19 against the
-# chi^2(3) bound 9.35; 69 before the r^2 range terms, the polar update and
-# the envelope gate). The calibration itself says why: frames of one tag from
-# the same geometry share 84 % (range) and 98 % (bearing) of Q's variance
-# (observation_fit.repeats; the per-frame part is sigma_r = 5.0e-4 r^2,
-# sigma_phi = 5.3e-5 rad), and the sharing fades only over 0.3-0.6 m of
-# motion relative to the tag for the range, a few cm for the bearing
-# (correlation_by_displacement). An EKF that fuses every frame at 5 Hz as
-# independent claims a precision the camera does not have. Modelling that
+# overconfident (ekf_localization.test: run-average NEES 27 against the
+# chi^2(3) bound 9.35, one run, 19-36 over this session's refits; 69 before
+# the r^2 range terms, the polar update and the envelope gate). The calibration itself says why: frames of one tag from
+# the same geometry share 83 % (range) and 97 % (bearing) of Q's variance
+# (observation_fit.repeats; the per-frame part is sigma_r = 5.1e-4 r^2,
+# sigma_phi = 5.3e-5 rad), and the sharing fades over the view distance d
+# between two detections (correlation_length: fitted as rho0 exp(-d/L), L =
+# 0.15 m for the range, 13 mm for the bearing; per run L ranges 0.05-0.24 m
+# and 1 mm-0.15 m, so one exponential does not describe every run). An EKF
+# that fuses every frame at 5 Hz as independent claims a precision the
+# camera does not have. Modelling that
 # shared error (a per-tag error state, Gauss-Markov in the displacement) is
 # the fix; the hand-set values stay the ones used until then (see the issue
 # 12 note).

@@ -396,10 +396,18 @@ void fitCorrelationLength(const std::vector<std::array<double, 3>>& pairs, doubl
   *length = Estimate{lengths[best], (lengths[hi] - lengths[lo]) / (2.0 * z), lengths[lo], lengths[hi]};
   // rho0 at the best L, with its profile interval along rho0 (L fixed).
   const double l = lengths[best];
-  double r_lo = best_rho[best], r_hi = best_rho[best];
   const double top = profile[best];
-  for (double r = best_rho[best]; r > -0.995 && top - logLikelihood(r, l) <= 0.5 * chi2; r -= 0.002) r_lo = r;
-  for (double r = best_rho[best]; r < 0.995 && top - logLikelihood(r, l) <= 0.5 * chi2; r += 0.002) r_hi = r;
+  // Each bound by bisection between the estimate and the edge of (-1, 1).
+  auto bound = [&](double edge) {
+    double inside = best_rho[best], outside = edge;
+    if (top - logLikelihood(outside, l) <= 0.5 * chi2) return outside;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (inside + outside);
+      (top - logLikelihood(mid, l) <= 0.5 * chi2 ? inside : outside) = mid;
+    }
+    return inside;
+  };
+  const double r_lo = bound(-0.995), r_hi = bound(0.995);
   *rho0 = Estimate{best_rho[best], (r_hi - r_lo) / (2.0 * z), r_lo, r_hi};
 }
 
