@@ -22,7 +22,9 @@ cleanup() {
 }
 trap cleanup EXIT
 cp -a "$prefix" "$tmp/install"
-port=$((20000 + RANDOM % 20000))
+# A port the system says is free now (a random one in 20000-40000 reaches
+# into the ephemeral range, where an outgoing connection may hold it).
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1]); s.close()')
 # A clean environment: nothing from the devel space or the source tree.
 run() {
   ${SETSID:-} env -i HOME="$tmp" ROS_HOME="$tmp/ros" PATH=/usr/bin:/bin ${ROS_HOSTNAME:+ROS_HOSTNAME=$ROS_HOSTNAME} \

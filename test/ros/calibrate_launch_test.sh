@@ -8,9 +8,11 @@ set -euo pipefail
 tmp=$(mktemp -d /tmp/mptp_calibrate_XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-export ROS_MASTER_URI="http://localhost:$((20000 + RANDOM % 20000))"
+# A port the system says is free now (a random one in 20000-40000 reaches
+# into the ephemeral range, where an outgoing connection may hold it).
+port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1]); s.close()')
+export ROS_MASTER_URI="http://localhost:$port"
 export ROS_HOME="$tmp/ros"
-port=${ROS_MASTER_URI##*:}
 # By its path: `roslaunch mptp calibrate.launch` is ambiguous once the install
 # space (build/install/share/mptp) exists beside the source tree.
 launch_file="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/calibrate.launch"
