@@ -119,6 +119,19 @@ void addMissesBeyond(double beyond, mptp::Random& rng, std::vector<ObservationSa
   }
 }
 
+// A detected 0.16 m tag (landmark index `landmark`) at a range drawn from
+// [range_lo, 3] m, bearing from +-0.3 rad, viewing angle from +-max_viewing.
+ObservationSample detectedView(double range_lo, double max_viewing, int landmark, mptp::Random& rng) {
+  ObservationSample s;
+  s.tag_size = 0.16;
+  s.range = rng.uniform(range_lo, 3.0);
+  s.bearing = rng.uniform(-0.3, 0.3);
+  s.viewing_angle = rng.uniform(-max_viewing, max_viewing);
+  s.landmark = landmark;
+  s.detected = true;
+  return s;
+}
+
 // Stops of two frames: each frame's error is a part shared by the frames at
 // that geometry plus a part of its own. The repeat pairs' correlation holds
 // the shared fraction, and the per-frame sigma the own part's; with frames
@@ -128,13 +141,7 @@ std::vector<ObservationSample> drawRepeats(double shared_fraction, int stops, st
   mptp::Random rng(seed);
   std::vector<ObservationSample> out;
   for (int k = 0; k < stops; ++k) {
-    ObservationSample s;
-    s.tag_size = 0.16;
-    s.range = rng.uniform(0.5, 3.0);
-    s.bearing = rng.uniform(-0.3, 0.3);
-    s.viewing_angle = rng.uniform(-0.8, 0.8);
-    s.landmark = k % 7;
-    s.detected = true;
+    ObservationSample s = detectedView(0.5, 0.8, k % 7, rng);
     const double sr = q.sigmaRange(s.range);
     const double shared_r = std::sqrt(shared_fraction) * sr * rng.normal();
     const double shared_phi = std::sqrt(shared_fraction) * q.sigma_phi * rng.normal();
@@ -200,14 +207,8 @@ TEST(ObservationCalibration, FitsHowTheSharingFadesWithTheView) {
   mptp::Random rng(31);
   std::vector<ObservationSample> samples;
   for (int k = 0; k < 4000; ++k) {
-    ObservationSample a;
-    a.tag_size = 0.16;
-    a.range = rng.uniform(1.0, 3.0);
-    a.bearing = rng.uniform(-0.3, 0.3);
-    a.viewing_angle = rng.uniform(-0.7, 0.7);
-    a.landmark = k % 5;
+    ObservationSample a = detectedView(1.0, 0.7, k % 5, rng);
     a.time = 10.0 * k;
-    a.detected = true;
     ObservationSample b = a;  // moved by up to about 1 m
     b.range = a.range + rng.uniform(-0.5, 0.5);
     b.bearing = a.bearing + rng.uniform(-0.1, 0.1);
