@@ -13,8 +13,8 @@
 # bench/out/calibration_runs.txt (the table). About 10 min per seed with the
 # default routine; -j runs that many seeds at once (one core each); -a passes
 # options to every run (e.g. "--segments 200 --stops 2000"); -k keeps the
-# seeds already recorded in bench/out (their fit and recording) instead of
-# running them again.
+# seeds already recorded in bench/out (their recording) instead of running
+# them again, and refits them with the current mptp_calibrate.
 set -uo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../scripts/env.sh"
 mptp_source_devel
@@ -40,8 +40,11 @@ for s in $SEEDS; do
   f="$OUT/calibration_sim_seed$s.yaml"
   files+=("$f")
   recordings+=(--recording "$OUT/calibration_sim_seed$s")
-  if [ "$KEEP" = 1 ] && [ -s "$f" ] && [ -s "$OUT/calibration_sim_seed$s.samples.csv" ]; then
-    echo "seed $s: kept"
+  if [ "$KEEP" = 1 ] && [ -s "$OUT/calibration_sim_seed$s.samples.csv" ]; then
+    # The recording is kept; the fit is redone with the current mptp_calibrate (seconds).
+    (cd "$MPTP_REPO" && rosrun mptp mptp_calibrate --recording "$OUT/calibration_sim_seed$s" --out "$f" \
+       >/dev/null 2>"$OUT/calibration_sim_seed$s.refit.log")
+    echo "seed $s: recording kept, refitted (exit $?)"
     continue
   fi
   # shellcheck disable=SC2086
@@ -91,6 +94,14 @@ rows = [
     ("bearing bias [rad]", ("observation_fit", "bearing_bias"), None),
     ("frames share, range", ("observation_fit", "repeats", "range_correlation"), 0.0),
     ("frames share, bearing", ("observation_fit", "repeats", "bearing_correlation"), 0.0),
+    ("shared range fast: fraction", ("observation_fit", "shared_components", "range_fast", "fraction"), 0.0),
+    ("shared range fast: length [m]", ("observation_fit", "shared_components", "range_fast", "length"), None),
+    ("shared range slow: fraction", ("observation_fit", "shared_components", "range_slow", "fraction"), 0.0),
+    ("shared range slow: length [m]", ("observation_fit", "shared_components", "range_slow", "length"), None),
+    ("shared bearing fast: fraction", ("observation_fit", "shared_components", "bearing_fast", "fraction"), 0.0),
+    ("shared bearing fast: length [m]", ("observation_fit", "shared_components", "bearing_fast", "length"), None),
+    ("shared bearing slow: fraction", ("observation_fit", "shared_components", "bearing_slow", "fraction"), 0.0),
+    ("shared bearing slow: length [m]", ("observation_fit", "shared_components", "bearing_slow", "length"), None),
     ("range_min [m]", ("sensing", "range_min"), None),
     ("range_max [m]", ("sensing", "range_max"), None),
     ("fov [rad]", ("sensing", "fov"), None),

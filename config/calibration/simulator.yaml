@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed1 --recording /work/main/bench/out/calibration_sim_seed2 --recording /work/main/bench/out/calibration_sim_seed3 --recording /work/main/bench/out/calibration_sim_seed4 --recording /work/main/bench/out/calibration_sim_seed5 --recording /work/main/bench/out/calibration_sim_seed6 --out /work/main/bench/out/calibration_sim_pooled.yaml"
   input: "run 0: recording /work/main/bench/out/calibration_sim_seed1 (simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1); run 1: recording /work/main/bench/out/calibration_sim_seed2 (simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2); run 2: recording /work/main/bench/out/calibration_sim_seed3 (simulator in process: routine (execution::CalibrationDriver) with 4610 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 3); run 3: recording /work/main/bench/out/calibration_sim_seed4 (simulator in process: routine (execution::CalibrationDriver) with 4363 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 4); run 4: recording /work/main/bench/out/calibration_sim_seed5 (simulator in process: routine (execution::CalibrationDriver) with 4623 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 5); run 5: recording /work/main/bench/out/calibration_sim_seed6 (simulator in process: routine (execution::CalibrationDriver) with 4639 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 6)"
-  date: "2026-12-22T02:14:27Z"
+  date: "2026-12-22T03:22:41Z"
   duration: 27352.5  # [s] recorded
   runs: 6  # power-ups of the base, each with its own heading-rate bias
   segments: 2400
@@ -53,6 +53,13 @@ observation:
   range_bias_slope: 0.00394738  # [m/m]
   range_bias_quadratic: -0.00204528  # [1/m]
   bearing_bias: 3.30171e-05  # [rad]
+  # The parts of the error that frames of one tag share (fraction of Q's variance,
+  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
+  shared:
+    range_fast: {fraction: 0.575091, length: 0.02122}
+    range_slow: {fraction: 0.252745, length: 0.623139}
+    bearing_fast: {fraction: 0.807373, length: 0.000536873}
+    bearing_slow: {fraction: 0.159821, length: 0.0380402}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0
@@ -100,6 +107,42 @@ observation_fit:
     range_length: {value: 0.153588, stddev: 0.00742639, lower: 0.124955, upper: 0.173828}  # [m]
     bearing_rho0: {value: 0.966768, stddev: 0.00049213, lower: 0.965096, upper: 0.968335}
     bearing_length: {value: 0.0129151, stddev: 0.00246033, lower: 0.00499939, upper: 0.021191}  # [m]
+  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
+  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's
+  # detections in one run, least squares on the binned correlations; intervals by the
+  # delete-one jackknife over the (run, tag) groups:
+  shared_components:
+    groups: 48
+    pairs: 8583141
+    range_fast: {fraction: {value: 0.575091, stddev: 0.0566662, lower: 0.388629, upper: 0.761553}, length: {value: 0.02122, stddev: 0.0096363, lower: 0.00476202, upper: 0.0945584}}
+    range_slow: {fraction: {value: 0.252745, stddev: 0.0479196, lower: 0.0950645, upper: 0.410426}, length: {value: 0.623139, stddev: 0.0935358, lower: 0.380257, upper: 1.02116}}
+    range_rms_residual: 0.020297
+    bearing_fast: {fraction: {value: 0.807373, stddev: 0.111919, lower: 0.439103, upper: 1}, length: {value: 0.000536873, stddev: 0.000778376, lower: 4.54967e-06, upper: 0.0633526}}
+    bearing_slow: {fraction: {value: 0.159821, stddev: 0.112181, lower: 0, upper: 0.528955}, length: {value: 0.0380402, stddev: 0.0363872, lower: 0.00163411, upper: 0.885531}}
+    bearing_rms_residual: 0.0106569
+  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
+    - [0, 0.0001, 9147, 0.830622, 0.967135]
+    - [0.0001, 0.000177828, 0, 0, 0]
+    - [0.000177828, 0.000316228, 4, 0, 0]
+    - [0.000316228, 0.000562341, 12, 0, 0]
+    - [0.000562341, 0.001, 11, 0, 0]
+    - [0.001, 0.00177828, 29, 0.736673, 0.231076]
+    - [0.00177828, 0.00316228, 38, 0.406276, 0.08709]
+    - [0.00316228, 0.00562341, 75, 0.585692, 0.321945]
+    - [0.00562341, 0.01, 130, 0.620819, 0.124272]
+    - [0.01, 0.0177828, 325, 0.4628, 0.168738]
+    - [0.0177828, 0.0316228, 655, 0.408425, -0.0117878]
+    - [0.0316228, 0.0562341, 1372, 0.354139, 0.0719006]
+    - [0.0562341, 0.1, 4108, 0.225985, 0.0192599]
+    - [0.1, 0.177828, 15997, 0.24127, 0.00866371]
+    - [0.177828, 0.316228, 66424, 0.135121, 0.00935554]
+    - [0.316228, 0.562341, 256032, 0.11872, 0.00373808]
+    - [0.562341, 1, 857631, 0.0874034, 0.00733552]
+    - [1, 1.77828, 2317483, 0.0280248, 0.0046695]
+    - [1.77828, 3.16228, 3832390, -0.0156725, 0.00592908]
+    - [3.16228, 5.62341, 1221278, -0.00208085, 0.00777134]
+    - [5.62341, 10, 0, 0, 0]
+    - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]

@@ -76,6 +76,36 @@ SensingLimits applyOverride(SensingLimits s, const SensingOverride& o) {
 namespace {
 
 /// Reads an mptp_calibrate file into p's motion, observation and sensing.
+/// The optional `shared` section of `observation`: range_fast, range_slow,
+/// bearing_fast, bearing_slow, each {fraction, length}.
+ConfigTable sharedTable(ObservationNoise* o) {
+  const Range fraction = Range::atLeast(0.0).below(1.0).as("in [0, 1)");
+  const Range length = Range::above(0.0);
+  auto component = [&](SharedError* c) {
+    ConfigTable t;
+    t.number("fraction", &c->fraction, fraction).required().number("length", &c->length, length).required();
+    return t;
+  };
+  ConfigTable t;
+  t.section("range_fast", component(&o->range_shared[0]))
+      .section("range_slow", component(&o->range_shared[1]))
+      .section("bearing_fast", component(&o->bearing_shared[0]))
+      .section("bearing_slow", component(&o->bearing_shared[1]));
+  return t;
+}
+
+/// The shared fractions of one quantity must leave a per-frame part.
+bool checkShared(ConfigReader& r, const YAML::Node& observation, const ObservationNoise& o) {
+  for (int dim = 0; dim < 2; ++dim) {
+    if (o.sharedFraction(dim) < 1.0) continue;
+    r.fail(observation["shared"], "", std::string("the ") + (dim == 0 ? "range" : "bearing") +
+                                          " fractions sum to " + std::to_string(o.sharedFraction(dim)) +
+                                          ": they must sum below 1 (the rest is each frame's own noise)");
+    return false;
+  }
+  return true;
+}
+
 Status readCalibration(const std::string& path, BeliefParams* p) {
   auto text = readTextFile(path, "calibration file");
   if (!text) return text.status();
@@ -84,6 +114,9 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
   ConfigReader r(path);
   const Range non_negative = Range::atLeast(0.0);
   const Range positive = Range::above(0.0);
+  // The calibration's observation model replaces the hand-set one whole
+  // (optional keys it leaves out are 0, not the hand-set values).
+  p->observation = ObservationNoise{};
   ConfigTable provenance;
   provenance.text("command", &p->calibration_command).required()
       .accept("tool").accept("input").accept("date").accept("duration").accept("runs").accept("segments").accept("frames")
@@ -103,7 +136,8 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
       .number("range_bias0", &p->observation.range_bias0)
       .number("range_bias_slope", &p->observation.range_bias_slope)
       .number("range_bias_quadratic", &p->observation.range_bias_quadratic)
-      .number("bearing_bias", &p->observation.bearing_bias);
+      .number("bearing_bias", &p->observation.bearing_bias)
+      .section("shared", sharedTable(&p->observation));
   SensingLimits& l = p->sensing;
   ConfigTable sensing;
   sensing.number("tag_size", &l.tag_size, positive).required()
@@ -120,6 +154,7 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
       .accept("motion_fit").accept("observation_fit");
   table.read(r, *root);
   if (!r.ok()) return r.status();
+  if (!checkShared(r, (*root)["observation"], p->observation)) return r.status();
   if (!(l.range_min < l.range_max)) {
     r.fail((*root)["sensing"], "", "range_min must be below range_max");
     return r.status();
@@ -152,7 +187,8 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
       .number("range_bias0", &p.observation.range_bias0)
       .number("range_bias_slope", &p.observation.range_bias_slope)
       .number("range_bias_quadratic", &p.observation.range_bias_quadratic)
-      .number("bearing_bias", &p.observation.bearing_bias);
+      .number("bearing_bias", &p.observation.bearing_bias)
+      .section("shared", sharedTable(&p.observation));
   ConfigTable camera;
   camera.integer("image_width", &p.camera.image_width, 1).required()
       .integer("image_height", &p.camera.image_height, 1).required()
@@ -174,6 +210,7 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
       .text("calibration", &p.calibration);
   table.read(r, root);
   if (!r.ok()) return r.status();
+  if (!checkShared(r, root["observation"], p.observation)) return r.status();
 
   const Status camera_status = validateCamera(p.camera);
   if (!camera_status.isOk()) {

@@ -12,26 +12,77 @@
 namespace mptp {
 namespace belief {
 
+namespace {
+
+/// The view distance (belief::viewDistance) between the views of landmark l
+/// from poses a and b: the RMS of the robot's displacement (in any frame) and
+/// of the landmark's displacement in the robot's frame.
+double viewDistanceBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector2d& l) {
+  auto inRobot = [&](const Eigen::Vector3d& x) {
+    const double c = std::cos(x(2)), s = std::sin(x(2));
+    const Eigen::Vector2d d = l - x.head<2>();
+    return Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  return std::sqrt(0.5 * ((a.head<2>() - b.head<2>()).squaredNorm() + (inRobot(a) - inRobot(b)).squaredNorm()));
+}
+
+/// Pose b's odometry displacement from a, applied at pose x.
+Eigen::Vector3d composeOdometry(const Eigen::Vector3d& x, const Eigen::Vector3d& odom_a, const Eigen::Vector3d& odom_b) {
+  const double ca = std::cos(odom_a(2)), sa = std::sin(odom_a(2));
+  const Eigen::Vector2d d = odom_b.head<2>() - odom_a.head<2>();
+  const Eigen::Vector2d local(ca * d.x() + sa * d.y(), -sa * d.x() + ca * d.y());
+  const double c = std::cos(x(2)), s = std::sin(x(2));
+  return Eigen::Vector3d(x(0) + c * local.x() - s * local.y(), x(1) + s * local.x() + c * local.y(),
+                         wrapAngle(x(2) + wrapAngle(odom_b(2) - odom_a(2))));
+}
+
+/// Removes `n` rows and columns of P (and entries of y) from `at`.
+void eraseBlock(Eigen::VectorXd* y, Eigen::MatrixXd* p, int at, int n) {
+  const int size = static_cast<int>(y->size()), tail = size - at - n;
+  Eigen::VectorXd y2(size - n);
+  y2 << y->head(at), y->tail(tail);
+  Eigen::MatrixXd p2(size - n, size - n);
+  p2.topLeftCorner(at, at) = p->topLeftCorner(at, at);
+  p2.topRightCorner(at, tail) = p->topRightCorner(at, tail);
+  p2.bottomLeftCorner(tail, at) = p->bottomLeftCorner(tail, at);
+  p2.bottomRightCorner(tail, tail) = p->bottomRightCorner(tail, tail);
+  *y = std::move(y2);
+  *p = std::move(p2);
+}
+
+}  // namespace
+
 OdometrySegmentEkf::OdometrySegmentEkf(const Ekf& ekf, const SegmentOptions& options)
     : ekf_(ekf), options_(options) {
   const double sb = ekf_.motionModel().noise().heading_bias_stddev;
   y_cov_(6, 6) = sb * sb;  // the prior of the bias, before any segment
+  if (options_.shared_error) {
+    const ObservationNoise& q = ekf_.observationModel().noise();
+    for (int dim = 0; dim < 2; ++dim)
+      for (const SharedError& c : dim == 0 ? q.range_shared : q.bearing_shared)
+        if (c.fraction > 0.0 && c.length > 0.0) components_.push_back(Component{dim, c.fraction, c.length});
+  }
 }
 
 double OdometrySegmentEkf::headingBiasStddev() const { return std::sqrt(std::max(0.0, y_cov_(6, 6))); }
 
-Eigen::Vector4d OdometrySegmentEkf::withBias(const Belief& belief, Eigen::Matrix4d* cov) const {
-  Eigen::Vector4d mean;
-  mean << belief.mean, y_mean_(6);
-  cov->setZero();
+Eigen::VectorXd OdometrySegmentEkf::withCarried(const Belief& belief, Eigen::MatrixXd* cov) const {
+  // (pose, b, shared states): the belief, and the carried states' own block.
+  const int m = static_cast<int>(y_mean_.size()) - 6;  // b and the shared states
+  Eigen::VectorXd mean(3 + m);
+  mean << belief.mean, y_mean_.tail(m);
+  cov->setZero(3 + m, 3 + m);
   cov->topLeftCorner<3, 3>() = symmetrise(belief.cov);
-  (*cov)(3, 3) = y_cov_(6, 6);
+  cov->bottomRightCorner(m, m) = y_cov_.bottomRightCorner(m, m);
   return mean;
 }
 
 void OdometrySegmentEkf::reset(const Belief& belief, double t, const Eigen::Vector3d& odom) {
-  Eigen::Matrix4d cov;
-  const Eigen::Vector4d mean = withBias(belief, &cov);
+  tags_.clear();  // a new odometry frame: the last views' odometry poses are meaningless
+  y_mean_.conservativeResize(7);
+  y_cov_.conservativeResize(7, 7);
+  Eigen::MatrixXd cov;
+  const Eigen::VectorXd mean = withCarried(belief, &cov);
   history_.clear();
   history_.push_back(Sample{t, odom, 0.0});
   latest_t_ = t;
@@ -43,22 +94,25 @@ void OdometrySegmentEkf::reset(const Belief& belief, double t, const Eigen::Vect
 
 void OdometrySegmentEkf::resetBelief(const Belief& belief) {
   if (!have_odometry_) return;
-  Eigen::Matrix4d cov;
-  const Eigen::Vector4d mean = withBias(belief, &cov);
+  Eigen::MatrixXd cov;
+  const Eigen::VectorXd mean = withCarried(belief, &cov);
   startSegment(latest_t_, latest_odom_, mean, cov);
   initialised_ = true;
 }
 
-void OdometrySegmentEkf::startSegment(double t, const Eigen::Vector3d& odom, const Eigen::Vector4d& mean,
-                                      const Eigen::Matrix4d& cov) {
-  y_mean_.setZero();
+void OdometrySegmentEkf::startSegment(double t, const Eigen::Vector3d& odom, const Eigen::VectorXd& mean,
+                                      const Eigen::MatrixXd& cov) {
+  // The joint is (pose, b, shared states); y is (pose, z, b, shared states)
+  // with a fresh z ~ N(0, I) independent of the rest.
+  const int m = static_cast<int>(mean.size()) - 3;
+  y_mean_.setZero(6 + m);
   y_mean_.head<3>() = mean.head<3>();
-  y_mean_(6) = mean(3);
-  y_cov_.setZero();
+  y_mean_.tail(m) = mean.tail(m);
+  y_cov_.setZero(6 + m, 6 + m);
   y_cov_.topLeftCorner<3, 3>() = cov.topLeftCorner<3, 3>();
-  y_cov_.block<3, 1>(0, 6) = cov.block<3, 1>(0, 3);
-  y_cov_.block<1, 3>(6, 0) = cov.block<1, 3>(3, 0);
-  y_cov_(6, 6) = cov(3, 3);
+  y_cov_.topRightCorner(3, m) = cov.topRightCorner(3, m);
+  y_cov_.bottomLeftCorner(m, 3) = cov.bottomLeftCorner(m, 3);
+  y_cov_.bottomRightCorner(m, m) = cov.bottomRightCorner(m, m);
   y_cov_.block<3, 3>(3, 3).setIdentity();
   y_cov_ = 0.5 * (y_cov_ + y_cov_.transpose());
   o0_ = odom;
@@ -68,9 +122,29 @@ void OdometrySegmentEkf::startSegment(double t, const Eigen::Vector3d& odom, con
   rotation_sum_ = 0.0;
   max_speed_ = 0.0;
   ++segments_;
+  pruneTags(mean.head<2>());
 }
 
-Eigen::Vector3d OdometrySegmentEkf::poseAt(const StateVector& y, const Eigen::Vector3d& odom, double t,
+void OdometrySegmentEkf::dropTag(size_t i) {
+  const int k = static_cast<int>(components_.size());
+  const int at = tags_[i].offset;
+  eraseBlock(&y_mean_, &y_cov_, at, k);
+  tags_.erase(tags_.begin() + static_cast<long>(i));
+  for (TrackedTag& tag : tags_)
+    if (tag.offset > at) tag.offset -= k;
+}
+
+void OdometrySegmentEkf::pruneTags(const Eigen::Vector2d& xy) {
+  if (tags_.empty()) return;
+  double longest = 0.0;
+  for (const Component& c : components_) longest = std::max(longest, c.length);
+  // d >= |displacement| / sqrt 2; exp(-d / L) < exp(-6) for every component.
+  const double far = std::sqrt(2.0) * 6.0 * longest;
+  for (size_t i = tags_.size(); i-- > 0;)
+    if ((tags_[i].pose.head<2>() - xy).norm() > far) dropTag(i);
+}
+
+Eigen::Vector3d OdometrySegmentEkf::poseAt(const Eigen::VectorXd& y, const Eigen::Vector3d& odom, double t,
                                            Jacobian* jacobian) const {
   const Eigen::Vector3d x0 = y.head<3>();
   const Eigen::Vector3d z = y.segment<3>(3);
@@ -122,19 +196,21 @@ Belief OdometrySegmentEkf::predictTo(const Eigen::Vector3d& odom, double t) cons
   Jacobian g;
   Belief b;
   b.mean = poseAt(y_mean_, odom, t, &g);
-  b.cov = symmetrise(g * y_cov_ * g.transpose());
+  b.cov = symmetrise(g * y_cov_.topLeftCorner<7, 7>() * g.transpose());
   return b;
 }
 
 Belief OdometrySegmentEkf::current() const { return predictTo(latest_odom_, latest_t_); }
 
-void OdometrySegmentEkf::jointAtLatest(Eigen::Vector4d* mean, Eigen::Matrix4d* cov) const {
-  Eigen::Matrix<double, 4, 7> j = Eigen::Matrix<double, 4, 7>::Zero();
+void OdometrySegmentEkf::jointAtLatest(Eigen::VectorXd* mean, Eigen::MatrixXd* cov) const {
+  const int n = static_cast<int>(y_mean_.size()), m = n - 6;  // b and the shared states
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(3 + m, n);
   Jacobian g;
+  mean->resize(3 + m);
   mean->head<3>() = poseAt(y_mean_, latest_odom_, latest_t_, &g);
-  (*mean)(3) = y_mean_(6);
-  j.topRows<3>() = g;
-  j(3, 6) = 1.0;
+  mean->tail(m) = y_mean_.tail(m);
+  j.topLeftCorner<3, 7>() = g;
+  j.bottomRightCorner(m, m).setIdentity();
   *cov = j * y_cov_ * j.transpose();
   *cov = 0.5 * (*cov + cov->transpose());
 }
@@ -151,9 +227,11 @@ void OdometrySegmentEkf::addOdometry(double t, const Eigen::Vector3d& odom, doub
   const Eigen::Vector2d step = odom.head<2>() - latest_odom_.head<2>();
   const double step_rot = std::abs(wrapAngle(odom(2) - latest_odom_(2)));
   if (t < latest_t_ || step.norm() > options_.max_odom_jump) {
-    // Odometry (or time) was reset: keep the belief and the bias, restart everything at the new sample.
-    Eigen::Vector4d mean;
-    Eigen::Matrix4d cov;
+    // Odometry (or time) was reset: keep the belief and the bias, restart
+    // everything at the new sample (the tags' last views are in the old odometry frame).
+    Eigen::VectorXd mean;
+    Eigen::MatrixXd cov;
+    while (!tags_.empty()) dropTag(tags_.size() - 1);
     jointAtLatest(&mean, &cov);
     history_.clear();
     history_.push_back(Sample{t, odom, 0.0});
@@ -173,8 +251,8 @@ void OdometrySegmentEkf::addOdometry(double t, const Eigen::Vector3d& odom, doub
         (options_.max_segment_length > 0.0 && u(1) > options_.max_segment_length);
     if (cut && (path_length_ > 0.0 || rotation_sum_ > 0.0)) {
       // Close the segment at the previous sample; this step opens the next one.
-      Eigen::Vector4d mean;
-      Eigen::Matrix4d cov;
+      Eigen::VectorXd mean;
+      Eigen::MatrixXd cov;
       jointAtLatest(&mean, &cov);
       startSegment(latest_t_, latest_odom_, mean, cov);
       path_length_ = step.norm();
@@ -249,55 +327,61 @@ Eigen::Vector3d OdometrySegmentEkf::odometryAt(double t) const {
 
 namespace {
 
-using Vector7 = Eigen::Matrix<double, 7, 1>;
-using Matrix7 = Eigen::Matrix<double, 7, 7>;
-
-/// The coordinates of y = (x0, z, b) a measurement updates in: y itself, or
-/// x0 in polar coordinates (rho, beta, psi) about the landmark l, rho = |p0 -
-/// l|, beta = atan2(p0 - l), psi = theta0 - beta (see the file comment).
+/// The coordinates of y = (x0, z, b, shared states) a measurement updates
+/// in: y itself, or x0 in polar coordinates (rho, beta, psi) about the
+/// landmark l, rho = |p0 - l|, beta = atan2(p0 - l), psi = theta0 - beta
+/// (see the file comment); the other entries are unchanged.
 struct Chart {
   bool polar = false;
   Eigen::Vector2d l = Eigen::Vector2d::Zero();
 
-  Vector7 to(const Vector7& y) const {
-    if (!polar) return y;
-    Vector7 c = y;
+  Eigen::VectorXd to(const Eigen::VectorXd& y) const {
+    Eigen::VectorXd c = y;
+    if (!polar) return c;
     const Eigen::Vector2d d = y.head<2>() - l;
     c(0) = d.norm();
     c(1) = std::atan2(d.y(), d.x());
     c(2) = wrapAngle(y(2) - c(1));
     return c;
   }
-  Vector7 from(const Vector7& c) const {
-    if (!polar) return c;
-    Vector7 y = c;
+  Eigen::VectorXd from(const Eigen::VectorXd& c) const {
+    Eigen::VectorXd y = c;
+    if (!polar) return y;
     y(0) = l.x() + c(0) * std::cos(c(1));
     y(1) = l.y() + c(0) * std::sin(c(1));
     y(2) = wrapAngle(c(2) + c(1));
     return y;
   }
-  /// d from / dc at c.
-  Matrix7 fromJacobian(const Vector7& c) const {
-    Matrix7 j = Matrix7::Identity();
+  /// d from / dc at c: identity but for its top-left 3 x 3 block, returned.
+  Eigen::Matrix3d headJacobian(const Eigen::VectorXd& c) const {
+    Eigen::Matrix3d j = Eigen::Matrix3d::Identity();
     if (!polar) return j;
     const double cb = std::cos(c(1)), sb = std::sin(c(1));
-    j.topLeftCorner<3, 3>() << cb, -c(0) * sb, 0.0,  //
-        sb, c(0) * cb, 0.0,                            //
+    j << cb, -c(0) * sb, 0.0,  //
+        sb, c(0) * cb, 0.0,    //
         0.0, 1.0, 1.0;
     return j;
   }
   /// a - b with the angles wrapped.
-  Vector7 diff(const Vector7& a, const Vector7& b) const {
-    Vector7 d = a - b;
+  Eigen::VectorXd diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    Eigen::VectorXd d = a - b;
     d(2) = wrapAngle(d(2));
     if (polar) d(1) = wrapAngle(d(1));
     return d;
   }
-  void wrapAngles(Vector7* c) const {
+  void wrapAngles(Eigen::VectorXd* c) const {
     (*c)(2) = wrapAngle((*c)(2));
     if (polar) (*c)(1) = wrapAngle((*c)(1));
   }
 };
+
+/// J P J^T for J = blockdiag(head, I).
+Eigen::MatrixXd transformHead(const Eigen::MatrixXd& p, const Eigen::Matrix3d& head) {
+  Eigen::MatrixXd q = p;
+  q.topRows<3>() = head * p.topRows<3>();
+  q.leftCols<3>() = q.leftCols<3>() * head.transpose();
+  return 0.5 * (q + q.transpose());
+}
 
 }  // namespace
 
@@ -312,15 +396,61 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
   Jacobian g;
   Eigen::Vector3d x = poseAt(y_mean_, odom_t, t, &g);
   if (ObservationModel::isDegenerate(x, landmark)) return UpdateOutcome::kFailed;
-  Eigen::Matrix2d q = ekf_.observationModel().noiseCovariance(ObservationModel::observe(x, landmark)(0));
+  const ObservationModel& obs = ekf_.observationModel();
+  const Eigen::Vector2d h0 = ObservationModel::observe(x, landmark);
+  Eigen::Matrix2d q = obs.noiseCovariance(h0(0));
+
+  // The tag's shared errors: its states in y (a working copy, committed only
+  // when the measurement is accepted), stepped over the view distance since
+  // its last measurement, or appended with their prior.
+  Eigen::VectorXd y_mean = y_mean_;
+  Eigen::MatrixXd y_cov = y_cov_;
+  const int n_comp = static_cast<int>(components_.size());
+  int tag_index = -1;
+  for (size_t i = 0; i < tags_.size(); ++i)
+    if ((tags_[i].landmark - landmark).norm() <= 1e-9) tag_index = static_cast<int>(i);
+  int offset = -1;
+  if (n_comp > 0) {
+    if (tag_index >= 0) {
+      const TrackedTag& tag = tags_[tag_index];
+      offset = tag.offset;
+      const double d = viewDistanceBetween(tag.pose, composeOdometry(tag.pose, tag.odom, odom_t), landmark);
+      for (int k = 0; k < n_comp; ++k) {
+        const double f = std::exp(-d / components_[k].length);
+        const int i = offset + k;
+        y_mean(i) *= f;
+        y_cov.row(i) *= f;
+        y_cov.col(i) *= f;
+        y_cov(i, i) += components_[k].fraction * (1.0 - f * f);
+      }
+    } else {
+      const int n = static_cast<int>(y_mean.size());
+      offset = n;
+      y_mean.conservativeResize(n + n_comp);
+      y_mean.tail(n_comp).setZero();
+      Eigen::MatrixXd grown = Eigen::MatrixXd::Zero(n + n_comp, n + n_comp);
+      grown.topLeftCorner(n, n) = y_cov;
+      for (int k = 0; k < n_comp; ++k) grown(n + k, n + k) = components_[k].fraction;
+      y_cov = std::move(grown);
+    }
+    // What is left per frame.
+    q(0, 0) *= 1.0 - obs.noise().sharedFraction(0);
+    q(1, 1) *= 1.0 - obs.noise().sharedFraction(1);
+  }
+  const int n = static_cast<int>(y_mean.size());
+  // The shared errors' contribution to the expected measurement, in units of sigma.
+  auto sharedColumns = [&](double range, Eigen::MatrixXd* hc) {
+    for (int k = 0; k < n_comp; ++k)
+      (*hc)(components_[k].dim, offset + k) =
+          components_[k].dim == 0 ? obs.noise().sigmaRange(range) : obs.noise().sigma_phi;
+  };
+
   Chart chart;
   chart.l = landmark;
-  chart.polar = options_.polar_update && (y_mean_.head<2>() - landmark).norm() > 1e-6;
+  chart.polar = options_.polar_update && (y_mean.head<2>() - landmark).norm() > 1e-6;
   // The prior in the chart's coordinates c.
-  const StateVector c0 = chart.to(y_mean_);
-  const StateMatrix to_c = chart.fromJacobian(c0).inverse();
-  StateMatrix c_cov = to_c * y_cov_ * to_c.transpose();
-  c_cov = 0.5 * (c_cov + c_cov.transpose());
+  const Eigen::VectorXd c0 = chart.to(y_mean);
+  Eigen::MatrixXd c_cov = transformHead(y_cov, chart.headJacobian(c0).inverse());
   if (options_.second_order) {
     // Second-order EKF term (Bar-Shalom et al. 2001, Sec. 10.3): the spread of
     // h over the prior's position uncertainty beyond its linearisation,
@@ -331,14 +461,15 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
     // In the polar chart h does not depend on the turn about the landmark at
     // all (its curvature along it is the circle the chart follows): P is then
     // the position covariance given that turn.
-    Eigen::Matrix3d sigma = g * y_cov_ * g.transpose();  // g: at the prior
+    Eigen::Matrix3d sigma = g * y_cov.topLeftCorner<7, 7>() * g.transpose();  // g: at the prior
     if (chart.polar) {
       // Given beta (the chart's turn coordinate c(1)): Sigma - v v^T / C_bb,
       // v = dx/dc C e_beta.
-      const Eigen::Matrix<double, 3, 7> gc = g * chart.fromJacobian(c0);
+      Eigen::Matrix<double, 3, 7> gc = g;
+      gc.leftCols<3>() = g.leftCols<3>() * chart.headJacobian(c0);
       const double c_bb = c_cov(1, 1);
       if (c_bb > 0.0) {
-        const Eigen::Vector3d v = gc * c_cov.col(1);
+        const Eigen::Vector3d v = gc * c_cov.col(1).head<7>();
         sigma -= v * v.transpose() / c_bb;
       }
     }
@@ -359,20 +490,28 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
   // the prior mean can be a metre off, and one linearisation at it turns a
   // bearing into a wrong heading correction with a covariance that claims it
   // was right; iterating removes most of that. The gate and Q use the prior.
-  StateVector ci = c0;
-  Eigen::Matrix<double, 7, 2> k;
-  Eigen::Matrix<double, 2, 7> hc;
+  Eigen::VectorXd ci = c0;
+  Eigen::MatrixXd k(n, 2);
+  Eigen::MatrixXd hc = Eigen::MatrixXd::Zero(2, n);
   for (int iter = 0; iter < std::max(1, options_.update_iterations); ++iter) {
     if (iter > 0) {
       x = poseAt(chart.from(ci), odom_t, t, &g);
       if (ObservationModel::isDegenerate(x, landmark)) return UpdateOutcome::kFailed;
     }
-    const Eigen::Vector2d h = ekf_.observationModel().expected(x, landmark);  // h(x) + calibrated bias
-    hc = ekf_.observationModel().expectedJacobian(x, landmark) * g * chart.fromJacobian(ci);
+    const double range = ObservationModel::observe(x, landmark)(0);
+    Eigen::Vector2d h = obs.expected(x, landmark);  // h(x) + calibrated bias
+    Eigen::Matrix<double, 3, 7> gc = g;
+    gc.leftCols<3>() = g.leftCols<3>() * chart.headJacobian(ci);
+    hc.setZero();
+    hc.leftCols<7>() = obs.expectedJacobian(x, landmark) * gc;
     // Range and bearing are the same for every turn about the landmark: in
     // the polar chart that column is 0 (exactly; this removes the round-off).
     if (chart.polar) hc.col(1).setZero();
-    const Eigen::Matrix<double, 2, 7> hc_c = hc * c_cov;
+    if (n_comp > 0) {
+      sharedColumns(range, &hc);
+      h += hc.middleCols(offset, n_comp) * ci.segment(offset, n_comp);
+    }
+    const Eigen::MatrixXd hc_c = hc * c_cov;
     Eigen::Matrix2d s = hc_c * hc.transpose() + q;
     s = 0.5 * (s + s.transpose());
     const Eigen::LLT<Eigen::Matrix2d> llt(s);
@@ -387,27 +526,42 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
     }
     // K = C Hc^T S^-1;  c_{i+1} = c0 + K (z - h(c_i) - Hc (c0 - c_i)).
     k = llt.solve(hc_c).transpose();
-    StateVector next = c0 + k * (nu - hc * chart.diff(c0, ci));
+    Eigen::VectorXd next = c0 + k * (nu - hc * chart.diff(c0, ci));
     chart.wrapAngles(&next);
-    const StateVector step = chart.fromJacobian(ci) * chart.diff(next, ci);  // in y
+    Eigen::VectorXd step = chart.diff(next, ci);
+    step.head<3>() = chart.headJacobian(ci) * step.head<3>();  // in y
     ci = next;
     if (!ci.allFinite()) return UpdateOutcome::kFailed;
     if (step.head<2>().norm() < 1e-4 && std::abs(step(2)) < 1e-5 && step.segment<3>(3).norm() < 1e-4 &&
-        std::abs(step(6)) < 1e-7)
+        std::abs(step(6)) < 1e-7 && (n == 7 || step.tail(n - 7).norm() < 1e-4))
       break;
   }
   // Joseph form with the last linearisation keeps C symmetric positive definite.
-  const StateMatrix i_kh = StateMatrix::Identity() - k * hc;
+  const Eigen::MatrixXd i_kh = Eigen::MatrixXd::Identity(n, n) - k * hc;
   c_cov = i_kh * c_cov * i_kh.transpose() + k * q * k.transpose();
   // Back to y at the posterior mean (the next update's chart starts there,
   // so a polar posterior carries over unchanged).
-  const StateVector y = chart.from(ci);
-  const StateMatrix from_c = chart.fromJacobian(ci);
-  StateMatrix cov = from_c * c_cov * from_c.transpose();
-  cov = 0.5 * (cov + cov.transpose());
+  const Eigen::VectorXd y = chart.from(ci);
+  const Eigen::MatrixXd cov = transformHead(c_cov, chart.headJacobian(ci));
   if (!y.allFinite() || !cov.allFinite()) return UpdateOutcome::kFailed;
   y_mean_ = y;
   y_cov_ = cov;
+  if (n_comp > 0) {
+    const Eigen::Vector3d pose = poseAt(y_mean_, odom_t, t, nullptr);
+    if (tag_index >= 0) {
+      tags_[tag_index].t = t;
+      tags_[tag_index].pose = pose;
+      tags_[tag_index].odom = odom_t;
+    } else {
+      tags_.push_back(TrackedTag{landmark, offset, t, pose, odom_t});
+      if (static_cast<int>(tags_.size()) > std::max(1, options_.max_tracked_tags)) {
+        size_t oldest = 0;
+        for (size_t i = 1; i < tags_.size(); ++i)
+          if (tags_[i].t < tags_[oldest].t) oldest = i;
+        dropTag(oldest);
+      }
+    }
+  }
   return UpdateOutcome::kAccepted;
 }
 

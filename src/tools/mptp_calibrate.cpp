@@ -564,8 +564,18 @@ int main(int argc, char** argv) {
       << "  range_bias0: " << num(o.noise.range_bias0) << "  # [m] the EKF expects z = h(x) + bias\n"
       << "  range_bias_slope: " << num(o.noise.range_bias_slope) << "  # [m/m]\n"
       << "  range_bias_quadratic: " << num(o.noise.range_bias_quadratic) << "  # [1/m]\n"
-      << "  bearing_bias: " << num(o.noise.bearing_bias) << "  # [rad]\n"
-      << "sensing:  # detection envelope at rate " << num(obs_options.detection_rate) << " of the "
+      << "  bearing_bias: " << num(o.noise.bearing_bias) << "  # [rad]\n";
+    if (o.noise.hasSharedError()) {
+      y << "  # The parts of the error that frames of one tag share (fraction of Q's variance,\n"
+        << "  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:\n"
+        << "  shared:\n";
+      const char* names[4] = {"range_fast", "range_slow", "bearing_fast", "bearing_slow"};
+      for (int c = 0; c < 4; ++c) {
+        const belief::SharedError& e = c < 2 ? o.noise.range_shared[c] : o.noise.bearing_shared[c - 2];
+        y << "    " << names[c] << ": {fraction: " << num(e.fraction) << ", length: " << num(e.length) << "}\n";
+      }
+    }
+    y << "sensing:  # detection envelope at rate " << num(obs_options.detection_rate) << " of the "
       << num(main_env->tag_size) << " m tags\n"
       << "  tag_size: " << num(main_env->tag_size) << "\n"
       << "  range_min: " << num(main_env->limits.range_min) << "\n"
@@ -629,6 +639,28 @@ int main(int argc, char** argv) {
         << "    bearing_rho0: " << flow(rc.bearing_rho0) << "\n"
         << "    bearing_length: " << flow(rc.bearing_length) << "  # [m]"
         << (rc.bearing_length_censored ? " censored: a bound at the searched edge (1 mm, 20 m)" : "") << "\n";
+    }
+    if (o.repeats.range_shared.groups >= 2) {
+      const belief::RepeatCorrelation& rc = o.repeats;
+      y << "  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):\n"
+        << "  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's\n"
+        << "  # detections in one run, least squares on the binned correlations; intervals by the\n"
+        << "  # delete-one jackknife over the (run, tag) groups:\n"
+        << "  shared_components:\n"
+        << "    groups: " << rc.range_shared.groups << "\n"
+        << "    pairs: " << rc.range_shared.pairs << "\n";
+      for (const auto* f : {&rc.range_shared, &rc.bearing_shared}) {
+        const char* q = f == &rc.range_shared ? "range" : "bearing";
+        y << "    " << q << "_fast: {fraction: " << flow(f->fraction[0]) << ", length: " << flow(f->length[0])
+          << "}\n"
+          << "    " << q << "_slow: {fraction: " << flow(f->fraction[1]) << ", length: " << flow(f->length[1])
+          << "}\n"
+          << "    " << q << "_rms_residual: " << num(f->rms_residual) << "\n";
+      }
+      y << "  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]\n";
+      for (const auto& b : rc.by_view_distance)
+        y << "    - [" << num(b.lo) << ", " << (std::isfinite(b.hi) ? num(b.hi) : std::string(".inf")) << ", "
+          << b.pairs << ", " << num(b.range) << ", " << num(b.bearing) << "]\n";
     }
     y << "  # Consecutive detections of one tag: their error correlation by their view distance\n"
       << "  # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):\n"

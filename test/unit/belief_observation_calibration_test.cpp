@@ -7,8 +7,11 @@
 // the envelope or fit the noise are input errors that say why.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "mptp/belief/observation_calibration.h"
@@ -243,6 +246,99 @@ TEST(ObservationCalibration, FitsHowTheSharingFadesWithTheView) {
   // Informative: the interval is narrower than a factor of 2 either way.
   EXPECT_GT(rc.range_length.lower, 0.5 * length);
   EXPECT_LT(rc.range_length.upper, 2.0 * length);
+}
+
+// The error as a field over the views of each tag: a Gaussian with
+// covariance sum_k a_k exp(-d / L_k) in the view distance d (positive
+// definite: d is a Euclidean distance between views), two components per
+// quantity plus a white rest, drawn for clusters of frames (repeats, then
+// 3 mm to 0.3 m away) at random views of 20 tags in each of two runs. The
+// fit over every pair of a tag's detections recovers each fraction and
+// length within its 99.9 % jackknife interval, and the model the EKF reads
+// carries them.
+TEST(ObservationCalibration, FitsTheFastAndSlowSharedComponents) {
+  const ObservationNoise q{0.01, 0.015, 0.004};
+  const SharedError range_true[2] = {{0.5, 0.02}, {0.3, 0.5}};
+  const SharedError bearing_true[2] = {{0.6, 0.005}, {0.25, 0.3}};
+  mptp::Random rng(41);
+  std::vector<ObservationSample> samples;
+  const double steps[] = {0.0, 0.0, 0.003, 0.01, 0.03, 0.1, 0.3};
+  for (int run = 0; run < 2; ++run)
+    for (int tag = 0; tag < 20; ++tag) {
+      std::vector<ObservationSample> views;
+      for (int c = 0; c < 50; ++c) {
+        // A robot pose in the tag's frame (x along its normal) and a heading.
+        const double r0 = rng.uniform(1.0, 3.0), psi0 = rng.uniform(-0.7, 0.7);
+        const double heading = mptp::kPi + psi0 + rng.uniform(-0.3, 0.3);  // roughly facing the tag
+        const double dir = rng.uniform(-mptp::kPi, mptp::kPi);
+        for (double step : steps) {
+          const Eigen::Vector2d p(r0 * std::cos(psi0) + step * std::cos(dir), r0 * std::sin(psi0) + step * std::sin(dir));
+          ObservationSample s;
+          s.tag_size = 0.16;
+          s.range = p.norm();
+          s.viewing_angle = std::atan2(p.y(), p.x());
+          s.bearing = mptp::wrapAngle(std::atan2(-p.y(), -p.x()) - heading);
+          s.landmark = tag;
+          s.run = run;
+          s.time = static_cast<double>(views.size());
+          s.detected = true;
+          views.push_back(s);
+        }
+      }
+      const int n = static_cast<int>(views.size());
+      for (int quantity = 0; quantity < 2; ++quantity) {
+        const SharedError* comp = quantity == 0 ? range_true : bearing_true;
+        Eigen::MatrixXd c(n, n);
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n; ++j) {
+            const double d = viewDistance(views[i].range, views[i].bearing, views[i].viewing_angle, views[j].range,
+                                          views[j].bearing, views[j].viewing_angle);
+            c(i, j) = comp[0].fraction * std::exp(-d / comp[0].length) +
+                      comp[1].fraction * std::exp(-d / comp[1].length) +
+                      (i == j ? 1.0 - comp[0].fraction - comp[1].fraction : 0.0);
+          }
+        const Eigen::MatrixXd l = c.llt().matrixL();
+        Eigen::VectorXd w(n);
+        for (int i = 0; i < n; ++i) w(i) = rng.normal();
+        const Eigen::VectorXd e = l * w;
+        for (int i = 0; i < n; ++i) {
+          if (quantity == 0)
+            views[i].measured_range = views[i].range + q.sigmaRange(views[i].range) * e(i);
+          else
+            views[i].measured_bearing = views[i].bearing + q.sigma_phi * e(i);
+        }
+      }
+      samples.insert(samples.end(), views.begin(), views.end());
+    }
+  addMissesBeyond(3.6, rng, &samples);
+  auto fit = fitObservationModel(samples);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  const RepeatCorrelation& rc = fit->repeats;
+  EXPECT_EQ(rc.range_shared.groups, 40);
+  for (const auto* f : {&rc.range_shared, &rc.bearing_shared})
+    std::printf("%s: fast %.3f [%.3f, %.3f] L %.4f [%.4f, %.4f] m, slow %.3f [%.3f, %.3f] L %.3f [%.3f, %.3f] m\n",
+                f == &rc.range_shared ? "range" : "bearing", f->fraction[0].value, f->fraction[0].lower,
+                f->fraction[0].upper, f->length[0].value, f->length[0].lower, f->length[0].upper,
+                f->fraction[1].value, f->fraction[1].lower, f->fraction[1].upper, f->length[1].value,
+                f->length[1].lower, f->length[1].upper);
+  for (int k = 0; k < 2; ++k) {
+    const char* which = k == 0 ? "fast" : "slow";
+    expectInside(rc.range_shared.fraction[k], range_true[k].fraction, (std::string("range fraction ") + which).c_str());
+    expectInside(rc.range_shared.length[k], range_true[k].length, (std::string("range length ") + which).c_str());
+    expectInside(rc.bearing_shared.fraction[k], bearing_true[k].fraction,
+                 (std::string("bearing fraction ") + which).c_str());
+    expectInside(rc.bearing_shared.length[k], bearing_true[k].length,
+                 (std::string("bearing length ") + which).c_str());
+    // Informative: each length's interval within a factor of 3 of it.
+    EXPECT_GT(rc.range_shared.length[k].lower, range_true[k].length / 3.0) << which;
+    EXPECT_LT(rc.range_shared.length[k].upper, range_true[k].length * 3.0) << which;
+    EXPECT_DOUBLE_EQ(fit->noise.range_shared[k].fraction, rc.range_shared.fraction[k].value);
+    EXPECT_DOUBLE_EQ(fit->noise.bearing_shared[k].length, rc.bearing_shared.length[k].value);
+  }
+  // The binned correlation starts at the repeats' (d = 0: a sum of 0.8 and 0.85).
+  ASSERT_FALSE(rc.by_view_distance.empty());
+  EXPECT_NEAR(rc.by_view_distance.front().range, 0.8, 0.1);
+  EXPECT_NEAR(rc.by_view_distance.front().bearing, 0.85, 0.1);
 }
 
 TEST(ObservationCalibration, FindsTheDetectionEnvelopeToWithinOneBin) {

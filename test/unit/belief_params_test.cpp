@@ -264,6 +264,51 @@ TEST(BeliefParams, AnIncludedCalibrationReplacesTheHandSetValues) {
   EXPECT_DOUBLE_EQ(q->sensing.range_max, 3.0);
 }
 
+// The shared error components: read from observation.shared (hand-set or
+// calibrated), a calibration's model replaces the hand-set one whole, and
+// fractions that leave no per-frame part are an error that says so.
+TEST(BeliefParams, ReadsTheSharedErrorComponents) {
+  const std::string shared =
+      "sigma_phi: 0.002, shared: {range_fast: {fraction: 0.5, length: 0.02}, range_slow: {fraction: 0.3, length: "
+      "0.6}, bearing_fast: {fraction: 0.8, length: 0.001}, bearing_slow: {fraction: 0.15, length: 0.04}}}";
+  writeTemp("mptp_cal_shared.yaml", replace(kCalibration, "sigma_phi: 0.002}", shared));
+  const Result<BeliefParams> p = loadBeliefParams(
+      writeTemp("mptp_belief_shared.yaml", std::string(kValid) + "calibration: mptp_cal_shared.yaml\n"));
+  ASSERT_TRUE(p.isOk()) << p.status().toString();
+  EXPECT_DOUBLE_EQ(p->observation.range_shared[0].fraction, 0.5);
+  EXPECT_DOUBLE_EQ(p->observation.range_shared[1].length, 0.6);
+  EXPECT_DOUBLE_EQ(p->observation.bearing_shared[0].length, 0.001);
+  EXPECT_DOUBLE_EQ(p->observation.sharedFraction(1), 0.95);
+  EXPECT_TRUE(p->observation.hasSharedError());
+
+  // Hand-set, and then a calibration without the section: none.
+  const std::string hand = replace(kValid, "sigma_phi: 0.0175}",
+                                   "sigma_phi: 0.0175, shared: {range_slow: {fraction: 0.4, length: 0.5}}}");
+  const Result<BeliefParams> h = parseBeliefParams(hand, "hand.yaml");
+  ASSERT_TRUE(h.isOk()) << h.status().toString();
+  EXPECT_DOUBLE_EQ(h->observation.range_shared[1].fraction, 0.4);
+  EXPECT_DOUBLE_EQ(h->observation.range_shared[0].fraction, 0.0);
+  writeTemp("mptp_cal.yaml", kCalibration);
+  const Result<BeliefParams> c =
+      loadBeliefParams(writeTemp("mptp_belief_hs.yaml", hand + "calibration: mptp_cal.yaml\n"));
+  ASSERT_TRUE(c.isOk()) << c.status().toString();
+  EXPECT_FALSE(c->observation.hasSharedError());
+
+  const Result<BeliefParams> too_much = parseBeliefParams(
+      replace(kValid, "sigma_phi: 0.0175}",
+              "sigma_phi: 0.0175, shared: {bearing_fast: {fraction: 0.6, length: 0.01}, bearing_slow: {fraction: "
+              "0.5, length: 0.3}}}"),
+      "much.yaml");
+  ASSERT_FALSE(too_much.isOk());
+  EXPECT_NE(too_much.status().message().find("bearing fractions sum to 1.1"), std::string::npos)
+      << too_much.status().message();
+  const Result<BeliefParams> no_length = parseBeliefParams(
+      replace(kValid, "sigma_phi: 0.0175}", "sigma_phi: 0.0175, shared: {range_fast: {fraction: 0.6}}}"), "nl.yaml");
+  ASSERT_FALSE(no_length.isOk());
+  EXPECT_NE(no_length.status().message().find("observation.shared.range_fast.length"), std::string::npos)
+      << no_length.status().message();
+}
+
 TEST(BeliefParams, ABrokenCalibrationIsAnErrorNamingItsFileAndKey) {
   writeTemp("mptp_cal_bad.yaml", replace(kCalibration, "alpha3: 3e-7, ", ""));
   const std::string belief =

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mptp/belief/ekf.h"
+#include "mptp/belief/observation_calibration.h"
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/segment_ekf.h"
 #include "mptp/common/angles.h"
@@ -210,6 +211,169 @@ TEST(OdometrySegmentEkf, AHeadingRateBiasStateKeepsTheFilterConsistent) {
   EXPECT_GE(bias_z2 / kRuns, bias.lower);
   EXPECT_LE(bias_z2 / kRuns, bias.upper);
   EXPECT_GT(blind_end / kRuns, 10.0 * pose.upper);
+}
+
+// Frames of one tag share most of their error (the calibration measures
+// 83 % of the range and 97 % of the bearing variance from one view). The
+// truth here draws it so: per tag, two Gauss-Markov components per quantity
+// in the true view distance between the tag's consecutive frames, plus a
+// white rest; the route drives past the landmarks with two stops of 10 s
+// (50 frames from one view). With the shared errors as states the average
+// NEES lies in its 95 % interval after the stop and at the end; the same
+// filter taking frames as independent (shared_error = false, the whole Q
+// per frame) is far outside it after the stop.
+ObservationNoise sharedNoise() {
+  ObservationNoise q = kObservation;
+  q.range_shared[0] = SharedError{0.55, 0.02};
+  q.range_shared[1] = SharedError{0.25, 0.6};
+  q.bearing_shared[0] = SharedError{0.8, 0.001};
+  q.bearing_shared[1] = SharedError{0.15, 0.04};
+  return q;
+}
+
+struct SharedRun {
+  double after_stop = 0.0, at_end = 0.0, independent_after_stop = 0.0;
+  int max_tracked = 0;
+};
+
+SharedRun sharedErrorRun(int run) {
+  const ObservationNoise q = sharedNoise();
+  const Ekf ekf{MotionModel(kMotion), ObservationModel(q)};
+  SegmentOptions independent_options;
+  independent_options.shared_error = false;
+  const std::vector<Eigen::Vector2d> landmarks = {{2.5, 2.5}, {3.5, -0.5}, {5.0, 2.0}, {6.5, -0.5}, {8.0, 2.0}};
+  Random rng(7000 + run);
+  const Belief b0 = startBelief();
+  Eigen::Vector3d truth = b0.mean + Eigen::Vector3d(0.1 * rng.normal(), 0.1 * rng.normal(),
+                                                    std::sqrt(0.005) * rng.normal());
+  belief::ModelOdometry odometry(kMotion, belief::ModelOdometryOptions{}, 40 + run);
+  odometry.reset(truth);
+  OdometrySegmentEkf filter(ekf, SegmentOptions{});
+  OdometrySegmentEkf independent(ekf, independent_options);
+  filter.reset(b0, 0.0, odometry.pose());
+  independent.reset(b0, 0.0, odometry.pose());
+  // The truth's shared errors per landmark: (range fast, slow, bearing fast, slow) and the last true view.
+  struct TrueTag {
+    bool seen = false;
+    Eigen::Vector4d s = Eigen::Vector4d::Zero();
+    Eigen::Vector3d pose = Eigen::Vector3d::Zero();
+  };
+  std::vector<TrueTag> tags(landmarks.size());
+  const SharedError comp[4] = {q.range_shared[0], q.range_shared[1], q.bearing_shared[0], q.bearing_shared[1]};
+  SharedRun out;
+  double t = 0.0;
+  int step = 0;
+  const double dt = 0.02;
+  auto advance = [&](double v, double w) {
+    t += dt;
+    ++step;
+    truth(0) += v * dt * std::cos(truth(2));
+    truth(1) += v * dt * std::sin(truth(2));
+    truth(2) = wrapAngle(truth(2) + w * dt);
+    const Eigen::Vector3d odom = odometry.update(truth);
+    filter.addOdometry(t, odom, v);
+    independent.addOdometry(t, odom, v);
+    if (step % 10 != 0) return;  // 5 Hz camera
+    for (size_t i = 0; i < landmarks.size(); ++i) {
+      const Eigen::Vector2d& l = landmarks[i];
+      const Eigen::Vector2d h = ObservationModel::observe(truth, l);
+      if (h(0) > 3.5 || std::abs(h(1)) > 0.55) continue;
+      TrueTag& tag = tags[i];
+      const double d = tag.seen ? viewDistance(ObservationModel::observe(tag.pose, l)(0),
+                                               ObservationModel::observe(tag.pose, l)(1),
+                                               std::atan2(tag.pose.y() - l.y(), tag.pose.x() - l.x()), h(0), h(1),
+                                               std::atan2(truth.y() - l.y(), truth.x() - l.x()))
+                                : 0.0;
+      for (int k = 0; k < 4; ++k) {
+        const double f = tag.seen ? std::exp(-d / comp[k].length) : 0.0;
+        tag.s(k) = f * tag.s(k) + std::sqrt(comp[k].fraction * (1.0 - f * f)) * rng.normal();
+      }
+      tag.seen = true;
+      tag.pose = truth;
+      const double sr = q.sigmaRange(h(0));
+      const Eigen::Vector2d z(
+          h(0) + sr * (tag.s(0) + tag.s(1) + std::sqrt(1.0 - q.sharedFraction(0)) * rng.normal()),
+          wrapAngle(h(1) + q.sigma_phi * (tag.s(2) + tag.s(3) + std::sqrt(1.0 - q.sharedFraction(1)) * rng.normal())));
+      filter.update(t, z, l, 0.0);
+      independent.update(t, z, l, 0.0);
+      out.max_tracked = std::max(out.max_tracked, filter.trackedTags());
+    }
+  };
+  for (int i = 0; i < 150; ++i) advance(0.3, 0.0);  // 0.9 m
+  for (int i = 0; i < 500; ++i) advance(0.0, 0.0);  // 10 s standing
+  for (int i = 0; i < 184; ++i) advance(0.3, 0.0);  // on to 2 m
+  for (int i = 0; i < 500; ++i) advance(0.0, 0.0);  // 10 s standing
+  out.after_stop = nees(truth, filter.current()).value();
+  out.independent_after_stop = nees(truth, independent.current()).value();
+  for (int i = 0; i < 667; ++i) advance(0.3, 0.0);  // past the rest, 6 m in all
+  for (int i = 0; i < 79; ++i) advance(0.0, 1.0);   // ~pi/2 on the spot
+  for (int i = 0; i < 667; ++i) advance(0.3, 0.0);  // 4 m without landmarks
+  out.at_end = nees(truth, filter.current()).value();
+  return out;
+}
+
+TEST(OdometrySegmentEkf, SharedErrorStatesKeepFramesFromOneViewFromCountingTwice) {
+  const int kRuns = 1000;
+  double stop = 0.0, end = 0.0, independent = 0.0;
+  int tracked = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    const SharedRun r = sharedErrorRun(run);
+    stop += r.after_stop;
+    end += r.at_end;
+    independent += r.independent_after_stop;
+    tracked = std::max(tracked, r.max_tracked);
+  }
+  const ChiSquareBounds bound = averageNees95(3, kRuns);
+  std::printf("average NEES over %d runs with shared frame errors: %.2f after the stops, %.2f at the end; frames "
+              "taken as independent: %.1f after the stops (95%% interval [%.2f, %.2f]); up to %d tags tracked\n",
+              kRuns, stop / kRuns, end / kRuns, independent / kRuns, bound.lower, bound.upper, tracked);
+  EXPECT_GE(stop / kRuns, bound.lower);
+  EXPECT_LE(stop / kRuns, bound.upper);
+  EXPECT_GE(end / kRuns, bound.lower);
+  EXPECT_LE(end / kRuns, bound.upper);
+  EXPECT_GT(independent / kRuns, 3.0 * bound.upper);
+  EXPECT_GE(tracked, 2);
+}
+
+// Standing in front of one tag, the shared part of its error is never
+// averaged away: the range variance levels off near the shared fraction of
+// one frame's (it would fall like 1 / N with independent frames), and a tag
+// the robot has left far behind is dropped from the state.
+TEST(OdometrySegmentEkf, StandingStillTheSharedErrorIsNotAveragedAway) {
+  ObservationNoise q = ObservationNoise::constant(0.05, 0.001);
+  q.range_shared[1] = SharedError{0.8, 0.5};
+  const Ekf ekf{MotionModel(MotionNoise{1e-8, 1e-8, 1e-8, 1e-8}), ObservationModel(q)};
+  SegmentOptions independent_options;
+  independent_options.shared_error = false;
+  OdometrySegmentEkf filter(ekf, SegmentOptions{});
+  OdometrySegmentEkf independent(ekf, independent_options);
+  Belief b0;
+  b0.mean = Eigen::Vector3d::Zero();
+  b0.cov = Eigen::Vector3d(1.0, 1.0, 1e-6).asDiagonal();  // a wide position prior, a known heading
+  filter.reset(b0, 0.0, Eigen::Vector3d::Zero());
+  independent.reset(b0, 0.0, Eigen::Vector3d::Zero());
+  const Eigen::Vector2d landmark(2.0, 0.0);
+  for (int i = 1; i <= 100; ++i) {
+    const double t = 0.2 * i;
+    filter.addOdometry(t, Eigen::Vector3d::Zero(), 0.0);
+    independent.addOdometry(t, Eigen::Vector3d::Zero(), 0.0);
+    ASSERT_EQ(filter.update(t, Eigen::Vector2d(2.0, 0.0), landmark, 0.0), UpdateOutcome::kAccepted);
+    ASSERT_EQ(independent.update(t, Eigen::Vector2d(2.0, 0.0), landmark, 0.0), UpdateOutcome::kAccepted);
+  }
+  // x is what the range measures: 100 frames with 80 % of the variance shared
+  // leave 0.8 + 0.2 / 100 of one frame's, independent ones 1 / 100.
+  const double frame = 0.05 * 0.05;
+  EXPECT_NEAR(filter.current().cov(0, 0), (0.8 + 0.2 / 100.0) * frame, 0.02 * frame);
+  EXPECT_NEAR(independent.current().cov(0, 0), frame / 100.0, 0.02 * frame / 100.0);
+  EXPECT_EQ(filter.trackedTags(), 1);
+  EXPECT_EQ(filter.stateSize(), 8);
+  EXPECT_EQ(independent.stateSize(), 7);
+  // 10 m away (beyond sqrt 2 6 L = 4.2 m): the next segment drops it.
+  double t = 20.0;
+  for (int i = 1; i <= 100; ++i) filter.addOdometry(t += 0.2, Eigen::Vector3d(-0.1 * i, 0.0, 0.0), 0.5);
+  filter.addOdometry(t += 0.2, Eigen::Vector3d(-10.0, 0.5, 1.0), 0.0);  // a turn: a new segment
+  EXPECT_EQ(filter.trackedTags(), 0);
+  EXPECT_EQ(filter.stateSize(), 7);
 }
 
 // A reset of the pose keeps what the filter has learnt of the bias.

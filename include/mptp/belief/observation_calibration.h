@@ -124,6 +124,25 @@ struct RepeatCorrelation {
   int pairs_fitted = 0;
   Estimate range_rho0, range_length, bearing_rho0, bearing_length;
   bool range_length_censored = false, bearing_length_censored = false;
+
+  /// The sharing as OdometrySegmentEkf models it: two Gauss-Markov
+  /// components in the view distance d, rho(d) = a_fast exp(-d / L_fast) +
+  /// a_slow exp(-d / L_slow) (L_fast <= L_slow). Fitted over every pair of
+  /// detections of one tag in one run (not only consecutive ones: the slow
+  /// part shows between views metres apart), binned in log d, by weighted
+  /// least squares of the binned correlations (weight: the distinct frames in
+  /// a bin, not its pairs, which share frames). Intervals: the delete-one
+  /// jackknife over the (run, tag) groups, the lengths in log. groups < 2:
+  /// not fitted.
+  struct SharedFit {
+    int groups = 0;
+    long long pairs = 0;
+    Estimate fraction[2], length[2];  ///< [0] fast, [1] slow; length [m]
+    double rms_residual = 0.0;        ///< of the fit to the binned correlations
+  };
+  SharedFit range_shared, bearing_shared;
+  /// Those pairs' correlations by view distance (log bins; 0 when < 20 pairs).
+  std::vector<Bin> by_view_distance;
 };
 
 /**

@@ -50,6 +50,18 @@ struct MotionNoise {
 };
 
 /**
+ * @brief One part of a measurement error that the frames of one tag share
+ *        (a function of the view, not drawn afresh in each frame): its
+ *        fraction of Q's variance, and how it fades as the view changes, the
+ *        correlation between two views d apart being exp(-d / length), d the
+ *        view distance (belief::viewDistance) [m]. fraction 0 = none.
+ */
+struct SharedError {
+  double fraction = 0.0;  ///< of Q's variance, in [0, 1)
+  double length = 0.0;    ///< [m], > 0 when fraction > 0
+};
+
+/**
  * @brief Range-bearing noise Q = diag(sigma_r(r)^2, sigma_phi^2) with
  *        sigma_r(r) = sigma_r0 + k_r * r. Setting k_r = 0 gives the plain
  *        constant-noise model of the paper.
@@ -72,6 +84,21 @@ struct ObservationNoise {
   /// (fx s), so pixel noise grows it like r^2 (0 = the paper's form).
   /// (Last, so that brace initialisation {sigma_r0, k_r, sigma_phi} keeps its meaning.)
   double k_r2 = 0.0;
+  /// The parts of the range and the bearing error that frames of one tag
+  /// share: a fast and a slow Gauss-Markov component in the view distance
+  /// each (OdometrySegmentEkf carries them as states per tag); the rest,
+  /// 1 - the fractions' sum, is drawn afresh per frame. All fractions 0 =
+  /// independent frames (the paper's model).
+  SharedError range_shared[2] = {};
+  SharedError bearing_shared[2] = {};
+
+  /// @brief Summed shared fraction of the range (dim 0) or bearing (dim 1) error.
+  double sharedFraction(int dim) const {
+    const SharedError* c = dim == 0 ? range_shared : bearing_shared;
+    return c[0].fraction + c[1].fraction;
+  }
+  /// @brief Whether any part of the error is shared between frames.
+  bool hasSharedError() const { return sharedFraction(0) > 0.0 || sharedFraction(1) > 0.0; }
 
   /// @brief Range standard deviation at range r [m].
   double sigmaRange(double r) const { return sigma_r0 + (k_r + k_r2 * r) * r; }

@@ -75,6 +75,32 @@
  * at the posterior mean, where the next update of l starts from again, so a
  * run of measurements of one landmark is one filter in its chart.
  *
+ * Shared measurement error. Frames of one tag taken from nearly the same
+ * view share most of their error (a function of the view: the detector's
+ * corner quantisation, the tag's rendering), so fusing each 5 Hz frame as an
+ * independent measurement makes the filter overconfident wherever the robot
+ * stands or creeps in front of a tag. With SegmentOptions::shared_error and
+ * a noise model with ObservationNoise::range_shared / bearing_shared (the
+ * calibration fits them, RepeatCorrelation::SharedFit), the measurement of
+ * tag l is
+ *   z = h(x) + bias + (sigma_r(r) sum_k s_rk, sigma_phi sum_k s_phik) + v,
+ * v ~ N(0, diag((1 - a_r) sigma_r^2, (1 - a_phi) sigma_phi^2)),
+ * a the shared fractions' sums, and each component s_k (in units of sigma)
+ * a state of l, prior N(0, a_k), appended to y when l is first measured.
+ * Between two measurements of l whose views are d apart
+ * (belief::viewDistance, from the posterior at the first and the odometry
+ * since: standing still is d = 0, whatever the corrections) it is a
+ * Gauss-Markov step, s_k <- exp(-d / L_k) s_k + N(0, a_k (1 - exp(-2 d /
+ * L_k))), so two frames d apart have the calibrated error correlation
+ * sum_k a_k exp(-d / L_k). The states carry over segments and belief resets
+ * (they belong to the tag's view, not to the pose); a tag is dropped
+ * (marginalised, exact) once the robot is so far from its last view that
+ * every component's correlation is below exp(-6) (d >= |displacement| /
+ * sqrt 2), or when more than max_tracked_tags are held (the least recently
+ * measured). A Gauss-Markov chain along the route is an approximation of
+ * the error as a field over views: a view met again after others is
+ * correlated with the last one only.
+ *
  * Measurements are applied at their own stamp: the odometry pose at that time
  * is interpolated from a short history. Times are seconds.
  */
@@ -83,6 +109,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <vector>
 
 #include "mptp/belief/ekf.h"
 
@@ -107,6 +134,13 @@ struct SegmentOptions {
   /// comment): no information about the turn about a single landmark, and
   /// its circle followed exactly. false: Cartesian (x0 as it is).
   bool polar_update = true;
+  /// Carry the tags' shared measurement errors as states (see the file
+  /// comment) where the noise model has them; false: every frame is
+  /// independent with the whole Q (the paper's model).
+  bool shared_error = true;
+  /// Most tags whose shared errors are held at once (the least recently
+  /// measured is dropped first).
+  int max_tracked_tags = 16;
 };
 
 /// @brief The outcome of one measurement.
@@ -182,6 +216,10 @@ class OdometrySegmentEkf {
                        double gate, double* mahalanobis2 = nullptr);
 
   int segmentCount() const { return segments_; }
+  /// @brief Tags whose shared errors are states now.
+  int trackedTags() const { return static_cast<int>(tags_.size()); }
+  /// @brief Size of the state (7 + shared components x tracked tags).
+  int stateSize() const { return static_cast<int>(y_mean_.size()); }
   double segmentStartTime() const { return t0_; }
 
   /// @brief The heading-rate bias estimate [rad/s] and its standard deviation
@@ -190,9 +228,7 @@ class OdometrySegmentEkf {
   double headingBiasStddev() const;
 
  private:
-  using StateVector = Eigen::Matrix<double, 7, 1>;  // (x0, z, b)
-  using StateMatrix = Eigen::Matrix<double, 7, 7>;
-  using Jacobian = Eigen::Matrix<double, 3, 7>;
+  using Jacobian = Eigen::Matrix<double, 3, 7>;  // of the pose in (x0, z, b)
   struct Sample {
     double t;
     Eigen::Vector3d odom;
@@ -200,27 +236,47 @@ class OdometrySegmentEkf {
     double path = 0.0;    ///< the segment's odometry path up to t [m]
     double moment = 0.0;  ///< its integral of (s - t0) over the path [m s]
   };
+  /// A tag whose shared errors are states y(offset ...).
+  struct TrackedTag {
+    Eigen::Vector2d landmark;
+    int offset = 0;
+    double t = 0.0;            ///< its last accepted measurement
+    Eigen::Vector3d pose;      ///< the posterior pose then
+    Eigen::Vector3d odom;      ///< and the odometry pose then
+  };
+  /// One shared component per tag: the quantity (0 range, 1 bearing), fraction, length.
+  struct Component {
+    int dim;
+    double fraction, length;
+  };
   /// The segment's path and path moment at time t (interpolated; 0 at its start).
   void motionAt(double t, double* path, double* moment) const;
   /// Odometry pose at time t by interpolation of the history (t within it).
   Eigen::Vector3d odometryAt(double t) const;
-  /// The pose at odometry pose `odom` (time t) of the segment for segment state y, and its Jacobian in y.
-  Eigen::Vector3d poseAt(const StateVector& y, const Eigen::Vector3d& odom, double t, Jacobian* jacobian) const;
+  /// The pose at odometry pose `odom` (time t) of the segment for segment state y, and its Jacobian in (x0, z, b).
+  Eigen::Vector3d poseAt(const Eigen::VectorXd& y, const Eigen::Vector3d& odom, double t, Jacobian* jacobian) const;
   Belief predictTo(const Eigen::Vector3d& odom, double t) const;
-  /// (pose, b) at the latest sample with their 4x4 covariance.
-  void jointAtLatest(Eigen::Vector4d* mean, Eigen::Matrix4d* cov) const;
-  /// Starts a segment at (t, odom) from the joint (pose, b).
-  void startSegment(double t, const Eigen::Vector3d& odom, const Eigen::Vector4d& mean, const Eigen::Matrix4d& cov);
-  /// The joint of `belief` and the current bias estimate (uncorrelated).
-  Eigen::Vector4d withBias(const Belief& belief, Eigen::Matrix4d* cov) const;
+  /// (pose, b, shared states) at the latest sample with their covariance.
+  void jointAtLatest(Eigen::VectorXd* mean, Eigen::MatrixXd* cov) const;
+  /// Starts a segment at (t, odom) from the joint (pose, b, shared states).
+  void startSegment(double t, const Eigen::Vector3d& odom, const Eigen::VectorXd& mean, const Eigen::MatrixXd& cov);
+  /// The joint of `belief` and the current bias and shared states (uncorrelated with it).
+  Eigen::VectorXd withCarried(const Belief& belief, Eigen::MatrixXd* cov) const;
+  /// Drops tracked tag i's states from y (marginalisation).
+  void dropTag(size_t i);
+  /// Drops the tags that no longer correlate with a view from position `xy`.
+  void pruneTags(const Eigen::Vector2d& xy);
   void trimHistory();
 
   Ekf ekf_;
   SegmentOptions options_;
   bool initialised_ = false;
   bool have_odometry_ = false;
-  StateVector y_mean_ = StateVector::Zero();  ///< (pose at the segment start, noise draw z, heading-rate bias b)
-  StateMatrix y_cov_ = StateMatrix::Zero();
+  /// (pose at the segment start, noise draw z, heading-rate bias b, the tracked tags' shared errors)
+  Eigen::VectorXd y_mean_ = Eigen::VectorXd::Zero(7);
+  Eigen::MatrixXd y_cov_ = Eigen::MatrixXd::Zero(7, 7);
+  std::vector<Component> components_;  ///< per tag (none: frames independent)
+  std::vector<TrackedTag> tags_;
   Eigen::Vector3d o0_ = Eigen::Vector3d::Zero();  ///< odometry pose at the segment start
   double t0_ = 0.0;
   double path_length_ = 0.0;        ///< odometry path since the segment start [m]
