@@ -91,6 +91,7 @@ rows = [
     ("range bias b0 [m]", ("observation_fit", "range_bias0"), None),
     ("range bias slope [m/m]", ("observation_fit", "range_bias_slope"), None),
     ("range bias r^2 [1/m]", ("observation_fit", "range_bias_quadratic"), None),
+    ("range bias r^3 [1/m^2]", ("observation_fit", "range_bias_cubic"), None),
     ("bearing bias [rad]", ("observation_fit", "bearing_bias"), None),
     ("frames share, range", ("observation_fit", "repeats", "range_correlation"), 0.0),
     ("frames share, bearing", ("observation_fit", "repeats", "bearing_correlation"), 0.0),
@@ -123,7 +124,7 @@ for name, keys, hand in rows:
 print("(* = significant at the fit's 99.9 %; the hand-set sensing limits are derived from belief.yaml's camera)")
 for path, r in runs:
     for e in (r.get("observation_fit", {}) or {}).get("quadratic_terms", []) or []:
-        print(f"{path.rsplit('/', 1)[-1]}: {e['quantity']} r^2 term {e['coefficient']['value']:.3g}, "
+        print(f"{path.rsplit('/', 1)[-1]}: {e['quantity']} {e['term']} term {e['coefficient']['value']:.3g}, "
               f"LR {e['lr_statistic']:.1f}, {'kept' if e.get('significant') else 'not significant'}")
     for e in (r.get("observation_fit", {}) or {}).get("effects", []) or []:
         if e.get("significant"):

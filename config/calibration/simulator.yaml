@@ -8,7 +8,7 @@ provenance:
   tool: mptp_calibrate
   command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed1 --recording /work/main/bench/out/calibration_sim_seed2 --recording /work/main/bench/out/calibration_sim_seed3 --recording /work/main/bench/out/calibration_sim_seed4 --recording /work/main/bench/out/calibration_sim_seed5 --recording /work/main/bench/out/calibration_sim_seed6 --out /work/main/bench/out/calibration_sim_pooled.yaml"
   input: "run 0: recording /work/main/bench/out/calibration_sim_seed1 (simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1); run 1: recording /work/main/bench/out/calibration_sim_seed2 (simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2); run 2: recording /work/main/bench/out/calibration_sim_seed3 (simulator in process: routine (execution::CalibrationDriver) with 4610 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 3); run 3: recording /work/main/bench/out/calibration_sim_seed4 (simulator in process: routine (execution::CalibrationDriver) with 4363 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 4); run 4: recording /work/main/bench/out/calibration_sim_seed5 (simulator in process: routine (execution::CalibrationDriver) with 4623 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 5); run 5: recording /work/main/bench/out/calibration_sim_seed6 (simulator in process: routine (execution::CalibrationDriver) with 4639 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 6)"
-  date: "2026-12-22T03:22:41Z"
+  date: "2026-12-22T03:41:27Z"
   duration: 27352.5  # [s] recorded
   runs: 6  # power-ups of the base, each with its own heading-rate bias
   segments: 2400
@@ -26,10 +26,10 @@ motion:
 motion_fit:
   segments: 2399
   turns_on_spot: 454
-  alpha1: {value: 2.10545e-06, stddev: 6.45712e-08, lower: 1.89298e-06, upper: 2.31793e-06}  # hand-set: 0.0001
-  alpha2: {value: 7.61209e-07, stddev: 3.92499e-08, lower: 6.32056e-07, upper: 8.90362e-07}  # hand-set: 0.0001
-  alpha3: {value: 9.2353e-08, stddev: 3.49876e-09, lower: 8.08402e-08, upper: 1.03866e-07}  # hand-set: 0.0025
-  alpha4: {value: 6.6384e-10, stddev: 2.58054e-10, lower: 0, upper: 1.51298e-09}  # hand-set: 0.0005
+  alpha1: {value: 2.10545e-06, stddev: 6.45712e-08, lower: 1.89298e-06, upper: 2.31793e-06}  # hand-set: 2.10545e-06
+  alpha2: {value: 7.61209e-07, stddev: 3.92499e-08, lower: 6.32056e-07, upper: 8.90362e-07}  # hand-set: 7.61209e-07
+  alpha3: {value: 9.2353e-08, stddev: 3.49876e-09, lower: 8.08402e-08, upper: 1.03866e-07}  # hand-set: 9.2353e-08
+  alpha4: {value: 6.6384e-10, stddev: 2.58054e-10, lower: 0, upper: 1.51298e-09}  # hand-set: 6.6384e-10
   # Systematic errors W cannot represent (mean relative residuals):
   translation_scale: {value: 2.6539e-06, stddev: 7.09959e-06, lower: -2.07075e-05, upper: 2.60153e-05, significant: false}
   rotation_scale: {value: -3.51773e-05, stddev: 8.18363e-05, lower: -0.000304462, upper: 0.000234107, significant: false}
@@ -45,19 +45,25 @@ motion_fit:
     - {run: 4, segments: 400, bias: {value: -0.000382419, stddev: 9.41891e-06, lower: -0.000413412, upper: -0.000351426, significant: true}}
     - {run: 5, segments: 400, bias: {value: 0.000424169, stddev: 1.18134e-05, lower: 0.000385297, upper: 0.000463042, significant: true}}
 observation:
-  sigma_r0: 0.000191224
+  sigma_r0: 0.000224479
   k_r: 0
-  k_r2: 0.00123081  # [1/m]
+  k_r2: 0.001081  # [1/m]
   sigma_phi: 0.000287647
-  range_bias0: -0.00150315  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: 0.00394738  # [m/m]
-  range_bias_quadratic: -0.00204528  # [1/m]
+  range_bias0: 0.00124114  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00425085  # [m/m]
+  range_bias_quadratic: 0.00399927  # [1/m]
+  range_bias_cubic: -0.00111227  # [1/m^2]
   bearing_bias: 3.30171e-05  # [rad]
+  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]
+  # (piecewise linear; the EKF adds it where the tag's facing is known):
+  range_bias_by_viewing:
+    step: 0.05
+    values: [-0.687911, -0.759009, -0.498244, -0.359201, -0.032431, 0.0884486, 0.287882, 0.220698, 0.101054, 0.112084, 0.157964, 0.00539817, 0.112171, 0.103799, 0.07713, 0.15015, 0.136933, 0.157362, 0.156046, 0.1828, 0.124219, 0.146482, 0.0813336, 0.101072, 0.0846817, 0.0758663, 0.0822009, 0.00131818]
   # The parts of the error that frames of one tag share (fraction of Q's variance,
   # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
   shared:
-    range_fast: {fraction: 0.575091, length: 0.02122}
-    range_slow: {fraction: 0.252745, length: 0.623139}
+    range_fast: {fraction: 0.662081, length: 0.00841383}
+    range_slow: {fraction: 0.121533, length: 0.293025}
     bearing_fast: {fraction: 0.807373, length: 0.000536873}
     bearing_slow: {fraction: 0.159821, length: 0.0380402}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
@@ -69,23 +75,64 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 28554  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 0.000191224, stddev: 2.35929e-05, lower: 0.000113591, upper: 0.000268856}  # hand-set: 0.02
-  k_r: {value: 0, stddev: 4.55203e-05, lower: 0, upper: 0.000149786}  # hand-set: 0.02
-  k_r2: {value: 0.00123081, stddev: 1.61834e-05, lower: 0.00117756, upper: 0.00128406}  # [1/m] hand-set: 0
-  sigma_phi: {value: 0.000287647, stddev: 1.20368e-06, lower: 0.000283686, upper: 0.000291607}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
-  range_bias0: {value: -0.00150315, stddev: 3.33637e-05, lower: -0.00161293, upper: -0.00139336, significant: true}  # [m]
-  range_bias_slope: {value: 0.00394738, stddev: 6.43736e-05, lower: 0.00373555, upper: 0.0041592, significant: true}  # [m/m]
-  range_bias_quadratic: {value: -0.00204528, stddev: 2.28865e-05, lower: -0.00212059, upper: -0.00196997, significant: true}  # [1/m]
+  sigma_r0: {value: 0.000224479, stddev: 2.28604e-05, lower: 0.000149256, upper: 0.000299702}  # hand-set: 0.000184518
+  k_r: {value: 0, stddev: 4.25823e-05, lower: 0, upper: 0.000140118}  # hand-set: 0
+  k_r2: {value: 0.001081, stddev: 1.47633e-05, lower: 0.00103242, upper: 0.00112957}  # [1/m] hand-set: 0.00113869
+  sigma_phi: {value: 0.000287647, stddev: 1.20368e-06, lower: 0.000283686, upper: 0.000291607}  # hand-set: 0.000287647
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
+  # + bias_cubic r^3.
+  range_bias0: {value: 0.00124114, stddev: 5.25052e-05, lower: 0.00106837, upper: 0.00141391, significant: true}  # [m]
+  range_bias_slope: {value: -0.00425085, stddev: 0.000136693, lower: -0.00470064, upper: -0.00380106, significant: true}  # [m/m]
+  range_bias_quadratic: {value: 0.00399927, stddev: 9.3266e-05, lower: 0.00369237, upper: 0.00430616, significant: true}  # [1/m]
+  range_bias_cubic: {value: -0.00111227, stddev: 1.68629e-05, lower: -0.00116775, upper: -0.00105678, significant: true}  # [1/m^2]
   bearing_bias: {value: 3.30171e-05, stddev: 1.70226e-06, lower: 2.74158e-05, upper: 3.86184e-05, significant: true}  # [rad]
-  # The r^2 terms of the range model, each by likelihood ratio against the linear form
-  # (in the model above when significant):
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form,
+  # and the bias's r^3 term against the quadratic bias (in the model above when significant):
   quadratic_terms:
     - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00359253, stddev: 3.22458e-05, lower: -0.00369864, upper: -0.00348643}, lr_statistic: 10306.7, significant: true}
     - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00142898, stddev: 1.77082e-05, lower: 0.00137071, upper: 0.00148725}, lr_statistic: 24622, significant: true}
+    - {quantity: range_bias, term: "r^3", coefficient: {value: -0.00116938, stddev: 1.71857e-05, lower: -0.00122593, upper: -0.00111283}, lr_statistic: 4289.55, significant: true}
+  # The range residual by viewing angle in units of sigma_r (least squares on hat functions
+  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);
+  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:
+  range_bias_by_viewing:
+    step: 0.05  # [rad]
+    max_z: 11.1503
+    threshold: 4.14164
+    significant: true
+    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]
+      - [0, 743, -0.687911, 0.0867058, -0.973218, -0.402603]
+      - [0.05, 1426, -0.759009, 0.0905523, -1.05697, -0.461044]
+      - [0.1, 1467, -0.498244, 0.0658652, -0.714975, -0.281513]
+      - [0.15, 1458, -0.359201, 0.0517131, -0.529364, -0.189037]
+      - [0.2, 1518, -0.032431, 0.0625301, -0.238188, 0.173326]
+      - [0.25, 1479, 0.0884486, 0.052337, -0.0837678, 0.260665]
+      - [0.3, 1467, 0.287882, 0.0589243, 0.0939902, 0.481774]
+      - [0.35, 1428, 0.220698, 0.0569106, 0.0334326, 0.407964]
+      - [0.4, 1403, 0.101054, 0.0530208, -0.0734125, 0.27552]
+      - [0.45, 1381, 0.112084, 0.0641457, -0.0989894, 0.323157]
+      - [0.5, 1340, 0.157964, 0.0511977, -0.0105037, 0.326431]
+      - [0.55, 1311, 0.00539817, 0.0335043, -0.104849, 0.115645]
+      - [0.6, 1197, 0.112171, 0.0363783, -0.00753303, 0.231875]
+      - [0.65, 1210, 0.103799, 0.0304261, 0.00368066, 0.203917]
+      - [0.7, 1230, 0.07713, 0.0268865, -0.0113409, 0.165601]
+      - [0.75, 1243, 0.15015, 0.0196194, 0.0855915, 0.214708]
+      - [0.8, 1104, 0.136933, 0.0171177, 0.0806065, 0.193259]
+      - [0.85, 1066, 0.157362, 0.0166918, 0.102438, 0.212287]
+      - [0.9, 872, 0.156046, 0.0172874, 0.0991614, 0.212931]
+      - [0.95, 842, 0.1828, 0.0163942, 0.128854, 0.236745]
+      - [1, 770, 0.124219, 0.0165515, 0.0697564, 0.178683]
+      - [1.05, 636, 0.146482, 0.018984, 0.0840151, 0.20895]
+      - [1.1, 611, 0.0813336, 0.0171985, 0.0247414, 0.137926]
+      - [1.15, 478, 0.101072, 0.0193003, 0.0375636, 0.16458]
+      - [1.2, 399, 0.0846817, 0.0272277, -0.00491182, 0.174275]
+      - [1.25, 266, 0.0758663, 0.035947, -0.0424183, 0.194151]
+      - [1.3, 150, 0.0822009, 0.056417, -0.103441, 0.267842]
+      - [1.35, 55, 0.00131818, 0.137291, -0.450442, 0.453078]
+      - [1.4, 6, 0.87573, 0.725548, -1.5117, 3.26316]
   # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000244081, stddev: 8.19294e-06, lower: -0.00027104, upper: -0.000217121}, lr_statistic: 1577.31, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000234077, stddev: 7.6124e-06, lower: -0.000259126, upper: -0.000209028}, lr_statistic: 1774.69, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -5.73193e-05, stddev: 7.23933e-07, lower: -5.97014e-05, upper: -5.49372e-05}, lr_statistic: 9087.15, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -5.88875e-05, stddev: 1.42404e-06, lower: -6.35733e-05, upper: -5.42017e-05}, lr_statistic: 2332.22, significant: true}
   # Frames of one tag from the same true geometry (observation stops of several frames):
@@ -93,7 +140,7 @@ observation_fit:
   # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).
   repeats:
     pairs: 9217
-    range_correlation: {value: 0.828742, stddev: 0.00326272, lower: 0.817696, upper: 0.839177}
+    range_correlation: {value: 0.782427, stddev: 0.00404011, lower: 0.768772, upper: 0.795368}
     bearing_correlation: {value: 0.965551, stddev: 0.000705399, lower: 0.963152, upper: 0.967797}
     frame_sigma_r0: {value: 2.41203e-09, stddev: 1.04004e-05, lower: 0, upper: 3.42253e-05}  # the per-frame part alone
     frame_k_r: {value: 0, stddev: 2.44871e-05, lower: 0, upper: 8.05754e-05}
@@ -103,8 +150,8 @@ observation_fit:
   # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:
   correlation_length:
     pairs: 18286
-    range_rho0: {value: 0.827349, stddev: 0.00254732, lower: 0.818704, upper: 0.835468}
-    range_length: {value: 0.153588, stddev: 0.00742639, lower: 0.124955, upper: 0.173828}  # [m]
+    range_rho0: {value: 0.786812, stddev: 0.00313282, lower: 0.776178, upper: 0.796795}
+    range_length: {value: 0.0282877, stddev: 0.00350142, lower: 0.0179666, upper: 0.0410097}  # [m]
     bearing_rho0: {value: 0.966768, stddev: 0.00049213, lower: 0.965096, upper: 0.968335}
     bearing_length: {value: 0.0129151, stddev: 0.00246033, lower: 0.00499939, upper: 0.021191}  # [m]
   # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
@@ -114,45 +161,45 @@ observation_fit:
   shared_components:
     groups: 48
     pairs: 8583141
-    range_fast: {fraction: {value: 0.575091, stddev: 0.0566662, lower: 0.388629, upper: 0.761553}, length: {value: 0.02122, stddev: 0.0096363, lower: 0.00476202, upper: 0.0945584}}
-    range_slow: {fraction: {value: 0.252745, stddev: 0.0479196, lower: 0.0950645, upper: 0.410426}, length: {value: 0.623139, stddev: 0.0935358, lower: 0.380257, upper: 1.02116}}
-    range_rms_residual: 0.020297
+    range_fast: {fraction: {value: 0.662081, stddev: 0.0737376, lower: 0.419446, upper: 0.904717}, length: {value: 0.00841383, stddev: 0.00634098, lower: 0.000704696, upper: 0.100458}}
+    range_slow: {fraction: {value: 0.121533, stddev: 0.0682973, lower: 0, upper: 0.346267}, length: {value: 0.293025, stddev: 0.174085, lower: 0.0414865, upper: 2.06968}}
+    range_rms_residual: 0.0140192
     bearing_fast: {fraction: {value: 0.807373, stddev: 0.111919, lower: 0.439103, upper: 1}, length: {value: 0.000536873, stddev: 0.000778376, lower: 4.54967e-06, upper: 0.0633526}}
     bearing_slow: {fraction: {value: 0.159821, stddev: 0.112181, lower: 0, upper: 0.528955}, length: {value: 0.0380402, stddev: 0.0363872, lower: 0.00163411, upper: 0.885531}}
     bearing_rms_residual: 0.0106569
   correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
-    - [0, 0.0001, 9147, 0.830622, 0.967135]
+    - [0, 0.0001, 9147, 0.78474, 0.967135]
     - [0.0001, 0.000177828, 0, 0, 0]
     - [0.000177828, 0.000316228, 4, 0, 0]
     - [0.000316228, 0.000562341, 12, 0, 0]
     - [0.000562341, 0.001, 11, 0, 0]
-    - [0.001, 0.00177828, 29, 0.736673, 0.231076]
-    - [0.00177828, 0.00316228, 38, 0.406276, 0.08709]
-    - [0.00316228, 0.00562341, 75, 0.585692, 0.321945]
-    - [0.00562341, 0.01, 130, 0.620819, 0.124272]
-    - [0.01, 0.0177828, 325, 0.4628, 0.168738]
-    - [0.0177828, 0.0316228, 655, 0.408425, -0.0117878]
-    - [0.0316228, 0.0562341, 1372, 0.354139, 0.0719006]
-    - [0.0562341, 0.1, 4108, 0.225985, 0.0192599]
-    - [0.1, 0.177828, 15997, 0.24127, 0.00866371]
-    - [0.177828, 0.316228, 66424, 0.135121, 0.00935554]
-    - [0.316228, 0.562341, 256032, 0.11872, 0.00373808]
-    - [0.562341, 1, 857631, 0.0874034, 0.00733552]
-    - [1, 1.77828, 2317483, 0.0280248, 0.0046695]
-    - [1.77828, 3.16228, 3832390, -0.0156725, 0.00592908]
-    - [3.16228, 5.62341, 1221278, -0.00208085, 0.00777134]
+    - [0.001, 0.00177828, 29, 0.714022, 0.231076]
+    - [0.00177828, 0.00316228, 38, 0.126441, 0.08709]
+    - [0.00316228, 0.00562341, 75, 0.429721, 0.321945]
+    - [0.00562341, 0.01, 130, 0.384019, 0.124272]
+    - [0.01, 0.0177828, 325, 0.306753, 0.168738]
+    - [0.0177828, 0.0316228, 655, 0.122094, -0.0117878]
+    - [0.0316228, 0.0562341, 1372, 0.16844, 0.0719006]
+    - [0.0562341, 0.1, 4108, 0.0718552, 0.0192599]
+    - [0.1, 0.177828, 15997, 0.0828626, 0.00866371]
+    - [0.177828, 0.316228, 66424, 0.0394092, 0.00935554]
+    - [0.316228, 0.562341, 256032, 0.0255767, 0.00373808]
+    - [0.562341, 1, 857631, 0.0195109, 0.00733552]
+    - [1, 1.77828, 2317483, 0.00845434, 0.0046695]
+    - [1.77828, 3.16228, 3832390, 0.00693959, 0.00592908]
+    - [3.16228, 5.62341, 1221278, 0.0096393, 0.00777134]
     - [5.62341, 10, 0, 0, 0]
     - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]
-    - [0, 0.005, 9218, 0.829123, 0.965547]
-    - [0.005, 0.05, 865, 0.479509, 0.0694647]
-    - [0.05, 0.15, 1659, 0.283654, 0.064259]
-    - [0.15, 0.3, 2402, 0.341218, 0.0591087]
-    - [0.3, 0.6, 3705, 0.241291, 0.0184875]
-    - [0.6, 1.2, 81, -0.197682, -0.0944]
-  envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
+    - [0, 0.005, 9218, 0.782884, 0.965547]
+    - [0.005, 0.05, 865, 0.240293, 0.0694647]
+    - [0.05, 0.15, 1659, 0.0913766, 0.064259]
+    - [0.15, 0.3, 2402, 0.14206, 0.0591087]
+    - [0.3, 0.6, 3705, 0.103155, 0.0184875]
+    - [0.6, 1.2, 81, -0.413494, -0.0944]
+  envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0, range_max 5.5, fov 1.1168, max_viewing_angle 1.396
     - tag_size: 0.2
       range_min: 0  # censored: no closer data
       range_max: 5.5

@@ -122,7 +122,7 @@ SigmaFit fitSigma(const std::vector<double>& e, const std::vector<Eigen::VectorX
   return fit;
 }
 
-/// (1, r, r^2), the first `terms` of them.
+/// (1, r, r^2, r^3), the first `terms` of them.
 Eigen::VectorXd rangeFeatures(double r, int terms) {
   Eigen::VectorXd f(terms);
   for (int j = 0; j < terms; ++j) f(j) = std::pow(r, j);
@@ -410,6 +410,68 @@ void fitCorrelationLength(const std::vector<std::array<double, 3>>& pairs, doubl
   };
   const double r_lo = bound(-0.995), r_hi = bound(0.995);
   *rho0 = Estimate{best_rho[best], (r_hi - r_lo) / (2.0 * z), r_lo, r_hi};
+}
+
+// ---- The range bias's viewing-angle term (ObservationModelFit::range_bias_by_viewing) ----
+
+/// Hat-function weights of |psi| on knots k step: (k, 1 - f), (k + 1, f).
+void viewingHats(double psi, double step, int knots, int* k, double* f) {
+  const double u = std::abs(psi) / step;
+  *k = std::min(static_cast<int>(u), knots - 2);
+  *f = std::clamp(u - *k, 0.0, 1.0);
+}
+
+struct ViewingBias {
+  Eigen::VectorXd values;
+  std::vector<Estimate> estimates;
+  std::vector<int> samples;
+  double max_z = 0.0, threshold = 0.0;
+  bool significant = false;
+};
+
+/// Least squares of the normalised residuals u on the hat functions of
+/// |psi| (a small ridge keeps knots without data at 0), jackknifed over `group`.
+ViewingBias fitViewingBias(const std::vector<double>& u, const std::vector<double>& psi,
+                           const std::vector<int>& group, int groups, double step, double z, double confidence) {
+  double max_psi = 0.0;
+  for (double p : psi) max_psi = std::max(max_psi, std::abs(p));
+  const int knots = std::max(2, static_cast<int>(std::ceil(max_psi / step)) + 1);
+  std::vector<Eigen::MatrixXd> a(groups, Eigen::MatrixXd::Zero(knots, knots));
+  std::vector<Eigen::VectorXd> b(groups, Eigen::VectorXd::Zero(knots));
+  Eigen::MatrixXd a_all = Eigen::MatrixXd::Zero(knots, knots);
+  Eigen::VectorXd b_all = Eigen::VectorXd::Zero(knots);
+  for (size_t i = 0; i < u.size(); ++i) {
+    int k;
+    double f;
+    viewingHats(psi[i], step, knots, &k, &f);
+    const double h[2] = {1.0 - f, f};
+    for (int x = 0; x < 2; ++x) {
+      b[group[i]](k + x) += h[x] * u[i];
+      for (int y = 0; y < 2; ++y) a[group[i]](k + x, k + y) += h[x] * h[y];
+    }
+  }
+  for (int g = 0; g < groups; ++g) {
+    a_all += a[g];
+    b_all += b[g];
+  }
+  const Eigen::MatrixXd ridge = 1e-3 * Eigen::MatrixXd::Identity(knots, knots);
+  ViewingBias out;
+  out.values = (a_all + ridge).ldlt().solve(b_all);
+  std::vector<Eigen::VectorXd> reps;
+  for (int g = 0; g < groups; ++g) reps.push_back((a_all - a[g] + ridge).ldlt().solve(b_all - b[g]));
+  const double m = static_cast<double>(reps.size());
+  out.threshold = mptp::twoSidedNormalQuantile(1.0 - (1.0 - confidence) / knots);
+  for (int k = 0; k < knots; ++k) {
+    double mean = 0.0, ss = 0.0;
+    for (const auto& rp : reps) mean += rp(k) / m;
+    for (const auto& rp : reps) ss += (rp(k) - mean) * (rp(k) - mean);
+    const double se = m >= 2.0 ? std::sqrt((m - 1.0) / m * ss) : kNaN;
+    out.estimates.push_back(Estimate{out.values(k), se, out.values(k) - z * se, out.values(k) + z * se});
+    out.samples.push_back(static_cast<int>(std::lround(a_all.row(k).sum())));
+    if (out.samples.back() >= 30 && se > 0.0) out.max_z = std::max(out.max_z, std::abs(out.values(k)) / se);
+  }
+  out.significant = groups >= 2 && out.max_z > out.threshold;
+  return out;
 }
 
 // ---- Shared-error components (RepeatCorrelation::SharedFit) ----
@@ -760,10 +822,70 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
       test("r^2", quad_bias, estimate(quad_bias.bias(2), quad_bias.bias_cov(2, 2), z, false));
   fit.sigma_quadratic_test = test(
       "r^2", quad_sigma, estimate(quad_sigma.sigma.theta(2), quad_sigma.sigma.covariance(2, 2), z, true));
-  const int bias_terms = fit.bias_quadratic_test.significant ? 3 : 2;
+  int bias_terms = fit.bias_quadratic_test.significant ? 3 : 2;
   const int sigma_terms = fit.sigma_quadratic_test.significant ? 3 : 2;
-  const RangeFit range = fitRange(er, r, bias_terms, sigma_terms, o.max_iterations);
-  fit.iterations += base.iterations + quad_bias.iterations + quad_sigma.iterations + range.iterations;
+  fit.iterations += base.iterations + quad_bias.iterations + quad_sigma.iterations;
+  if (bias_terms == 3) {
+    // The next term of the expansion, nested: r^3 against the quadratic bias
+    // (both with the sigma form just chosen).
+    const RangeFit quadratic = fitRange(er, r, 3, sigma_terms, o.max_iterations);
+    const RangeFit cubic = fitRange(er, r, 4, sigma_terms, o.max_iterations);
+    fit.iterations += quadratic.iterations + cubic.iterations;
+    fit.bias_cubic_test.term = "r^3";
+    fit.bias_cubic_test.coefficient = estimate(cubic.bias(3), cubic.bias_cov(3, 3), z, false);
+    fit.bias_cubic_test.lr_statistic =
+        std::max(0.0, 2.0 * (cubic.sigma.log_likelihood - quadratic.sigma.log_likelihood));
+    fit.bias_cubic_test.significant = fit.bias_cubic_test.lr_statistic > chi2;
+    if (fit.bias_cubic_test.significant) bias_terms = 4;
+  }
+  RangeFit range = fitRange(er, r, bias_terms, sigma_terms, o.max_iterations);
+  fit.iterations += range.iterations;
+  {
+    // The viewing-angle term, alternated with the polynomial: the residuals in
+    // units of sigma_r by |psi|; the polynomial refitted on the range errors
+    // less that term (two rounds).
+    std::vector<double> psi(n), u(n);
+    std::vector<int> group(n);
+    std::map<std::pair<int, int>, int> group_of;
+    for (size_t i = 0; i < n; ++i) {
+      psi[i] = std::abs(used_samples[i]->viewing_angle);
+      const auto key = std::make_pair(used_samples[i]->run, used_samples[i]->landmark);
+      group[i] = group_of.emplace(key, static_cast<int>(group_of.size())).first->second;
+    }
+    const int groups = static_cast<int>(group_of.size());
+    auto sigmaOf = [&](const RangeFit& f, size_t i) { return rangeFeatures(r[i], sigma_terms).dot(f.sigma.theta); };
+    auto biasOf = [&](const RangeFit& f, size_t i) { return rangeFeatures(r[i], bias_terms).dot(f.bias); };
+    const double step = fit.range_bias_viewing_step;
+    ViewingBias vb;
+    for (int round = 0; round < 2; ++round) {
+      for (size_t i = 0; i < n; ++i) u[i] = (er[i] - biasOf(range, i)) / sigmaOf(range, i);
+      vb = fitViewingBias(u, psi, group, groups, step, z, o.confidence);
+      if (!vb.significant) break;
+      std::vector<double> corrected(n);
+      const int knots = static_cast<int>(vb.values.size());
+      for (size_t i = 0; i < n; ++i) {
+        int k;
+        double f;
+        viewingHats(psi[i], step, knots, &k, &f);
+        corrected[i] = er[i] - sigmaOf(range, i) * ((1.0 - f) * vb.values(k) + f * vb.values(k + 1));
+      }
+      range = fitRange(corrected, r, bias_terms, sigma_terms, o.max_iterations);
+      fit.iterations += range.iterations;
+    }
+    fit.range_bias_by_viewing = vb.estimates;
+    fit.range_bias_by_viewing_samples = vb.samples;
+    fit.viewing_bias_significant = vb.significant;
+    fit.viewing_bias_max_z = vb.max_z;
+    fit.viewing_bias_threshold = vb.threshold;
+    if (vb.significant) {
+      // Up to the last knot with data enough to hold it (>= 30 detections); beyond it the model keeps its value.
+      size_t last = 0;
+      for (size_t k = 0; k < vb.samples.size(); ++k)
+        if (vb.samples[k] >= 30) last = k;
+      fit.noise.range_bias_by_viewing.assign(vb.values.data(), vb.values.data() + last + 1);
+    }
+    fit.noise.range_bias_viewing_step = step;
+  }
   const SigmaFit& range_fit = range.sigma;
   const std::vector<double>& centred = range.centred;
   fit.sigma_r0 = estimate(range_fit.theta(0), range_fit.covariance(0, 0), z, true);
@@ -772,8 +894,10 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
                               : Estimate{0.0, 0.0, 0.0, 0.0};
   fit.range_bias0 = estimate(range.bias(0), range.bias_cov(0, 0), z, false);
   fit.range_bias_slope = estimate(range.bias(1), range.bias_cov(1, 1), z, false);
-  fit.range_bias_quadratic = bias_terms == 3 ? estimate(range.bias(2), range.bias_cov(2, 2), z, false)
+  fit.range_bias_quadratic = bias_terms >= 3 ? estimate(range.bias(2), range.bias_cov(2, 2), z, false)
                                              : Estimate{0.0, 0.0, 0.0, 0.0};
+  fit.range_bias_cubic = bias_terms == 4 ? estimate(range.bias(3), range.bias_cov(3, 3), z, false)
+                                         : Estimate{0.0, 0.0, 0.0, 0.0};
   {
     std::vector<Eigen::VectorXd> f_range_ext(n);
     for (size_t i = 0; i < n; ++i) {
@@ -820,10 +944,11 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
   fit.noise.range_bias0 = fit.range_bias0.value;
   fit.noise.range_bias_slope = fit.range_bias_slope.value;
   fit.noise.range_bias_quadratic = fit.range_bias_quadratic.value;
+  fit.noise.range_bias_cubic = fit.range_bias_cubic.value;
   fit.noise.sigma_phi = fit.sigma_phi.value;
   fit.noise.bearing_bias = fit.bearing_bias.value;
   for (const Estimate* e : {&fit.sigma_r0, &fit.k_r, &fit.k_r2, &fit.sigma_phi, &fit.range_bias0,
-                            &fit.range_bias_slope, &fit.range_bias_quadratic, &fit.bearing_bias})
+                            &fit.range_bias_slope, &fit.range_bias_quadratic, &fit.range_bias_cubic, &fit.bearing_bias})
     if (!std::isfinite(e->value) || !std::isfinite(e->stddev))
       return Status::inputError("fitObservationModel: the noise fit is degenerate (a non-finite estimate or "
                                 "interval): the detections do not vary enough in range");
@@ -845,7 +970,8 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
     std::vector<std::array<double, 6>> sums(rc.by_displacement.size(), std::array<double, 6>{});
     auto normalised = [&](size_t i) {
       const ObservationNoise& q = fit.noise;
-      return Eigen::Vector2d((er[i] - q.bias(r[i])(0)) / q.sigmaRange(r[i]), (ephi[i] - q.bearing_bias) / q.sigma_phi);
+      return Eigen::Vector2d((er[i] - q.bias(r[i], used_samples[i]->viewing_angle)(0)) / q.sigmaRange(r[i]),
+                             (ephi[i] - q.bearing_bias) / q.sigma_phi);
     };
     std::vector<std::pair<size_t, size_t>> pairs;
     std::vector<std::array<double, 3>> range_pairs, bearing_pairs;  // (e_a, e_b, view distance)

@@ -37,6 +37,15 @@ Eigen::Vector2d ObservationModel::expected(const Eigen::Vector3d& x, const Eigen
   return z;
 }
 
+Eigen::Vector2d ObservationModel::expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark,
+                                           double landmark_yaw) const {
+  if (!std::isfinite(landmark_yaw) || noise_.range_bias_by_viewing.empty()) return expected(x, landmark);
+  Eigen::Vector2d z = observe(x, landmark);
+  z += noise_.bias(z(0), viewingAngle(x.head<2>(), landmark, landmark_yaw));
+  z(1) = wrapAngle(z(1));
+  return z;
+}
+
 Eigen::Matrix<double, 2, 3> ObservationModel::expectedJacobian(const Eigen::Vector3d& x,
                                                                const Eigen::Vector2d& landmark) const {
   Eigen::Matrix<double, 2, 3> h = jacobian(x, landmark);

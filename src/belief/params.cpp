@@ -76,6 +76,16 @@ SensingLimits applyOverride(SensingLimits s, const SensingOverride& o) {
 namespace {
 
 /// Reads an mptp_calibrate file into p's motion, observation and sensing.
+/// The optional `range_bias_by_viewing: {step, values}` of `observation`.
+ConfigTable viewingTable(ObservationNoise* o) {
+  ConfigTable t;
+  t.number("step", &o->range_bias_viewing_step, Range::above(0.0)).required()
+      .custom("values", [o](ConfigReader& r, const YAML::Node& n, const std::string& key) {
+        if (auto v = r.numbers(n, key, 0)) o->range_bias_by_viewing = *v;
+      }).required();
+  return t;
+}
+
 /// The optional `shared` section of `observation`: range_fast, range_slow,
 /// bearing_fast, bearing_slow, each {fraction, length}.
 ConfigTable sharedTable(ObservationNoise* o) {
@@ -136,8 +146,10 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
       .number("range_bias0", &p->observation.range_bias0)
       .number("range_bias_slope", &p->observation.range_bias_slope)
       .number("range_bias_quadratic", &p->observation.range_bias_quadratic)
+      .number("range_bias_cubic", &p->observation.range_bias_cubic)
       .number("bearing_bias", &p->observation.bearing_bias)
-      .section("shared", sharedTable(&p->observation));
+      .section("shared", sharedTable(&p->observation))
+      .section("range_bias_by_viewing", viewingTable(&p->observation));
   SensingLimits& l = p->sensing;
   ConfigTable sensing;
   sensing.number("tag_size", &l.tag_size, positive).required()
@@ -187,8 +199,10 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
       .number("range_bias0", &p.observation.range_bias0)
       .number("range_bias_slope", &p.observation.range_bias_slope)
       .number("range_bias_quadratic", &p.observation.range_bias_quadratic)
+      .number("range_bias_cubic", &p.observation.range_bias_cubic)
       .number("bearing_bias", &p.observation.bearing_bias)
-      .section("shared", sharedTable(&p.observation));
+      .section("shared", sharedTable(&p.observation))
+      .section("range_bias_by_viewing", viewingTable(&p.observation));
   ConfigTable camera;
   camera.integer("image_width", &p.camera.image_width, 1).required()
       .integer("image_height", &p.camera.image_height, 1).required()

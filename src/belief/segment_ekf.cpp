@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/observation_model.h"
@@ -388,6 +389,11 @@ Eigen::MatrixXd transformHead(const Eigen::MatrixXd& p, const Eigen::Matrix3d& h
 UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
                                          const Eigen::Vector2d& landmark, double gate,
                                          double* mahalanobis2) {
+  return update(t, z, landmark, std::numeric_limits<double>::quiet_NaN(), gate, mahalanobis2);
+}
+
+UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z, const Eigen::Vector2d& landmark,
+                                         double landmark_yaw, double gate, double* mahalanobis2) {
   if (!initialised_ || t < t0_ || history_.empty() || t < history_.front().t)
     return UpdateOutcome::kStale;
   if (!z.allFinite()) return UpdateOutcome::kFailed;
@@ -499,7 +505,7 @@ UpdateOutcome OdometrySegmentEkf::update(double t, const Eigen::Vector2d& z,
       if (ObservationModel::isDegenerate(x, landmark)) return UpdateOutcome::kFailed;
     }
     const double range = ObservationModel::observe(x, landmark)(0);
-    Eigen::Vector2d h = obs.expected(x, landmark);  // h(x) + calibrated bias
+    Eigen::Vector2d h = obs.expected(x, landmark, landmark_yaw);  // h(x) + calibrated bias
     Eigen::Matrix<double, 3, 7> gc = g;
     gc.leftCols<3>() = g.leftCols<3>() * chart.headJacobian(ci);
     hc.setZero();

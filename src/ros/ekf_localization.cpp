@@ -222,7 +222,7 @@ void EkfLocalization::apply(const Pending& p) {
     }
   }
   double d2 = 0.0;
-  switch (filter_->update(p.t, p.z, p.tag->xy, options_.mahalanobis_gate, &d2)) {
+  switch (filter_->update(p.t, p.z, p.tag->xy, p.tag->yaw, options_.mahalanobis_gate, &d2)) {
     case UpdateOutcome::kAccepted:
       ++stats_.accepted;
       gate_watch_->accepted();

@@ -564,7 +564,18 @@ int main(int argc, char** argv) {
       << "  range_bias0: " << num(o.noise.range_bias0) << "  # [m] the EKF expects z = h(x) + bias\n"
       << "  range_bias_slope: " << num(o.noise.range_bias_slope) << "  # [m/m]\n"
       << "  range_bias_quadratic: " << num(o.noise.range_bias_quadratic) << "  # [1/m]\n"
+      << "  range_bias_cubic: " << num(o.noise.range_bias_cubic) << "  # [1/m^2]\n"
       << "  bearing_bias: " << num(o.noise.bearing_bias) << "  # [rad]\n";
+    if (!o.noise.range_bias_by_viewing.empty()) {
+      y << "  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]\n"
+        << "  # (piecewise linear; the EKF adds it where the tag's facing is known):\n"
+        << "  range_bias_by_viewing:\n"
+        << "    step: " << num(o.noise.range_bias_viewing_step) << "\n"
+        << "    values: [";
+      for (size_t k = 0; k < o.noise.range_bias_by_viewing.size(); ++k)
+        y << (k ? ", " : "") << num(o.noise.range_bias_by_viewing[k]);
+      y << "]\n";
+    }
     if (o.noise.hasSharedError()) {
       y << "  # The parts of the error that frames of one tag share (fraction of Q's variance,\n"
         << "  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:\n"
@@ -589,18 +600,36 @@ int main(int argc, char** argv) {
       << "  k_r: " << flow(o.k_r) << "  # hand-set: " << num(old.observation.k_r) << "\n"
       << "  k_r2: " << flow(o.k_r2) << "  # [1/m] hand-set: " << num(old.observation.k_r2) << "\n"
       << "  sigma_phi: " << flow(o.sigma_phi) << "  # hand-set: " << num(old.observation.sigma_phi) << "\n"
-      << "  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.\n"
+      << "  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2\n"
+      << "  # + bias_cubic r^3.\n"
       << "  range_bias0: " << flowBias(o.range_bias0) << "  # [m]\n"
       << "  range_bias_slope: " << flowBias(o.range_bias_slope) << "  # [m/m]\n"
       << "  range_bias_quadratic: " << flowBias(o.range_bias_quadratic) << "  # [1/m]\n"
+      << "  range_bias_cubic: " << flowBias(o.range_bias_cubic) << "  # [1/m^2]\n"
       << "  bearing_bias: " << flowBias(o.bearing_bias) << "  # [rad]\n"
-      << "  # The r^2 terms of the range model, each by likelihood ratio against the linear form\n"
-      << "  # (in the model above when significant):\n"
+      << "  # The r^2 terms of the range model, each by likelihood ratio against the linear form,\n"
+      << "  # and the bias's r^3 term against the quadratic bias (in the model above when significant):\n"
       << "  quadratic_terms:\n";
-    for (const auto* e : {&o.bias_quadratic_test, &o.sigma_quadratic_test})
-      y << "    - {quantity: " << (e == &o.bias_quadratic_test ? "range_bias" : "range_sigma") << ", term: "
+    for (const auto* e : {&o.bias_quadratic_test, &o.sigma_quadratic_test, &o.bias_cubic_test}) {
+      if (e->term.empty()) continue;  // the cubic test runs only when the quadratic bias is kept
+      y << "    - {quantity: " << (e == &o.sigma_quadratic_test ? "range_sigma" : "range_bias") << ", term: "
         << quoted(e->term) << ", coefficient: " << flow(e->coefficient) << ", lr_statistic: " << num(e->lr_statistic)
         << ", significant: " << (e->significant ? "true" : "false") << "}\n";
+    }
+    y << "  # The range residual by viewing angle in units of sigma_r (least squares on hat functions\n"
+      << "  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);\n"
+      << "  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:\n"
+      << "  range_bias_by_viewing:\n"
+      << "    step: " << num(o.range_bias_viewing_step) << "  # [rad]\n"
+      << "    max_z: " << num(o.viewing_bias_max_z) << "\n"
+      << "    threshold: " << num(o.viewing_bias_threshold) << "\n"
+      << "    significant: " << (o.viewing_bias_significant ? "true" : "false") << "\n"
+      << "    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]\n";
+    for (size_t k = 0; k < o.range_bias_by_viewing.size(); ++k) {
+      const belief::Estimate& e = o.range_bias_by_viewing[k];
+      y << "      - [" << num(k * o.range_bias_viewing_step) << ", " << o.range_bias_by_viewing_samples[k] << ", "
+        << num(e.value) << ", " << num(e.stddev) << ", " << num(e.lower) << ", " << num(e.upper) << "]\n";
+    }
     y << "  # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):\n"
       << "  effects:\n";
     for (const auto& e : o.range_effects)

@@ -191,12 +191,13 @@ TEST(EkfLocalization, BeliefStaysConsistentWithGroundTruthAroundALoop) {
   ASSERT_GT(n, 500);
   if (!g_csv.empty()) {
     if (FILE* f = std::fopen(g_csv.c_str(), "w")) {
-      std::fprintf(f, "t,x,y,theta,mx,my,mtheta,sxx,syy,stt,nees\n");
+      std::fprintf(f, "t,x,y,theta,mx,my,mtheta,sxx,syy,stt,sxy,sxt,syt,nees\n");
       for (const Sample& s : samples) {
         auto e = mptp::belief::nees(s.truth, s.belief);
-        std::fprintf(f, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f,%.6f,%.4f\n", s.t,
+        const Eigen::Matrix3d& c = s.belief.cov;
+        std::fprintf(f, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e,%.4f\n", s.t,
                      s.truth.x(), s.truth.y(), s.truth.z(), s.belief.mean.x(), s.belief.mean.y(),
-                     s.belief.mean.z(), s.belief.cov(0, 0), s.belief.cov(1, 1), s.belief.cov(2, 2),
+                     s.belief.mean.z(), c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(0, 2), c(1, 2),
                      e.isOk() ? *e : -1.0);
       }
       std::fclose(f);
@@ -291,9 +292,13 @@ TEST(EkfLocalization, GatesOutliersAndFusesPlausibleDetections) {
   // (no encoder tick: one moves it 85 um; an outlier fused, centimetres)
   EXPECT_LT((after_outlier.mean - before.mean).head<2>().norm(), 1e-6);
   EXPECT_NEAR(mptp::wrapAngle(after_outlier.mean(2) - before.mean(2)), 0.0, stillHeadingDrift(1.5));
-  // Not fused: Sigma did not shrink; it grew only by the drift's motion noise.
+  // Not fused: Sigma did not shrink; it grew only by the drift's motion noise
+  // (a base standing still turns: only its heading variance grows).
+  const double pos_before = before.cov.topLeftCorner<2, 2>().trace();
   EXPECT_GE(after_outlier.cov.trace(), before.cov.trace() - 1e-12);
   EXPECT_LT(after_outlier.cov.trace() - before.cov.trace(), 1e-6);
+  const double pos_outlier = after_outlier.cov.topLeftCorner<2, 2>().trace();
+  EXPECT_NEAR(pos_outlier, pos_before, 1e-3 * pos_before);
 
   // A measurement equal to the prediction: fused, the mean stays, Sigma shrinks.
   send(h(0), h(1));
@@ -304,9 +309,13 @@ TEST(EkfLocalization, GatesOutliersAndFusesPlausibleDetections) {
   // that drift (a milliradian), which moves the mean by millimetres at most.
   EXPECT_LT((after_fused.mean - before.mean).head<2>().norm(), 0.01);
   EXPECT_NEAR(mptp::wrapAngle(after_fused.mean(2) - before.mean(2)), 0.0, stillHeadingDrift(3.0));
-  EXPECT_LT(after_fused.cov.trace(), before.cov.trace());
-  std::printf("gate test: tr(Sigma) %.6f -> %.6f after one fused detection\n",
-              before.cov.trace(), after_fused.cov.trace());
+  // Fused: the position variance shrinks (the heading's may still grow with
+  // the drift: a repeat of a view the filter has fused adds only the part of
+  // the error each frame draws afresh, ObservationNoise's shared components).
+  const double pos_fused = after_fused.cov.topLeftCorner<2, 2>().trace();
+  EXPECT_LT(pos_fused, pos_before);
+  std::printf("gate test: position variance %.4e -> %.4e m^2 after one fused detection (tr(Sigma) %.4e -> %.4e)\n",
+              pos_before, pos_fused, before.cov.trace(), after_fused.cov.trace());
 }
 
 // With detections suppressed, initialpose replaces the belief exactly.

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "mptp/belief/motion_model.h"
@@ -218,14 +219,34 @@ TEST(BeliefObservationModel, ExpectedMeasurementCarriesTheCalibratedBias) {
   EXPECT_NEAR(mean(1), e(1), 4.0 * 0.001 / std::sqrt(4000.0));
 }
 
-// A bias and a sigma quadratic in range: expected's Jacobian is its central
-// difference, and Q grows like r^2.
+// The viewing-angle term: sigma_r(r) times the table at |psi| (interpolated,
+// the last value beyond), only where the tag's facing is given.
+TEST(BeliefObservationModel, RangeBiasByViewingAngle) {
+  ObservationNoise n{0.01, 0.002, 0.001};
+  n.range_bias_by_viewing = {-1.0, -0.4, 0.2};
+  n.range_bias_viewing_step = 0.1;
+  EXPECT_DOUBLE_EQ(n.viewingBias(0.0), -1.0);
+  EXPECT_NEAR(n.viewingBias(-0.05), -0.7, 1e-12);
+  EXPECT_NEAR(n.viewingBias(0.15), -0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(n.viewingBias(1.0), 0.2);
+  const ObservationModel m(n);
+  const Eigen::Vector3d x(0.0, 0.0, 0.0);
+  const Eigen::Vector2d l(3.0, 0.0);
+  // The tag faces the robot (yaw pi): psi = 0.
+  EXPECT_NEAR(m.expected(x, l, kPi)(0), 3.0 - (0.01 + 0.002 * 3.0), 1e-12);
+  EXPECT_NEAR(m.expected(x, l)(0), 3.0, 1e-12);
+  EXPECT_NEAR(m.expected(x, l, std::numeric_limits<double>::quiet_NaN())(0), 3.0, 1e-12);
+}
+
+// A bias cubic and a sigma quadratic in range: expected's Jacobian is its
+// central difference, and Q grows like r^2.
 TEST(BeliefObservationModel, QuadraticRangeBiasAndNoise) {
   ObservationNoise n{0.01, 0.002, 0.001};
   n.k_r2 = 0.003;
   n.range_bias0 = 0.004;
   n.range_bias_slope = -0.005;
   n.range_bias_quadratic = -0.004;
+  n.range_bias_cubic = -0.0005;
   const ObservationModel m(n);
   EXPECT_NEAR(std::sqrt(m.noiseCovariance(4.0)(0, 0)), 0.01 + 0.002 * 4.0 + 0.003 * 16.0, 1e-12);
   Random rng(5);
@@ -233,7 +254,7 @@ TEST(BeliefObservationModel, QuadraticRangeBiasAndNoise) {
     const Eigen::Vector3d x = randomPose(rng);
     const Eigen::Vector2d l(rng.uniform(-6.0, 6.0), rng.uniform(-6.0, 6.0));
     const double r = (l - x.head<2>()).norm();
-    EXPECT_NEAR(m.expected(x, l)(0), r + 0.004 - 0.005 * r - 0.004 * r * r, 1e-12);
+    EXPECT_NEAR(m.expected(x, l)(0), r + 0.004 - 0.005 * r - 0.004 * r * r - 0.0005 * r * r * r, 1e-12);
     const Eigen::Matrix<double, 2, 3> j = m.expectedJacobian(x, l);
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d d = Eigen::Vector3d::Unit(k) * 1e-6;

@@ -29,6 +29,9 @@ struct Truth {
   double rate_outside = 0.03;
   double bias_slope = 0.0;     ///< mean range error per metre
   double bias_quadratic = 0.0; ///< and per square metre
+  double bias_cubic = 0.0;     ///< and per cubic metre
+  /// Range bias in units of sigma_r by |viewing angle| (ObservationNoise's form; empty: none).
+  ObservationNoise viewing;
   double foreshortening = 0.0; ///< extra range sigma per r (sec psi - 1)
   double bearing_growth = 0.0; ///< extra bearing sigma per metre
 };
@@ -48,7 +51,8 @@ std::vector<ObservationSample> draw(const Truth& t, int n, std::uint64_t seed) {
       const double sec1 = 1.0 / std::cos(s.viewing_angle) - 1.0;
       const double sr = std::max(1e-4, t.noise.sigmaRange(s.range) + t.foreshortening * s.range * sec1);
       s.measured_range =
-          s.range + (t.bias_slope + t.bias_quadratic * s.range) * s.range + rng.normal(0.0, sr);
+          s.range + (t.bias_slope + (t.bias_quadratic + t.bias_cubic * s.range) * s.range) * s.range +
+          t.noise.sigmaRange(s.range) * t.viewing.viewingBias(s.viewing_angle) + rng.normal(0.0, sr);
       s.measured_bearing = s.bearing + rng.normal(0.0, t.noise.sigma_phi + t.bearing_growth * s.range);
     }
     out.push_back(s);
@@ -104,9 +108,70 @@ TEST(ObservationCalibration, FitsRangeTermsQuadraticInRange) {
   expectInside(fit->sigma_r0, t.noise.sigma_r0, "sigma_r0");
   EXPECT_DOUBLE_EQ(fit->noise.k_r2, fit->k_r2.value);
   EXPECT_DOUBLE_EQ(fit->noise.range_bias_quadratic, fit->range_bias_quadratic.value);
+  // No r^3 in the truth: its test runs (the r^2 bias is kept) and leaves it out.
+  EXPECT_EQ(fit->bias_cubic_test.term, "r^3");
+  EXPECT_FALSE(fit->bias_cubic_test.significant) << fit->bias_cubic_test.lr_statistic;
+  EXPECT_DOUBLE_EQ(fit->noise.range_bias_cubic, 0.0);
   // The viewing-angle test runs on top of the quadratic model: no effect here.
   ASSERT_EQ(fit->range_effects.size(), 1u);
   EXPECT_FALSE(fit->range_effects[0].significant) << fit->range_effects[0].lr_statistic;
+}
+
+// A bias with the next term of the expansion of r = fx s / p: the r^3 test
+// keeps it, and the intervals hold all four coefficients.
+TEST(ObservationCalibration, KeepsACubicRangeBiasWhereThereIsOne) {
+  Truth t;  // a precise camera: over 0.3-3.5 m a cubic is nearly a quadratic
+  t.noise.sigma_r0 = 0.002;
+  t.noise.k_r = 0.001;
+  t.noise.k_r2 = 0.001;
+  t.bias_slope = 0.004;
+  t.bias_quadratic = -0.003;
+  t.bias_cubic = -0.001;
+  auto fit = fitObservationModel(draw(t, 40000, 18));
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  EXPECT_TRUE(fit->bias_quadratic_test.significant) << fit->bias_quadratic_test.lr_statistic;
+  EXPECT_TRUE(fit->bias_cubic_test.significant) << fit->bias_cubic_test.lr_statistic;
+  expectInside(fit->range_bias_cubic, t.bias_cubic, "range_bias_cubic");
+  expectInside(fit->range_bias_quadratic, t.bias_quadratic, "range_bias_quadratic");
+  expectInside(fit->range_bias_slope, t.bias_slope, "range_bias_slope");
+  expectInside(fit->range_bias0, 0.0, "range_bias0");
+  EXPECT_DOUBLE_EQ(fit->noise.range_bias_cubic, fit->range_bias_cubic.value);
+  EXPECT_NEAR(fit->noise.bias(3.0)(0), (0.004 - 0.003 * 3.0 - 0.001 * 9.0) * 3.0, 0.002);
+}
+
+// A tag seen nearly face-on: its range is short by up to 1.2 sigma_r, the
+// effect gone by 0.15 rad (the shape the simulator's detector shows). The
+// fit finds it significant and its knots' intervals hold the truth; without
+// the effect it is not significant and the model has no table.
+TEST(ObservationCalibration, FitsTheRangeBiasByViewingAngle) {
+  Truth t;
+  t.noise.k_r2 = 0.003;
+  t.bias_slope = 0.004;
+  t.viewing.range_bias_by_viewing = {-1.2, -0.6, -0.15, 0.0};
+  t.viewing.range_bias_viewing_step = 0.05;
+  std::vector<ObservationSample> samples = draw(t, 40000, 19);
+  for (size_t i = 0; i < samples.size(); ++i) samples[i].landmark = static_cast<int>(i % 20);
+  auto fit = fitObservationModel(samples);
+  ASSERT_TRUE(fit.isOk()) << fit.status().toString();
+  EXPECT_TRUE(fit->viewing_bias_significant) << fit->viewing_bias_max_z << " vs " << fit->viewing_bias_threshold;
+  ASSERT_GE(fit->range_bias_by_viewing.size(), 10u);
+  for (size_t k = 0; k < fit->range_bias_by_viewing.size(); ++k) {
+    const double psi = 0.05 * static_cast<double>(k);
+    if (fit->range_bias_by_viewing_samples[k] < 200) continue;
+    expectInside(fit->range_bias_by_viewing[k], t.viewing.viewingBias(psi), ("knot " + std::to_string(k)).c_str());
+  }
+  EXPECT_NEAR(fit->noise.viewingBias(0.0), -1.2, 0.3);
+  EXPECT_NEAR(fit->noise.viewingBias(0.5), 0.0, 0.2);
+  expectInside(fit->range_bias_slope, t.bias_slope, "range_bias_slope");
+
+  Truth none = t;
+  none.viewing.range_bias_by_viewing.clear();
+  samples = draw(none, 40000, 20);
+  for (size_t i = 0; i < samples.size(); ++i) samples[i].landmark = static_cast<int>(i % 20);
+  auto flat = fitObservationModel(samples);
+  ASSERT_TRUE(flat.isOk()) << flat.status().toString();
+  EXPECT_FALSE(flat->viewing_bias_significant) << flat->viewing_bias_max_z << " vs " << flat->viewing_bias_threshold;
+  EXPECT_TRUE(flat->noise.range_bias_by_viewing.empty());
 }
 
 // The envelope needs misses beyond it: 4000 candidates of 0.16 m tags from

@@ -244,7 +244,8 @@ TEST(BeliefParams, AnIncludedCalibrationReplacesTheHandSetValues) {
   writeTemp("mptp_cal_bias.yaml",
             replace(replace(kCalibration, "alpha4: 4e-8}", "alpha4: 4e-8, heading_bias_stddev: 0.0012}"),
                     "sigma_phi: 0.002}", "sigma_phi: 0.002, range_bias0: 0.006, range_bias_slope: -0.005, "
-                                         "range_bias_quadratic: -0.001, k_r2: 0.0007, bearing_bias: 4e-5}"));
+                                         "range_bias_quadratic: -0.001, range_bias_cubic: -2e-4, k_r2: 0.0007, "
+                                         "bearing_bias: 4e-5}"));
   const Result<BeliefParams> b = loadBeliefParams(
       writeTemp("mptp_belief_bias.yaml", std::string(kValid) + "calibration: mptp_cal_bias.yaml\n"));
   ASSERT_TRUE(b.isOk()) << b.status().toString();
@@ -252,9 +253,10 @@ TEST(BeliefParams, AnIncludedCalibrationReplacesTheHandSetValues) {
   EXPECT_DOUBLE_EQ(b->observation.range_bias0, 0.006);
   EXPECT_DOUBLE_EQ(b->observation.range_bias_slope, -0.005);
   EXPECT_DOUBLE_EQ(b->observation.range_bias_quadratic, -0.001);
+  EXPECT_DOUBLE_EQ(b->observation.range_bias_cubic, -2e-4);
   EXPECT_DOUBLE_EQ(b->observation.k_r2, 0.0007);
   EXPECT_DOUBLE_EQ(b->observation.bearing_bias, 4e-5);
-  EXPECT_TRUE(b->observation.bias(2.0).isApprox(Eigen::Vector2d(0.006 - 0.01 - 0.004, 4e-5), 1e-12));
+  EXPECT_TRUE(b->observation.bias(2.0).isApprox(Eigen::Vector2d(0.006 - 0.01 - 0.004 - 0.0016, 4e-5), 1e-12));
   EXPECT_DOUBLE_EQ(b->observation.sigmaRange(2.0), 0.004 + 0.003 * 2.0 + 0.0007 * 4.0);
   // An explicit override still applies on top.
   const std::string over = writeTemp(

@@ -195,10 +195,26 @@ struct ObservationModelFit {
   Estimate range_bias0;          ///< [m] mean range error b0 + b1 r: b0
   Estimate range_bias_slope;     ///< [m/m] b1
   Estimate range_bias_quadratic; ///< [1/m] b2 (0 when its test is not significant)
+  Estimate range_bias_cubic;     ///< [1/m^2] b3 (0 unless b2 is kept and its own test is significant)
   Estimate k_r2;                 ///< [1/m] sigma_r's r^2 term (0 when its test is not significant)
   /// The likelihood-ratio tests of the r^2 terms, each alone against the
   /// linear bias and sigma; coefficient = its value in that test's fit.
   NoiseEffect bias_quadratic_test, sigma_quadratic_test;
+  /// The bias's r^3 term against the quadratic bias (run when b2 is kept).
+  NoiseEffect bias_cubic_test;
+  /// The range bias's viewing-angle term: the range residual in units of
+  /// sigma_r(r) at |psi| = k range_bias_viewing_step (piecewise linear, least
+  /// squares, fitted alternately with the polynomial bias), with 99.9 %
+  /// intervals by the delete-one jackknife over the (run, tag) groups (frames
+  /// of one tag share their errors). In the model (noise.range_bias_by_viewing)
+  /// when some knot's |value| / stddev exceeds the Bonferroni-corrected
+  /// normal quantile (viewing_bias_max_z against viewing_bias_threshold), up
+  /// to the last knot with >= 30 detections.
+  std::vector<Estimate> range_bias_by_viewing;
+  std::vector<int> range_bias_by_viewing_samples;  ///< detections near each knot (hat weights summed)
+  double range_bias_viewing_step = 0.05;
+  bool viewing_bias_significant = false;
+  double viewing_bias_max_z = 0.0, viewing_bias_threshold = 0.0;
   Estimate bearing_bias;         ///< [rad]
   std::vector<NoiseEffect> range_effects, bearing_effects;
   std::vector<DetectionEnvelope> envelopes;  ///< one per tag size whose envelope the data place, ascending

@@ -46,6 +46,9 @@ class ObservationModel {
   /// @brief The expected measurement h(x, l) + bias(r) (ObservationNoise's
   ///        calibrated bias; = observe for an unbiased model); bearing wrapped.
   Eigen::Vector2d expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const;
+  /// @brief As above with the landmark's facing yaw known (NaN: unknown): the
+  ///        bias includes its viewing-angle term (ObservationNoise::viewingBias).
+  Eigen::Vector2d expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark, double landmark_yaw) const;
 
   /// @brief d expected / dx = diag(1 + d(range bias)/dr, 1) H.
   Eigen::Matrix<double, 2, 3> expectedJacobian(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const;

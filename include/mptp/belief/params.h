@@ -13,8 +13,10 @@
 #define MPTP_BELIEF_PARAMS_H
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mptp/common/status.h"
 
@@ -84,6 +86,9 @@ struct ObservationNoise {
   /// (fx s), so pixel noise grows it like r^2 (0 = the paper's form).
   /// (Last, so that brace initialisation {sigma_r0, k_r, sigma_phi} keeps its meaning.)
   double k_r2 = 0.0;
+  /// Cubic term of the range bias [1/m^2]: r = fx s / p expanded in a
+  /// pixel-size bias or noise dp has its next term in r^3 (0 = none).
+  double range_bias_cubic = 0.0;
   /// The parts of the range and the bearing error that frames of one tag
   /// share: a fast and a slow Gauss-Markov component in the view distance
   /// each (OdometrySegmentEkf carries them as states per tag); the rest,
@@ -91,6 +96,23 @@ struct ObservationNoise {
   /// independent frames (the paper's model).
   SharedError range_shared[2] = {};
   SharedError bearing_shared[2] = {};
+  /// The range bias's dependence on the viewing angle psi, in units of
+  /// sigma_r(r) (the homography pose of a tag seen nearly face-on trades its
+  /// ambiguous tilt against its distance): values at |psi| = k
+  /// range_bias_viewing_step, linearly interpolated, the last one beyond.
+  /// Added to bias(r) where the tag's facing is known. Empty = none.
+  std::vector<double> range_bias_by_viewing = {};
+  double range_bias_viewing_step = 0.05;  ///< [rad]
+
+  /// @brief The viewing-angle term at |psi| [units of sigma_r] (0 without a table).
+  double viewingBias(double psi) const {
+    if (range_bias_by_viewing.empty() || !(range_bias_viewing_step > 0.0) || !std::isfinite(psi)) return 0.0;
+    const double u = std::abs(psi) / range_bias_viewing_step;
+    const size_t k = static_cast<size_t>(u);
+    if (k + 1 >= range_bias_by_viewing.size()) return range_bias_by_viewing.back();
+    const double f = u - static_cast<double>(k);
+    return (1.0 - f) * range_bias_by_viewing[k] + f * range_bias_by_viewing[k + 1];
+  }
 
   /// @brief Summed shared fraction of the range (dim 0) or bearing (dim 1) error.
   double sharedFraction(int dim) const {
@@ -104,10 +126,20 @@ struct ObservationNoise {
   double sigmaRange(double r) const { return sigma_r0 + (k_r + k_r2 * r) * r; }
   /// @brief The expected measurement bias (range, bearing) at true range r.
   Eigen::Vector2d bias(double r) const {
-    return Eigen::Vector2d(range_bias0 + (range_bias_slope + range_bias_quadratic * r) * r, bearing_bias);
+    return Eigen::Vector2d(range_bias0 + (range_bias_slope + (range_bias_quadratic + range_bias_cubic * r) * r) * r,
+                           bearing_bias);
+  }
+  /// @brief The bias at true range r and viewing angle psi (NaN: unknown,
+  ///        bias(r) alone).
+  Eigen::Vector2d bias(double r, double psi) const {
+    Eigen::Vector2d b = bias(r);
+    b(0) += sigmaRange(r) * viewingBias(psi);
+    return b;
   }
   /// @brief d(range bias)/dr at range r [m/m].
-  double rangeBiasDerivative(double r) const { return range_bias_slope + 2.0 * range_bias_quadratic * r; }
+  double rangeBiasDerivative(double r) const {
+    return range_bias_slope + (2.0 * range_bias_quadratic + 3.0 * range_bias_cubic * r) * r;
+  }
 
   /// @brief Constant (range-independent) noise.
   static ObservationNoise constant(double sigma_r, double sigma_phi) {

@@ -214,6 +214,12 @@ class OdometrySegmentEkf {
    */
   UpdateOutcome update(double t, const Eigen::Vector2d& z, const Eigen::Vector2d& landmark,
                        double gate, double* mahalanobis2 = nullptr);
+  /// @brief As above for a landmark facing `landmark_yaw` [rad] (a tag): the
+  ///        expected range includes the bias's viewing-angle term
+  ///        (ObservationNoise::range_bias_by_viewing; its gradient in the
+  ///        pose is left out of H). NaN: unknown facing.
+  UpdateOutcome update(double t, const Eigen::Vector2d& z, const Eigen::Vector2d& landmark, double landmark_yaw,
+                       double gate, double* mahalanobis2 = nullptr);
 
   int segmentCount() const { return segments_; }
   /// @brief Tags whose shared errors are states now.
