@@ -120,21 +120,16 @@ sensing_override: {}
 # (power-ups, seeds 1-6) fitted together; regenerate it with
 #   bench/calibration_runs.sh -s "1 2 3 4 5 6" -j 2
 #   cp bench/out/calibration_sim_pooled.yaml config/calibration/simulator.yaml
-# Including it (uncomment the key) replaces motion, observation and sensing
-# above. It is NOT included yet: with it the localisation EKF is
-# overconfident (ekf_localization.test: run-average NEES 27 against the
-# chi^2(3) bound 9.35, one run, 19-36 over this session's refits; 69 before
-# the r^2 range terms, the polar update and the envelope gate). The calibration itself says why: frames of one tag from
-# the same geometry share 83 % (range) and 97 % (bearing) of Q's variance
-# (observation_fit.repeats; the per-frame part is sigma_r = 5.1e-4 r^2,
-# sigma_phi = 5.3e-5 rad), and the sharing fades over the view distance d
-# between two detections (correlation_length: fitted as rho0 exp(-d/L), L =
-# 0.15 m for the range, 13 mm for the bearing; per run L ranges 0.05-0.24 m
-# and 1 mm-0.15 m, so one exponential does not describe every run). An EKF
-# that fuses every frame at 5 Hz as independent claims a precision the
-# camera does not have. Modelling that
-# shared error (a per-tag error state, Gauss-Markov in the displacement) is
-# the fix; the hand-set values stay the ones used until then (see the issue
-# 12 note).
+# It is included: its motion, observation and sensing sections replace the
+# hand-set values above (which stay as the paper-style reference; comment
+# the key out to use them). Besides alpha and Q it holds what the hand-set
+# model has no term for: the gyro's heading-rate bias (the EKF carries it as
+# a state), a range bias cubic in r and by viewing angle (a face-on tag reads
+# 0.7 sigma short: the homography pose's ambiguous tilt), and the parts of
+# the error that frames of one tag share (fast and slow Gauss-Markov
+# components in the view distance; the EKF carries them per tag). With
+# them ekf_localization.test's loop has a run-average NEES of 2.6-5.2 over
+# seeds 1-4 (bound 9.35); before the shared errors and the bias terms it
+# was 27-69 with the same noise (the issue 12 notes).
 # ---------------------------------------------------------------------------
-# calibration: calibration/simulator.yaml
+calibration: calibration/simulator.yaml

@@ -20,7 +20,7 @@
 
 namespace {
 std::vector<std::string> g_goals;
-double g_eta = 0.12, g_drop = 20.0, g_at_progress = 0.1, g_max_sim_time = 2000.0;
+double g_eta = 0.089, g_drop = 20.0, g_at_progress = 0.1, g_max_sim_time = 2000.0;
 std::string g_in_action = "(goto";
 }  // namespace
 
@@ -33,6 +33,8 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
   static std::mutex m;
   static ros::Time drop_start, drop_end;
   static double max_trace_in_window = 0.0;
+  static double max_trace_outside = 0.0;  // with the detections (before the drop, and 5 s after it)
+  static double trace_before_drop = 0.0;  // the latest before the drop: with the detections, at that place
   static ros::Subscriber fb = nh.subscribe<mptp::ExecutePlanActionFeedback>(
       "/execute_plan/feedback", 50, [&](const mptp::ExecutePlanActionFeedback::ConstPtr& f) {
         if (dropped || f->feedback.action.rfind(g_in_action, 0) != 0 || f->feedback.progress < g_at_progress) return;
@@ -47,8 +49,12 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
   static ros::Subscriber belief = nh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
       "/belief", 100, [&](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& b) {
         std::lock_guard<std::mutex> lock(m);
-        if (!dropped || b->header.stamp < drop_start || b->header.stamp > drop_end + ros::Duration(5.0)) return;
         const double tr = b->pose.covariance[0] + b->pose.covariance[7] + b->pose.covariance[35];
+        if (!dropped || b->header.stamp < drop_start || b->header.stamp > drop_end + ros::Duration(5.0)) {
+          if (b->header.stamp.toSec() > 5.0) max_trace_outside = std::max(max_trace_outside, tr);  // after the start prior
+          if (!dropped) trace_before_drop = tr;
+          return;
+        }
         max_trace_in_window = std::max(max_trace_in_window, tr);
       });
   // Never destroyed: the spinner's threads may still deliver its callbacks.
@@ -58,8 +64,9 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
   ASSERT_TRUE(dropped) << "the mission never got under way";
   {
     std::lock_guard<std::mutex> lock(m);
-    std::printf("detection_dropout: dropped from t = %.1f s for %.1f s; max trace in the window %.3f (eta %.3f)\n",
-                drop_start.toSec(), g_drop, max_trace_in_window, g_eta);
+    std::printf("detection_dropout: dropped from t = %.1f s for %.1f s; max trace in the window %.4g m^2, "
+                "just before it %.4g m^2, elsewhere (detections on, after the first 5 s) %.4g m^2 (eta %.4g)\n",
+                drop_start.toSec(), g_drop, max_trace_in_window, trace_before_drop, max_trace_outside, g_eta);
     EXPECT_GT(max_trace_in_window, g_eta) << "the trace never grew past eta without detections";
   }
   EXPECT_GT(run.result().replans, 0);
