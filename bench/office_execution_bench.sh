@@ -11,7 +11,10 @@
 # (pddl/office/problems/office_c{2,4,6}.pddl; the paper reports 140 s, 366 s
 # and 665 s); full is the demo's mission (c3, c4, c6, c9, then the lift);
 # corridor visits r2 and r3 of the corridor world through its automatic doors.
-# -s lists simulator seeds (odometry and camera noise; the planner's seed stays 1).
+# -s lists simulator seeds (odometry and camera noise; the planner's seed stays 1);
+# the EKF's start mean is drawn from the world's start belief with the same
+# seed (start_draw_seed), so that the initial error is a sample of the prior
+# the NEES is measured against (the robot itself starts at the world's start).
 # -b gives the planner's and the EKF's model (default config/belief.yaml; e.g.
 # one that includes a calibration); -t names the output files (default: none).
 # At the end, per mission: runs complete, and runs whose run-average NEES lies
@@ -52,7 +55,7 @@ for m in $MISSIONS; do
     log="$OUT/office_execution${TAG}_${m}_s$s.log"
     RUNS[$m]=$(( ${RUNS[$m]:-0} + 1 ))
     MPTP_MISSION_TRACE="$OUT/office_execution${TAG}_${m}_s$s.csv" \
-      rostest --text mptp "$launch" goal_regions:="${GOALS[$m]}" sim_seed:="$s" belief_config:="$BELIEF" > "$log" 2>&1
+      rostest --text mptp "$launch" goal_regions:="${GOALS[$m]}" sim_seed:="$s" start_draw_seed:="$s" belief_config:="$BELIEF" > "$log" 2>&1
     line=$(grep -ao 'mission_summary .*' "$log" | tail -1)
     if [ -z "$line" ]; then
       printf "%-8s %-4s %s\n" "$m" "$s" "no result (see $log)"

@@ -24,6 +24,11 @@ base_frame: base_link
 # use_world_start: start from the world's robot.start and start_covariance;
 # false: wait for initialpose. (bool, default true)
 use_world_start: true
+# start_draw_seed: > 0 draws the start mean from N(robot.start,
+# start_covariance) with that seed (the simulator starts the robot at
+# robot.start): the initial error is then a sample of the prior, as a NEES
+# measurement needs (bench/office_execution_bench.sh sets it); 0: robot.start.
+start_draw_seed: 0
 
 # mahalanobis_gate: largest accepted squared Mahalanobis distance nu^T S^-1 nu
 # of a detection's innovation (2 dof); larger ones are rejected as outliers.

@@ -7,6 +7,7 @@
   <arg name="density" default="1.5"/>
   <arg name="seed" default="1"/>         <!-- roadmap sampling and simulated observations -->
   <arg name="sim_seed" default="1"/>     <!-- the simulator's odometry and camera noise -->
+  <arg name="start_draw_seed" default="0"/>  <!-- > 0: the EKF start mean drawn from the start belief (sim.launch) -->
   <!-- the planner's and the EKF's models (belief.yaml, or one including a calibration) -->
   <arg name="belief_config" default="config/belief.yaml"/>
   <arg name="rviz" default="false"/>
@@ -31,6 +32,7 @@
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="sim_seed" value="$(arg sim_seed)"/>
+    <arg name="start_draw_seed" value="$(arg start_draw_seed)"/>
     <arg name="belief_config" value="$(arg belief_config)"/>
     <arg name="rviz" value="false"/>
   </include>

@@ -10,6 +10,9 @@
   <!-- the EKF's model (the simulator reads none): config/belief.yaml, or one
        that includes a calibration -->
   <arg name="belief_config" default="config/belief.yaml"/>
+  <!-- > 0: the EKF's start mean is drawn from the world's start belief with
+       this seed (the robot stands at the world's start); 0: that start -->
+  <arg name="start_draw_seed" default="0"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find mptp)/urdf/turtlebot.urdf"/>
@@ -30,6 +33,7 @@
     <rosparam command="load" file="$(find mptp)/config/ekf_localization.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="belief_config" value="$(arg belief_config)"/>
+    <param name="start_draw_seed" value="$(arg start_draw_seed)"/>
   </node>
 
   <!-- rviz (and the map it draws under the robot) only on request. -->

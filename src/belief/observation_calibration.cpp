@@ -857,6 +857,10 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
     auto biasOf = [&](const RangeFit& f, size_t i) { return rangeFeatures(r[i], bias_terms).dot(f.bias); };
     const double step = fit.range_bias_viewing_step;
     ViewingBias vb;
+    // The term the polynomial was last refitted without (the model's, so
+    // that the two agree even when a later round finds none).
+    ViewingBias applied;
+    bool have_applied = false;
     for (int round = 0; round < 2; ++round) {
       for (size_t i = 0; i < n; ++i) u[i] = (er[i] - biasOf(range, i)) / sigmaOf(range, i);
       vb = fitViewingBias(u, psi, group, groups, step, z, o.confidence);
@@ -871,7 +875,10 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
       }
       range = fitRange(corrected, r, bias_terms, sigma_terms, o.max_iterations);
       fit.iterations += range.iterations;
+      applied = vb;
+      have_applied = true;
     }
+    if (have_applied) vb = applied;
     fit.range_bias_by_viewing = vb.estimates;
     fit.range_bias_by_viewing_samples = vb.samples;
     fit.viewing_bias_significant = vb.significant;
@@ -1058,12 +1065,15 @@ Result<ObservationModelFit> fitObservationModel(const std::vector<ObservationSam
       views.push_back(SharedView{it->second, e(0), e(1), x.range, x.bearing, x.viewing_angle});
     }
     fitSharedError(views, z, &rc);
-    if (rc.range_shared.groups >= 2) {
-      for (int c = 0; c < 2; ++c) {
-        fit.noise.range_shared[c] = SharedError{rc.range_shared.fraction[c].value, rc.range_shared.length[c].value};
-        fit.noise.bearing_shared[c] =
-            SharedError{rc.bearing_shared.fraction[c].value, rc.bearing_shared.length[c].value};
-      }
+    // Each quantity on its own (one may have too few bins), and only
+    // components that carry a part of the variance.
+    for (int q = 0; q < 2; ++q) {
+      const RepeatCorrelation::SharedFit& f = q == 0 ? rc.range_shared : rc.bearing_shared;
+      SharedError* out = q == 0 ? fit.noise.range_shared : fit.noise.bearing_shared;
+      if (f.groups < 2) continue;
+      for (int c = 0; c < 2; ++c)
+        if (f.fraction[c].value > 0.0 && f.length[c].value > 0.0)
+          out[c] = SharedError{f.fraction[c].value, f.length[c].value};
     }
   }
 

@@ -95,6 +95,11 @@ void OdometrySegmentEkf::reset(const Belief& belief, double t, const Eigen::Vect
 
 void OdometrySegmentEkf::resetBelief(const Belief& belief) {
   if (!have_odometry_) return;
+  // The tags' shared errors were estimated jointly with the pose the reset
+  // replaces (after standing at a tag, nearly opposite to it): kept with
+  // that correlation cut, they could claim what the new pose does not
+  // hold. They start again from their prior at the next detection.
+  while (!tags_.empty()) dropTag(tags_.size() - 1);
   Eigen::MatrixXd cov;
   const Eigen::VectorXd mean = withCarried(belief, &cov);
   startSegment(latest_t_, latest_odom_, mean, cov);

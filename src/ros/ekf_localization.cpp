@@ -17,6 +17,7 @@
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/params.h"
 #include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 #include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
 
@@ -38,6 +39,7 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "odom_frame", o.odom_frame);
   readParam(nh, "base_frame", o.base_frame);
   readParam(nh, "use_world_start", o.use_world_start);
+  readParam(nh, "start_draw_seed", o.start_draw_seed);
   readParam(nh, "mahalanobis_gate", o.mahalanobis_gate);
   readParam(nh, "inflate_after_gated", o.inflate_after_gated);
   readParam(nh, "max_inflation", o.max_inflation);
@@ -97,6 +99,8 @@ Status EkfLocalization::start() {
   q.k_r *= options_.observation_noise_scale;
   q.k_r2 *= options_.observation_noise_scale;
   q.sigma_phi *= options_.observation_noise_scale;
+  // The viewing-angle bias is in units of sigma_r: keep it the same in metres.
+  for (double& v : q.range_bias_by_viewing) v /= options_.observation_noise_scale;
   filter_ = std::make_unique<OdometrySegmentEkf>(
       belief::Ekf(belief::MotionModel(w), belief::ObservationModel(q)), options_.segments);
   gate_watch_ = std::make_unique<belief::GatedRunWatch>(options_.inflate_after_gated, options_.max_inflation);
@@ -112,6 +116,17 @@ Status EkfLocalization::start() {
     belief::Belief start;
     start.mean = world_.robot().start;
     start.cov = world_.robot().start_covariance;
+    if (options_.start_draw_seed > 0) {
+      const Eigen::LLT<Eigen::Matrix3d> llt(start.cov);
+      if (llt.info() != Eigen::Success)
+        return Status::inputError("~start_draw_seed: the world's start covariance is not positive definite");
+      mptp::Random rng(static_cast<std::uint64_t>(options_.start_draw_seed));
+      const Eigen::Vector3d n(rng.normal(), rng.normal(), rng.normal());
+      start.mean += llt.matrixL() * n;
+      start.mean(2) = wrapAngle(start.mean(2));
+      ROS_INFO("ekf_localization: start mean drawn from the start belief (seed %d): (%.3f, %.3f, %.3f)",
+               options_.start_draw_seed, start.mean(0), start.mean(1), start.mean(2));
+    }
     initial_ = start;
   }
 

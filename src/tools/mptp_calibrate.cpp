@@ -583,7 +583,8 @@ int main(int argc, char** argv) {
       const char* names[4] = {"range_fast", "range_slow", "bearing_fast", "bearing_slow"};
       for (int c = 0; c < 4; ++c) {
         const belief::SharedError& e = c < 2 ? o.noise.range_shared[c] : o.noise.bearing_shared[c - 2];
-        y << "    " << names[c] << ": {fraction: " << num(e.fraction) << ", length: " << num(e.length) << "}\n";
+        if (e.fraction > 0.0 && e.length > 0.0)
+          y << "    " << names[c] << ": {fraction: " << num(e.fraction) << ", length: " << num(e.length) << "}\n";
       }
     }
     y << "sensing:  # detection envelope at rate " << num(obs_options.detection_rate) << " of the "
@@ -669,7 +670,7 @@ int main(int argc, char** argv) {
         << "    bearing_length: " << flow(rc.bearing_length) << "  # [m]"
         << (rc.bearing_length_censored ? " censored: a bound at the searched edge (1 mm, 20 m)" : "") << "\n";
     }
-    if (o.repeats.range_shared.groups >= 2) {
+    if (o.repeats.range_shared.groups >= 2 || o.repeats.bearing_shared.groups >= 2) {
       const belief::RepeatCorrelation& rc = o.repeats;
       y << "  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):\n"
         << "  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's\n"

@@ -68,6 +68,8 @@ TEST(DetectionDropout, TraceGrowsPastEtaExecutorReplansAndCompletes) {
                 "just before it %.4g m^2, elsewhere (detections on, after the first 5 s) %.4g m^2 (eta %.4g)\n",
                 drop_start.toSec(), g_drop, max_trace_in_window, trace_before_drop, max_trace_outside, g_eta);
     EXPECT_GT(max_trace_in_window, g_eta) << "the trace never grew past eta without detections";
+    // With the detections on, at the place of the drop, it was below eta: the dropout made the difference.
+    EXPECT_LT(trace_before_drop, g_eta) << "the trace was above eta before the detections were dropped";
   }
   EXPECT_GT(run.result().replans, 0);
   EXPECT_TRUE(run.hasEvent("replanned: uncertainty above eta")) << "no replan for the uncertainty";

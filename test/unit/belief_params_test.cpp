@@ -296,6 +296,22 @@ TEST(BeliefParams, ReadsTheSharedErrorComponents) {
   ASSERT_TRUE(c.isOk()) << c.status().toString();
   EXPECT_FALSE(c->observation.hasSharedError());
 
+  // The viewing-angle term of the range bias.
+  const Result<BeliefParams> viewing = parseBeliefParams(
+      replace(kValid, "sigma_phi: 0.0175}",
+              "sigma_phi: 0.0175, range_bias_by_viewing: {step: 0.1, values: [-0.7, -0.2, 0.1]}}"),
+      "viewing.yaml");
+  ASSERT_TRUE(viewing.isOk()) << viewing.status().toString();
+  EXPECT_DOUBLE_EQ(viewing->observation.range_bias_viewing_step, 0.1);
+  ASSERT_EQ(viewing->observation.range_bias_by_viewing.size(), 3u);
+  EXPECT_NEAR(viewing->observation.viewingBias(0.05), -0.45, 1e-12);
+  const Result<BeliefParams> no_step = parseBeliefParams(
+      replace(kValid, "sigma_phi: 0.0175}", "sigma_phi: 0.0175, range_bias_by_viewing: {values: [-0.7]}}"),
+      "ns.yaml");
+  ASSERT_FALSE(no_step.isOk());
+  EXPECT_NE(no_step.status().message().find("range_bias_by_viewing.step"), std::string::npos)
+      << no_step.status().message();
+
   const Result<BeliefParams> too_much = parseBeliefParams(
       replace(kValid, "sigma_phi: 0.0175}",
               "sigma_phi: 0.0175, shared: {bearing_fast: {fraction: 0.6, length: 0.01}, bearing_slow: {fraction: "

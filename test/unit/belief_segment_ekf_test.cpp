@@ -376,6 +376,73 @@ TEST(OdometrySegmentEkf, StandingStillTheSharedErrorIsNotAveragedAway) {
   EXPECT_EQ(filter.stateSize(), 7);
 }
 
+// A gated detection leaves the state as it was (no tag appended, no
+// Gauss-Markov step); more tags than max_tracked_tags drop the least recently
+// measured; a belief reset drops the tracked tags (they were estimated with
+// the pose it replaces) and keeps the bias; the tag's facing brings the
+// bias's viewing-angle term into the expected range.
+TEST(OdometrySegmentEkf, TrackedTagsAreKeptDroppedAndResetAsDocumented) {
+  ObservationNoise q = ObservationNoise::constant(0.02, 0.005);
+  q.range_shared[0] = SharedError{0.5, 0.05};
+  q.bearing_shared[1] = SharedError{0.3, 0.5};
+  const Ekf ekf{MotionModel(MotionNoise{1e-6, 1e-6, 1e-6, 1e-6}), ObservationModel(q)};
+  SegmentOptions options;
+  options.max_tracked_tags = 2;
+  OdometrySegmentEkf filter(ekf, options);
+  Belief b0;
+  b0.mean = Eigen::Vector3d::Zero();
+  b0.cov = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();
+  filter.reset(b0, 0.0, Eigen::Vector3d::Zero());
+  filter.addOdometry(0.1, Eigen::Vector3d::Zero(), 0.0);
+  const Eigen::Vector2d a(3.0, 0.5), b(3.0, -0.5), c(4.0, 0.0);
+  auto exact = [&](const Eigen::Vector2d& l) { return ObservationModel::observe(b0.mean, l); };
+  ASSERT_EQ(filter.update(0.1, exact(a), a, 13.8), UpdateOutcome::kAccepted);
+  EXPECT_EQ(filter.trackedTags(), 1);
+  EXPECT_EQ(filter.stateSize(), 9);  // 7 + two components
+  const Belief before = filter.current();
+  // 2 m too far: gated, and nothing of it stays.
+  EXPECT_EQ(filter.update(0.1, exact(b) + Eigen::Vector2d(2.0, 0.0), b, 13.8), UpdateOutcome::kGated);
+  EXPECT_EQ(filter.trackedTags(), 1);
+  EXPECT_EQ(filter.stateSize(), 9);
+  EXPECT_TRUE(filter.current().cov.isApprox(before.cov, 1e-12));
+  ASSERT_EQ(filter.update(0.1, exact(b), b, 13.8), UpdateOutcome::kAccepted);
+  EXPECT_EQ(filter.trackedTags(), 2);
+  filter.addOdometry(0.2, Eigen::Vector3d::Zero(), 0.0);
+  ASSERT_EQ(filter.update(0.2, exact(c), c, 13.8), UpdateOutcome::kAccepted);  // a third: a (oldest) goes
+  EXPECT_EQ(filter.trackedTags(), 2);
+  EXPECT_EQ(filter.stateSize(), 11);
+  // Measuring b again steps its own states (still two tags, same size).
+  filter.addOdometry(0.3, Eigen::Vector3d::Zero(), 0.0);
+  ASSERT_EQ(filter.update(0.3, exact(b), b, 13.8), UpdateOutcome::kAccepted);
+  EXPECT_EQ(filter.trackedTags(), 2);
+  const double bias = filter.headingBias();
+  filter.resetBelief(filter.current());
+  EXPECT_EQ(filter.trackedTags(), 0);
+  EXPECT_EQ(filter.stateSize(), 7);
+  EXPECT_DOUBLE_EQ(filter.headingBias(), bias);
+  ASSERT_EQ(filter.update(0.3, exact(a), a, 13.8), UpdateOutcome::kAccepted);
+  EXPECT_EQ(filter.trackedTags(), 1);
+
+  // The viewing-angle term: a tag facing the robot (yaw pi) reads 1 sigma
+  // short; given its facing, the filter expects that, and a measurement 1
+  // sigma short leaves the mean where it was. Without the facing, the same
+  // measurement pulls the robot 1 sigma-worth towards the tag.
+  ObservationNoise v = ObservationNoise::constant(0.02, 0.005);
+  v.range_bias_by_viewing = {-1.0, -1.0};
+  const Ekf vekf{MotionModel(MotionNoise{1e-6, 1e-6, 1e-6, 1e-6}), ObservationModel(v)};
+  OdometrySegmentEkf with_yaw(vekf, SegmentOptions{}), without(vekf, SegmentOptions{});
+  for (OdometrySegmentEkf* f : {&with_yaw, &without}) {
+    f->reset(b0, 0.0, Eigen::Vector3d::Zero());
+    f->addOdometry(0.1, Eigen::Vector3d::Zero(), 0.0);
+  }
+  const Eigen::Vector2d l(3.0, 0.0);
+  const Eigen::Vector2d short_by_sigma(3.0 - 0.02, 0.0);
+  ASSERT_EQ(with_yaw.update(0.1, short_by_sigma, l, kPi, 13.8), UpdateOutcome::kAccepted);
+  ASSERT_EQ(without.update(0.1, short_by_sigma, l, 13.8), UpdateOutcome::kAccepted);
+  EXPECT_NEAR(with_yaw.current().mean.x(), 0.0, 1e-6);
+  EXPECT_GT(without.current().mean.x(), 0.01);
+}
+
 // A reset of the pose keeps what the filter has learnt of the bias.
 TEST(OdometrySegmentEkf, ABeliefResetKeepsTheBiasEstimate) {
   MotionNoise motion = kMotion;

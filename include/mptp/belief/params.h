@@ -117,7 +117,10 @@ struct ObservationNoise {
   /// @brief Summed shared fraction of the range (dim 0) or bearing (dim 1) error.
   double sharedFraction(int dim) const {
     const SharedError* c = dim == 0 ? range_shared : bearing_shared;
-    return c[0].fraction + c[1].fraction;
+    double sum = 0.0;
+    for (int k = 0; k < 2; ++k)
+      if (c[k].length > 0.0) sum += c[k].fraction;  // a component without a length is none (no state carries it)
+    return sum;
   }
   /// @brief Whether any part of the error is shared between frames.
   bool hasSharedError() const { return sharedFraction(0) > 0.0 || sharedFraction(1) > 0.0; }

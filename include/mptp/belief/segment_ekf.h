@@ -92,8 +92,9 @@
  * since: standing still is d = 0, whatever the corrections) it is a
  * Gauss-Markov step, s_k <- exp(-d / L_k) s_k + N(0, a_k (1 - exp(-2 d /
  * L_k))), so two frames d apart have the calibrated error correlation
- * sum_k a_k exp(-d / L_k). The states carry over segments and belief resets
- * (they belong to the tag's view, not to the pose); a tag is dropped
+ * sum_k a_k exp(-d / L_k). The states carry over segments (they belong to
+ * the tag's view, not to the pose); a belief reset drops them (they were
+ * estimated with the pose it replaces), and so does an odometry reset; a tag is dropped
  * (marginalised, exact) once the robot is so far from its last view that
  * every component's correlation is below exp(-6) (d >= |displacement| /
  * sqrt 2), or when more than max_tracked_tags are held (the least recently

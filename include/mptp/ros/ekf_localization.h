@@ -51,6 +51,11 @@ struct EkfLocalizationOptions {
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   bool use_world_start = true;        ///< start from the world's start pose and covariance
+  /// > 0: the start belief's mean is drawn from N(world start, start
+  /// covariance) with this seed (the simulator puts the robot at the world's
+  /// start), so that the initial error is a sample of the prior, as a NEES
+  /// measurement needs (Bar-Shalom et al. 2001, Sec. 5.4). 0: the world's start.
+  int start_draw_seed = 0;
   double mahalanobis_gate = 13.82;    ///< squared Mahalanobis distance (chi^2(2) 99.9%); <= 0: off
   /// This many detections gated in a row (none accepted between) mean the
   /// belief, not the tags, is wrong (an overconfident filter after a long
