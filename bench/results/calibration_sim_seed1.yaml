@@ -6,9 +6,9 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "devel/lib/mptp/mptp_calibrate --recording bench/out/calibration_sim_seed1 --out bench/out/calibration_sim_seed1.yaml"
-  input: "recording bench/out/calibration_sim_seed1 (simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1)"
-  date: "2026-12-22T02:14:11Z"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed1 --out /work/main/bench/out/calibration_sim_seed1.yaml"
+  input: "recording /work/main/bench/out/calibration_sim_seed1 (simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1)"
+  date: "2026-12-22T05:37:28Z"
   duration: 4563.59  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,14 +40,27 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.000554834, stddev: 2.40205e-06, lower: -0.000562738, upper: -0.00054693, significant: true}}
 observation:
-  sigma_r0: 0.000211779
+  sigma_r0: 0.000219556
   k_r: 0
-  k_r2: 0.00120007  # [1/m]
+  k_r2: 0.00104694  # [1/m]
   sigma_phi: 0.000301463
-  range_bias0: -0.00150058  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: 0.00397932  # [m/m]
-  range_bias_quadratic: -0.00207942  # [1/m]
+  range_bias0: 0.00125946  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00446046  # [m/m]
+  range_bias_quadratic: 0.0042508  # [1/m]
+  range_bias_cubic: -0.00118286  # [1/m^2]
   bearing_bias: 3.70941e-05  # [rad]
+  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]
+  # (piecewise linear; the EKF adds it where the tag's facing is known):
+  range_bias_by_viewing:
+    step: 0.05
+    values: [-0.844395, -0.533071, -0.512132, -0.392476, -0.0257415, 0.108819, 0.292266, 0.276321, -0.00426051, -0.105725, 0.3346, -0.00628465, 0.162257, 0.0469928, 0.112436, 0.10408, 0.157907, 0.232129, 0.159812, 0.17021, 0.215215, 0.0976276, 0.0596055, 0.0946396, 0.00210093, 0.0221683]
+  # The parts of the error that frames of one tag share (fraction of Q's variance,
+  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
+  shared:
+    range_fast: {fraction: 0.638618, length: 0.000106722}
+    range_slow: {fraction: 0.166932, length: 0.190397}
+    bearing_fast: {fraction: 0.82448, length: 0.00943341}
+    bearing_slow: {fraction: 0.152016, length: 0.0307023}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0
@@ -57,23 +70,64 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 4765  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 0.000211779, stddev: 5.47426e-05, lower: 3.16469e-05, upper: 0.000391911}  # hand-set: 0.02
-  k_r: {value: 0, stddev: 0.000107223, lower: 0, upper: 0.000352822}  # hand-set: 0.02
-  k_r2: {value: 0.00120007, stddev: 3.87131e-05, lower: 0.00107269, upper: 0.00132746}  # [1/m] hand-set: 0
+  sigma_r0: {value: 0.000219556, stddev: 5.09142e-05, lower: 5.20215e-05, upper: 0.000387091}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 9.74186e-05, lower: 0, upper: 0.000320558}  # hand-set: 0.02
+  k_r2: {value: 0.00104694, stddev: 3.4605e-05, lower: 0.000933073, upper: 0.00116081}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000301463, stddev: 3.08807e-06, lower: 0.000291301, upper: 0.000311624}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
-  range_bias0: {value: -0.00150058, stddev: 7.74023e-05, lower: -0.00175527, upper: -0.00124588, significant: true}  # [m]
-  range_bias_slope: {value: 0.00397932, stddev: 0.000151621, lower: 0.00348041, upper: 0.00447824, significant: true}  # [m/m]
-  range_bias_quadratic: {value: -0.00207942, stddev: 5.47462e-05, lower: -0.00225957, upper: -0.00189928, significant: true}  # [1/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
+  # + bias_cubic r^3.
+  range_bias0: {value: 0.00125946, stddev: 0.000115171, lower: 0.000880488, upper: 0.00163844, significant: true}  # [m]
+  range_bias_slope: {value: -0.00446046, stddev: 0.000308355, lower: -0.00547511, upper: -0.00344581, significant: true}  # [m/m]
+  range_bias_quadratic: {value: 0.0042508, stddev: 0.000214482, lower: 0.00354505, upper: 0.00495656, significant: true}  # [1/m]
+  range_bias_cubic: {value: -0.00118286, stddev: 3.93636e-05, lower: -0.00131239, upper: -0.00105334, significant: true}  # [1/m^2]
   bearing_bias: {value: 3.70941e-05, stddev: 4.36719e-06, lower: 2.27237e-05, upper: 5.14644e-05, significant: true}  # [rad]
-  # The r^2 terms of the range model, each by likelihood ratio against the linear form
-  # (in the model above when significant):
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form,
+  # and the bias's r^3 term against the quadratic bias (in the model above when significant):
   quadratic_terms:
     - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00364907, stddev: 7.26686e-05, lower: -0.00388819, upper: -0.00340996}, lr_statistic: 2023.87, significant: true}
     - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00141818, stddev: 4.20995e-05, lower: 0.00127965, upper: 0.00155671}, lr_statistic: 3975.94, significant: true}
+    - {quantity: range_bias, term: "r^3", coefficient: {value: -0.00123075, stddev: 4.0169e-05, lower: -0.00136292, upper: -0.00109857}, lr_statistic: 856.822, significant: true}
+  # The range residual by viewing angle in units of sigma_r (least squares on hat functions
+  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);
+  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:
+  range_bias_by_viewing:
+    step: 0.05  # [rad]
+    max_z: 15.6206
+    threshold: 4.14164
+    significant: true
+    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]
+      - [0, 139, -0.844395, 0.191536, -1.47465, -0.214141]
+      - [0.05, 238, -0.533071, 0.297293, -1.51132, 0.44518]
+      - [0.1, 224, -0.512132, 0.0327857, -0.620014, -0.40425]
+      - [0.15, 229, -0.392476, 0.131303, -0.824534, 0.0395814]
+      - [0.2, 256, -0.0257415, 0.167427, -0.576663, 0.52518]
+      - [0.25, 248, 0.108819, 0.122461, -0.294144, 0.511781]
+      - [0.3, 232, 0.292266, 0.14855, -0.196543, 0.781075]
+      - [0.35, 239, 0.276321, 0.0806277, 0.0110137, 0.541629]
+      - [0.4, 254, -0.00426051, 0.0520568, -0.175555, 0.167034]
+      - [0.45, 254, -0.105725, 0.0925494, -0.410261, 0.198812]
+      - [0.5, 192, 0.3346, 0.185218, -0.274867, 0.944066]
+      - [0.55, 215, -0.00628465, 0.0775789, -0.26156, 0.248991]
+      - [0.6, 214, 0.162257, 0.0808082, -0.103645, 0.428158]
+      - [0.65, 221, 0.0469928, 0.0844521, -0.230899, 0.324885]
+      - [0.7, 231, 0.112436, 0.0464133, -0.040288, 0.265161]
+      - [0.75, 237, 0.10408, 0.0474042, -0.0519044, 0.260065]
+      - [0.8, 168, 0.157907, 0.0505646, -0.00847686, 0.324291]
+      - [0.85, 159, 0.232129, 0.0489283, 0.0711293, 0.393129]
+      - [0.9, 136, 0.159812, 0.0831881, -0.11392, 0.433545]
+      - [0.95, 127, 0.17021, 0.0292572, 0.0739386, 0.266482]
+      - [1, 150, 0.215215, 0.0351817, 0.0994487, 0.330981]
+      - [1.05, 97, 0.0976276, 0.0808256, -0.168331, 0.363586]
+      - [1.1, 89, 0.0596055, 0.0392665, -0.069602, 0.188813]
+      - [1.15, 80, 0.0946396, 0.0432598, -0.0477081, 0.236987]
+      - [1.2, 61, 0.00210093, 0.0942143, -0.307914, 0.312116]
+      - [1.25, 44, 0.0221683, 0.129566, -0.404172, 0.448509]
+      - [1.3, 21, -0.0796287, 0.196967, -0.727755, 0.568497]
+      - [1.35, 6, 0.269314, 0.604572, -1.72005, 2.25867]
+      - [1.4, 0, 11.721, 12.1591, -28.2889, 51.7309]
   # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000283739, stddev: 2.28627e-05, lower: -0.000358969, upper: -0.000208508}, lr_statistic: 272.616, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000274637, stddev: 1.74798e-05, lower: -0.000332154, upper: -0.000217119}, lr_statistic: 337.569, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -6.52241e-05, stddev: 1.78442e-06, lower: -7.10957e-05, upper: -5.93524e-05}, lr_statistic: 1570.44, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -6.81229e-05, stddev: 3.91118e-06, lower: -8.09928e-05, upper: -5.52531e-05}, lr_statistic: 425.639, significant: true}
   # Frames of one tag from the same true geometry (observation stops of several frames):
@@ -81,7 +135,7 @@ observation_fit:
   # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).
   repeats:
     pairs: 1523
-    range_correlation: {value: 0.841644, stddev: 0.00748028, lower: 0.815215, upper: 0.864575}
+    range_correlation: {value: 0.795994, stddev: 0.00939779, lower: 0.762927, upper: 0.824907}
     bearing_correlation: {value: 0.974834, stddev: 0.00127476, lower: 0.970275, upper: 0.978701}
     frame_sigma_r0: {value: 2.27318e-09, stddev: 2.07201e-05, lower: 0, upper: 6.81823e-05}  # the per-frame part alone
     frame_k_r: {value: 0, stddev: 5.23754e-05, lower: 0, upper: 0.000172343}
@@ -91,18 +145,54 @@ observation_fit:
   # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:
   correlation_length:
     pairs: 3045
-    range_rho0: {value: 0.846485, stddev: 0.00562543, lower: 0.826528, upper: 0.863549}
-    range_length: {value: 0.105942, stddev: 0.0149065, lower: 0.0619578, upper: 0.160058}  # [m]
+    range_rho0: {value: 0.808173, stddev: 0.00700145, lower: 0.783322, upper: 0.829399}
+    range_length: {value: 0.001, stddev: 0.00380591, lower: 0.001, upper: 0.0260469}  # [m] censored: a bound at the searched edge (1 mm, 20 m)
     bearing_rho0: {value: 0.970413, stddev: 0.00107937, lower: 0.96658, upper: 0.973683}
     bearing_length: {value: 0.00787133, stddev: 0.00216271, lower: 0.001, upper: 0.0152329}  # [m] censored: a bound at the searched edge (1 mm, 20 m)
+  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
+  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's
+  # detections in one run, least squares on the binned correlations; intervals by the
+  # delete-one jackknife over the (run, tag) groups:
+  shared_components:
+    groups: 8
+    pairs: 1429241
+    range_fast: {fraction: {value: 0.638618, stddev: 0.381215, lower: 0, upper: 1}, length: {value: 0.000106722, stddev: 2.93675e-05, lower: 4.31525e-05, upper: 0.000263936}}
+    range_slow: {fraction: {value: 0.166932, stddev: 0.32316, lower: 0, upper: 1}, length: {value: 0.190397, stddev: 0.18416, lower: 0.0078962, upper: 4.59094}}
+    range_rms_residual: 0.0365818
+    bearing_fast: {fraction: {value: 0.82448, stddev: 0.245308, lower: 0.0172866, upper: 1}, length: {value: 0.00943341, stddev: 0.00637184, lower: 0.00102189, upper: 0.0870828}}
+    bearing_slow: {fraction: {value: 0.152016, stddev: 0.249375, lower: 0, upper: 0.972592}, length: {value: 0.0307023, stddev: 0.0599821, lower: 4.95756e-05, upper: 19.014}}
+    bearing_rms_residual: 0.0226168
+  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
+    - [0, 0.0001, 1509, 0.805251, 0.976517]
+    - [0.0001, 0.000177828, 0, 0, 0]
+    - [0.000177828, 0.000316228, 2, 0, 0]
+    - [0.000316228, 0.000562341, 0, 0, 0]
+    - [0.000562341, 0.001, 0, 0, 0]
+    - [0.001, 0.00177828, 7, 0, 0]
+    - [0.00177828, 0.00316228, 6, 0, 0]
+    - [0.00316228, 0.00562341, 13, 0, 0]
+    - [0.00562341, 0.01, 25, -0.185822, 0.351912]
+    - [0.01, 0.0177828, 60, 0.338617, 0.4805]
+    - [0.0177828, 0.0316228, 96, -0.153337, -0.102669]
+    - [0.0316228, 0.0562341, 225, 0.387379, 0.14075]
+    - [0.0562341, 0.1, 676, 0.0855649, -0.0149454]
+    - [0.1, 0.177828, 2761, 0.0606018, 0.00210573]
+    - [0.177828, 0.316228, 11764, 0.034578, 0.00559996]
+    - [0.316228, 0.562341, 44197, 0.0304354, -0.0164979]
+    - [0.562341, 1, 148994, 0.0129597, 0.00213211]
+    - [1, 1.77828, 392013, 0.00356805, 0.00195667]
+    - [1.77828, 3.16228, 629464, -8.74885e-05, 0.00136827]
+    - [3.16228, 5.62341, 197429, 0.00243527, 0.00279257]
+    - [5.62341, 10, 0, 0, 0]
+    - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]
-    - [0, 0.005, 1520, 0.844378, 0.975004]
-    - [0.005, 0.05, 143, 0.553183, 0.0291884]
-    - [0.05, 0.15, 272, 0.265145, 0.158775]
-    - [0.15, 0.3, 437, 0.354418, 0.0283927]
-    - [0.3, 0.6, 599, 0.330405, 0.0365106]
+    - [0, 0.005, 1520, 0.799476, 0.975004]
+    - [0.005, 0.05, 143, 0.242423, 0.0291884]
+    - [0.05, 0.15, 272, 0.102534, 0.158775]
+    - [0.15, 0.3, 437, 0.179824, 0.0283927]
+    - [0.3, 0.6, 599, 0.148175, 0.0365106]
     - [0.6, 1.2, 10, 0, 0]
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
     - tag_size: 0.2

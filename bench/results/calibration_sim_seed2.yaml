@@ -6,9 +6,9 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "devel/lib/mptp/mptp_calibrate --recording bench/out/calibration_sim_seed2 --out bench/out/calibration_sim_seed2.yaml"
-  input: "recording bench/out/calibration_sim_seed2 (simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2)"
-  date: "2026-12-22T02:14:12Z"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed2 --out /work/main/bench/out/calibration_sim_seed2.yaml"
+  input: "recording /work/main/bench/out/calibration_sim_seed2 (simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2)"
+  date: "2026-12-22T05:37:30Z"
   duration: 4554.45  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,14 +40,27 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 399, bias: {value: -0.000763979, stddev: 5.29621e-06, lower: -0.000781406, upper: -0.000746552, significant: true}}
 observation:
-  sigma_r0: 0.000307231
+  sigma_r0: 0.000417972
   k_r: 0
-  k_r2: 0.00134697  # [1/m]
+  k_r2: 0.00117893  # [1/m]
   sigma_phi: 0.000258004
-  range_bias0: -0.0018703  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: 0.00467727  # [m/m]
-  range_bias_quadratic: -0.00229273  # [1/m]
+  range_bias0: 0.00141683  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00440134  # [m/m]
+  range_bias_quadratic: 0.0039413  # [1/m]
+  range_bias_cubic: -0.00107594  # [1/m^2]
   bearing_bias: 3.92307e-05  # [rad]
+  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]
+  # (piecewise linear; the EKF adds it where the tag's facing is known):
+  range_bias_by_viewing:
+    step: 0.05
+    values: [-0.321402, -0.698356, -0.658999, -0.201561, -0.248773, 0.19354, 0.39435, 0.200779, 0.122391, -0.108072, 0.306025, -0.10797, 0.0918632, 0.121144, 0.139817, 0.0775157, 0.0902546, 0.162611, 0.0804506, 0.154142, 0.115501, 0.125098, 0.0959481, 0.0916223, 0.0509813, -0.031593, 0.139977]
+  # The parts of the error that frames of one tag share (fraction of Q's variance,
+  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
+  shared:
+    range_fast: {fraction: 0.671222, length: 0.0396256}
+    range_slow: {fraction: 0.0277235, length: 5.08259}
+    bearing_fast: {fraction: 0.687184, length: 0.000392006}
+    bearing_slow: {fraction: 0.263019, length: 0.0900448}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0
@@ -57,23 +70,64 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 4967  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 0.000307231, stddev: 7.33626e-05, lower: 6.58297e-05, upper: 0.000548633}  # hand-set: 0.02
-  k_r: {value: 0, stddev: 0.000130782, lower: 0, upper: 0.000430341}  # hand-set: 0.02
-  k_r2: {value: 0.00134697, stddev: 4.36325e-05, lower: 0.00120339, upper: 0.00149054}  # [1/m] hand-set: 0
+  sigma_r0: {value: 0.000417972, stddev: 7.65382e-05, lower: 0.000166121, upper: 0.000669823}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 0.000128266, lower: 0, upper: 0.000422062}  # hand-set: 0.02
+  k_r2: {value: 0.00117893, stddev: 4.09097e-05, lower: 0.00104431, upper: 0.00131354}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000258004, stddev: 2.58859e-06, lower: 0.000249486, upper: 0.000266522}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
-  range_bias0: {value: -0.0018703, stddev: 0.000103747, lower: -0.00221169, upper: -0.00152892, significant: true}  # [m]
-  range_bias_slope: {value: 0.00467727, stddev: 0.00018495, lower: 0.00406868, upper: 0.00528585, significant: true}  # [m/m]
-  range_bias_quadratic: {value: -0.00229273, stddev: 6.17053e-05, lower: -0.00249577, upper: -0.00208969, significant: true}  # [1/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
+  # + bias_cubic r^3.
+  range_bias0: {value: 0.00141683, stddev: 0.000174388, lower: 0.000843005, upper: 0.00199066, significant: true}  # [m]
+  range_bias_slope: {value: -0.00440134, stddev: 0.000414134, lower: -0.00576405, upper: -0.00303862, significant: true}  # [m/m]
+  range_bias_quadratic: {value: 0.0039413, stddev: 0.000260816, lower: 0.00308308, upper: 0.00479952, significant: true}  # [1/m]
+  range_bias_cubic: {value: -0.00107594, stddev: 4.38944e-05, lower: -0.00122038, upper: -0.000931507, significant: true}  # [1/m^2]
   bearing_bias: {value: 3.92307e-05, stddev: 3.66083e-06, lower: 2.71846e-05, upper: 5.12767e-05, significant: true}  # [rad]
-  # The r^2 terms of the range model, each by likelihood ratio against the linear form
-  # (in the model above when significant):
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form,
+  # and the bias's r^3 term against the quadratic bias (in the model above when significant):
   quadratic_terms:
     - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00377805, stddev: 8.3082e-05, lower: -0.00405143, upper: -0.00350466}, lr_statistic: 1728.82, significant: true}
     - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00157062, stddev: 4.79365e-05, lower: 0.00141289, upper: 0.00172836}, lr_statistic: 4072.87, significant: true}
+    - {quantity: range_bias, term: "r^3", coefficient: {value: -0.00112019, stddev: 4.45806e-05, lower: -0.00126689, upper: -0.000973498}, lr_statistic: 591.689, significant: true}
+  # The range residual by viewing angle in units of sigma_r (least squares on hat functions
+  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);
+  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:
+  range_bias_by_viewing:
+    step: 0.05  # [rad]
+    max_z: 5.5022
+    threshold: 4.14164
+    significant: true
+    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]
+      - [0, 110, -0.321402, 0.270634, -1.21193, 0.569126]
+      - [0.05, 242, -0.698356, 0.3435, -1.82865, 0.431939]
+      - [0.1, 263, -0.658999, 0.138976, -1.1163, -0.201695]
+      - [0.15, 245, -0.201561, 0.123845, -0.609076, 0.205955]
+      - [0.2, 241, -0.248773, 0.1045, -0.592634, 0.0950889]
+      - [0.25, 246, 0.19354, 0.138083, -0.260827, 0.647907]
+      - [0.3, 256, 0.39435, 0.103937, 0.0523413, 0.736359]
+      - [0.35, 267, 0.200779, 0.215641, -0.508792, 0.91035]
+      - [0.4, 258, 0.122391, 0.196622, -0.5246, 0.769382]
+      - [0.45, 222, -0.108072, 0.06891, -0.334822, 0.118678]
+      - [0.5, 258, 0.306025, 0.13992, -0.154387, 0.766436]
+      - [0.55, 235, -0.10797, 0.0960689, -0.424087, 0.208148]
+      - [0.6, 206, 0.0918632, 0.149276, -0.399335, 0.583061]
+      - [0.65, 212, 0.121144, 0.0887476, -0.170883, 0.41317]
+      - [0.7, 210, 0.139817, 0.0254111, 0.0562011, 0.223433]
+      - [0.75, 187, 0.0775157, 0.0785412, -0.180926, 0.335958]
+      - [0.8, 210, 0.0902546, 0.0333075, -0.0193446, 0.199854]
+      - [0.85, 180, 0.162611, 0.0301342, 0.0634539, 0.261769]
+      - [0.9, 152, 0.0804506, 0.01951, 0.0162525, 0.144649]
+      - [0.95, 148, 0.154142, 0.0417668, 0.0167074, 0.291577]
+      - [1, 118, 0.115501, 0.0460435, -0.0360062, 0.267009]
+      - [1.05, 114, 0.125098, 0.0314436, 0.0216319, 0.228564]
+      - [1.1, 117, 0.0959481, 0.0413269, -0.0400393, 0.231936]
+      - [1.15, 91, 0.0916223, 0.0305378, -0.00886332, 0.192108]
+      - [1.2, 69, 0.0509813, 0.0400616, -0.0808425, 0.182805]
+      - [1.25, 54, -0.031593, 0.042605, -0.171786, 0.1086]
+      - [1.3, 36, 0.139977, 0.0993859, -0.187055, 0.467009]
+      - [1.35, 16, -0.309927, 0.285978, -1.25095, 0.631091]
+      - [1.4, 3, 1.11099, 1.3119, -3.20584, 5.42781]
   # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000295725, stddev: 1.95402e-05, lower: -0.000360022, upper: -0.000231427}, lr_statistic: 302.922, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000326191, stddev: 1.4239e-05, lower: -0.000373045, upper: -0.000279337}, lr_statistic: 410.628, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -4.21102e-05, stddev: 1.57963e-06, lower: -4.7308e-05, upper: -3.69124e-05}, lr_statistic: 1076.83, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -4.8686e-05, stddev: 2.85978e-06, lower: -5.80962e-05, upper: -3.92758e-05}, lr_statistic: 383.34, significant: true}
   # Frames of one tag from the same true geometry (observation stops of several frames):
@@ -81,7 +135,7 @@ observation_fit:
   # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).
   repeats:
     pairs: 1633
-    range_correlation: {value: 0.76458, stddev: 0.0102894, lower: 0.728558, upper: 0.796385}
+    range_correlation: {value: 0.699855, stddev: 0.0126372, lower: 0.65586, upper: 0.739112}
     bearing_correlation: {value: 0.947538, stddev: 0.00253068, lower: 0.938535, upper: 0.955252}
     frame_sigma_r0: {value: 3.14321e-09, stddev: 3.83021e-05, lower: 0, upper: 0.000126037}  # the per-frame part alone
     frame_k_r: {value: 0, stddev: 8.45694e-05, lower: 0, upper: 0.000278278}
@@ -91,18 +145,54 @@ observation_fit:
   # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:
   correlation_length:
     pairs: 3190
-    range_rho0: {value: 0.747844, stddev: 0.00847485, lower: 0.718031, upper: 0.773804}
-    range_length: {value: 0.213661, stddev: 0.02277, lower: 0.147379, upper: 0.29723}  # [m]
+    range_rho0: {value: 0.683847, stddev: 0.010664, lower: 0.646328, upper: 0.716508}
+    range_length: {value: 0.0594532, stddev: 0.0170568, lower: 0.0179666, upper: 0.130219}  # [m]
     bearing_rho0: {value: 0.94345, stddev: 0.00199504, lower: 0.936385, upper: 0.949514}
     bearing_length: {value: 0.130219, stddev: 0.0144293, lower: 0.0861913, upper: 0.181151}  # [m]
+  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
+  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's
+  # detections in one run, least squares on the binned correlations; intervals by the
+  # delete-one jackknife over the (run, tag) groups:
+  shared_components:
+    groups: 8
+    pairs: 1549441
+    range_fast: {fraction: {value: 0.671222, stddev: 0.103767, lower: 0.329772, upper: 1}, length: {value: 0.0396256, stddev: 0.0161051, lower: 0.0104031, upper: 0.150935}}
+    range_slow: {fraction: {value: 0.0277235, stddev: 0.0140485, lower: 0, upper: 0.0739504}, length: {value: 5.08259, stddev: 9.16602, lower: 0.0134555, upper: 1919.86}}
+    range_rms_residual: 0.0191969
+    bearing_fast: {fraction: {value: 0.687184, stddev: 0.109281, lower: 0.327593, upper: 1}, length: {value: 0.000392006, stddev: 0.00018449, lower: 8.33175e-05, upper: 0.00184438}}
+    bearing_slow: {fraction: {value: 0.263019, stddev: 0.113503, lower: 0, upper: 0.636503}, length: {value: 0.0900448, stddev: 0.035994, lower: 0.0241665, upper: 0.335508}}
+    bearing_rms_residual: 0.0215443
+  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
+    - [0, 0.0001, 1616, 0.700044, 0.950158]
+    - [0.0001, 0.000177828, 0, 0, 0]
+    - [0.000177828, 0.000316228, 2, 0, 0]
+    - [0.000316228, 0.000562341, 2, 0, 0]
+    - [0.000562341, 0.001, 4, 0, 0]
+    - [0.001, 0.00177828, 4, 0, 0]
+    - [0.00177828, 0.00316228, 10, 0, 0]
+    - [0.00316228, 0.00562341, 18, 0, 0]
+    - [0.00562341, 0.01, 17, 0, 0]
+    - [0.01, 0.0177828, 55, 0.696372, 0.0499278]
+    - [0.0177828, 0.0316228, 80, 0.2118, 0.0345345]
+    - [0.0316228, 0.0562341, 246, 0.193957, 0.299825]
+    - [0.0562341, 0.1, 777, 0.121466, 0.125205]
+    - [0.1, 0.177828, 2636, 0.0861634, 0.0332244]
+    - [0.177828, 0.316228, 10882, 0.03389, 0.0109914]
+    - [0.316228, 0.562341, 43403, 0.0112203, 0.00314898]
+    - [0.562341, 1, 145910, 0.017024, 0.00979883]
+    - [1, 1.77828, 392403, 0.0179229, 0.0013565]
+    - [1.77828, 3.16228, 675301, 0.0163655, 0.00981943]
+    - [3.16228, 5.62341, 276073, 0.019881, 0.0154404]
+    - [5.62341, 10, 2, 0, 0]
+    - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]
-    - [0, 0.005, 1633, 0.764637, 0.947547]
-    - [0.005, 0.05, 132, 0.454065, 0.215303]
-    - [0.05, 0.15, 296, 0.355014, 0.241615]
-    - [0.15, 0.3, 418, 0.23659, 0.123294]
-    - [0.3, 0.6, 617, 0.206552, 0.0550828]
+    - [0, 0.005, 1633, 0.699893, 0.947547]
+    - [0.005, 0.05, 132, 0.334761, 0.215303]
+    - [0.05, 0.15, 296, 0.0717068, 0.241615]
+    - [0.15, 0.3, 418, 0.0360781, 0.123294]
+    - [0.3, 0.6, 617, 0.0670437, 0.0550828]
     - [0.6, 1.2, 18, 0, 0]
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
     - tag_size: 0.2

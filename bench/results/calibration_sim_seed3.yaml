@@ -6,9 +6,9 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "devel/lib/mptp/mptp_calibrate --recording bench/out/calibration_sim_seed3 --out bench/out/calibration_sim_seed3.yaml"
-  input: "recording bench/out/calibration_sim_seed3 (simulator in process: routine (execution::CalibrationDriver) with 4610 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 3)"
-  date: "2026-12-22T02:14:14Z"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed3 --out /work/main/bench/out/calibration_sim_seed3.yaml"
+  input: "recording /work/main/bench/out/calibration_sim_seed3 (simulator in process: routine (execution::CalibrationDriver) with 4610 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 3)"
+  date: "2026-12-22T05:37:31Z"
   duration: 4609.53  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,14 +40,27 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.00161678, stddev: 7.56971e-06, lower: -0.00164169, upper: -0.00159187, significant: true}}
 observation:
-  sigma_r0: 9.73268e-09
+  sigma_r0: 7.25369e-09
   k_r: 0
-  k_r2: 0.0012683  # [1/m]
+  k_r2: 0.00108574  # [1/m]
   sigma_phi: 0.000185569
-  range_bias0: -0.00117206  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: 0.00340289  # [m/m]
-  range_bias_quadratic: -0.00195926  # [1/m]
+  range_bias0: 0.000726001  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00313624  # [m/m]
+  range_bias_quadratic: 0.00336792  # [1/m]
+  range_bias_cubic: -0.00102078  # [1/m^2]
   bearing_bias: 3.17749e-05  # [rad]
+  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]
+  # (piecewise linear; the EKF adds it where the tag's facing is known):
+  range_bias_by_viewing:
+    step: 0.05
+    values: [-0.710813, -0.803341, -0.685434, -0.358011, 0.014936, 0.0238418, 0.292646, 0.228407, 0.183498, 0.022492, 0.164537, 0.0195771, 0.0434652, 0.164599, 0.219241, 0.175092, 0.0947294, 0.148808, 0.171576, 0.215446, 0.195568, 0.217484, 0.154757, 0.0997402, 0.0846479, -0.00986418, 0.0495427]
+  # The parts of the error that frames of one tag share (fraction of Q's variance,
+  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
+  shared:
+    range_fast: {fraction: 0.623213, length: 0.0294739}
+    range_slow: {fraction: 0.1142, length: 0.678999}
+    bearing_fast: {fraction: 0.840043, length: 0.000125259}
+    bearing_slow: {fraction: 0.0490279, length: 1.24169}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0
@@ -57,23 +70,64 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 5097  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 9.73268e-09, stddev: 3.59916e-05, lower: 0, upper: 0.000118441}  # hand-set: 0.02
-  k_r: {value: 0, stddev: 8.29906e-05, lower: 0, upper: 0.000273083}  # hand-set: 0.02
-  k_r2: {value: 0.0012683, stddev: 3.25862e-05, lower: 0.00116108, upper: 0.00137553}  # [1/m] hand-set: 0
+  sigma_r0: {value: 7.25369e-09, stddev: 3.08108e-05, lower: 0, upper: 0.000101391}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 7.10446e-05, lower: 0, upper: 0.000233774}  # hand-set: 0.02
+  k_r2: {value: 0.00108574, stddev: 2.78957e-05, lower: 0.00099395, upper: 0.00117753}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000185569, stddev: 1.83795e-06, lower: 0.000179521, upper: 0.000191617}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
-  range_bias0: {value: -0.00117206, stddev: 5.08998e-05, lower: -0.00133955, upper: -0.00100457, significant: true}  # [m]
-  range_bias_slope: {value: 0.00340289, stddev: 0.000117366, lower: 0.00301669, upper: 0.00378909, significant: true}  # [m/m]
-  range_bias_quadratic: {value: -0.00195926, stddev: 4.60839e-05, lower: -0.0021109, upper: -0.00180762, significant: true}  # [1/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
+  # + bias_cubic r^3.
+  range_bias0: {value: 0.000726001, stddev: 6.75751e-05, lower: 0.000503644, upper: 0.000948359, significant: true}  # [m]
+  range_bias_slope: {value: -0.00313624, stddev: 0.000206107, lower: -0.00381444, upper: -0.00245804, significant: true}  # [m/m]
+  range_bias_quadratic: {value: 0.00336792, stddev: 0.000154663, lower: 0.002859, upper: 0.00387685, significant: true}  # [1/m]
+  range_bias_cubic: {value: -0.00102078, stddev: 2.91181e-05, lower: -0.00111659, upper: -0.000924964, significant: true}  # [1/m^2]
   bearing_bias: {value: 3.17749e-05, stddev: 2.59925e-06, lower: 2.3222e-05, upper: 4.03279e-05, significant: true}  # [rad]
-  # The r^2 terms of the range model, each by likelihood ratio against the linear form
-  # (in the model above when significant):
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form,
+  # and the bias's r^3 term against the quadratic bias (in the model above when significant):
   quadratic_terms:
     - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00406983, stddev: 7.627e-05, lower: -0.0043208, upper: -0.00381886}, lr_statistic: 2262.11, significant: true}
     - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00147616, stddev: 3.79267e-05, lower: 0.00135136, upper: 0.00160096}, lr_statistic: 5276.95, significant: true}
+    - {quantity: range_bias, term: "r^3", coefficient: {value: -0.00108608, stddev: 3.04227e-05, lower: -0.00118618, upper: -0.00098597}, lr_statistic: 1137.53, significant: true}
+  # The range residual by viewing angle in units of sigma_r (least squares on hat functions
+  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);
+  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:
+  range_bias_by_viewing:
+    step: 0.05  # [rad]
+    max_z: 9.30527
+    threshold: 4.14164
+    significant: true
+    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]
+      - [0, 141, -0.710813, 0.185322, -1.32062, -0.101005]
+      - [0.05, 247, -0.803341, 0.160233, -1.33059, -0.276089]
+      - [0.1, 259, -0.685434, 0.130537, -1.11497, -0.255899]
+      - [0.15, 255, -0.358011, 0.162754, -0.893556, 0.177534]
+      - [0.2, 246, 0.014936, 0.149058, -0.475545, 0.505417]
+      - [0.25, 254, 0.0238418, 0.130693, -0.406206, 0.453889]
+      - [0.3, 251, 0.292646, 0.126179, -0.122551, 0.707843]
+      - [0.35, 223, 0.228407, 0.117287, -0.157528, 0.614343]
+      - [0.4, 198, 0.183498, 0.181798, -0.414712, 0.781707]
+      - [0.45, 244, 0.022492, 0.127323, -0.396467, 0.441451]
+      - [0.5, 270, 0.164537, 0.0918311, -0.137636, 0.46671]
+      - [0.55, 213, 0.0195771, 0.105406, -0.327265, 0.366419]
+      - [0.6, 226, 0.0434652, 0.0335381, -0.0668928, 0.153823]
+      - [0.65, 216, 0.164599, 0.0895265, -0.12999, 0.459189]
+      - [0.7, 227, 0.219241, 0.0957288, -0.0957574, 0.534239]
+      - [0.75, 204, 0.175092, 0.0625117, -0.0306045, 0.380788]
+      - [0.8, 194, 0.0947294, 0.0661621, -0.122979, 0.312438]
+      - [0.85, 198, 0.148808, 0.033698, 0.0379244, 0.259693]
+      - [0.9, 173, 0.171576, 0.0184386, 0.110903, 0.232248]
+      - [0.95, 186, 0.215446, 0.0587006, 0.0222903, 0.408602]
+      - [1, 162, 0.195568, 0.0388005, 0.0678934, 0.323242]
+      - [1.05, 129, 0.217484, 0.0360236, 0.0989471, 0.33602]
+      - [1.1, 108, 0.154757, 0.0383348, 0.0286149, 0.280898]
+      - [1.15, 88, 0.0997402, 0.0393526, -0.0297506, 0.229231]
+      - [1.2, 79, 0.0846479, 0.0501871, -0.0804941, 0.24979]
+      - [1.25, 52, -0.00986418, 0.1127, -0.380708, 0.360979]
+      - [1.3, 42, 0.0495427, 0.143572, -0.422884, 0.521969]
+      - [1.35, 13, -0.0464833, 0.242854, -0.845601, 0.752635]
+      - [1.4, 1, 1.76481, 1.44026, -2.9744, 6.50401]
   # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000198366, stddev: 1.352e-05, lower: -0.000242854, upper: -0.000153879}, lr_statistic: 247.424, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000166416, stddev: 1.23805e-05, lower: -0.000207154, upper: -0.000125678}, lr_statistic: 266.669, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -1.0413e-05, stddev: 1.37641e-06, lower: -1.49422e-05, upper: -5.88392e-06}, lr_statistic: 62.5136, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -2.90147e-05, stddev: 2.66934e-06, lower: -3.77983e-05, upper: -2.02312e-05}, lr_statistic: 143.955, significant: true}
   # Frames of one tag from the same true geometry (observation stops of several frames):
@@ -81,7 +135,7 @@ observation_fit:
   # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).
   repeats:
     pairs: 1681
-    range_correlation: {value: 0.818181, stddev: 0.00807014, lower: 0.789823, upper: 0.843048}
+    range_correlation: {value: 0.737292, stddev: 0.0111417, lower: 0.698411, upper: 0.771834}
     bearing_correlation: {value: 0.886322, stddev: 0.00523476, lower: 0.867819, upper: 0.90237}
     frame_sigma_r0: {value: 2.61914e-09, stddev: 2.39822e-05, lower: 0, upper: 7.89166e-05}  # the per-frame part alone
     frame_k_r: {value: 0, stddev: 5.67937e-05, lower: 0, upper: 0.000186881}
@@ -91,18 +145,54 @@ observation_fit:
   # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:
   correlation_length:
     pairs: 3282
-    range_rho0: {value: 0.831849, stddev: 0.00584207, lower: 0.81121, upper: 0.849657}
-    range_length: {value: 0.241817, stddev: 0.0226366, lower: 0.173828, upper: 0.3228}  # [m]
+    range_rho0: {value: 0.775064, stddev: 0.00792412, lower: 0.746993, upper: 0.799142}
+    range_length: {value: 0.0619578, stddev: 0.0126516, lower: 0.0271442, upper: 0.110405}  # [m]
     bearing_rho0: {value: 0.922844, stddev: 0.00271934, lower: 0.913204, upper: 0.9311}
     bearing_length: {value: 0.00499939, stddev: 0.00334506, lower: 0.001, upper: 0.023014}  # [m] censored: a bound at the searched edge (1 mm, 20 m)
+  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
+  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's
+  # detections in one run, least squares on the binned correlations; intervals by the
+  # delete-one jackknife over the (run, tag) groups:
+  shared_components:
+    groups: 8
+    pairs: 1625108
+    range_fast: {fraction: {value: 0.623213, stddev: 0.0780967, lower: 0.366234, upper: 0.880192}, length: {value: 0.0294739, stddev: 0.00864617, lower: 0.011226, upper: 0.0773841}}
+    range_slow: {fraction: {value: 0.1142, stddev: 0.0342315, lower: 0.00156025, upper: 0.22684}, length: {value: 0.678999, stddev: 0.179587, lower: 0.28438, upper: 1.62121}}
+    range_rms_residual: 0.0385104
+    bearing_fast: {fraction: {value: 0.840043, stddev: 0.0312923, lower: 0.737075, upper: 0.943012}, length: {value: 0.000125259, stddev: 9.63818e-05, lower: 9.95873e-06, upper: 0.00157548}}
+    bearing_slow: {fraction: {value: 0.0490279, stddev: 0.0278535, lower: 0, upper: 0.140681}, length: {value: 1.24169, stddev: 0.963428, lower: 0.0966506, upper: 15.9522}}
+    bearing_rms_residual: 0.0144838
+  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
+    - [0, 0.0001, 1669, 0.737797, 0.888971]
+    - [0.0001, 0.000177828, 0, 0, 0]
+    - [0.000177828, 0.000316228, 0, 0, 0]
+    - [0.000316228, 0.000562341, 6, 0, 0]
+    - [0.000562341, 0.001, 2, 0, 0]
+    - [0.001, 0.00177828, 2, 0, 0]
+    - [0.00177828, 0.00316228, 4, 0, 0]
+    - [0.00316228, 0.00562341, 12, 0, 0]
+    - [0.00562341, 0.01, 34, 0.785502, -0.107865]
+    - [0.01, 0.0177828, 53, 0.034153, 0.154081]
+    - [0.0177828, 0.0316228, 121, 0.457266, 0.0208959]
+    - [0.0316228, 0.0562341, 269, 0.425451, 0.0592921]
+    - [0.0562341, 0.1, 620, -0.00755897, 0.0183763]
+    - [0.1, 0.177828, 2760, 0.0968177, 0.0333104]
+    - [0.177828, 0.316228, 10749, 0.104644, 0.059414]
+    - [0.316228, 0.562341, 42041, 0.0495357, 0.0347536]
+    - [0.562341, 1, 142975, 0.0355294, 0.0184828]
+    - [1, 1.77828, 409287, 0.00950672, 0.0101065]
+    - [1.77828, 3.16228, 715321, 0.00766569, 0.00449044]
+    - [3.16228, 5.62341, 299183, 0.0011959, 0.0249005]
+    - [5.62341, 10, 0, 0, 0]
+    - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]
-    - [0, 0.005, 1682, 0.818173, 0.886257]
-    - [0.005, 0.05, 161, 0.677406, 0.0532984]
-    - [0.05, 0.15, 285, 0.32271, 0.0329493]
-    - [0.15, 0.3, 411, 0.512942, 0.198053]
-    - [0.3, 0.6, 650, 0.263749, 0.121927]
+    - [0, 0.005, 1682, 0.737311, 0.886257]
+    - [0.005, 0.05, 161, 0.452798, 0.0532984]
+    - [0.05, 0.15, 285, 0.136237, 0.0329493]
+    - [0.15, 0.3, 411, 0.222535, 0.198053]
+    - [0.3, 0.6, 650, 0.101918, 0.121927]
     - [0.6, 1.2, 13, 0, 0]
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
     - tag_size: 0.2

@@ -6,9 +6,9 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "devel/lib/mptp/mptp_calibrate --recording bench/out/calibration_sim_seed4 --out bench/out/calibration_sim_seed4.yaml"
-  input: "recording bench/out/calibration_sim_seed4 (simulator in process: routine (execution::CalibrationDriver) with 4363 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 4)"
-  date: "2026-12-22T02:14:15Z"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed4 --out /work/main/bench/out/calibration_sim_seed4.yaml"
+  input: "recording /work/main/bench/out/calibration_sim_seed4 (simulator in process: routine (execution::CalibrationDriver) with 4363 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 4)"
+  date: "2026-12-22T05:37:33Z"
   duration: 4363.04  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,14 +40,27 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.000282734, stddev: 5.11826e-06, lower: -0.000299576, upper: -0.000265892, significant: true}}
 observation:
-  sigma_r0: 0.000345886
+  sigma_r0: 0.000365976
   k_r: 0
-  k_r2: 0.00124859  # [1/m]
+  k_r2: 0.00110538  # [1/m]
   sigma_phi: 0.00031708
-  range_bias0: -0.00182  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: 0.00461896  # [m/m]
-  range_bias_quadratic: -0.00222793  # [1/m]
+  range_bias0: 0.0014711  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00462218  # [m/m]
+  range_bias_quadratic: 0.00414562  # [1/m]
+  range_bias_cubic: -0.00110225  # [1/m^2]
   bearing_bias: 2.40915e-05  # [rad]
+  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]
+  # (piecewise linear; the EKF adds it where the tag's facing is known):
+  range_bias_by_viewing:
+    step: 0.05
+    values: [-0.797703, -0.646251, -0.328273, -0.503862, 0.11833, -0.0195353, 0.185769, 0.179627, 0.064862, 0.211791, 0.303922, -0.164629, 0.0780552, 0.00685736, 0.0711546, 0.177442, 0.00817307, 0.0813279, 0.179847, 0.12981, 0.0990518, 0.152414, 0.0200351, 0.0743746, 0.100922, 0.0281912]
+  # The parts of the error that frames of one tag share (fraction of Q's variance,
+  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
+  shared:
+    range_fast: {fraction: 0.625466, length: 0.00651415}
+    range_slow: {fraction: 0.123154, length: 0.424019}
+    bearing_fast: {fraction: 0.966833, length: 0.00854718}
+    bearing_slow: {fraction: 0.0103917, length: 3.82775}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0
@@ -57,23 +70,64 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 5094  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 0.000345886, stddev: 7.01641e-05, lower: 0.000115009, upper: 0.000576762}  # hand-set: 0.02
-  k_r: {value: 0, stddev: 0.000124372, lower: 0, upper: 0.000409248}  # hand-set: 0.02
-  k_r2: {value: 0.00124859, stddev: 4.08e-05, lower: 0.00111433, upper: 0.00138284}  # [1/m] hand-set: 0
+  sigma_r0: {value: 0.000365976, stddev: 6.6916e-05, lower: 0.000145787, upper: 0.000586164}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 0.000115559, lower: 0, upper: 0.00038025}  # hand-set: 0.02
+  k_r2: {value: 0.00110538, stddev: 3.7214e-05, lower: 0.000982924, upper: 0.00122783}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.00031708, stddev: 3.14141e-06, lower: 0.000306743, upper: 0.000327417}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
-  range_bias0: {value: -0.00182, stddev: 9.92252e-05, lower: -0.0021465, upper: -0.0014935, significant: true}  # [m]
-  range_bias_slope: {value: 0.00461896, stddev: 0.000175886, lower: 0.0040402, upper: 0.00519772, significant: true}  # [m/m]
-  range_bias_quadratic: {value: -0.00222793, stddev: 5.76997e-05, lower: -0.0024178, upper: -0.00203807, significant: true}  # [1/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
+  # + bias_cubic r^3.
+  range_bias0: {value: 0.0014711, stddev: 0.000149651, lower: 0.000978666, upper: 0.00196353, significant: true}  # [m]
+  range_bias_slope: {value: -0.00462218, stddev: 0.000361167, lower: -0.00581061, upper: -0.00343375, significant: true}  # [m/m]
+  range_bias_quadratic: {value: 0.00414562, stddev: 0.000227883, lower: 0.00339576, upper: 0.00489547, significant: true}  # [1/m]
+  range_bias_cubic: {value: -0.00110225, stddev: 3.84281e-05, lower: -0.0012287, upper: -0.000975805, significant: true}  # [1/m^2]
   bearing_bias: {value: 2.40915e-05, stddev: 4.44262e-06, lower: 9.47294e-06, upper: 3.87101e-05, significant: true}  # [rad]
-  # The r^2 terms of the range model, each by likelihood ratio against the linear form
-  # (in the model above when significant):
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form,
+  # and the bias's r^3 term against the quadratic bias (in the model above when significant):
   quadratic_terms:
     - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00373113, stddev: 7.84125e-05, lower: -0.00398915, upper: -0.00347311}, lr_statistic: 1873.31, significant: true}
     - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00146038, stddev: 4.50148e-05, lower: 0.00131225, upper: 0.0016085}, lr_statistic: 4517.4, significant: true}
+    - {quantity: range_bias, term: "r^3", coefficient: {value: -0.00113967, stddev: 3.90462e-05, lower: -0.00126816, upper: -0.00101119}, lr_statistic: 787.743, significant: true}
+  # The range residual by viewing angle in units of sigma_r (least squares on hat functions
+  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);
+  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:
+  range_bias_by_viewing:
+    step: 0.05  # [rad]
+    max_z: 4.24727
+    threshold: 4.14164
+    significant: true
+    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]
+      - [0, 104, -0.797703, 0.225988, -1.54132, -0.0540846]
+      - [0.05, 222, -0.646251, 0.152157, -1.14693, -0.145575]
+      - [0.1, 238, -0.328273, 0.267344, -1.20798, 0.55143]
+      - [0.15, 244, -0.503862, 0.141542, -0.969611, -0.0381126]
+      - [0.2, 222, 0.11833, 0.177001, -0.464097, 0.700757]
+      - [0.25, 224, -0.0195353, 0.137785, -0.47292, 0.43385]
+      - [0.3, 252, 0.185769, 0.17546, -0.391588, 0.763126]
+      - [0.35, 248, 0.179627, 0.150756, -0.31644, 0.675694]
+      - [0.4, 256, 0.064862, 0.144885, -0.411886, 0.54161]
+      - [0.45, 259, 0.211791, 0.178905, -0.376902, 0.800484]
+      - [0.5, 248, 0.303922, 0.176273, -0.27611, 0.883954]
+      - [0.55, 235, -0.164629, 0.131828, -0.598413, 0.269155]
+      - [0.6, 209, 0.0780552, 0.07515, -0.169228, 0.325338]
+      - [0.65, 203, 0.00685736, 0.0675275, -0.215344, 0.229058]
+      - [0.7, 225, 0.0711546, 0.0540562, -0.106719, 0.249028]
+      - [0.75, 245, 0.177442, 0.0436068, 0.0339531, 0.320932]
+      - [0.8, 245, 0.00817307, 0.0554758, -0.174372, 0.190718]
+      - [0.85, 208, 0.0813279, 0.0437254, -0.0625517, 0.225208]
+      - [0.9, 161, 0.179847, 0.0518965, 0.00907994, 0.350613]
+      - [0.95, 160, 0.12981, 0.0371095, 0.00769987, 0.251919]
+      - [1, 149, 0.0990518, 0.0302398, -0.000453196, 0.198557]
+      - [1.05, 133, 0.152414, 0.0393096, 0.0230647, 0.281763]
+      - [1.1, 129, 0.0200351, 0.0292405, -0.0761815, 0.116252]
+      - [1.15, 100, 0.0743746, 0.0622536, -0.130473, 0.279222]
+      - [1.2, 89, 0.100922, 0.0594173, -0.0945926, 0.296436]
+      - [1.25, 56, 0.0281912, 0.073606, -0.214012, 0.270394]
+      - [1.3, 21, -0.012083, 0.178541, -0.599576, 0.57541]
+      - [1.35, 8, 0.238586, 0.238149, -0.54505, 1.02222]
+      - [1.4, 1, 2.96525, 0.824375, 0.252621, 5.67788]
   # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.00035595, stddev: 1.81897e-05, lower: -0.000415804, upper: -0.000296096}, lr_statistic: 388.472, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000349785, stddev: 1.33738e-05, lower: -0.000393791, upper: -0.000305778}, lr_statistic: 487.716, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -5.99285e-05, stddev: 1.54826e-06, lower: -6.50231e-05, upper: -5.48339e-05}, lr_statistic: 2224.15, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -6.82311e-05, stddev: 3.8616e-06, lower: -8.09378e-05, upper: -5.55244e-05}, lr_statistic: 500.954, significant: true}
   # Frames of one tag from the same true geometry (observation stops of several frames):
@@ -81,7 +135,7 @@ observation_fit:
   # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).
   repeats:
     pairs: 1648
-    range_correlation: {value: 0.80325, stddev: 0.00874758, lower: 0.772531, upper: 0.830217}
+    range_correlation: {value: 0.748724, stddev: 0.010834, lower: 0.710857, upper: 0.782263}
     bearing_correlation: {value: 0.976101, stddev: 0.00116439, lower: 0.97195, upper: 0.979645}
     frame_sigma_r0: {value: 2.90642e-09, stddev: 2.75743e-05, lower: 0, upper: 9.07368e-05}  # the per-frame part alone
     frame_k_r: {value: 0, stddev: 6.4466e-05, lower: 0, upper: 0.000212127}
@@ -91,18 +145,54 @@ observation_fit:
   # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:
   correlation_length:
     pairs: 3279
-    range_rho0: {value: 0.798453, stddev: 0.00690455, lower: 0.774096, upper: 0.819535}
-    range_length: {value: 0.181151, stddev: 0.0193054, lower: 0.124955, upper: 0.252005}  # [m]
+    range_rho0: {value: 0.747853, stddev: 0.00865996, lower: 0.717289, upper: 0.774281}
+    range_length: {value: 0.0827071, stddev: 0.0135554, lower: 0.0410097, upper: 0.130219}  # [m]
     bearing_rho0: {value: 0.973012, stddev: 0.000947507, lower: 0.969656, upper: 0.975892}
     bearing_length: {value: 0.0271442, stddev: 0.00783014, lower: 0.001, upper: 0.0525306}  # [m] censored: a bound at the searched edge (1 mm, 20 m)
+  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
+  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's
+  # detections in one run, least squares on the binned correlations; intervals by the
+  # delete-one jackknife over the (run, tag) groups:
+  shared_components:
+    groups: 8
+    pairs: 1633265
+    range_fast: {fraction: {value: 0.625466, stddev: 0.127105, lower: 0.207223, upper: 1}, length: {value: 0.00651415, stddev: 0.0309821, lower: 1.04012e-09, upper: 40797.3}}
+    range_slow: {fraction: {value: 0.123154, stddev: 0.12519, lower: 0, upper: 0.535095}, length: {value: 0.424019, stddev: 0.444329, lower: 0.0134859, upper: 13.3319}}
+    range_rms_residual: 0.0270336
+    bearing_fast: {fraction: {value: 0.966833, stddev: 0.0313979, lower: 0.863518, upper: 1}, length: {value: 0.00854718, stddev: 0.0027946, lower: 0.00291457, upper: 0.0250652}}
+    bearing_slow: {fraction: {value: 0.0103917, stddev: 0.0312997, lower: 0, upper: 0.113384}, length: {value: 3.82775, stddev: 13.3472, lower: 3.97992e-05, upper: 368140}}
+    bearing_rms_residual: 0.0111336
+  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
+    - [0, 0.0001, 1638, 0.748865, 0.977396]
+    - [0.0001, 0.000177828, 0, 0, 0]
+    - [0.000177828, 0.000316228, 0, 0, 0]
+    - [0.000316228, 0.000562341, 2, 0, 0]
+    - [0.000562341, 0.001, 3, 0, 0]
+    - [0.001, 0.00177828, 4, 0, 0]
+    - [0.00177828, 0.00316228, 6, 0, 0]
+    - [0.00316228, 0.00562341, 14, 0, 0]
+    - [0.00562341, 0.01, 28, 0.100785, 0.412636]
+    - [0.01, 0.0177828, 52, 0.435172, 0.084129]
+    - [0.0177828, 0.0316228, 135, 0.0575522, 0.134254]
+    - [0.0316228, 0.0562341, 209, 0.0210111, 0.0551872]
+    - [0.0562341, 0.1, 719, 0.1226, 0.00840638]
+    - [0.1, 0.177828, 2619, 0.137786, 0.0147121]
+    - [0.177828, 0.316228, 10691, 0.0418295, -0.000458703]
+    - [0.316228, 0.562341, 41139, 0.0330684, 0.0111606]
+    - [0.562341, 1, 143868, 0.0301025, 0.0103764]
+    - [1, 1.77828, 397888, 0.0153898, 0.00491081]
+    - [1.77828, 3.16228, 715765, 0.0136065, 0.00565333]
+    - [3.16228, 5.62341, 318462, 0.00635615, 0.00580117]
+    - [5.62341, 10, 23, -0.630228, -0.32905]
+    - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]
-    - [0, 0.005, 1647, 0.803143, 0.976114]
-    - [0.005, 0.05, 166, 0.518809, 0.125477]
-    - [0.05, 0.15, 292, 0.351505, 0.0251782]
-    - [0.15, 0.3, 402, 0.25563, 0.0651015]
-    - [0.3, 0.6, 689, 0.25455, -0.0111687]
+    - [0, 0.005, 1647, 0.748574, 0.976114]
+    - [0.005, 0.05, 166, 0.347897, 0.125477]
+    - [0.05, 0.15, 292, 0.163101, 0.0251782]
+    - [0.15, 0.3, 402, 0.126531, 0.0651015]
+    - [0.3, 0.6, 689, 0.11907, -0.0111687]
     - [0.6, 1.2, 14, 0, 0]
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
     - tag_size: 0.2

@@ -6,9 +6,9 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "devel/lib/mptp/mptp_calibrate --recording bench/out/calibration_sim_seed5 --out bench/out/calibration_sim_seed5.yaml"
-  input: "recording bench/out/calibration_sim_seed5 (simulator in process: routine (execution::CalibrationDriver) with 4623 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 5)"
-  date: "2026-12-22T02:14:17Z"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed5 --out /work/main/bench/out/calibration_sim_seed5.yaml"
+  input: "recording /work/main/bench/out/calibration_sim_seed5 (simulator in process: routine (execution::CalibrationDriver) with 4623 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 5)"
+  date: "2026-12-22T05:37:35Z"
   duration: 4622.84  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,14 +40,27 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: -0.000379616, stddev: 6.33498e-06, lower: -0.000400461, upper: -0.00035877, significant: true}}
 observation:
-  sigma_r0: 2.06214e-05
+  sigma_r0: 5.93977e-05
   k_r: 0
-  k_r2: 0.0011859  # [1/m]
+  k_r2: 0.00100354  # [1/m]
   sigma_phi: 0.000168888
-  range_bias0: -0.00135179  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: 0.00373341  # [m/m]
-  range_bias_quadratic: -0.00205628  # [1/m]
+  range_bias0: 0.000989118  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00367992  # [m/m]
+  range_bias_quadratic: 0.00363533  # [1/m]
+  range_bias_cubic: -0.00105428  # [1/m^2]
   bearing_bias: 4.16846e-05  # [rad]
+  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]
+  # (piecewise linear; the EKF adds it where the tag's facing is known):
+  range_bias_by_viewing:
+    step: 0.05
+    values: [-0.850947, -0.951078, -0.46225, -0.249694, -0.0557822, -0.0984383, 0.143782, 0.173908, 0.092793, 0.268389, 0.0107393, 0.062314, 0.168598, 0.180182, 0.0218917, 0.174376, 0.193644, 0.225633, 0.201232, 0.171235, 0.212457, 0.205488, 0.195311, 0.156187, 0.147713, 0.123164, -0.0250008]
+  # The parts of the error that frames of one tag share (fraction of Q's variance,
+  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
+  shared:
+    range_fast: {fraction: 0.666351, length: 0.000108138}
+    range_slow: {fraction: 0.126224, length: 0.42515}
+    bearing_fast: {fraction: 0.848805, length: 0.000100853}
+    bearing_slow: {fraction: 0.0511011, length: 3.92308}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0
@@ -57,23 +70,64 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 5106  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 2.06214e-05, stddev: 3.95451e-05, lower: 0, upper: 0.000150746}  # hand-set: 0.02
-  k_r: {value: 0, stddev: 8.52278e-05, lower: 0, upper: 0.000280444}  # hand-set: 0.02
-  k_r2: {value: 0.0011859, stddev: 3.20887e-05, lower: 0.00108031, upper: 0.00129149}  # [1/m] hand-set: 0
+  sigma_r0: {value: 5.93977e-05, stddev: 3.82297e-05, lower: 0, upper: 0.000185194}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 7.81846e-05, lower: 0, upper: 0.000257268}  # hand-set: 0.02
+  k_r2: {value: 0.00100354, stddev: 2.84183e-05, lower: 0.000910028, upper: 0.00109705}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000168888, stddev: 1.67125e-06, lower: 0.000163388, upper: 0.000174387}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
-  range_bias0: {value: -0.00135179, stddev: 5.59089e-05, lower: -0.00153576, upper: -0.00116782, significant: true}  # [m]
-  range_bias_slope: {value: 0.00373341, stddev: 0.000120511, lower: 0.00333686, upper: 0.00412995, significant: true}  # [m/m]
-  range_bias_quadratic: {value: -0.00205628, stddev: 4.53772e-05, lower: -0.0022056, upper: -0.00190697, significant: true}  # [1/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
+  # + bias_cubic r^3.
+  range_bias0: {value: 0.000989118, stddev: 8.67847e-05, lower: 0.000703551, upper: 0.00127469, significant: true}  # [m]
+  range_bias_slope: {value: -0.00367992, stddev: 0.000239489, lower: -0.00446796, upper: -0.00289188, significant: true}  # [m/m]
+  range_bias_quadratic: {value: 0.00363533, stddev: 0.000168044, lower: 0.00308237, upper: 0.00418828, significant: true}  # [1/m]
+  range_bias_cubic: {value: -0.00105428, stddev: 3.03794e-05, lower: -0.00115425, upper: -0.000954318, significant: true}  # [1/m^2]
   bearing_bias: {value: 4.16846e-05, stddev: 2.36351e-06, lower: 3.39074e-05, upper: 4.94618e-05, significant: true}  # [rad]
-  # The r^2 terms of the range model, each by likelihood ratio against the linear form
-  # (in the model above when significant):
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form,
+  # and the bias's r^3 term against the quadratic bias (in the model above when significant):
   quadratic_terms:
     - {quantity: range_bias, term: "r^2", coefficient: {value: -0.0039868, stddev: 7.05785e-05, lower: -0.00421904, upper: -0.00375456}, lr_statistic: 2478.75, significant: true}
     - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00141429, stddev: 3.74312e-05, lower: 0.00129112, upper: 0.00153746}, lr_statistic: 4956.6, significant: true}
+    - {quantity: range_bias, term: "r^3", coefficient: {value: -0.00109052, stddev: 3.11149e-05, lower: -0.0011929, upper: -0.000988131}, lr_statistic: 1099.39, significant: true}
+  # The range residual by viewing angle in units of sigma_r (least squares on hat functions
+  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);
+  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:
+  range_bias_by_viewing:
+    step: 0.05  # [rad]
+    max_z: 6.10548
+    threshold: 4.14164
+    significant: true
+    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]
+      - [0, 116, -0.850947, 0.277716, -1.76478, 0.0628854]
+      - [0.05, 237, -0.951078, 0.155774, -1.46366, -0.438498]
+      - [0.1, 243, -0.46225, 0.0892304, -0.755865, -0.168634]
+      - [0.15, 243, -0.249694, 0.106763, -0.601001, 0.101613]
+      - [0.2, 310, -0.0557822, 0.254927, -0.894626, 0.783062]
+      - [0.25, 295, -0.0984383, 0.12679, -0.515643, 0.318766]
+      - [0.3, 271, 0.143782, 0.129217, -0.281411, 0.568975]
+      - [0.35, 227, 0.173908, 0.145298, -0.304199, 0.652016]
+      - [0.4, 251, 0.092793, 0.134914, -0.351146, 0.536732]
+      - [0.45, 228, 0.268389, 0.258575, -0.582459, 1.11924]
+      - [0.5, 254, 0.0107393, 0.0554716, -0.171791, 0.19327]
+      - [0.55, 256, 0.062314, 0.109686, -0.298611, 0.423239]
+      - [0.6, 233, 0.168598, 0.10977, -0.192605, 0.529801]
+      - [0.65, 224, 0.180182, 0.0642963, -0.031387, 0.391751]
+      - [0.7, 198, 0.0218917, 0.065464, -0.193519, 0.237303]
+      - [0.75, 213, 0.174376, 0.0443391, 0.0284767, 0.320275]
+      - [0.8, 173, 0.193644, 0.04356, 0.0503083, 0.336979]
+      - [0.85, 196, 0.225633, 0.0494785, 0.0628225, 0.388443]
+      - [0.9, 165, 0.201232, 0.0442934, 0.0554829, 0.34698]
+      - [0.95, 157, 0.171235, 0.0475927, 0.0146296, 0.32784]
+      - [1, 145, 0.212457, 0.0542829, 0.0338379, 0.391077]
+      - [1.05, 110, 0.205488, 0.0450099, 0.057382, 0.353595]
+      - [1.1, 112, 0.195311, 0.0757364, -0.053902, 0.444523]
+      - [1.15, 79, 0.156187, 0.0931856, -0.150442, 0.462817]
+      - [1.2, 60, 0.147713, 0.11499, -0.230665, 0.526091]
+      - [1.25, 61, 0.123164, 0.11936, -0.269593, 0.515922]
+      - [1.3, 41, -0.0250008, 0.132054, -0.45953, 0.409528]
+      - [1.35, 8, 0.014693, 0.25959, -0.839494, 0.86888]
+      - [1.4, 1, -1.82833, 3.12497, -12.1111, 8.45446]
   # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000184665, stddev: 2.19135e-05, lower: -0.000256773, upper: -0.000112558}, lr_statistic: 211, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000214654, stddev: 6.58983e-06, lower: -0.000236338, upper: -0.00019297}, lr_statistic: 322.971, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -1.36521e-05, stddev: 1.22686e-06, lower: -1.76891e-05, upper: -9.61511e-06}, lr_statistic: 156.625, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -2.59314e-05, stddev: 2.59272e-06, lower: -3.44628e-05, upper: -1.73999e-05}, lr_statistic: 104.321, significant: true}
   # Frames of one tag from the same true geometry (observation stops of several frames):
@@ -81,7 +135,7 @@ observation_fit:
   # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).
   repeats:
     pairs: 1629
-    range_correlation: {value: 0.845951, stddev: 0.0070521, lower: 0.821084, upper: 0.867613}
+    range_correlation: {value: 0.787227, stddev: 0.00943051, lower: 0.754144, upper: 0.816325}
     bearing_correlation: {value: 0.894645, stddev: 0.00495019, lower: 0.877116, upper: 0.909794}
     frame_sigma_r0: {value: 2.48549e-09, stddev: 2.43776e-05, lower: 0, upper: 8.02175e-05}  # the per-frame part alone
     frame_k_r: {value: 0, stddev: 5.43188e-05, lower: 0, upper: 0.000178737}
@@ -91,18 +145,54 @@ observation_fit:
   # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:
   correlation_length:
     pairs: 3282
-    range_rho0: {value: 0.843559, stddev: 0.0056366, lower: 0.823621, upper: 0.860716}
-    range_length: {value: 0.232042, stddev: 0.0227461, lower: 0.160058, upper: 0.309751}  # [m]
+    range_rho0: {value: 0.816835, stddev: 0.00653336, lower: 0.793668, upper: 0.836664}
+    range_length: {value: 0.00157446, stddev: 0.000673067, lower: 0.001, upper: 0.00542949}  # [m] censored: a bound at the searched edge (1 mm, 20 m)
     bearing_rho0: {value: 0.922721, stddev: 0.00275286, lower: 0.912956, upper: 0.931073}
     bearing_length: {value: 0.00108603, stddev: 0.00138012, lower: 0.001, upper: 0.0100826}  # [m] censored: a bound at the searched edge (1 mm, 20 m)
+  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
+  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's
+  # detections in one run, least squares on the binned correlations; intervals by the
+  # delete-one jackknife over the (run, tag) groups:
+  shared_components:
+    groups: 8
+    pairs: 1670440
+    range_fast: {fraction: {value: 0.666351, stddev: 0.132759, lower: 0.229504, upper: 1}, length: {value: 0.000108138, stddev: 4.02088e-05, lower: 3.18138e-05, upper: 0.000367573}}
+    range_slow: {fraction: {value: 0.126224, stddev: 0.112612, lower: 0, upper: 0.496776}, length: {value: 0.42515, stddev: 0.564708, lower: 0.00537513, upper: 33.6276}}
+    range_rms_residual: 0.0282401
+    bearing_fast: {fraction: {value: 0.848805, stddev: 0.0993103, lower: 0.522022, upper: 1}, length: {value: 0.000100853, stddev: 6.5319e-05, lower: 1.19713e-05, upper: 0.000849648}}
+    bearing_slow: {fraction: {value: 0.0511011, stddev: 0.102485, lower: 0, upper: 0.388331}, length: {value: 3.92308, stddev: 13.4946, lower: 4.76374e-05, upper: 323078}}
+    bearing_rms_residual: 0.0266725
+  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
+    - [0, 0.0001, 1623, 0.792468, 0.89976]
+    - [0.0001, 0.000177828, 0, 0, 0]
+    - [0.000177828, 0.000316228, 0, 0, 0]
+    - [0.000316228, 0.000562341, 0, 0, 0]
+    - [0.000562341, 0.001, 0, 0, 0]
+    - [0.001, 0.00177828, 6, 0, 0]
+    - [0.00177828, 0.00316228, 6, 0, 0]
+    - [0.00316228, 0.00562341, 4, 0, 0]
+    - [0.00562341, 0.01, 20, 0.102722, -0.148875]
+    - [0.01, 0.0177828, 46, -0.167713, 0.0998878]
+    - [0.0177828, 0.0316228, 129, -0.00354413, 0.0938579]
+    - [0.0316228, 0.0562341, 211, 0.279973, 0.193038]
+    - [0.0562341, 0.1, 688, 0.105051, 0.174172]
+    - [0.1, 0.177828, 2767, 0.128568, 0.0540058]
+    - [0.177828, 0.316228, 11537, 0.0432992, 0.0360417]
+    - [0.316228, 0.562341, 44513, 0.0332323, 0.0296944]
+    - [0.562341, 1, 149770, 0.034146, 0.0336291]
+    - [1, 1.77828, 422981, 0.0140294, 0.0259135]
+    - [1.77828, 3.16228, 736916, 0.0144576, 0.0216115]
+    - [3.16228, 5.62341, 299223, 0.0242555, 0.0400299]
+    - [5.62341, 10, 0, 0, 0]
+    - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]
-    - [0, 0.005, 1630, 0.845743, 0.894704]
-    - [0.005, 0.05, 129, 0.327013, 0.130021]
-    - [0.05, 0.15, 309, 0.386021, 0.163343]
-    - [0.15, 0.3, 427, 0.425774, 0.126132]
-    - [0.3, 0.6, 709, 0.316838, 0.0995513]
+    - [0, 0.005, 1630, 0.78693, 0.894704]
+    - [0.005, 0.05, 129, 0.0210064, 0.130021]
+    - [0.05, 0.15, 309, 0.10386, 0.163343]
+    - [0.15, 0.3, 427, 0.194034, 0.126132]
+    - [0.3, 0.6, 709, 0.172567, 0.0995513]
     - [0.6, 1.2, 15, 0, 0]
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
     - tag_size: 0.2

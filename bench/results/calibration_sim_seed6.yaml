@@ -6,9 +6,9 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "devel/lib/mptp/mptp_calibrate --recording bench/out/calibration_sim_seed6 --out bench/out/calibration_sim_seed6.yaml"
-  input: "recording bench/out/calibration_sim_seed6 (simulator in process: routine (execution::CalibrationDriver) with 4639 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 6)"
-  date: "2026-12-22T02:14:18Z"
+  command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed6 --out /work/main/bench/out/calibration_sim_seed6.yaml"
+  input: "recording /work/main/bench/out/calibration_sim_seed6 (simulator in process: routine (execution::CalibrationDriver) with 4639 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 6)"
+  date: "2026-12-22T05:37:36Z"
   duration: 4639  # [s] recorded
   runs: 1  # power-ups of the base, each with its own heading-rate bias
   segments: 400
@@ -40,14 +40,27 @@ motion_fit:
   run_heading_bias:
     - {run: 0, segments: 400, bias: {value: 0.000431994, stddev: 3.99097e-06, lower: 0.000418861, upper: 0.000445126, significant: true}}
 observation:
-  sigma_r0: 0.000197004
+  sigma_r0: 0.00018684
   k_r: 0
-  k_r2: 0.00124098  # [1/m]
+  k_r2: 0.00108982  # [1/m]
   sigma_phi: 0.000400104
-  range_bias0: -0.00174007  # [m] the EKF expects z = h(x) + bias
-  range_bias_slope: 0.00449543  # [m/m]
-  range_bias_quadratic: -0.00228567  # [1/m]
+  range_bias0: 0.00124193  # [m] the EKF expects z = h(x) + bias
+  range_bias_slope: -0.00426036  # [m/m]
+  range_bias_quadratic: 0.00407409  # [1/m]
+  range_bias_cubic: -0.00114304  # [1/m^2]
   bearing_bias: 3.04091e-05  # [rad]
+  # The range bias's viewing-angle term in units of sigma_r(r), at |psi| = k step [rad]
+  # (piecewise linear; the EKF adds it where the tag's facing is known):
+  range_bias_by_viewing:
+    step: 0.05
+    values: [-0.596127, -0.882172, -0.302325, -0.396965, -0.0205171, 0.137916, 0.290879, 0.20475, 0.222847, 0.466488, 0.0169423, 0.0377123, 0.0771469, 0.132992, -0.0546213, 0.150168, 0.163077, 0.138195, 0.115146, 0.193987, 0.0632025, 0.0948538, 0.0809302, 0.0673451, 0.0540156, 0.0643797]
+  # The parts of the error that frames of one tag share (fraction of Q's variance,
+  # correlation exp(-d / length) over the view distance d [m]); the EKF carries them per tag:
+  shared:
+    range_fast: {fraction: 0.726595, length: 0.0116836}
+    range_slow: {fraction: 0.109533, length: 0.310784}
+    bearing_fast: {fraction: 0.726086, length: 0.00684355}
+    bearing_slow: {fraction: 0.255638, length: 0.0408087}
 sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
   tag_size: 0.2
   range_min: 0
@@ -57,23 +70,64 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 4990  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 0.000197004, stddev: 5.90632e-05, lower: 2.65546e-06, upper: 0.000391353}  # hand-set: 0.02
-  k_r: {value: 0, stddev: 0.000111304, lower: 0, upper: 0.000366249}  # hand-set: 0.02
-  k_r2: {value: 0.00124098, stddev: 3.85034e-05, lower: 0.00111428, upper: 0.00136767}  # [1/m] hand-set: 0
+  sigma_r0: {value: 0.00018684, stddev: 5.31363e-05, lower: 1.19932e-05, upper: 0.000361686}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 9.92958e-05, lower: 0, upper: 0.000326735}  # hand-set: 0.02
+  k_r2: {value: 0.00108982, stddev: 3.41318e-05, lower: 0.000977505, upper: 0.00120213}  # [1/m] hand-set: 0
   sigma_phi: {value: 0.000400104, stddev: 4.00505e-06, lower: 0.000386925, upper: 0.000413283}  # hand-set: 0.0175
-  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2.
-  range_bias0: {value: -0.00174007, stddev: 8.35237e-05, lower: -0.00201491, upper: -0.00146523, significant: true}  # [m]
-  range_bias_slope: {value: 0.00449543, stddev: 0.000157403, lower: 0.00397749, upper: 0.00501337, significant: true}  # [m/m]
-  range_bias_quadratic: {value: -0.00228567, stddev: 5.44513e-05, lower: -0.00246484, upper: -0.00210649, significant: true}  # [1/m]
+  # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
+  # + bias_cubic r^3.
+  range_bias0: {value: 0.00124193, stddev: 0.000122907, lower: 0.000837506, upper: 0.00164636, significant: true}  # [m]
+  range_bias_slope: {value: -0.00426036, stddev: 0.000319067, lower: -0.00531026, upper: -0.00321046, significant: true}  # [m/m]
+  range_bias_quadratic: {value: 0.00407409, stddev: 0.000216967, lower: 0.00336015, upper: 0.00478802, significant: true}  # [1/m]
+  range_bias_cubic: {value: -0.00114304, stddev: 3.86598e-05, lower: -0.00127025, upper: -0.00101583, significant: true}  # [1/m^2]
   bearing_bias: {value: 3.04091e-05, stddev: 5.66399e-06, lower: 1.17716e-05, upper: 4.90467e-05, significant: true}  # [rad]
-  # The r^2 terms of the range model, each by likelihood ratio against the linear form
-  # (in the model above when significant):
+  # The r^2 terms of the range model, each by likelihood ratio against the linear form,
+  # and the bias's r^3 term against the quadratic bias (in the model above when significant):
   quadratic_terms:
     - {quantity: range_bias, term: "r^2", coefficient: {value: -0.00387527, stddev: 7.73241e-05, lower: -0.00412971, upper: -0.00362084}, lr_statistic: 2034.42, significant: true}
     - {quantity: range_sigma, term: "r^2", coefficient: {value: 0.00148229, stddev: 4.32779e-05, lower: 0.00133988, upper: 0.0016247}, lr_statistic: 4271.53, significant: true}
+    - {quantity: range_bias, term: "r^3", coefficient: {value: -0.0012115, stddev: 3.99745e-05, lower: -0.00134304, upper: -0.00107996}, lr_statistic: 842.88, significant: true}
+  # The range residual by viewing angle in units of sigma_r (least squares on hat functions
+  # of |psi|, alternated with the polynomial; jackknife intervals over the (run, tag) groups);
+  # in the model when max |value| / stddev exceeds the Bonferroni-corrected quantile:
+  range_bias_by_viewing:
+    step: 0.05  # [rad]
+    max_z: 10.0267
+    threshold: 4.14164
+    significant: true
+    knots:  # [|psi|, detections (hat weights), value, stddev, lower, upper]
+      - [0, 150, -0.596127, 0.138009, -1.05025, -0.142006]
+      - [0.05, 284, -0.882172, 0.0879824, -1.17168, -0.592664]
+      - [0.1, 275, -0.302325, 0.187915, -0.920665, 0.316016]
+      - [0.15, 286, -0.396965, 0.125243, -0.809081, 0.0151522]
+      - [0.2, 288, -0.0205171, 0.116451, -0.403701, 0.362667]
+      - [0.25, 262, 0.137916, 0.104489, -0.205906, 0.481738]
+      - [0.3, 252, 0.290879, 0.176773, -0.290797, 0.872555]
+      - [0.35, 270, 0.20475, 0.103841, -0.136942, 0.546443]
+      - [0.4, 234, 0.222847, 0.148284, -0.265085, 0.710779]
+      - [0.45, 231, 0.466488, 0.160358, -0.0611746, 0.994151]
+      - [0.5, 203, 0.0169423, 0.138334, -0.43825, 0.472134]
+      - [0.55, 233, 0.0377123, 0.0827048, -0.23443, 0.309855]
+      - [0.6, 185, 0.0771469, 0.0755967, -0.171606, 0.3259]
+      - [0.65, 210, 0.132992, 0.07918, -0.127552, 0.393535]
+      - [0.7, 197, -0.0546213, 0.105817, -0.402815, 0.293572]
+      - [0.75, 213, 0.150168, 0.0326872, 0.0426094, 0.257726]
+      - [0.8, 190, 0.163077, 0.0376808, 0.0390872, 0.287066]
+      - [0.85, 185, 0.138195, 0.0505665, -0.028195, 0.304586]
+      - [0.9, 151, 0.115146, 0.0586067, -0.0777008, 0.307993]
+      - [0.95, 139, 0.193987, 0.0339145, 0.0823902, 0.305583]
+      - [1, 108, 0.0632025, 0.0482314, -0.0955044, 0.221909]
+      - [1.05, 109, 0.0948538, 0.0505929, -0.0716236, 0.261331]
+      - [1.1, 104, 0.0809302, 0.0507016, -0.0859048, 0.247765]
+      - [1.15, 79, 0.0673451, 0.0429443, -0.0739641, 0.208654]
+      - [1.2, 77, 0.0540156, 0.0803262, -0.2103, 0.318331]
+      - [1.25, 42, 0.0643797, 0.0525179, -0.108432, 0.237191]
+      - [1.3, 22, 0.227563, 0.0820579, -0.0424506, 0.497577]
+      - [1.35, 11, -0.235809, 0.111298, -0.602038, 0.130421]
+      - [1.4, 1, 0.564527, 0.249526, -0.256545, 1.3856]
   # Extra sigma terms, by likelihood ratio against the fitted form (reported, not modelled):
   effects:
-    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000277267, stddev: 1.78784e-05, lower: -0.000336096, upper: -0.000218437}, lr_statistic: 284.677, significant: true}
+    - {quantity: range, term: "r*(sec(psi)-1)", coefficient: {value: -0.000270399, stddev: 1.05824e-05, lower: -0.000305221, upper: -0.000235577}, lr_statistic: 384.875, significant: true}
     - {quantity: bearing, term: "r", coefficient: {value: -8.63783e-05, stddev: 1.98402e-06, lower: -9.29067e-05, upper: -7.98498e-05}, lr_statistic: 2685.87, significant: true}
     - {quantity: bearing, term: "sec(psi)-1", coefficient: {value: -9.53692e-05, stddev: 2.84156e-06, lower: -0.000104719, upper: -8.6019e-05}, lr_statistic: 574.11, significant: true}
   # Frames of one tag from the same true geometry (observation stops of several frames):
@@ -81,7 +135,7 @@ observation_fit:
   # (a function of the geometry, not drawn afresh per frame; the EKF takes frames as independent).
   repeats:
     pairs: 1565
-    range_correlation: {value: 0.868881, stddev: 0.00620023, lower: 0.846942, upper: 0.887865}
+    range_correlation: {value: 0.835377, stddev: 0.00764497, lower: 0.808407, upper: 0.858846}
     bearing_correlation: {value: 0.980596, stddev: 0.000972397, lower: 0.977121, upper: 0.983548}
     frame_sigma_r0: {value: 2.24408e-09, stddev: 2.18119e-05, lower: 0, upper: 7.17749e-05}  # the per-frame part alone
     frame_k_r: {value: 0, stddev: 5.02772e-05, lower: 0, upper: 0.000165438}
@@ -91,18 +145,54 @@ observation_fit:
   # one tag (belief::viewDistance), by maximum likelihood; L's interval from the profile likelihood:
   correlation_length:
     pairs: 3208
-    range_rho0: {value: 0.880271, stddev: 0.0043344, lower: 0.864887, upper: 0.893412}
-    range_length: {value: 0.0525306, stddev: 0.00879853, lower: 0.0282877, upper: 0.0861913}  # [m]
+    range_rho0: {value: 0.845937, stddev: 0.00556131, lower: 0.826205, upper: 0.862804}
+    range_length: {value: 0.021191, stddev: 0.00468105, lower: 0.00695481, upper: 0.0377611}  # [m]
     bearing_rho0: {value: 0.982472, stddev: 0.000632818, lower: 0.980227, upper: 0.984392}
     bearing_length: {value: 0.147379, stddev: 0.0107499, lower: 0.110405, upper: 0.181151}  # [m]
+  # The sharing as two Gauss-Markov components in the view distance d (the EKF's model):
+  # rho(d) = a_fast exp(-d / L_fast) + a_slow exp(-d / L_slow), over every pair of one tag's
+  # detections in one run, least squares on the binned correlations; intervals by the
+  # delete-one jackknife over the (run, tag) groups:
+  shared_components:
+    groups: 8
+    pairs: 1587125
+    range_fast: {fraction: {value: 0.726595, stddev: 0.0901093, lower: 0.430087, upper: 1}, length: {value: 0.0116836, stddev: 0.0365698, lower: 3.93183e-07, upper: 347.182}}
+    range_slow: {fraction: {value: 0.109533, stddev: 0.111074, lower: 0, upper: 0.475024}, length: {value: 0.310784, stddev: 0.42685, lower: 0.00338612, upper: 28.5244}}
+    range_rms_residual: 0.00898295
+    bearing_fast: {fraction: {value: 0.726086, stddev: 0.290097, lower: 0, upper: 1}, length: {value: 0.00684355, stddev: 0.00266319, lower: 0.00190177, upper: 0.0246266}}
+    bearing_slow: {fraction: {value: 0.255638, stddev: 0.293507, lower: 0, upper: 1}, length: {value: 0.0408087, stddev: 0.0458288, lower: 0.00101368, upper: 1.64288}}
+    bearing_rms_residual: 0.0178051
+  correlation_by_view_distance:  # every pair of one tag in one run: [lo, hi, pairs, range, bearing]
+    - [0, 0.0001, 1552, 0.83635, 0.981559]
+    - [0.0001, 0.000177828, 0, 0, 0]
+    - [0.000177828, 0.000316228, 0, 0, 0]
+    - [0.000316228, 0.000562341, 2, 0, 0]
+    - [0.000562341, 0.001, 2, 0, 0]
+    - [0.001, 0.00177828, 8, 0, 0]
+    - [0.00177828, 0.00316228, 8, 0, 0]
+    - [0.00316228, 0.00562341, 14, 0, 0]
+    - [0.00562341, 0.01, 10, 0, 0]
+    - [0.01, 0.0177828, 67, 0.275902, 0.375446]
+    - [0.0177828, 0.0316228, 115, 0.237787, 0.00769353]
+    - [0.0316228, 0.0562341, 268, 0.101182, 0.181287]
+    - [0.0562341, 0.1, 732, 0.116035, 0.0191479]
+    - [0.1, 0.177828, 2712, 0.0582093, -0.00637718]
+    - [0.177828, 0.316228, 11800, 0.0429164, 0.0148085]
+    - [0.316228, 0.562341, 45416, 0.0252537, 0.00295424]
+    - [0.562341, 1, 149130, 0.0141939, 0.00456291]
+    - [1, 1.77828, 404498, 0.013208, 0.00463135]
+    - [1.77828, 3.16228, 714850, 0.00258618, 0.00709301]
+    - [3.16228, 5.62341, 255941, 0.00502744, 0.0106242]
+    - [5.62341, 10, 0, 0, 0]
+    - [10, .inf, 0, 0, 0]
   # Consecutive detections of one tag: their error correlation by their view distance
   # (belief::viewDistance) [lo, hi) m (0 when < 20 pairs):
   correlation_by_displacement:  # [lo, hi, pairs, range, bearing]
-    - [0, 0.005, 1568, 0.86878, 0.980462]
-    - [0.005, 0.05, 172, 0.377034, 0.144598]
-    - [0.05, 0.15, 303, 0.320213, -0.00794623]
-    - [0.15, 0.3, 439, 0.373351, 0.0651129]
-    - [0.3, 0.6, 654, 0.223772, -0.00411186]
+    - [0, 0.005, 1568, 0.835177, 0.980462]
+    - [0.005, 0.05, 172, 0.166049, 0.144598]
+    - [0.05, 0.15, 303, 0.124864, -0.00794623]
+    - [0.15, 0.3, 439, 0.149716, 0.0651129]
+    - [0.3, 0.6, 654, 0.073561, -0.00411186]
     - [0.6, 1.2, 15, 0, 0]
   envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
     - tag_size: 0.2

@@ -6,9 +6,9 @@
 # Regenerate with the command under provenance; do not edit the values.
 provenance:
   tool: mptp_calibrate
-  command: "/work/main/devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed1 --recording /work/main/bench/out/calibration_sim_seed2 --recording /work/main/bench/out/calibration_sim_seed3 --recording /work/main/bench/out/calibration_sim_seed4 --recording /work/main/bench/out/calibration_sim_seed5 --recording /work/main/bench/out/calibration_sim_seed6 --out /work/main/bench/out/calibration_sim_pooled.yaml"
+  command: "devel/lib/mptp/mptp_calibrate --recording /work/main/bench/out/calibration_sim_seed1 --recording /work/main/bench/out/calibration_sim_seed2 --recording /work/main/bench/out/calibration_sim_seed3 --recording /work/main/bench/out/calibration_sim_seed4 --recording /work/main/bench/out/calibration_sim_seed5 --recording /work/main/bench/out/calibration_sim_seed6 --out /tmp/ana/refit2.yaml"
   input: "run 0: recording /work/main/bench/out/calibration_sim_seed1 (simulator in process: routine (execution::CalibrationDriver) with 4564 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 1); run 1: recording /work/main/bench/out/calibration_sim_seed2 (simulator in process: routine (execution::CalibrationDriver) with 4554 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 2); run 2: recording /work/main/bench/out/calibration_sim_seed3 (simulator in process: routine (execution::CalibrationDriver) with 4610 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 3); run 3: recording /work/main/bench/out/calibration_sim_seed4 (simulator in process: routine (execution::CalibrationDriver) with 4363 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 4); run 4: recording /work/main/bench/out/calibration_sim_seed5 (simulator in process: routine (execution::CalibrationDriver) with 4623 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 5); run 5: recording /work/main/bench/out/calibration_sim_seed6 (simulator in process: routine (execution::CalibrationDriver) with 4639 camera frames while moving, then 12000 frames at 4000 observation stops (of 4000 drawn); world /work/main/config/worlds/office.yaml, sim /work/main/config/sim.yaml, camera /work/main/config/camera.yaml at 1 Hz, seed 6)"
-  date: "2026-12-22T03:41:27Z"
+  date: "2026-12-22T05:37:15Z"
   duration: 27352.5  # [s] recorded
   runs: 6  # power-ups of the base, each with its own heading-rate bias
   segments: 2400
@@ -26,10 +26,10 @@ motion:
 motion_fit:
   segments: 2399
   turns_on_spot: 454
-  alpha1: {value: 2.10545e-06, stddev: 6.45712e-08, lower: 1.89298e-06, upper: 2.31793e-06}  # hand-set: 2.10545e-06
-  alpha2: {value: 7.61209e-07, stddev: 3.92499e-08, lower: 6.32056e-07, upper: 8.90362e-07}  # hand-set: 7.61209e-07
-  alpha3: {value: 9.2353e-08, stddev: 3.49876e-09, lower: 8.08402e-08, upper: 1.03866e-07}  # hand-set: 9.2353e-08
-  alpha4: {value: 6.6384e-10, stddev: 2.58054e-10, lower: 0, upper: 1.51298e-09}  # hand-set: 6.6384e-10
+  alpha1: {value: 2.10545e-06, stddev: 6.45712e-08, lower: 1.89298e-06, upper: 2.31793e-06}  # hand-set: 0.0001
+  alpha2: {value: 7.61209e-07, stddev: 3.92499e-08, lower: 6.32056e-07, upper: 8.90362e-07}  # hand-set: 0.0001
+  alpha3: {value: 9.2353e-08, stddev: 3.49876e-09, lower: 8.08402e-08, upper: 1.03866e-07}  # hand-set: 0.0025
+  alpha4: {value: 6.6384e-10, stddev: 2.58054e-10, lower: 0, upper: 1.51298e-09}  # hand-set: 0.0005
   # Systematic errors W cannot represent (mean relative residuals):
   translation_scale: {value: 2.6539e-06, stddev: 7.09959e-06, lower: -2.07075e-05, upper: 2.60153e-05, significant: false}
   rotation_scale: {value: -3.51773e-05, stddev: 8.18363e-05, lower: -0.000304462, upper: 0.000234107, significant: false}
@@ -75,10 +75,10 @@ sensing:  # detection envelope at rate 0.9 of the 0.2 m tags
 observation_fit:
   detections_used: 28554  # inside the envelope, outliers removed
   outliers: 0
-  sigma_r0: {value: 0.000224479, stddev: 2.28604e-05, lower: 0.000149256, upper: 0.000299702}  # hand-set: 0.000184518
-  k_r: {value: 0, stddev: 4.25823e-05, lower: 0, upper: 0.000140118}  # hand-set: 0
-  k_r2: {value: 0.001081, stddev: 1.47633e-05, lower: 0.00103242, upper: 0.00112957}  # [1/m] hand-set: 0.00113869
-  sigma_phi: {value: 0.000287647, stddev: 1.20368e-06, lower: 0.000283686, upper: 0.000291607}  # hand-set: 0.000287647
+  sigma_r0: {value: 0.000224479, stddev: 2.28604e-05, lower: 0.000149256, upper: 0.000299702}  # hand-set: 0.02
+  k_r: {value: 0, stddev: 4.25823e-05, lower: 0, upper: 0.000140118}  # hand-set: 0.02
+  k_r2: {value: 0.001081, stddev: 1.47633e-05, lower: 0.00103242, upper: 0.00112957}  # [1/m] hand-set: 0
+  sigma_phi: {value: 0.000287647, stddev: 1.20368e-06, lower: 0.000283686, upper: 0.000291607}  # hand-set: 0.0175
   # Biases Q cannot represent: range error = bias0 + bias_slope r + bias_quadratic r^2
   # + bias_cubic r^3.
   range_bias0: {value: 0.00124114, stddev: 5.25052e-05, lower: 0.00106837, upper: 0.00141391, significant: true}  # [m]
@@ -199,7 +199,7 @@ observation_fit:
     - [0.15, 0.3, 2402, 0.14206, 0.0591087]
     - [0.3, 0.6, 3705, 0.103155, 0.0184875]
     - [0.6, 1.2, 81, -0.413494, -0.0944]
-  envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0, range_max 5.5, fov 1.1168, max_viewing_angle 1.396
+  envelopes:  # hand-set (derived from belief.yaml's camera): range_min 0.175, range_max 3.5, fov 1.09479, max_viewing_angle 1.0472
     - tag_size: 0.2
       range_min: 0  # censored: no closer data
       range_max: 5.5

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mptp/common/angles.h"
 
@@ -31,17 +32,17 @@ Eigen::Matrix<double, 2, 3> ObservationModel::jacobian(const Eigen::Vector3d& x,
 }
 
 Eigen::Vector2d ObservationModel::expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark) const {
-  Eigen::Vector2d z = observe(x, landmark);
-  z += noise_.bias(z(0));
-  z(1) = wrapAngle(z(1));
-  return z;
+  return expected(x, landmark, std::numeric_limits<double>::quiet_NaN());
 }
 
 Eigen::Vector2d ObservationModel::expected(const Eigen::Vector3d& x, const Eigen::Vector2d& landmark,
                                            double landmark_yaw) const {
-  if (!std::isfinite(landmark_yaw) || noise_.range_bias_by_viewing.empty()) return expected(x, landmark);
   Eigen::Vector2d z = observe(x, landmark);
-  z += noise_.bias(z(0), viewingAngle(x.head<2>(), landmark, landmark_yaw));
+  // NaN (facing unknown, or no table): bias(r) alone.
+  const double psi = std::isfinite(landmark_yaw) && !noise_.range_bias_by_viewing.empty()
+                         ? viewingAngle(x.head<2>(), landmark, landmark_yaw)
+                         : std::numeric_limits<double>::quiet_NaN();
+  z += noise_.bias(z(0), psi);
   z(1) = wrapAngle(z(1));
   return z;
 }

@@ -104,6 +104,25 @@ ConfigTable sharedTable(ObservationNoise* o) {
   return t;
 }
 
+/// The `observation` map, the same in belief.yaml and in a calibration file.
+ConfigTable observationTable(ObservationNoise* o) {
+  const Range non_negative = Range::atLeast(0.0);
+  const Range positive = Range::above(0.0);
+  ConfigTable t;
+  t.number("sigma_r0", &o->sigma_r0, positive).required()
+      .number("k_r", &o->k_r, non_negative).required()
+      .number("k_r2", &o->k_r2, non_negative)
+      .number("sigma_phi", &o->sigma_phi, positive).required()
+      .number("range_bias0", &o->range_bias0)
+      .number("range_bias_slope", &o->range_bias_slope)
+      .number("range_bias_quadratic", &o->range_bias_quadratic)
+      .number("range_bias_cubic", &o->range_bias_cubic)
+      .number("bearing_bias", &o->bearing_bias)
+      .section("shared", sharedTable(o))
+      .section("range_bias_by_viewing", viewingTable(o));
+  return t;
+}
+
 /// The shared fractions of one quantity must leave a per-frame part.
 bool checkShared(ConfigReader& r, const YAML::Node& observation, const ObservationNoise& o) {
   for (int dim = 0; dim < 2; ++dim) {
@@ -138,18 +157,7 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
       .number("alpha3", &p->motion.alpha3, non_negative).required()
       .number("alpha4", &p->motion.alpha4, non_negative).required()
       .number("heading_bias_stddev", &p->motion.heading_bias_stddev, non_negative);
-  ConfigTable observation;
-  observation.number("sigma_r0", &p->observation.sigma_r0, positive).required()
-      .number("k_r", &p->observation.k_r, non_negative).required()
-      .number("k_r2", &p->observation.k_r2, non_negative)
-      .number("sigma_phi", &p->observation.sigma_phi, positive).required()
-      .number("range_bias0", &p->observation.range_bias0)
-      .number("range_bias_slope", &p->observation.range_bias_slope)
-      .number("range_bias_quadratic", &p->observation.range_bias_quadratic)
-      .number("range_bias_cubic", &p->observation.range_bias_cubic)
-      .number("bearing_bias", &p->observation.bearing_bias)
-      .section("shared", sharedTable(&p->observation))
-      .section("range_bias_by_viewing", viewingTable(&p->observation));
+  ConfigTable observation = observationTable(&p->observation);
   SensingLimits& l = p->sensing;
   ConfigTable sensing;
   sensing.number("tag_size", &l.tag_size, positive).required()
@@ -174,7 +182,7 @@ Status readCalibration(const std::string& path, BeliefParams* p) {
   return Status::ok();
 }
 
-Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source) {
+Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source, bool apply_calibration) {
   ConfigReader r(source);
   if (!root.IsDefined() || !root.IsMap()) {
     r.fail(root, "", "expected a map with keys motion, observation, camera, found " + ConfigReader::describe(root));
@@ -191,18 +199,7 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
       .number("heading_bias_stddev", &p.motion.heading_bias_stddev, non_negative)
       .number("nominal_linear_speed", &p.motion.nominal_linear_speed, positive)
       .number("nominal_angular_speed", &p.motion.nominal_angular_speed, positive);
-  ConfigTable observation;
-  observation.number("sigma_r0", &p.observation.sigma_r0, positive).required()
-      .number("k_r", &p.observation.k_r, non_negative).required()
-      .number("k_r2", &p.observation.k_r2, non_negative)
-      .number("sigma_phi", &p.observation.sigma_phi, positive).required()
-      .number("range_bias0", &p.observation.range_bias0)
-      .number("range_bias_slope", &p.observation.range_bias_slope)
-      .number("range_bias_quadratic", &p.observation.range_bias_quadratic)
-      .number("range_bias_cubic", &p.observation.range_bias_cubic)
-      .number("bearing_bias", &p.observation.bearing_bias)
-      .section("shared", sharedTable(&p.observation))
-      .section("range_bias_by_viewing", viewingTable(&p.observation));
+  ConfigTable observation = observationTable(&p.observation);
   ConfigTable camera;
   camera.integer("image_width", &p.camera.image_width, 1).required()
       .integer("image_height", &p.camera.image_height, 1).required()
@@ -236,7 +233,7 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
     std::filesystem::path path(p.calibration);
     if (path.is_relative()) path = std::filesystem::path(source).parent_path() / path;
     p.calibration = path.lexically_normal().string();
-    const Status s = readCalibration(p.calibration, &p);
+    const Status s = apply_calibration ? readCalibration(p.calibration, &p) : Status::ok();
     if (!s) {
       r.fail(root["calibration"], "", s.message());
       return r.status();
@@ -255,16 +252,17 @@ Result<BeliefParams> parseRoot(const YAML::Node& root, const std::string& source
 
 }  // namespace
 
-Result<BeliefParams> parseBeliefParams(const std::string& yaml_text, const std::string& source) {
+Result<BeliefParams> parseBeliefParams(const std::string& yaml_text, const std::string& source,
+                                       bool apply_calibration) {
   auto root = parseYamlText(yaml_text, source);
   if (!root) return root.status();
-  return parseRoot(*root, source);
+  return parseRoot(*root, source, apply_calibration);
 }
 
-Result<BeliefParams> loadBeliefParams(const std::string& path) {
+Result<BeliefParams> loadBeliefParams(const std::string& path, bool apply_calibration) {
   auto text = readTextFile(path, "belief parameter file");
   if (!text) return text.status();
-  return parseBeliefParams(*text, path);
+  return parseBeliefParams(*text, path, apply_calibration);
 }
 
 }  // namespace belief

@@ -435,7 +435,9 @@ int main(int argc, char** argv) {
   }
   auto world = world::World::load(world_path);
   if (!world) return usage(world.status().toString());
-  auto belief = belief::loadBeliefParams(belief_path);
+  // The hand-set values the fit is printed beside (belief.yaml's own, not
+  // the calibration it may include).
+  auto belief = belief::loadBeliefParams(belief_path, /*apply_calibration=*/false);
   if (!belief) return usage(belief.status().toString());
 
   // One Recording per run; then pooled.

@@ -327,6 +327,20 @@ TEST(BeliefParams, ReadsTheSharedErrorComponents) {
       << no_length.status().message();
 }
 
+// What a calibration is compared against: the same file with the
+// calibration not applied gives belief.yaml's own values.
+TEST(BeliefParams, TheHandSetValuesLoadWithoutTheIncludedCalibration) {
+  writeTemp("mptp_cal.yaml", kCalibration);
+  const std::string belief = writeTemp("mptp_belief_h.yaml", std::string(kValid) + "calibration: mptp_cal.yaml\n");
+  const Result<BeliefParams> hand = loadBeliefParams(belief, /*apply_calibration=*/false);
+  ASSERT_TRUE(hand.isOk()) << hand.status().toString();
+  EXPECT_DOUBLE_EQ(hand->motion.alpha1, 0.1);
+  EXPECT_DOUBLE_EQ(hand->observation.sigma_phi, 0.0175);
+  EXPECT_DOUBLE_EQ(hand->sensing.range_max, 3.5);  // derived from the camera
+  EXPECT_NE(hand->calibration.find("mptp_cal.yaml"), std::string::npos);
+  EXPECT_TRUE(hand->calibration_command.empty());
+}
+
 TEST(BeliefParams, ABrokenCalibrationIsAnErrorNamingItsFileAndKey) {
   writeTemp("mptp_cal_bad.yaml", replace(kCalibration, "alpha3: 3e-7, ", ""));
   const std::string belief =

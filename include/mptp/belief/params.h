@@ -249,13 +249,15 @@ SensingLimits limitsForTag(const BeliefParams& params, double tag_size);
  * observation values and the sensing limits derived from the camera.
  * Unknown keys are errors (they are usually typos). Errors are kInputError
  * (kNotFound for a missing file) and name the file, the key and, where known,
- * line:column.
+ * line:column. apply_calibration = false: the hand-set values, with
+ * `calibration` resolved but neither read nor applied (what a calibration is
+ * compared against).
  */
-Result<BeliefParams> loadBeliefParams(const std::string& path);
+Result<BeliefParams> loadBeliefParams(const std::string& path, bool apply_calibration = true);
 
 /// @brief As loadBeliefParams, from YAML text; `source_name` is used in messages.
-Result<BeliefParams> parseBeliefParams(const std::string& yaml_text,
-                                       const std::string& source_name);
+Result<BeliefParams> parseBeliefParams(const std::string& yaml_text, const std::string& source_name,
+                                       bool apply_calibration = true);
 
 }  // namespace belief
 }  // namespace mptp
