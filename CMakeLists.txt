@@ -13,6 +13,26 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(MPTP_WARNINGS -Wall -Wextra -Werror)
 
+# The sanitizer and fuzzing build (issue 16, scripts/sanitize.sh): the ROS-free
+# core, its unit tests and the libFuzzer targets of test/fuzz/, compiled by
+# clang with -fsanitize=address,undefined. No catkin: it configures without ROS.
+option(MPTP_CORE_ONLY "Build only mptp_core, its unit tests and (MPTP_FUZZ) the fuzz targets, without catkin" OFF)
+option(MPTP_SANITIZE "Compile and link everything with -fsanitize=address,undefined" OFF)
+option(MPTP_FUZZ "Build the libFuzzer targets of test/fuzz/ (clang only)" OFF)
+if(MPTP_SANITIZE)
+  set(MPTP_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${MPTP_SANITIZER_FLAGS})
+  add_link_options(${MPTP_SANITIZER_FLAGS})
+endif()
+if(MPTP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MPTP_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation everywhere; -fsanitize=fuzzer (libFuzzer's main)
+  # only on the fuzz targets themselves.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # ---------------------------------------------------------------------------
 # Dependencies. Third-party include directories are added as SYSTEM so their
 # warnings never break our -Werror build.
@@ -27,7 +47,9 @@ endif()
 set(MPTP_ROS_COMPONENTS
   roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
   tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs rosbag message_generation)
-find_package(catkin REQUIRED COMPONENTS ${MPTP_ROS_COMPONENTS})
+if(NOT MPTP_CORE_ONLY)
+  find_package(catkin REQUIRED COMPONENTS ${MPTP_ROS_COMPONENTS})
+endif()
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(Bullet REQUIRED)  # module mode: CONFIG mode yields relative paths on Debian
@@ -36,6 +58,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
+if(NOT MPTP_CORE_ONLY)
 # ---------------------------------------------------------------------------
 # Messages, services and actions (only where no standard message fits)
 # ---------------------------------------------------------------------------
@@ -65,6 +88,7 @@ catkin_package(
   CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
                  tf2 tf2_ros tf2_geometry_msgs actionlib actionlib_msgs rosbag message_runtime
 )
+endif()
 
 # ---------------------------------------------------------------------------
 # mptp_core: the ROS-free algorithm library. It sees include/, Eigen, OMPL,
@@ -104,6 +128,11 @@ mptp_check_core_boundary(mptp_core "${MPTP_CORE_MODULES}"
 # or reads belief.yaml.
 include(cmake/check_sim_boundary.cmake)
 mptp_check_sim_boundary()
+
+if(MPTP_CORE_ONLY)
+  include(cmake/core_only_tests.cmake)
+  return()
+endif()
 
 # ---------------------------------------------------------------------------
 # mptp_ros: adapters between the core and ROS (conversions, markers, params,
@@ -187,6 +216,11 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
     target_link_libraries(${name} mptp_ros gtest_main)
   endforeach()
+
+  # Every fuzz target's corpus and regression inputs, replayed once
+  # (cmake/fuzz_targets.cmake).
+  include(cmake/fuzz_targets.cmake)
+  mptp_add_fuzz_replays()
 
   # The package as installed: package.xml against scripts/setup.sh, and the
   # install space (cmake --build build --target install first, as

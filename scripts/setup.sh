@@ -12,6 +12,7 @@ REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 PKGS=(
   build-essential cmake pkg-config git
+  clang libclang-rt-14-dev
   catkin ros-message-generation ros-message-runtime
   libroscpp-dev librostest-dev python3-rostest python3-roslaunch python3-rosservice
   python3-rostopic python3-rosnode python3-rosparam python3-rosmsg rosbash rosout

@@ -13,4 +13,9 @@ status=0
 ctest --output-on-failure || status=$?
 # A second, independent check of every result file (SETUP-NOTES pitfall 9).
 catkin_test_results test_results || status=$?
+# The unit tests again under ASan + UBSan, and each fuzz target for 30 s over
+# its corpus (scripts/sanitize.sh, build-san/); MPTP_TEST_SANITIZE=0 skips it.
+if [ "${MPTP_TEST_SANITIZE:-1}" != 0 ]; then
+  "$MPTP_REPO/scripts/sanitize.sh" --no-setup || status=1
+fi
 exit $status

@@ -1,5 +1,6 @@
 #include "mptp/common/yaml_file.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -16,7 +17,25 @@ Status invalidYaml(const std::string& source, const YAML::Exception& e) {
 
 }  // namespace
 
+Status checkRegularFile(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return Status::notFound(path + ": cannot open " + what + ": no such file");
+  if (!fs::is_regular_file(st))
+    return Status::inputError(path + ": cannot open " + what + ": not a regular file (" +
+                              (fs::is_directory(st) ? "a folder" : "a device, pipe or socket") + ")");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return Status::inputError(path + ": cannot open " + what + ": " + ec.message());
+  if (size > max_bytes)
+    return Status::inputError(path + ": cannot open " + what + ": " + std::to_string(size) + " bytes, more than the " +
+                              std::to_string(max_bytes) + " a " + what + " may have");
+  return Status::ok();
+}
+
 Result<YAML::Node> loadYamlFile(const std::string& path, const std::string& what) {
+  const Status file = checkRegularFile(path, what);
+  if (!file.isOk()) return Status::inputError(file.message());
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
@@ -35,6 +54,8 @@ Result<YAML::Node> parseYamlText(const std::string& text, const std::string& sou
 }
 
 Result<std::string> readTextFile(const std::string& path, const std::string& what) {
+  const Status file = checkRegularFile(path, what);
+  if (!file.isOk()) return file;
   std::ifstream in(path);
   if (!in) return Status::notFound(path + ": cannot open " + what);
   std::ostringstream text;

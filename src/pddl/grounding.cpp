@@ -1,8 +1,10 @@
 #include "mptp/pddl/grounding.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <unordered_set>
 
@@ -165,6 +167,19 @@ struct Candidate {
   std::vector<int> add_start, add_end, del_start, del_end;
   bool started = false, complete = false;
 };
+
+/// The heap a candidate takes, roughly: its own size, its id vectors, its
+/// argument names and its ground conditions and effects (GroundingOptions::
+/// memory_limit_mb compares the sum with the limit).
+double approxBytes(const Candidate& c) {
+  std::size_t ids = c.pre_start.size() + c.pre_over.size() + c.pre_end.size() + c.neg_start.size() +
+                    c.neg_over.size() + c.neg_end.size() + c.add_start.size() + c.add_end.size() +
+                    c.del_start.size() + c.del_end.size();
+  std::size_t bytes = sizeof(Candidate) + ids * sizeof(int) + c.action.name.capacity();
+  for (const auto& arg : c.action.args) bytes += sizeof(std::string) + arg.capacity();
+  bytes += c.action.duration.size() * sizeof(GroundDurationConstraint);
+  return static_cast<double>(bytes);
+}
 
 class Grounder {
  public:
@@ -565,6 +580,10 @@ Result<GroundTask> Grounder::run() {
 
   GroundTask task;
   std::vector<Candidate> cands;
+  const double limit_bytes = opt_.memory_limit_mb > 0 ? opt_.memory_limit_mb * 1e6 : 0.0;
+  const bool has_deadline = opt_.deadline != std::chrono::steady_clock::time_point::max();
+  double kept_bytes = 0.0;
+  std::size_t visits = 0;
   for (std::size_t ai = 0; ai < d_.actions.size(); ++ai) {
     const Action& a = d_.actions[ai];
     const Expression* undefined_read = undefinedRead(a);
@@ -587,17 +606,46 @@ Result<GroundTask> Grounder::run() {
     std::vector<int> binding(a.parameters.size(), -1);
     bool static_ok_at_root = true;
     for (const Literal* l : checks[0]) if (!staticHolds(*l, &a, binding)) static_ok_at_root = false;
-    std::size_t leaf_count = 1;
-    for (const auto& dom : domains) leaf_count *= dom.size();
+    std::size_t leaf_count = 1;  // saturates instead of wrapping
+    for (const auto& dom : domains) {
+      if (dom.empty()) { leaf_count = 0; break; }
+      leaf_count = leaf_count > std::numeric_limits<std::size_t>::max() / dom.size()
+                       ? std::numeric_limits<std::size_t>::max() : leaf_count * dom.size();
+    }
     if (!static_ok_at_root) {
       task.stats.candidate_actions += leaf_count;
       task.stats.static_pruned += leaf_count;
       if (undefined_read) warnUnused(*undefined_read, a, &task);
       continue;
     }
+    if (limit_bytes > 0) {
+      // No static fact can rule out a binding of this action: every one
+      // becomes a candidate, so its count is known before enumerating.
+      bool prunable = false;
+      for (std::size_t level = 1; level < checks.size(); ++level) prunable = prunable || !checks[level].empty();
+      const double at_least = static_cast<double>(leaf_count) * static_cast<double>(sizeof(Candidate));
+      if (!prunable && kept_bytes + at_least > limit_bytes) {
+        std::ostringstream m;
+        m.precision(3);
+        m << "grounding exceeds the memory limit of " << opt_.memory_limit_mb << " MB: action '" << a.name
+          << "' has " << leaf_count << " parameter bindings, none ruled out by a static fact, and they need at least "
+          << (kept_bytes + at_least) / 1e6
+          << " MB (fewer objects per type, or static facts that rule bindings out, make it smaller)";
+        return Status(StatusCode::kMemoryLimit, m.str());
+      }
+    }
     Status failure;
+    const std::size_t action_first_candidate = task.stats.candidate_actions;
+    const double action_first_bytes = kept_bytes;
     std::function<void(std::size_t)> rec = [&](std::size_t depth) {
       if (!failure.isOk()) return;
+      if (has_deadline && (++visits & 1023u) == 0 && std::chrono::steady_clock::now() > opt_.deadline) {
+        failure = Status(StatusCode::kTimeLimit,
+                         "grounding reached the time limit while enumerating the bindings of action '" + a.name +
+                             "' (" + std::to_string(task.stats.candidate_actions - action_first_candidate) +
+                             " of at most " + std::to_string(leaf_count) + " enumerated)");
+        return;
+      }
       if (depth == a.parameters.size()) {
         if (undefined_read) {  // survived static pruning, yet can never be evaluated
           failure = undefinedFunctionError(*undefined_read);
@@ -619,7 +667,21 @@ Result<GroundTask> Grounder::run() {
           cand.action.duration.push_back(std::move(g));
         }
         if (!ok) { ++task.stats.static_pruned; return; }
+        kept_bytes += approxBytes(cand);
         cands.push_back(std::move(cand));
+        if (limit_bytes > 0 && kept_bytes > limit_bytes) {
+          const double enumerated = static_cast<double>(task.stats.candidate_actions - action_first_candidate);
+          const double share = enumerated / std::max(1.0, static_cast<double>(leaf_count));
+          const double estimate = action_first_bytes + (kept_bytes - action_first_bytes) / std::max(share, 1e-12);
+          std::ostringstream m;
+          m.precision(3);
+          m << "grounding exceeds the memory limit of " << opt_.memory_limit_mb << " MB: the " << cands.size()
+            << " ground actions kept so far take about " << kept_bytes / 1e6 << " MB, after "
+            << 100.0 * share << " % of the " << leaf_count << " parameter bindings of action '" << a.name
+            << "'; at that rate grounding needs at least " << estimate / 1e6
+            << " MB (fewer objects per type, or static facts that rule bindings out, make it smaller)";
+          failure = Status(StatusCode::kMemoryLimit, m.str());
+        }
         return;
       }
       for (int o : domains[depth]) {

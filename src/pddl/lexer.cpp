@@ -1,5 +1,7 @@
 #include "mptp/pddl/lexer.h"
 
+#include "mptp/common/yaml_file.h"
+
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -108,6 +110,11 @@ Result<std::vector<Token>> tokenize(const std::string& text, const std::string& 
 }
 
 Result<std::string> readTextFile(const std::string& path) {
+  const Status file = checkRegularFile(path, "file");
+  if (!file.isOk()) {
+    if (file.code() == StatusCode::kNotFound) return Status::notFound("cannot open file '" + path + "'");
+    return file;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::notFound("cannot open file '" + path + "'");
   std::ostringstream ss;

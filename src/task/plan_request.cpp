@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <set>
@@ -128,7 +129,10 @@ Result<SemanticAttachment*> PlanningFacade::cachedAttachment(const std::string& 
   const double d = density > 0 ? density : -1.0;
   const Key key{cost_mode, s, d};
   auto it = cache_.find(key);
-  if (it != cache_.end()) return it->second.get();
+  if (it != cache_.end()) {
+    touch(key);
+    return it->second.get();
+  }
   // Another cost mode on the same roadmap: share it, if the attachment can.
   if (!cost_mode.empty()) {
     for (auto& [k, att] : cache_) {
@@ -138,6 +142,7 @@ Result<SemanticAttachment*> PlanningFacade::cachedAttachment(const std::string& 
       if (*shared) {
         SemanticAttachment* raw = shared->get();
         cache_[key] = std::move(shared).value();
+        touch(key);
         return raw;
       }
       break;
@@ -170,7 +175,23 @@ Result<SemanticAttachment*> PlanningFacade::cachedAttachment(const std::string& 
   if (!made) return made.status();
   SemanticAttachment* raw = made->get();
   cache_[key] = std::move(made).value();
+  touch(key);
   return raw;
+}
+
+void PlanningFacade::touch(const Key& key) {
+  last_use_[key] = ++uses_;
+  const std::size_t bound = std::max<std::size_t>(1, setup_.max_cached_attachments);
+  while (cache_.size() > bound) {
+    auto oldest = last_use_.end();
+    for (auto u = last_use_.begin(); u != last_use_.end(); ++u) {
+      if (u->first == key) continue;
+      if (oldest == last_use_.end() || u->second < oldest->second) oldest = u;
+    }
+    if (oldest == last_use_.end()) break;
+    cache_.erase(oldest->first);
+    last_use_.erase(oldest);
+  }
 }
 
 Status PlanningFacade::startContext(const PlanRequest& req, GeometricContext* ctx,
@@ -197,6 +218,13 @@ Status PlanningFacade::startContext(const PlanRequest& req, GeometricContext* ct
   }
   if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.theta))
     return Status::inputError("start_belief: the mean is not finite");
+  {
+    const double W = world.mapSpec().width, H = world.mapSpec().height;
+    if (w.x < -2.0 || w.y < -2.0 || w.x > W + 2.0 || w.y > H + 2.0)
+      return Status::inputError("start_belief (" + std::to_string(w.x) + ", " + std::to_string(w.y) +
+                                ") lies outside the map of world '" + world.name() + "' ([0, " + std::to_string(W) +
+                                "] x [0, " + std::to_string(H) + "] m, map frame)");
+  }
   if (!world.isPointFree(world::Vec2(w.x, w.y), 0.0)) {
     // The robot stands in free space: a mean inside a wall or a desk (an
     // estimate that drifted) is moved to the nearest point where the robot
@@ -282,8 +310,13 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
     // would be the first thing to fail, with a less helpful message.
     if (req.strategy == PlanStrategy::kPetlonLoop && setup_.attachment.name.empty())
       return inputError(kPetlonNeedsAttachment);
-    if (req.search.time_limit < 0)
-      return inputError("time_limit must be >= 0 s (0 = none), got " + std::to_string(req.search.time_limit));
+    if (!(req.search.time_limit >= 0) || !std::isfinite(req.search.time_limit))
+      return inputError("time_limit must be finite and >= 0 s (0 = none), got " +
+                        std::to_string(req.search.time_limit));
+    if (!(req.search.memory_limit_mb >= 0) || !std::isfinite(req.search.memory_limit_mb))
+      return inputError("memory_limit must be finite and >= 0 MB (0 = none), got " +
+                        std::to_string(req.search.memory_limit_mb));
+    const auto call_start = std::chrono::steady_clock::now();
     // The domain.
     Result<pddl::Domain> domain = Status::inputError("no domain");
     const std::string domain_path = req.domain_path.empty() ? setup_.domain_file : req.domain_path;
@@ -307,6 +340,16 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
           return inputError("roadmap_edits: blocked disc (" + std::to_string(e.disc.x) + ", " +
                             std::to_string(e.disc.y) + ", " + std::to_string(e.disc.radius) +
                             "): the centre must be finite and the radius finite and > 0 m");
+        if (world_) {
+          // Absurd for this world: a centre off the map, or a disc wider
+          // than the whole map (it would block every path).
+          const double w = world_->mapSpec().width, h = world_->mapSpec().height;
+          if (e.disc.x < 0 || e.disc.y < 0 || e.disc.x > w || e.disc.y > h || e.disc.radius > std::hypot(w, h))
+            return inputError("roadmap_edits: blocked disc " + formatBlockedEdit(e.disc) + " does not fit world '" +
+                              world_->name() + "': its centre must lie on the map [0, " + std::to_string(w) +
+                              "] x [0, " + std::to_string(h) + "] m and its radius be at most the map's diagonal " +
+                              std::to_string(std::hypot(w, h)) + " m");
+        }
       } else {
         const world::Door* door = world_ ? world_->findDoor(e.door) : nullptr;
         if (door == nullptr || door->opening != world::Door::Opening::kAutomatic)
@@ -350,8 +393,21 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
       gopt.indirect_functions = a->indirectFunctions();
       gopt.trigger_functions = a->triggerFunctions();
     }
+    gopt.memory_limit_mb = req.search.memory_limit_mb;
+    if (req.search.time_limit > 0)
+      gopt.deadline = call_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                       std::chrono::duration<double>(req.search.time_limit));
     auto gt = pddl::ground(*domain, *problem, gopt);
-    if (!gt) return inputError(gt.status().message());
+    if (!gt) {
+      if (gt.status().code() == StatusCode::kMemoryLimit || gt.status().code() == StatusCode::kTimeLimit) {
+        PlanResult r;
+        r.status = gt.status().code() == StatusCode::kMemoryLimit ? PlanStatus::kMemoryLimit : PlanStatus::kTimeLimit;
+        r.message = gt.status().message();
+        r.notes = notes;
+        return r;
+      }
+      return inputError(gt.status().message());
+    }
     // Where the PDDL strays from the BNF but is read as VAL reads it.
     for (const std::vector<std::string>* ws : {&domain->warnings, &problem->warnings, &gt->warnings})
       for (const auto& w : *ws) notes.push_back("PDDL warning: " + w);

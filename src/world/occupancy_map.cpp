@@ -60,6 +60,10 @@ Result<OccupancyMap> OccupancyMap::load(const std::string& yaml_path) {
   if (m.origin_yaw_ != 0.0)
     return Status::inputError(yaml_path + ": key 'origin': rotated maps (yaw != 0) are not supported");
   const std::string image_path = resolveBeside(yaml_path, *image);
+  const Status image_file = checkRegularFile(image_path, "map image");
+  if (!image_file.isOk())
+    return Status::inputError(yaml_path + ": key 'image': cannot read image '" + image_path + "' (" +
+                              image_file.message() + ")");
   cv::Mat img = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
   if (img.empty())
     return Status::inputError(yaml_path + ": key 'image': cannot read image '" + image_path + "'");

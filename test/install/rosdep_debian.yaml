@@ -3,7 +3,8 @@
 # package.xml must be here, and every package that scripts/setup.sh installs
 # must be the resolution of some key (or a toolchain package).
 # Checked by test/install/check_package_xml.py.
-toolchain: [build-essential, cmake, pkg-config, git]
+# clang and libclang-rt-14-dev: the sanitizer and libFuzzer build (scripts/sanitize.sh).
+toolchain: [build-essential, cmake, pkg-config, git, clang, libclang-rt-14-dev]
 keys:
   catkin: [catkin]
   roscpp: [libroscpp-dev]

@@ -7,8 +7,9 @@
 //    of the plan clear of the blocked area, over both transports;
 //  - the PETLON loop (strategy petlon_loop) plans what the attachment search
 //    does, with PETLON cost, over both transports;
-//  - bad requests get a non-success code and a message, and the node then
-//    answers a good request correctly.
+//  - every class of bad input (issue 16 item 3) gets status 3 (5 for a
+//    request too large to ground) and a message saying what, where and why,
+//    over both transports, and the node then answers a good request correctly.
 #include <gtest/gtest.h>
 #include <mptp/PlanTask.h>
 #include <ros/ros.h>
@@ -255,69 +256,117 @@ TEST(PlanningServices, ThePetlonLoopPlansTheSearchsOptimumOverBothTransports) {
   }
 }
 
-TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {
-  const std::string srv = "/task_planner/plan";
-  {
-    // Beliefs that are none: a zero quaternion, a negative variance.
-    mptp::PlanTask::Request r;
-    r.goal_regions = {"c2"};
-    r.use_start_belief = true;
-    r.start_belief.pose.position.x = 2.0;
-    r.start_belief.pose.position.y = 12.5;
-    r.start_belief.covariance[0] = r.start_belief.covariance[7] = 0.02;
-    r.start_belief.covariance[35] = 0.005;
-    auto res = call(srv, r);  // orientation (0, 0, 0, 0)
-    EXPECT_EQ(res.status, 3);
-    EXPECT_NE(res.message.find("is not a rotation"), std::string::npos) << res.message;
-    r.start_belief.pose.orientation.w = 1.0;
-    r.start_belief.covariance[0] = -0.02;
-    res = call(srv, r);
-    EXPECT_EQ(res.status, 3);
-    EXPECT_NE(res.message.find("not positive semi-definite"), std::string::npos) << res.message;
-  }
-  for (const std::string& service : {srv, std::string("/task_planner_remote/plan")}) {
-    mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
-    r.cost_mode = "fastest";
-    auto res = call(service, r);
-    EXPECT_EQ(res.status, 3) << service;
-    EXPECT_NE(res.message.find("'fastest'"), std::string::npos) << service << ": " << res.message;
-  }
-  {
-    mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
-    r.strategy = "petlon";
-    auto res = call(srv, r);
-    EXPECT_EQ(res.status, 3);
-    EXPECT_NE(res.message.find("unknown strategy 'petlon'"), std::string::npos) << res.message;
-  }
-  {
-    mptp::PlanTask::Request r;
-    r.goal_regions = {"c42"};
-    auto res = call(srv, r);
-    EXPECT_EQ(res.status, 3);
-    EXPECT_NE(res.message.find("c42"), std::string::npos) << res.message;
-  }
-  {
-    mptp::PlanTask::Request r;
-    r.domain_text = "(define (domain broken)\n  (:requirements :strips)\n  (:predicates (p)\n";
-    r.problem_text = "(define (problem p) (:domain broken) (:init) (:goal (p)))";
-    auto res = call(srv, r);
-    EXPECT_EQ(res.status, 3);
-    EXPECT_NE(res.message.find("<request domain_text>:"), std::string::npos) << res.message;
-  }
-  {
-    auto res = call(srv, problemRequest("/nonexistent/problem.pddl"));
-    EXPECT_EQ(res.status, 3);
-    EXPECT_NE(res.message.find("/nonexistent/problem.pddl"), std::string::npos) << res.message;
-  }
-  {
-    mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
-    r.time_limit = -1.0;
-    auto res = call(srv, r);
-    EXPECT_EQ(res.status, 3);
-    EXPECT_NE(res.message.find("time_limit"), std::string::npos) << res.message;
-  }
-  {
-    // A document is pending, but none can be collected: the lift is never allowed.
+namespace {
+
+/// One class of bad input (issue 16 item 3): the request, the status it
+/// must get, and what its message must say.
+struct BadInput {
+  std::string what;
+  mptp::PlanTask::Request request;
+  int status;
+  std::string says;
+};
+
+mptp::PlanTask::Request withBelief(double x, double y, double var_xy, double qw) {
+  mptp::PlanTask::Request r;
+  r.goal_regions = {"c2"};
+  r.use_start_belief = true;
+  r.start_belief.pose.position.x = x;
+  r.start_belief.pose.position.y = y;
+  r.start_belief.pose.orientation.w = qw;
+  r.start_belief.covariance[0] = r.start_belief.covariance[7] = var_xy;
+  r.start_belief.covariance[35] = 0.005;
+  return r;
+}
+
+mptp::PlanTask::Request withEdit(const std::string& edit) {
+  mptp::PlanTask::Request r = problemRequest("pddl/office/problems/office_c2.pddl");
+  r.roadmap_edits = {edit};
+  return r;
+}
+
+std::vector<BadInput> badInputs() {
+  std::vector<BadInput> t;
+  auto add = [&t](std::string what, mptp::PlanTask::Request r, int status, std::string says) {
+    t.push_back({std::move(what), std::move(r), status, std::move(says)});
+  };
+  // Beliefs that are none.
+  auto r = withBelief(2.0, 12.5, 0.02, 1.0);
+  r.start_belief.covariance[0] = std::nan("");
+  add("covariance: non-finite", r, 3, "non-finite entry");
+  add("covariance: negative variance", withBelief(2.0, 12.5, -0.02, 1.0), 3, "not positive semi-definite");
+  r = withBelief(2.0, 12.5, 0.02, 1.0);
+  r.start_belief.covariance[1] = 0.01;  // (x, y) without (y, x)
+  add("covariance: not symmetric", r, 3, "not symmetric");
+  r = withBelief(2.0, 12.5, 0.02, 1.0);
+  r.start_belief.covariance[1] = r.start_belief.covariance[6] = 0.05;  // |rho| = 2.5
+  add("covariance: correlation above 1", r, 3, "not positive semi-definite");
+  add("quaternion: zero", withBelief(2.0, 12.5, 0.02, 0.0), 3, "is not a rotation");
+  add("quaternion: NaN", withBelief(2.0, 12.5, 0.02, std::nan("")), 3, "is not a rotation");
+  add("belief: outside the map", withBelief(80.0, 12.5, 0.02, 1.0), 3, "lies outside the map of world 'office'");
+  // A mean inside the office's central block with sigma = 1 mm: no pose
+  // where the robot fits lies within 3 sigma.
+  add("belief: in an obstacle, no free pose within 3 sigma", withBelief(18.0, 12.5, 1e-6, 1.0), 3,
+      "no free pose lies within 3 sigma");
+  // Names the planner does not know.
+  r = problemRequest("pddl/office/problems/office_c2.pddl");
+  r.cost_mode = "fastest";
+  add("unknown cost mode", r, 3, "'fastest'");
+  r = problemRequest("pddl/office/problems/office_c2.pddl");
+  r.strategy = "petlon";
+  add("unknown strategy", r, 3, "unknown strategy 'petlon'");
+  // Edits.
+  add("edit: malformed", withEdit("blocked:1,2"), 3, "roadmap_edits");
+  add("edit: non-finite", withEdit("blocked:nan,2,0.3"), 3, "roadmap_edits");
+  add("edit: absurd (off the map)", withEdit("blocked:500,2,0.3"), 3, "does not fit world 'office'");
+  add("edit: absurd (wider than the map)", withEdit("blocked:10,10,1000"), 3, "does not fit world 'office'");
+  add("edit: unknown door", withEdit("no_such_door"), 3, "'no_such_door' is neither a blocked area");
+  // Goals.
+  add("goal: empty", mptp::PlanTask::Request(), 3, "no problem");
+  r = mptp::PlanTask::Request();
+  r.goal_regions = {"c42"};
+  add("goal: unknown region", r, 3, "c42");
+  // Domain and problem.
+  r = mptp::PlanTask::Request();
+  r.problem_text =
+      "(define (problem other) (:domain corridor) (:objects r - robot) (:init) (:goal (and)))";
+  add("domain/problem mismatch", r, 3, "corridor");
+  r = mptp::PlanTask::Request();
+  r.domain_text = "(define (domain broken)\n  (:requirements :strips)\n  (:predicates (p)\n";
+  r.problem_text = "(define (problem p) (:domain broken) (:init) (:goal (p)))";
+  add("domain: malformed", r, 3, "<request domain_text>:");
+  add("problem: missing file", problemRequest("/nonexistent/problem.pddl"), 3, "/nonexistent/problem.pddl");
+  r = problemRequest("pddl/office/problems/office_c2.pddl");
+  r.time_limit = -1.0;
+  add("time limit: negative", r, 3, "time_limit");
+  // Too large to ground within the node's memory limit: one action over 6
+  // objects of 40 (4.1e9 bindings, none ruled out by a static fact).
+  r = mptp::PlanTask::Request();
+  std::string objs;
+  for (int i = 0; i < 40; ++i) objs += " o" + std::to_string(i);
+  r.domain_text =
+      "(define (domain wide) (:requirements :strips :typing) (:types thing)\n"
+      "  (:predicates (done ?a ?b ?c ?d ?e ?f - thing) (free))\n"
+      "  (:action act :parameters (?a ?b ?c ?d ?e ?f - thing) :precondition (free)\n"
+      "    :effect (done ?a ?b ?c ?d ?e ?f)))\n";
+  r.problem_text = "(define (problem w) (:domain wide) (:objects" + objs +
+                   " - thing) (:init (free)) (:goal (done o0 o1 o2 o3 o4 o5)))";
+  add("request too large to ground", r, 5, "action 'act' has 4096000000 parameter bindings");
+  return t;
+}
+
+}  // namespace
+
+TEST(PlanningServices, EveryClassOfBadInputIsRefusedWithWhatWhereAndWhyAndTheNodeKeepsServing) {
+  for (const std::string& srv : {std::string("/task_planner/plan"), std::string("/task_planner_remote/plan")}) {
+    for (const BadInput& bad : badInputs()) {
+      const auto res = call(srv, bad.request);
+      EXPECT_EQ(res.status, bad.status) << srv << ": " << bad.what << ": " << res.message;
+      EXPECT_NE(res.message.find(bad.says), std::string::npos) << srv << ": " << bad.what << ": " << res.message;
+      EXPECT_TRUE(res.plan.steps.empty()) << srv << ": " << bad.what;
+    }
+    // No plan at all is not bad input: a document is pending, but the lift
+    // is never allowed, so none can be collected.
     mptp::PlanTask::Request r;
     r.problem_text =
         "(define (problem stuck) (:domain office)\n"
@@ -330,11 +379,11 @@ TEST(PlanningServices, BadRequestsAreRefusedAndTheNodeKeepsServing) {
     auto res = call(srv, r);
     EXPECT_EQ(res.status, 2) << res.message;
     EXPECT_FALSE(res.message.empty());
+    // And a good request still works.
+    auto good = call(srv, problemRequest("pddl/office/problems/office_c2.pddl"));
+    ASSERT_EQ(good.status, 0) << srv << ": " << good.message;
+    expectValid("office", "pddl/office/domain.pddl", "pddl/office/problems/office_c2.pddl", good.plan);
   }
-  // And a good request still works.
-  auto good = call(srv, problemRequest("pddl/office/problems/office_c2.pddl"));
-  ASSERT_EQ(good.status, 0) << good.message;
-  expectValid("office", "pddl/office/domain.pddl", "pddl/office/problems/office_c2.pddl", good.plan);
 }
 
 int main(int argc, char** argv) {

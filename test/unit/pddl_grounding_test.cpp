@@ -1,6 +1,7 @@
 // Grounding counts on small domains, checked by hand.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -154,6 +155,61 @@ TEST(PddlGrounding, NumericExpressionsEvaluate) {
   // needs a truck in a city: serve t1 c1, serve t1 c2; refuel t1.
   EXPECT_GE(t->findAction("(serve t1 c2)"), 0);
   EXPECT_GE(t->findAction("(refuel t1)"), 0);
+}
+
+
+TEST(PddlGrounding, MemoryLimitAndDeadlineStopGroundingWithWhatAndHowMuch) {
+  // One action over 5 objects of 40: 102,400,000 bindings. In the first
+  // domain no static fact rules one out (the count is known up front); in
+  // the second a static (ok ?a) could, so the estimate is extrapolated from
+  // the share enumerated when the limit is reached.
+  const auto domain_text = [](bool with_static) {
+    return std::string("(define (domain wide) (:requirements :strips :typing) (:types thing)\n"
+                       "  (:predicates (done ?a ?b ?c ?d ?e - thing) (free) (ok ?a - thing))\n"
+                       "  (:action act :parameters (?a ?b ?c ?d ?e - thing) :precondition (and (free)") +
+           (with_static ? " (ok ?e)" : "") + ")\n    :effect (done ?a ?b ?c ?d ?e)))\n";
+  };
+  std::string objs, oks;
+  for (int i = 0; i < 40; ++i) {
+    objs += " o" + std::to_string(i);
+    oks += " (ok o" + std::to_string(i) + ")";
+  }
+  const std::string problem_text = "(define (problem p) (:domain wide) (:objects" + objs + " - thing) (:init (free)" +
+                                   oks + ") (:goal (done o0 o1 o2 o3 o4)))";
+  for (bool with_static : {false, true}) {
+    auto d = parseDomain(domain_text(with_static), "wide.pddl");
+    ASSERT_TRUE(d.isOk()) << d.status().toString();
+    auto p = parseProblem(problem_text, "wide-p.pddl", *d);
+    ASSERT_TRUE(p.isOk()) << p.status().toString();
+    GroundingOptions limited;
+    limited.memory_limit_mb = 8;
+    auto t = ground(*d, *p, limited);
+    ASSERT_FALSE(t.isOk());
+    EXPECT_EQ(t.status().code(), StatusCode::kMemoryLimit);
+    const std::string& m = t.status().message();
+    EXPECT_NE(m.find("memory limit of 8 MB"), std::string::npos) << m;
+    if (with_static) {
+      EXPECT_NE(m.find("102400000 parameter bindings of action 'act'"), std::string::npos) << m;
+      EXPECT_NE(m.find("needs at least"), std::string::npos) << m;
+    } else {
+      EXPECT_NE(m.find("action 'act' has 102400000 parameter bindings, none ruled out"), std::string::npos) << m;
+    }
+    GroundingOptions late;
+    late.deadline = std::chrono::steady_clock::now();
+    t = ground(*d, *p, late);
+    ASSERT_FALSE(t.isOk());
+    EXPECT_EQ(t.status().code(), StatusCode::kTimeLimit);
+    EXPECT_NE(t.status().message().find("action 'act'"), std::string::npos) << t.status().message();
+  }
+  // The shipped office problem grounds under a small limit.
+  auto od = loadDomain(kOffice);
+  ASSERT_TRUE(od.isOk());
+  auto op = loadProblem(kData + "office_small.pddl", *od);
+  ASSERT_TRUE(op.isOk());
+  GroundingOptions office = tableOptions();
+  office.memory_limit_mb = 8;
+  office.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  EXPECT_TRUE(ground(*od, *op, office).isOk());
 }
 
 }  // namespace

@@ -206,3 +206,61 @@ TEST(PlanningFacade, CostModesShareOneRoadmapAndPlanAsAFreshAttachmentDoes) {
   EXPECT_DOUBLE_EQ(shared.cost, fresh.cost);
   EXPECT_EQ(task::formatPlan(shared, 0.01), task::formatPlan(fresh, 0.01));
 }
+
+namespace {
+// A domain whose one action takes 6 objects of one type: 30 objects give
+// 30^6 = 729 million bindings, none ruled out by a static fact.
+std::string wideDomain() {
+  return "(define (domain wide) (:requirements :strips :typing) (:types thing)\n"
+         "  (:predicates (done ?a ?b ?c ?d ?e ?f - thing) (free))\n"
+         "  (:action act :parameters (?a ?b ?c ?d ?e ?f - thing) :precondition (free)\n"
+         "    :effect (done ?a ?b ?c ?d ?e ?f)))\n";
+}
+std::string wideProblem(int objects) {
+  std::string objs;
+  for (int i = 0; i < objects; ++i) objs += " o" + std::to_string(i);
+  return "(define (problem wide-1) (:domain wide) (:objects" + objs + " - thing) (:init (free))\n"
+         "  (:goal (done o0 o1 o0 o1 o0 o1)))\n";
+}
+}  // namespace
+
+TEST(PlanningFacade, ARequestTooLargeToGroundIsAMemoryLimitWithTheEstimate) {
+  auto facade = tableFacade();
+  task::PlanRequest req;
+  req.domain_text = wideDomain();
+  req.problem_text = wideProblem(30);
+  req.search.memory_limit_mb = 16;
+  const task::PlanResult r = facade->plan(req);
+  EXPECT_EQ(r.status, task::PlanStatus::kMemoryLimit) << r.message;
+  EXPECT_EQ(r.exitCode(), 5);
+  EXPECT_NE(r.message.find("memory limit of 16 MB"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("action 'act' has 729000000 parameter bindings"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("need at least"), std::string::npos) << r.message;
+  // The same problem with 2 objects (64 bindings) grounds and plans under
+  // the same limit, and the facade serves it after the refusal.
+  req.problem_text = wideProblem(2);
+  EXPECT_TRUE(facade->plan(req).hasPlan());
+}
+
+TEST(PlanningFacade, AttachmentCacheKeepsAtMostItsBound) {
+  task::PlanningSetup setup;
+  setup.domain_file = kRoot + "/pddl/corridor/domain.pddl";
+  setup.attachment = {"belief_prm", kRoot + "/config/belief_prm.yaml",
+                      {"world_file=" + kRoot + "/config/worlds/corridor.yaml", "density=0.5"}};
+  setup.max_cached_attachments = 2;
+  auto f = task::PlanningFacade::create(setup);
+  ASSERT_TRUE(f.isOk()) << f.status().message();
+  auto& facade = **f;
+  task::PlanRequest req;
+  req.goal_regions = {"r2"};
+  std::vector<double> costs;
+  for (int seed : {0, 1, 2, 0}) {
+    req.seed = seed;
+    const task::PlanResult r = facade.plan(req);
+    ASSERT_TRUE(r.hasPlan()) << r.message;
+    costs.push_back(r.cost);
+    EXPECT_LE(facade.cachedAttachmentCount(), 2u);
+  }
+  // Seed 0's roadmap was evicted by seeds 1 and 2; made again, it plans as before.
+  EXPECT_EQ(costs.front(), costs.back());
+}

@@ -394,3 +394,23 @@ TEST(WorldErrors, NotYamlAndMissingFile) {
   ASSERT_FALSE(w2.isOk());
   EXPECT_NE(w2.status().message().find("cannot open"), std::string::npos);
 }
+
+TEST(WorldErrors, AMapOrImageThatIsNoRegularFileIsRefusedWithoutReadingIt) {
+  // A device would block a reader (/dev/stdin) or never end (/dev/zero).
+  const std::string map_yaml = writeTemp("device_map.yaml",
+                                         "image: /dev/zero\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                         "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  std::string text = officeText();
+  const std::string map_line = "yaml: ../../maps/office.yaml";
+  text.replace(text.find(map_line), map_line.size(), "yaml: " + map_yaml);
+  auto w = World::load(writeTemp("device_image.yaml", text));
+  ASSERT_FALSE(w.isOk());
+  EXPECT_EQ(w.status().code(), mptp::StatusCode::kInputError);
+  EXPECT_NE(w.status().message().find("/dev/zero"), std::string::npos) << w.status().message();
+  EXPECT_NE(w.status().message().find("not a regular file"), std::string::npos) << w.status().message();
+  text = officeText();
+  text.replace(text.find(map_line), map_line.size(), "yaml: /tmp");
+  w = World::load(writeTemp("folder_map.yaml", text));
+  ASSERT_FALSE(w.isOk());
+  EXPECT_NE(w.status().message().find("not a regular file (a folder)"), std::string::npos) << w.status().message();
+}

@@ -25,6 +25,7 @@
 #ifndef MPTP_PDDL_GROUNDING_H
 #define MPTP_PDDL_GROUNDING_H
 
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -177,6 +178,13 @@ struct GroundingOptions {
   std::set<std::string> indirect_functions;  ///< e.g. {"external", "bound"}
   std::set<std::string> trigger_functions;   ///< e.g. {"triggered", "expanded"}
   bool prune_unreachable = true;
+  /// Memory the ground candidates may take [MB]; 0 = no limit. Grounding
+  /// stops with kMemoryLimit, saying which action and what it estimates,
+  /// once the candidates kept so far, or the bindings an action's parameters
+  /// still have to enumerate, would exceed it.
+  double memory_limit_mb = 0.0;
+  /// Grounding stops with kTimeLimit past this instant (max() = never).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// @brief Grounds a checked domain and problem.

@@ -21,6 +21,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -83,6 +84,10 @@ struct PlanningSetup {
   std::string domain_file;  ///< the domain of requests that give none ("" = none)
   AttachmentSpec attachment;
   AttachmentMaker maker;    ///< empty = in process
+  /// At most this many (cost mode, seed, density) attachments are cached;
+  /// making one more evicts the least recently used (its roadmap and memo
+  /// go unless another entry shares them). >= 1.
+  std::size_t max_cached_attachments = 8;
 };
 
 /// @brief One plan request.
@@ -129,13 +134,16 @@ class PlanningFacade {
   /// @brief The cached attachment for (cost mode, seed, density), made on
   ///        first use; nullptr value with an ok status when the setup has none.
   ///        Thread-safe as plan(); the attachment itself is not: use it while
-  ///        no plan() runs.
+  ///        no plan() runs. The pointer is valid until the next plan() or
+  ///        attachment() call, which may evict it (max_cached_attachments).
   Result<SemanticAttachment*> attachment(const std::string& cost_mode = "", int seed = -1, double density = -1.0);
 
   /// @brief The world, or nullptr when the setup has none.
   const world::World* world() const { return world_ ? &*world_ : nullptr; }
   const std::string& worldFile() const { return world_file_; }
   const PlanningSetup& setup() const { return setup_; }
+  /// @brief How many attachments the cache holds (<= max_cached_attachments).
+  std::size_t cachedAttachmentCount() const { return cache_.size(); }
 
  private:
   explicit PlanningFacade(PlanningSetup setup) : setup_(std::move(setup)) {}
@@ -150,6 +158,11 @@ class PlanningFacade {
   std::string world_file_;
   using Key = std::tuple<std::string, int, double>;
   std::map<Key, std::unique_ptr<SemanticAttachment>> cache_;
+  std::map<Key, std::uint64_t> last_use_;  ///< cache_'s entries by their last use (a counter)
+  std::uint64_t uses_ = 0;
+  /// Records a use of `key` and evicts the least recently used other entries
+  /// beyond max_cached_attachments.
+  void touch(const Key& key);
   std::mutex mutex_;  ///< guards cache_ and every use of its attachments
 };
 

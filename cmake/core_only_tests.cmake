@@ -1,0 +1,22 @@
+# MPTP_CORE_ONLY (scripts/sanitize.sh): the unit tests of test/unit/ with
+# Debian's GoogleTest instead of catkin_add_gtest, the fuzz replays, and with
+# MPTP_FUZZ the libFuzzer targets. Included by CMakeLists.txt after mptp_core.
+find_package(GTest REQUIRED)
+enable_testing()
+add_custom_target(tests)
+file(GLOB MPTP_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/*_test.cpp)
+foreach(src ${MPTP_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
+  target_link_libraries(${name} mptp_core GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE MPTP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(tests ${name})
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+endforeach()
+include(cmake/fuzz_targets.cmake)
+mptp_add_fuzz_replays()
+if(MPTP_FUZZ)
+  mptp_add_fuzzers()
+endif()
