@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 
 namespace mptp {
 namespace belief {
@@ -61,7 +62,8 @@ const Eigen::Vector3d& ModelOdometry::update(const Eigen::Vector3d& true_pose) {
   }
   if (!z_drawn_) {
     // Same order as MotionModel::sample draws its three normals.
-    z_ = Eigen::Vector3d(rng_.normal(), rng_.normal(), rng_.normal());
+    const auto n = drawLastFirst<3>([&](std::size_t) { return rng_.normal(); });
+    z_ = Eigen::Vector3d(n[0], n[1], n[2]);
     z_drawn_ = true;
   }
   const Eigen::Vector3d sd = model_.controlNoise(u).diagonal().cwiseSqrt();

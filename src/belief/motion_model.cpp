@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 
 namespace mptp {
 namespace belief {
@@ -73,9 +74,8 @@ Eigen::Vector3d MotionModel::sample(const Eigen::Vector3d& x, const Eigen::Vecto
   const Eigen::Matrix3d w = controlNoise(u);
   // Thrun's algorithm subtracts the sample; the distribution is symmetric, so
   // adding is the same model.
-  const Eigen::Vector3d noisy(u(0) + rng.normal(0.0, std::sqrt(w(0, 0))),
-                              u(1) + rng.normal(0.0, std::sqrt(w(1, 1))),
-                              u(2) + rng.normal(0.0, std::sqrt(w(2, 2))));
+  const auto n = drawLastFirst<3>([&](std::size_t i) { return rng.normal(0.0, std::sqrt(w(i, i))); });
+  const Eigen::Vector3d noisy(u(0) + n[0], u(1) + n[1], u(2) + n[2]);
   return transition(x, noisy);
 }
 

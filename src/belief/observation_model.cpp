@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mptp/common/angles.h"
+#include "mptp/common/random.h"
 
 namespace mptp {
 namespace belief {
@@ -70,8 +71,8 @@ Eigen::Vector2d ObservationModel::simulate(const Eigen::Vector3d& x,
                                            const Eigen::Vector2d& landmark, Random& rng) const {
   const Eigen::Vector2d z = expected(x, landmark);
   const Eigen::Matrix2d q = noiseCovariance(observe(x, landmark)(0));
-  return Eigen::Vector2d(z(0) + rng.normal(0.0, std::sqrt(q(0, 0))),
-                         wrapAngle(z(1) + rng.normal(0.0, std::sqrt(q(1, 1)))));
+  const auto n = drawLastFirst<2>([&](std::size_t i) { return rng.normal(0.0, std::sqrt(q(i, i))); });
+  return Eigen::Vector2d(z(0) + n[0], wrapAngle(z(1) + n[1]));
 }
 
 double viewingAngle(const Eigen::Vector2d& robot_xy, const Eigen::Vector2d& tag_xy,

@@ -169,7 +169,8 @@ namespace {
 
 /// A sample of N(0, cov) (cov positive semidefinite).
 Eigen::Vector3d sampleGaussian(const Eigen::Matrix3d& cov, mptp::Random& rng) {
-  const Eigen::Vector3d n(rng.normal(), rng.normal(), rng.normal());
+  const auto d = drawLastFirst<3>([&](std::size_t) { return rng.normal(); });
+  const Eigen::Vector3d n(d[0], d[1], d[2]);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(belief::symmetrise(cov));
   const Eigen::Vector3d sd = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   return es.eigenvectors() * sd.cwiseProduct(n);
@@ -223,7 +224,11 @@ Result<RunResult> MonteCarlo::run(const ExecutionScenario& sc, int run_index) co
     size_t segment = follower.currentWaypoint();
     double driven = 0.0;  // S: control size driven on the current edge
     double edge_time = 0.0;  // tau: time on the current edge
-    Eigen::Vector3d xi(rng.normal(), rng.normal(), rng.normal());
+    const auto standardNormal3 = [&rng]() {
+      const auto d = drawLastFirst<3>([&](std::size_t) { return rng.normal(); });
+      return Eigen::Vector3d(d[0], d[1], d[2]);
+    };
+    Eigen::Vector3d xi = standardNormal3();
     const double leg_start = t;
     while (true) {
       const FollowCommand cmd = follower.update(est.mean, t);
@@ -245,7 +250,7 @@ Result<RunResult> MonteCarlo::run(const ExecutionScenario& sc, int run_index) co
         segment = follower.currentWaypoint();
         driven = 0.0;
         edge_time = 0.0;
-        xi = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+        xi = standardNormal3();
       }
       const Eigen::Vector3d u(0.5 * cmd.w * o.dt, cmd.v * o.dt, 0.5 * cmd.w * o.dt);
       const double size = u.cwiseAbs().sum();

@@ -10,6 +10,8 @@
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "mptp/common/random.h"
+
 namespace mptp {
 namespace motion {
 
@@ -162,7 +164,8 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
       return Status::inputError("roadmap: " + std::to_string(max_attempts) + " uniform samples over the map placed only " +
                                 std::to_string(placed) + " of " + std::to_string(uniform) + " collision-free poses");
     }
-    se2->setXY(rng.uniformReal(0, spec.width), rng.uniformReal(0, spec.height));
+    const auto xy = drawLastFirst<2>([&](std::size_t i) { return rng.uniformReal(0, i == 0 ? spec.width : spec.height); });
+    se2->setXY(xy[0], xy[1]);
     se2->setYaw(rng.uniformReal(-M_PI, M_PI));
     if (!sp.si->isValid(state)) continue;
     const Eigen::Vector3d pose(se2->getX(), se2->getY(), se2->getYaw());
@@ -184,7 +187,9 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
     for (int i = have; i < opt.min_region_samples; ++i) {
       bool placed = false;
       for (int attempt = 0; attempt < opt.max_attempts_per_sample && !placed; ++attempt) {
-        se2->setXY(rng.uniformReal(b.xmin, b.xmax), rng.uniformReal(b.ymin, b.ymax));
+        const auto xy = drawLastFirst<2>(
+            [&](std::size_t i) { return i == 0 ? rng.uniformReal(b.xmin, b.xmax) : rng.uniformReal(b.ymin, b.ymax); });
+        se2->setXY(xy[0], xy[1]);
         se2->setYaw(rng.uniformReal(-M_PI, M_PI));
         const world::Vec2 p(se2->getX(), se2->getY());
         if (!world::pointInPolygon(p, region.polygon) || !sp.si->isValid(state) || w.regionAt(p) != region.name)

@@ -121,7 +121,8 @@ Status EkfLocalization::start() {
       if (llt.info() != Eigen::Success)
         return Status::inputError("~start_draw_seed: the world's start covariance is not positive definite");
       mptp::Random rng(static_cast<std::uint64_t>(options_.start_draw_seed));
-      const Eigen::Vector3d n(rng.normal(), rng.normal(), rng.normal());
+      const auto d = drawLastFirst<3>([&](std::size_t) { return rng.normal(); });
+      const Eigen::Vector3d n(d[0], d[1], d[2]);
       start.mean += llt.matrixL() * n;
       start.mean(2) = wrapAngle(start.mean(2));
       ROS_INFO("ekf_localization: start mean drawn from the start belief (seed %d): (%.3f, %.3f, %.3f)",

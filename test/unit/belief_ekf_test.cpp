@@ -11,6 +11,7 @@
 #include "mptp/belief/ekf.h"
 #include "mptp/common/angles.h"
 #include "mptp/common/random.h"
+#include "draws.h"
 
 namespace mptp {
 namespace belief {
@@ -99,7 +100,7 @@ TEST(BeliefEkf, JosephFormEqualsPaperFormForOptimalGain) {
     b.mean << rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-kPi, kPi);
     Eigen::Matrix3d a = Eigen::Matrix3d::Random();
     b.cov = a * a.transpose() * 0.1 + Eigen::Matrix3d::Identity() * 1e-3;
-    const Eigen::Vector2d l(rng.uniform(-5, 5), rng.uniform(-5, 5));
+    const Eigen::Vector2d l = drawnLastFirst([&] { return rng.uniform(-5, 5); }, [&] { return rng.uniform(-5, 5); });
     const Eigen::Vector2d z = ObservationModel::observe(b.mean, l);
     const Result<Belief> post = ekf.update(b, z, l);
     ASSERT_TRUE(post.isOk());
@@ -162,7 +163,7 @@ TEST(BeliefEkf, CovarianceStaysSymmetricPositiveDefinite) {
   Eigen::Vector3d truth = b.mean;
   int updates = 0;
   for (int step = 0; step < 1000; ++step) {
-    Eigen::Vector3d u(rng.uniform(-kPi, kPi), rng.uniform(0.0, 3.0), rng.uniform(-kPi, kPi));
+    Eigen::Vector3d u = drawnLastFirst([&] { return rng.uniform(-kPi, kPi); }, [&] { return rng.uniform(0.0, 3.0); }, [&] { return rng.uniform(-kPi, kPi); });
     if (step % 7 == 0) u = Eigen::Vector3d(rng.uniform(-kPi, kPi), 0.0, 0.0);  // on the spot
     const Ekf& ekf = (step % 3 == 0) ? precise : coarse;
     truth = ekf.motionModel().sample(truth, u, rng);
@@ -315,7 +316,7 @@ TEST(BeliefEkf, MonteCarloAverageNeesIsConsistent) {
   for (int run = 0; run < runs; ++run) {
     Belief b;
     b.cov = Eigen::Vector3d(1e-4, 1e-4, 1e-5).asDiagonal();
-    Eigen::Vector3d truth(rng.normal(0, 1e-2), rng.normal(0, 1e-2), rng.normal(0, std::sqrt(1e-5)));
+    Eigen::Vector3d truth = drawnLastFirst([&] { return rng.normal(0, 1e-2); }, [&] { return rng.normal(0, 1e-2); }, [&] { return rng.normal(0, std::sqrt(1e-5)); });
     for (int lap = 0; lap < 2; ++lap) {
       for (int w = 0; w < 4; ++w) {
         const Eigen::Vector3d u = MotionModel::controlBetween(b.mean, waypoints[w]);

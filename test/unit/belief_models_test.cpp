@@ -12,6 +12,7 @@
 #include "mptp/belief/observation_model.h"
 #include "mptp/common/angles.h"
 #include "mptp/common/random.h"
+#include "draws.h"
 
 namespace mptp {
 namespace belief {
@@ -22,11 +23,11 @@ constexpr double kEps = 1e-12;
 MotionNoise testNoise() { return MotionNoise{0.1, 0.01, 0.05, 0.02}; }
 
 Eigen::Vector3d randomPose(Random& rng) {
-  return Eigen::Vector3d(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-kPi, kPi));
+  return drawnLastFirst([&] { return rng.uniform(-10, 10); }, [&] { return rng.uniform(-10, 10); }, [&] { return rng.uniform(-kPi, kPi); });
 }
 
 Eigen::Vector3d randomControl(Random& rng) {
-  return Eigen::Vector3d(rng.uniform(-kPi, kPi), rng.uniform(0.0, 5.0), rng.uniform(-kPi, kPi));
+  return drawnLastFirst([&] { return rng.uniform(-kPi, kPi); }, [&] { return rng.uniform(0.0, 5.0); }, [&] { return rng.uniform(-kPi, kPi); });
 }
 
 /// Difference of two poses/measurements with the angle component wrapped.
@@ -252,7 +253,7 @@ TEST(BeliefObservationModel, QuadraticRangeBiasAndNoise) {
   Random rng(5);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::Vector3d x = randomPose(rng);
-    const Eigen::Vector2d l(rng.uniform(-6.0, 6.0), rng.uniform(-6.0, 6.0));
+    const Eigen::Vector2d l = drawnLastFirst([&] { return rng.uniform(-6.0, 6.0); }, [&] { return rng.uniform(-6.0, 6.0); });
     const double r = (l - x.head<2>()).norm();
     EXPECT_NEAR(m.expected(x, l)(0), r + 0.004 - 0.005 * r - 0.004 * r * r - 0.0005 * r * r * r, 1e-12);
     const Eigen::Matrix<double, 2, 3> j = m.expectedJacobian(x, l);
@@ -430,7 +431,7 @@ TEST(BeliefObservationModel, JacobianMatchesCentralDifferences) {
   const double h = 1e-6;
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Vector3d x = randomPose(rng);
-    Eigen::Vector2d l(rng.uniform(-10, 10), rng.uniform(-10, 10));
+    Eigen::Vector2d l = drawnLastFirst([&] { return rng.uniform(-10, 10); }, [&] { return rng.uniform(-10, 10); });
     if ((l - x.head<2>()).norm() < 0.5) l(0) += 1.0;
     Eigen::Matrix<double, 2, 3> h_num;
     for (int j = 0; j < 3; ++j) {

@@ -18,6 +18,7 @@
 #include "mptp/common/angles.h"
 #include "mptp/common/random.h"
 #include "mptp/belief/model_odometry.h"
+#include "draws.h"
 
 namespace mptp {
 namespace belief {
@@ -94,8 +95,7 @@ TEST(OdometrySegmentEkf, AverageNeesOverMonteCarloRunsIsConsistent) {
     Random rng(1000 + run);
     Belief b0 = startBelief();
     // The true start is drawn from the start belief.
-    Eigen::Vector3d truth = b0.mean + Eigen::Vector3d(0.1 * rng.normal(), 0.1 * rng.normal(),
-                                                      std::sqrt(0.005) * rng.normal());
+    Eigen::Vector3d truth = b0.mean + drawnLastFirst([&] { return 0.1 * rng.normal(); }, [&] { return 0.1 * rng.normal(); }, [&] { return std::sqrt(0.005) * rng.normal(); });
     belief::ModelOdometry odometry(kMotion, belief::ModelOdometryOptions{}, 7 + run);
     odometry.reset(truth);
     OdometrySegmentEkf filter(ekf, SegmentOptions{});
@@ -115,7 +115,7 @@ TEST(OdometrySegmentEkf, AverageNeesOverMonteCarloRunsIsConsistent) {
         const Eigen::Vector2d h = ObservationModel::observe(truth, l);
         if (h(0) > 3.5 || std::abs(h(1)) > 0.55) continue;
         const double sr = kObservation.sigmaRange(h(0));
-        const Eigen::Vector2d z(h(0) + sr * rng.normal(), wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()));
+        const Eigen::Vector2d z = drawnLastFirst([&] { return h(0) + sr * rng.normal(); }, [&] { return wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()); });
         if (filter.update(t, z, l, 0.0) == UpdateOutcome::kAccepted) ++accepted;
       }
     };
@@ -157,8 +157,7 @@ TEST(OdometrySegmentEkf, AHeadingRateBiasStateKeepsTheFilterConsistent) {
   for (int run = 0; run < kRuns; ++run) {
     Random rng(5000 + run);
     const Belief b0 = startBelief();
-    Eigen::Vector3d truth = b0.mean + Eigen::Vector3d(0.1 * rng.normal(), 0.1 * rng.normal(),
-                                                      std::sqrt(0.005) * rng.normal());
+    Eigen::Vector3d truth = b0.mean + drawnLastFirst([&] { return 0.1 * rng.normal(); }, [&] { return 0.1 * rng.normal(); }, [&] { return std::sqrt(0.005) * rng.normal(); });
     const double b = motion.heading_bias_stddev * rng.normal();
     Eigen::Vector3d odom(-3.0, 4.0, 1.0);  // its own frame
     OdometrySegmentEkf filter(ekf, SegmentOptions{});
@@ -184,7 +183,7 @@ TEST(OdometrySegmentEkf, AHeadingRateBiasStateKeepsTheFilterConsistent) {
         const Eigen::Vector2d h = ObservationModel::observe(truth, l);
         if (h(0) > 3.5 || std::abs(h(1)) > 0.55) continue;
         const double sr = kObservation.sigmaRange(h(0));
-        const Eigen::Vector2d z(h(0) + sr * rng.normal(), wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()));
+        const Eigen::Vector2d z = drawnLastFirst([&] { return h(0) + sr * rng.normal(); }, [&] { return wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()); });
         filter.update(t, z, l, 0.0);
         blind.update(t, z, l, 0.0);
       }
@@ -244,8 +243,7 @@ SharedRun sharedErrorRun(int run) {
   const std::vector<Eigen::Vector2d> landmarks = {{2.5, 2.5}, {3.5, -0.5}, {5.0, 2.0}, {6.5, -0.5}, {8.0, 2.0}};
   Random rng(7000 + run);
   const Belief b0 = startBelief();
-  Eigen::Vector3d truth = b0.mean + Eigen::Vector3d(0.1 * rng.normal(), 0.1 * rng.normal(),
-                                                    std::sqrt(0.005) * rng.normal());
+  Eigen::Vector3d truth = b0.mean + drawnLastFirst([&] { return 0.1 * rng.normal(); }, [&] { return 0.1 * rng.normal(); }, [&] { return std::sqrt(0.005) * rng.normal(); });
   belief::ModelOdometry odometry(kMotion, belief::ModelOdometryOptions{}, 40 + run);
   odometry.reset(truth);
   OdometrySegmentEkf filter(ekf, SegmentOptions{});
@@ -291,9 +289,7 @@ SharedRun sharedErrorRun(int run) {
       tag.seen = true;
       tag.pose = truth;
       const double sr = q.sigmaRange(h(0));
-      const Eigen::Vector2d z(
-          h(0) + sr * (tag.s(0) + tag.s(1) + std::sqrt(1.0 - q.sharedFraction(0)) * rng.normal()),
-          wrapAngle(h(1) + q.sigma_phi * (tag.s(2) + tag.s(3) + std::sqrt(1.0 - q.sharedFraction(1)) * rng.normal())));
+      const Eigen::Vector2d z = drawnLastFirst([&] { return h(0) + sr * (tag.s(0) + tag.s(1) + std::sqrt(1.0 - q.sharedFraction(0)) * rng.normal()); }, [&] { return wrapAngle(h(1) + q.sigma_phi * (tag.s(2) + tag.s(3) + std::sqrt(1.0 - q.sharedFraction(1)) * rng.normal())); });
       filter.update(t, z, l, 0.0);
       independent.update(t, z, l, 0.0);
       out.max_tracked = std::max(out.max_tracked, filter.trackedTags());
@@ -526,7 +522,7 @@ double averageNeesAfterAWidePrior(double sigma_xy, double sigma_theta, int itera
     b0.mean = Eigen::Vector3d(0.0, 0.0, 0.0);
     b0.cov = Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_theta * sigma_theta).asDiagonal();
     const Eigen::Vector3d truth0 =
-        b0.mean + Eigen::Vector3d(sigma_xy * rng.normal(), sigma_xy * rng.normal(), sigma_theta * rng.normal());
+        b0.mean + drawnLastFirst([&] { return sigma_xy * rng.normal(); }, [&] { return sigma_xy * rng.normal(); }, [&] { return sigma_theta * rng.normal(); });
     Eigen::Vector3d truth = truth0;
     belief::ModelOdometry odometry(kMotion, belief::ModelOdometryOptions{}, 90 + run);
     odometry.reset(truth);
@@ -540,8 +536,7 @@ double averageNeesAfterAWidePrior(double sigma_xy, double sigma_theta, int itera
       filter.addOdometry(t, odometry.update(truth), 0.3);
       if (step % 10 != 0) continue;
       const Eigen::Vector2d h = ObservationModel::observe(truth, landmark);
-      const Eigen::Vector2d z(h(0) + kObservation.sigmaRange(h(0)) * rng.normal(),
-                              wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()));
+      const Eigen::Vector2d z = drawnLastFirst([&] { return h(0) + kObservation.sigmaRange(h(0)) * rng.normal(); }, [&] { return wrapAngle(h(1) + kObservation.sigma_phi * rng.normal()); });
       filter.update(t, z, landmark, 0.0);
     }
     sum += nees(truth, filter.current()).value();
@@ -592,7 +587,7 @@ TEST(GatedRunWatch, AnOverconfidentFilterIsWidenedAndRecovers) {
       for (const auto& tag : tags) {
         const Eigen::Vector2d zt = ObservationModel::observe(truth, tag);
         if (zt.x() > 3.5 || std::abs(zt.y()) > 0.8) continue;
-        const Eigen::Vector2d z(zt.x() + 0.02 * rng.normal(), wrapAngle(zt.y() + 0.0175 * rng.normal()));
+        const Eigen::Vector2d z = drawnLastFirst([&] { return zt.x() + 0.02 * rng.normal(); }, [&] { return wrapAngle(zt.y() + 0.0175 * rng.normal()); });
         double d2 = 0.0;
         const UpdateOutcome o = filter.update(0.1 * i, z, tag, 13.82, &d2);
         if (o == UpdateOutcome::kAccepted) {

@@ -11,6 +11,7 @@
 #include "mptp/common/angles.h"
 #include "mptp/common/random.h"
 #include "mptp/execution/calibration_recording.h"
+#include "draws.h"
 
 namespace mptp {
 namespace execution {
@@ -113,7 +114,7 @@ TEST(CalibrationRecording, StandstillsAreFoundThroughMotionCaptureJitter) {
       s.pose = clean[i].pose + f * (clean[i + 1].pose - clean[i].pose);
       s.pose(2) = mptp::wrapAngle(clean[i].pose(2) + f * mptp::wrapAngle(clean[i + 1].pose(2) - clean[i].pose(2)));
       odom.push_back(s);
-      s.pose += Eigen::Vector3d(0.0005 * rng.normal(), 0.0005 * rng.normal(), 0.0005 * rng.normal());
+      s.pose += drawnLastFirst([&] { return 0.0005 * rng.normal(); }, [&] { return 0.0005 * rng.normal(); }, [&] { return 0.0005 * rng.normal(); });
       truth.push_back(s);
     }
   }

@@ -11,6 +11,8 @@
 #ifndef MPTP_COMMON_RANDOM_H
 #define MPTP_COMMON_RANDOM_H
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <random>
 
@@ -46,6 +48,23 @@ class Random {
   bool has_spare_ = false;
   double spare_ = 0.0;
 };
+
+/**
+ * @brief N values from `draw(i)`, element N-1 drawn first and element 0 last.
+ *
+ * The order of a call's arguments is unspecified in C++: g++ evaluates
+ * Vector3d(rng.normal(), rng.normal(), rng.normal()) right to left, clang
+ * left to right, so the same seed gave different roadmaps and noise under
+ * the two compilers. Every multi-value draw goes through this function
+ * instead, in g++'s order, so that results recorded with g++ stay the same
+ * and a seed gives the same plan with either compiler.
+ */
+template <std::size_t N, typename Draw>
+std::array<double, N> drawLastFirst(Draw&& draw) {
+  std::array<double, N> out{};
+  for (std::size_t k = N; k-- > 0;) out[k] = draw(k);
+  return out;
+}
 
 }  // namespace mptp
 
