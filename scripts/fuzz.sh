@@ -21,7 +21,7 @@ log="$B/fuzz-long-$name.log"
 status=0
 "$fuzzer" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3000 -print_final_stats=1 \
   -artifact_prefix="$B/fuzz-artifacts-$name-" "$@" "$corpus" >"$log" 2>&1 || status=$?
-grep -E "^#[0-9]+ +(DONE|INITED)" "$log" | tail -2
+grep -E "^#[0-9]+ +(DONE|INITED|NEW|REDUCE|pulse)" "$log" | tail -1 || true
 grep -E "stat::(number_of_executed_units|peak_rss_mb)" "$log" || true
 if [ $status -ne 0 ]; then
   echo "fuzz.sh: $name found a failure (log $log):"; grep -E "ERROR|violated|SUMMARY|Test unit written" "$log" | head -20

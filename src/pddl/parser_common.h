@@ -129,12 +129,13 @@ class Parser {
     next();
     return Status::ok();
   }
-  /// @brief Consumes a plain name (not ?variable, :keyword or '-') into `out`
-  ///        (and its token into `tok` if given), or reports `what` as expected.
+  /// @brief Consumes a plain name (not ?variable, :keyword, '-' or a symbol
+  ///        beginning with '-', which no PDDL name does) into `out` (and its
+  ///        token into `tok` if given), or reports `what` as expected.
   Status expectName(const std::string& what, std::string* out, Token* tok = nullptr) {
     const Token& t = peek();
     if (t.kind != Token::Kind::kSymbol || t.text.empty() || t.text[0] == '?' ||
-        t.text[0] == ':' || t.text == "-") {
+        t.text[0] == ':' || t.text[0] == '-') {
       return error(t, what);
     }
     if (tok) *tok = t;

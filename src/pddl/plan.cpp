@@ -15,7 +15,11 @@ std::string PlanStep::actionString() const {
   return s + ")";
 }
 
-std::string printPlanNumber(double v, int decimals) {
+namespace {
+
+/// The fewest decimals >= `decimals` with which `v` reads back to within the
+/// tolerance of printPlanNumber.
+std::string fewestDecimals(double v, int decimals) {
   char buf[400];
   std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
   if (!std::isfinite(v)) return buf;
@@ -26,6 +30,25 @@ std::string printPlanNumber(double v, int decimals) {
     std::snprintf(buf, sizeof(buf), "%.*f", d + 1, v);
   }
   return buf;
+}
+
+}  // namespace
+
+std::string printPlanNumber(double v, int decimals) {
+  // The number read back from the text may need fewer decimals than `v`
+  // (20.777777777777779 needs 8 at its tolerance, 20.77777778 only 7 at its
+  // own): print that shorter form, until the text is the one its own value
+  // prints as. So printing a plan read back from a printed plan gives the
+  // same text. The decimals only ever decrease, so this ends.
+  // A shorter form is taken only while it stays within twice the tolerance
+  // of `v` itself.
+  std::string text = fewestDecimals(v, decimals);
+  const double bound = 2.0 * std::min(1e-7, 1e-9 * std::max(1.0, std::fabs(v)));
+  for (std::string shorter; std::isfinite(v); text = shorter) {
+    shorter = fewestDecimals(std::strtod(text.c_str(), nullptr), decimals);
+    if (shorter.size() >= text.size() || std::fabs(std::strtod(shorter.c_str(), nullptr) - v) > bound) break;
+  }
+  return text;
 }
 
 std::string PlanStep::toString() const {

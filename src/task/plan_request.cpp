@@ -394,7 +394,8 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
       gopt.trigger_functions = a->triggerFunctions();
     }
     gopt.memory_limit_mb = req.search.memory_limit_mb;
-    if (req.search.time_limit > 0)
+    // A limit beyond ~30 years would overflow the clock: it is no limit.
+    if (req.search.time_limit > 0 && req.search.time_limit < 1e9)
       gopt.deadline = call_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                        std::chrono::duration<double>(req.search.time_limit));
     auto gt = pddl::ground(*domain, *problem, gopt);

@@ -6,6 +6,8 @@
 // Also: plans print times and durations so that they read back as planned.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <string>
 #include <vector>
 
@@ -350,6 +352,12 @@ TEST(PddlLeniency, FormattedPlanReadsBackAsPlanned) {
   EXPECT_EQ(printPlanNumber(100.0), "100.000");
   EXPECT_EQ(printPlanNumber(100.0005), "100.0005");
   EXPECT_EQ(printPlanNumber(120.002, 4), "120.0020");
+  // Found by the plan fuzzer: 20.777777777777779 needs 8 decimals to read
+  // back within 1e-9 relative, 20.77777778 only 7; printing is idempotent.
+  const std::string once = printPlanNumber(20.777777777777779);
+  EXPECT_EQ(once, "20.7777778");
+  EXPECT_EQ(printPlanNumber(std::strtod(once.c_str(), nullptr)), once);
+  EXPECT_NEAR(std::strtod(once.c_str(), nullptr), 20.777777777777779, 2e-9 * 20.777777777777779);
 }
 
 TEST(PddlLeniency, FormattedPlanWithAnInexactDurationValidates) {

@@ -190,6 +190,16 @@ TEST(PddlParser, NeverCrashesOnTruncatedInput) {
   }
 }
 
+TEST(PddlParser, ANameBeginningWithADashIsNoTypeName) {
+  // Found by the pddl fuzzer: "- -bject" was read as the type "-bject",
+  // which printed back as PDDL that no longer parsed.
+  auto d = parseDomain("(define (domain t) (:requirements :typing) (:types place - -bject))", "dash.pddl");
+  ASSERT_FALSE(d.isOk());
+  EXPECT_NE(d.status().message().find("dash.pddl:1:"), std::string::npos) << d.status().message();
+  EXPECT_NE(d.status().message().find("a type name after '-'"), std::string::npos) << d.status().message();
+  EXPECT_NE(d.status().message().find("'-bject'"), std::string::npos) << d.status().message();
+}
+
 }  // namespace
 }  // namespace pddl
 }  // namespace mptp

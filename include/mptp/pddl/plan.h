@@ -37,7 +37,11 @@ struct Plan {
 ///        back as `v` (to within min(1e-7, 1e-9 * max(1, |v|)), the rounding
 ///        noise of sums of times), else with the fewest more decimals that do, so that
 ///        the printed plan reads back as planned: 100 -> "100.000",
-///        356.799988 -> "356.799988".
+///        356.799988 -> "356.799988". Where the number read back needs
+///        fewer decimals than `v` (20.777777777777779 -> "20.7777778", not
+///        "20.77777778"), the shorter form is printed if it reads back to
+///        within twice that tolerance, so that printing a plan read back
+///        from a printed plan gives the same text.
 std::string printPlanNumber(double v, int decimals = 3);
 
 /// @brief Parses plan text; errors read "file:line:col: expected ..., found ...".
