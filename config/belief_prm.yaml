@@ -84,6 +84,11 @@ eta_at_goal: auto
 observation_seed: 1
 # Memoise answers on everything that determines them. Default true.
 memoise: true
+# [-] the memo's bound in answers: past it the least recently used one is
+# dropped (and recomputed, identically, if asked again), so a node serving
+# requests for days stays within its memory. An office answer with its path
+# and beliefs is a few kB. 0 = no bound. Default 50000.
+memo_max_entries: 50000
 # Tell the planner that move costs compose (SemanticAttachment::movesCompose):
 # a direct goto is never costlier than a detour through a region where
 # nothing is done, so the planner skips moves into such transit regions

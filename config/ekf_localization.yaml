@@ -113,3 +113,13 @@ segments:
 #   odometry message, hold the simulator at its stamp + this, so that it waits
 #   for the filter on a loaded machine. 0 disables. (double, default 0.25)
 sim_hold_ahead: 0.25
+# state_file: where the filter records its latest belief, with the odometry
+#   pose and time it belongs to and the launch's /run_id, every state_period
+#   seconds of wall time (written atomically). A respawned node of the same
+#   launch resumes from it: the belief at the recorded odometry pose, then the
+#   odometry since as one more increment, instead of the world's start; the
+#   heading-rate bias state restarts from its prior. A file of another launch
+#   (another /run_id) is ignored. "" = $ROS_HOME/mptp_ekf/<node name>.yaml
+#   ($HOME/.ros without ROS_HOME); none = keep no state. (string, default "")
+state_file: ""
+state_period: 0.5   # [s, wall time] (double, default 0.5)

@@ -99,3 +99,17 @@ look_around_speed: 0.6        # [rad/s] (double, default 0.6)
 # loop then runs at `rate` of sim time however slow the machine, and sim time
 # stands still while the executor plans or matches a scan. 0 disables.
 sim_hold_ahead: 0.25          # (double, default 0.25)
+# A plan request that fails in transport (the plan service is not there, the
+# call drops, or the planner answers TRANSPORT_FAILURE because its motion
+# service was lost) is sent again up to replan_retries times, waiting
+# replan_backoff, then twice as long each time [s, wall time]; the other
+# answers (no plan, input error, ...) are not retried.
+replan_retries: 5             # (int, default 5)
+replan_backoff: 0.5           # [s] (double, default 0.5)
+# Mission records: a goal with a mission_id is recorded in
+# <state_dir>/<mission_id>.yaml (its goal, the facts achieved, the counters;
+# rewritten when a step completes, atomically). A goal re-sent with the same
+# id - by mission_node when a restarted executor comes back - resumes from
+# the current belief and the achieved facts; a finished mission is answered
+# from its record. "" = $ROS_HOME/mptp_missions ($HOME/.ros/mptp_missions).
+state_dir: ""                 # (string, default "")

@@ -59,3 +59,15 @@ density: -1
 #   applied after the ones above (as mptp_plan --set), e.g.
 #   [clearance_margin=0.1] for the executed demos. (list of strings, default [])
 attachment_set: []
+# motion_reconnect_seconds: with the service transport, how long a motion
+#   worker that stopped answering mid-plan is waited for (a respawned
+#   belief_prm_node rebuilds its roadmap, and ~describe's fingerprint must
+#   match) before the request fails in transport [s]. (double, default 20)
+motion_reconnect_seconds: 20.0
+# fallback: with the service transport, what a request gets when the motion
+#   service is lost: none (status 9, TRANSPORT_FAILURE, saying which service
+#   and how long it was waited for) or in_process (the request is planned
+#   again in this node, in the time left, with the same module built from the
+#   same world, configuration, seed and density; its fingerprint must equal
+#   the workers'). (string, default none)
+fallback: none

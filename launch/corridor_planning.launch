@@ -15,11 +15,17 @@
   <arg name="workers" default="1"/>        <!-- service: belief_prm_node workers -->
   <arg name="worker_machine" default=""/>  <!-- service: <machine> of the extra workers ("" = here) -->
   <arg name="rviz" default="false"/>
+  <!-- respawn: a node that dies is started again (the motion workers rebuild
+       the same roadmap; the planner waits for them, ~motion_reconnect_seconds) -->
+  <arg name="respawn" default="true"/>
+  <!-- service: none (a lost motion service is status 9) | in_process (plan in the planner node) -->
+  <arg name="fallback" default="none"/>
   <!-- extra KEY=VALUE overrides of config/belief_prm.yaml, e.g. [clearance_margin=0.1] -->
   <arg name="attachment_set" default="[]"/>
   <arg name="world_file" default="config/worlds/corridor.yaml"/>
 
-  <node pkg="mptp" type="belief_prm_node" name="belief_prm" output="screen" required="true">
+  <node pkg="mptp" type="belief_prm_node" name="belief_prm" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1">
     <rosparam command="load" file="$(find mptp)/config/belief_prm_node.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="cost_mode" value="$(arg cost_mode)"/>
@@ -28,7 +34,8 @@
     <rosparam param="attachment_set" subst_value="true">$(arg attachment_set)</rosparam>
   </node>
 
-  <node pkg="mptp" type="task_planner_node" name="task_planner" output="screen" required="true">
+  <node pkg="mptp" type="task_planner_node" name="task_planner" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1">
     <rosparam command="load" file="$(find mptp)/config/task_planner.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="domain_file" value="pddl/corridor/domain.pddl"/>
@@ -39,6 +46,7 @@
     <param name="attachment_transport" value="$(arg transport)"/>
     <param name="threads" value="$(arg threads)"/>
     <param name="motion_workers" value="$(arg workers)"/>
+    <param name="fallback" value="$(arg fallback)"/>
   </node>
 
   <include if="$(eval arg('transport') == 'service' and arg('workers') > 1)"
@@ -50,6 +58,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="density" value="$(arg density)"/>
     <arg name="attachment_set" value="$(arg attachment_set)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find mptp)/config/mptp.rviz"/>

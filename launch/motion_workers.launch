@@ -25,9 +25,10 @@
   <arg name="seed"/>
   <arg name="density"/>
   <arg name="attachment_set" default="[]"/>
+  <arg name="respawn" default="true"/>
 
   <node pkg="mptp" type="belief_prm_node" name="$(arg name)_$(arg count)" machine="$(arg machine)"
-        output="screen" required="true">
+        output="screen" respawn="$(arg respawn)" respawn_delay="1">
     <rosparam command="load" file="$(find mptp)/config/belief_prm_node.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="cost_mode" value="$(arg cost_mode)"/>
@@ -46,5 +47,6 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="density" value="$(arg density)"/>
     <arg name="attachment_set" value="$(arg attachment_set)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
 </launch>

@@ -27,6 +27,8 @@
   <!-- executor: ... or when it exceeds trace_factor x the plan's own trace there -->
   <arg name="trace_factor" default="2.0"/>
   <arg name="world_file" default="config/worlds/office.yaml"/>
+  <!-- executor: where missions are recorded for a restarted executor ("" = $ROS_HOME/mptp_missions) -->
+  <arg name="executor_state_dir" default=""/>
 
   <include file="$(find mptp)/launch/sim.launch">
     <arg name="world_file" value="$(arg world_file)"/>
@@ -44,13 +46,17 @@
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="attachment_set" value="[clearance_margin=$(arg clearance_margin), belief_file=$(arg belief_config)]"/>
   </include>
-  <node pkg="mptp" type="executor_node" name="executor" output="screen" required="true">
+  <!-- The executor respawns; mission_node sends the mission again and the
+       executor resumes it from its record (config/executor.yaml state_dir).
+       mission_node stays required: its exit ends the launch. -->
+  <node pkg="mptp" type="executor_node" name="executor" output="screen" respawn="true" respawn_delay="1">
     <rosparam command="load" file="$(find mptp)/config/executor.yaml"/>
     <param name="eta" value="$(arg eta)"/>
     <param name="replan_time_limit" value="$(arg plan_time_limit)"/>
     <param name="eta_factor" value="$(arg eta_factor)"/>
     <param name="trace_factor" value="$(arg trace_factor)"/>
     <param name="world_file" value="$(arg world_file)"/>
+    <param name="state_dir" value="$(arg executor_state_dir)"/>
   </node>
   <node if="$(arg mission)" pkg="mptp" type="mission_node" name="mission" output="screen" required="true">
     <rosparam param="goal_regions" subst_value="true">$(arg goal_regions)</rosparam>

@@ -29,7 +29,10 @@
     <param name="publish_frequency" value="20.0"/>
   </node>
 
-  <node pkg="mptp" type="ekf_localization_node" name="ekf_localization" output="screen">
+  <!-- respawns: a new node of this launch resumes from the belief the old one
+       recorded (config/ekf_localization.yaml state_file) -->
+  <node pkg="mptp" type="ekf_localization_node" name="ekf_localization" output="screen"
+        respawn="true" respawn_delay="0.5">
     <rosparam command="load" file="$(find mptp)/config/ekf_localization.yaml"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="belief_config" value="$(arg belief_config)"/>

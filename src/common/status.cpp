@@ -13,6 +13,7 @@ const char* statusCodeName(StatusCode code) {
     case StatusCode::kNotFound: return "not found";
     case StatusCode::kInfeasible: return "infeasible";
     case StatusCode::kInternal: return "internal error";
+    case StatusCode::kTransportFailure: return "transport failure";
   }
   return "unknown";
 }

@@ -19,6 +19,16 @@ PlanExecutor::PlanExecutor(PlanExecutorOptions options) : opt_(std::move(options
 
 void PlanExecutor::record(const std::string& e) { events_.push_back(e); }
 
+void PlanExecutor::restore(const std::vector<std::string>& achieved, int steps_executed, int replans, int collisions) {
+  achieved_ = achieved;
+  executed_ = steps_executed;
+  replans_ = replans;
+  collisions_ = collisions;
+  std::ostringstream os;
+  os << "resumed after " << steps_executed << " steps (" << achieved.size() << " facts achieved)";
+  record(os.str());
+}
+
 Status PlanExecutor::setPlan(const std::vector<ExecutionStep>& steps, const Eigen::Vector3d& estimate, double now) {
   for (size_t i = 0; i < steps.size(); ++i)
     if (isMotionAction(steps[i].action) && steps[i].path.empty())

@@ -363,7 +363,8 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
       auto it = memo_.find(key);
       if (it != memo_.end()) {
         ++memo_hits_;
-        MotionAnswer a = it->second;
+        memo_order_.splice(memo_order_.begin(), memo_order_, it->second.order);
+        MotionAnswer a = it->second.answer;
         a.memo_hit = true;
         return a;
       }
@@ -408,7 +409,15 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   if (options_.memoise) {
     // A query computed by two threads at once gives the same answer twice; the first is kept.
     std::lock_guard<std::mutex> lock(mutex_);
-    memo_.emplace(key, a);
+    if (memo_.find(key) == memo_.end()) {
+      memo_order_.push_front(key);
+      memo_.emplace(key, MemoEntry{a, memo_order_.begin()});
+      while (options_.memo_max_entries > 0 && memo_.size() > static_cast<size_t>(options_.memo_max_entries)) {
+        memo_.erase(memo_order_.back());
+        memo_order_.pop_back();
+        ++memo_evictions_;
+      }
+    }
   }
   return a;
 }
@@ -416,6 +425,10 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
 long BeliefPrm::memoHits() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return memo_hits_;
+}
+long BeliefPrm::memoEvictions() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return memo_evictions_;
 }
 long BeliefPrm::memoMisses() const {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -440,6 +453,7 @@ size_t BeliefPrm::memoSize() const {
 void BeliefPrm::clearMemo() {
   std::lock_guard<std::mutex> lock(mutex_);
   memo_.clear();
+  memo_order_.clear();
 }
 
 double BeliefPrm::lowerBoundBetween(const std::vector<int>& from, const std::vector<int>& to, CostMode mode,

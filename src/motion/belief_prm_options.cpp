@@ -62,6 +62,7 @@ ConfigTable beliefPrmOptionTable(BeliefPrmOptions* o) {
       .number("dominance_epsilon", &o->dominance_epsilon, non_negative)
       .integer("max_greedy_steps", &o->max_greedy_steps, 0)
       .boolean("memoise", &o->memoise)
+      .integer("memo_max_entries", &o->memo_max_entries, 0)
       .boolean("moves_compose", &o->moves_compose)
       .section("weights", std::move(weights));
   return t;

@@ -12,12 +12,17 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/params.h"
 #include "mptp/common/angles.h"
 #include "mptp/common/random.h"
+#include "mptp/common/yaml_file.h"
 #include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
 
@@ -50,6 +55,8 @@ EkfLocalizationOptions readEkfLocalizationOptions(const ros::NodeHandle& nh) {
   readParam(nh, "publish_tf", o.publish_tf);
   readParam(nh, "transform_tolerance", o.transform_tolerance);
   readParam(nh, "sim_hold_ahead", o.sim_hold_ahead);
+  readParam(nh, "state_file", o.state_file);
+  readParam(nh, "state_period", o.state_period);
   readParam(nh, "segments/path_tolerance", o.segments.path_tolerance);
   readParam(nh, "segments/rotation_tolerance", o.segments.rotation_tolerance);
   readParam(nh, "segments/max_segment_length", o.segments.max_segment_length);
@@ -131,8 +138,21 @@ Status EkfLocalization::start() {
     initial_ = start;
   }
 
+  readState();
   belief_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("belief", 20);
-  if (options_.sim_hold_ahead > 0.0) hold_pub_ = nh_.advertise<std_msgs::Time>("sim_hold", 10);
+  if (options_.sim_hold_ahead > 0.0) {
+    hold_pub_ = nh_.advertise<std_msgs::Time>("sim_hold", 10);
+    first_hold_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [this](const ros::WallTimerEvent&) {
+      if (stats_.odometry > 0) {
+        first_hold_timer_.stop();
+        return;
+      }
+      if (ros::Time::now().isZero()) return;  // no /clock yet
+      std_msgs::Time hold;
+      hold.data = ros::Time::now() + ros::Duration(options_.sim_hold_ahead);
+      hold_pub_.publish(hold);
+    });
+  }
   if (options_.publish_tf) tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   odom_sub_ = nh_.subscribe("odom", 100, &EkfLocalization::onOdometry, this);
   detections_sub_ = nh_.subscribe("tag_detections", 20, &EkfLocalization::onDetections, this);
@@ -157,7 +177,21 @@ void EkfLocalization::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
   const Eigen::Vector3d odom(msg->pose.pose.position.x, msg->pose.pose.position.y,
                              wrapAngle(tf2::getYaw(msg->pose.pose.orientation)));
-  if (!filter_->initialised() && initial_) {
+  if (!filter_->initialised() && resume_) {
+    // Where the node that died left off; the odometry since then (the robot
+    // kept moving until its command timeout) is one more increment.
+    if (t >= resume_->t) {
+      filter_->reset(resume_->belief, resume_->t, resume_->odom);
+      filter_->addOdometry(t, odom, msg->twist.twist.linear.x);
+    } else {
+      filter_->reset(resume_->belief, t, odom);  // the clock went back (a new simulation): no increment
+    }
+    const belief::Belief b = filter_->current();
+    ROS_WARN("ekf_localization: resumed at (%.3f, %.3f, %.3f), trace %.4f, from %s", b.mean(0), b.mean(1), b.mean(2),
+             b.cov.trace(), state_path_.c_str());
+    resume_.reset();
+    initial_.reset();
+  } else if (!filter_->initialised() && initial_) {
     filter_->reset(*initial_, t, odom);
     initial_.reset();
   } else {
@@ -202,6 +236,7 @@ void EkfLocalization::onInitialPose(const geometry_msgs::PoseWithCovarianceStamp
     return;
   }
   pending_.clear();
+  resume_.reset();  // an explicit initial pose wins over the state file
   if (filter_->hasOdometry()) {
     filter_->resetBelief(b);
   } else {
@@ -271,6 +306,7 @@ void EkfLocalization::publish(const ros::Time& stamp) {
   msg.header.frame_id = options_.map_frame;
   msg.pose = beliefToPoseWithCovariance(b);
   belief_pub_.publish(msg);
+  if (!state_path_.empty() && (ros::WallTime::now() - last_state_write_).toSec() >= options_.state_period) writeState();
   if (filter_->headingBiasStddev() > 0.0)
     ROS_INFO_THROTTLE(30.0, "ekf_localization: heading-rate bias estimate %.2e +- %.1e rad/s",
                       filter_->headingBias(), filter_->headingBiasStddev());
@@ -293,6 +329,74 @@ void EkfLocalization::publish(const ros::Time& stamp) {
     tf.transform = tf2::toMsg(map_base * odom_base.inverse());
     tf_->sendTransform(tf);
   }
+}
+
+void EkfLocalization::readState() {
+  if (options_.state_file == "none") return;
+  ros::param::get("/run_id", run_id_);
+  if (options_.state_file.empty()) {
+    std::string name = ros::this_node::getName();
+    for (char& c : name)
+      if (c == '/') c = '_';
+    state_path_ = rosHome() + "/mptp_ekf/" + name + ".yaml";
+  } else {
+    state_path_ = resolvePackagePath(options_.state_file);
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(state_path_, ec)) return;
+  auto doc = loadYamlFile(state_path_, "EKF state");
+  if (!doc) {
+    ROS_WARN("ekf_localization: %s; starting afresh", doc.status().message().c_str());
+    return;
+  }
+  try {
+    const YAML::Node& n = *doc;
+    if (run_id_.empty() || n["run_id"].as<std::string>() != run_id_) return;  // another launch's
+    Resume r;
+    r.t = n["t"].as<double>();
+    const auto mean = n["mean"].as<std::vector<double>>();
+    const auto cov = n["cov"].as<std::vector<double>>();
+    const auto odom = n["odom"].as<std::vector<double>>();
+    if (mean.size() != 3 || cov.size() != 9 || odom.size() != 3) throw YAML::Exception(YAML::Mark(), "wrong sizes");
+    r.belief.mean = Eigen::Vector3d(mean[0], mean[1], mean[2]);
+    for (int i = 0; i < 9; ++i) r.belief.cov(i / 3, i % 3) = cov[static_cast<size_t>(i)];
+    r.odom = Eigen::Vector3d(odom[0], odom[1], odom[2]);
+    if (!belief::isSymmetricPositiveDefinite(r.belief.cov) || !r.belief.mean.allFinite() || !r.odom.allFinite())
+      throw YAML::Exception(YAML::Mark(), "not a belief");
+    resume_ = r;
+    ROS_WARN("ekf_localization: %s is this launch's (run %s): resuming from its belief (%.3f, %.3f, %.3f) at t = %.2f",
+             state_path_.c_str(), run_id_.c_str(), r.belief.mean(0), r.belief.mean(1), r.belief.mean(2), r.t);
+  } catch (const YAML::Exception& e) {
+    ROS_WARN("ekf_localization: %s is malformed (%s); starting afresh", state_path_.c_str(), e.what());
+  }
+}
+
+void EkfLocalization::writeState() {
+  last_state_write_ = ros::WallTime::now();
+  const belief::Belief b = filter_->current();
+  const Eigen::Vector3d& o = filter_->latestOdometry();
+  std::ostringstream os;
+  os.precision(17);
+  os << "# ekf_localization state (ros/ekf_localization.h state_file): a respawned node of run_id resumes here\n"
+     << "run_id: \"" << run_id_ << "\"\n"
+     << "t: " << filter_->latestTime() << "\n"
+     << "mean: [" << b.mean(0) << ", " << b.mean(1) << ", " << b.mean(2) << "]\n"
+     << "cov: [";
+  for (int i = 0; i < 9; ++i) os << (i ? ", " : "") << b.cov(i / 3, i % 3);
+  os << "]\nodom: [" << o(0) << ", " << o(1) << ", " << o(2) << "]\n";
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(state_path_).parent_path(), ec);
+  const std::string tmp = state_path_ + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    f << os.str();
+    if (!f) {
+      ROS_WARN_THROTTLE(60.0, "ekf_localization: cannot write %s", tmp.c_str());
+      return;
+    }
+  }
+  if (std::rename(tmp.c_str(), state_path_.c_str()) != 0)
+    ROS_WARN_THROTTLE(60.0, "ekf_localization: cannot replace %s", state_path_.c_str());
 }
 
 }  // namespace ros_adapter

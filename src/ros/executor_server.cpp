@@ -5,8 +5,10 @@
 #include <std_msgs/Time.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
+#include "mptp/execution/mission_record.h"
 #include "mptp/execution/obstacle_memory.h"
 #include "mptp/ros/msg_conversions.h"
 #include "mptp/ros/params.h"
@@ -43,6 +45,9 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   readParam(pnh_, "look_around_turn", opt_.supervisor.look_around_turn);
   readParam(pnh_, "look_around_speed", opt_.supervisor.look_around_speed);
   readParam(pnh_, "sim_hold_ahead", opt_.sim_hold_ahead);
+  readParam(pnh_, "replan_retries", opt_.replan_retries);
+  readParam(pnh_, "replan_backoff", opt_.replan_backoff);
+  readParam(pnh_, "state_dir", opt_.state_dir);
   readParam(pnh_, "max_replans", exec_opt_.max_replans);
   readParam(pnh_, "wait_scale", exec_opt_.wait_scale);
   readParam(pnh_, "eta_grace", exec_opt_.eta_grace);
@@ -51,6 +56,10 @@ ExecutorServer::ExecutorServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
 
 Status ExecutorServer::start() {
   if (!(opt_.rate > 0)) return Status::inputError("~rate must be > 0 Hz");
+  if (opt_.replan_retries < 0) return Status::inputError("~replan_retries must be >= 0");
+  if (!(opt_.replan_backoff >= 0) || !std::isfinite(opt_.replan_backoff))
+    return Status::inputError("~replan_backoff must be a finite number >= 0 s");
+  if (opt_.state_dir.empty()) opt_.state_dir = rosHome() + "/mptp_missions";
   auto fo = execution::loadPathFollowerOptions(resolvePackagePath(opt_.path_follower_config));
   if (!fo) return fo.status();
   exec_opt_.follower = *fo;
@@ -171,14 +180,7 @@ bool ExecutorServer::requestPlan(const mptp::ExecutePlanGoal& goal, const execut
     for (const auto& f : ex->achievedFacts())
       if (f.rfind("(collected", 0) == 0 || f.rfind("(visited", 0) == 0) srv.request.achieved_facts.push_back(f);
   }
-  if (!ros::service::waitForService(opt_.plan_service, ros::Duration(30.0))) {
-    *why = "plan service " + opt_.plan_service + " is not available";
-    return false;
-  }
-  if (!ros::service::call(opt_.plan_service, srv)) {
-    *why = "call to " + opt_.plan_service + " failed";
-    return false;
-  }
+  if (!callPlanService(srv, why)) return false;
   if (srv.response.status != mptp::PlanTask::Response::OK) {
     *why = "planner: " + srv.response.message;
     return false;
@@ -186,6 +188,33 @@ bool ExecutorServer::requestPlan(const mptp::ExecutePlanGoal& goal, const execut
   *steps = toExecutionSteps(srv.response.plan);
   *why = srv.response.message;
   return true;
+}
+
+bool ExecutorServer::callPlanService(mptp::PlanTask& srv, std::string* why) {
+  double delay = opt_.replan_backoff;
+  for (int attempt = 0;; ++attempt) {
+    std::string failure;
+    // The first wait covers a planner that is still starting; a retry's
+    // wait is its back-off (wall time: sim time may stand still meanwhile).
+    const double wait = attempt == 0 ? 30.0 : std::max(delay, 0.1);
+    if (!ros::service::waitForService(opt_.plan_service, ros::Duration(wait))) {
+      failure = "plan service " + opt_.plan_service + " is not available";
+    } else if (!ros::service::call(opt_.plan_service, srv)) {
+      failure = "call to " + opt_.plan_service + " failed (the planner died or dropped the connection)";
+    } else if (srv.response.status == mptp::PlanTask::Response::TRANSPORT_FAILURE) {
+      failure = "planner: " + srv.response.message;
+    } else {
+      return true;
+    }
+    if (attempt >= opt_.replan_retries || !ros::ok()) {
+      *why = failure + " (" + std::to_string(attempt + 1) + " attempts)";
+      return false;
+    }
+    ROS_WARN("executor: %s; trying again in %.1f s (attempt %d of %d)", failure.c_str(), delay, attempt + 2,
+             opt_.replan_retries + 1);
+    ros::WallDuration(delay).sleep();
+    delay *= 2.0;
+  }
 }
 
 Eigen::Vector3d ExecutorServer::estimate() {
@@ -214,9 +243,32 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   const execution::PlanExecutor& ex = sup.executor();
   mptp::ExecutePlanResult result;
   const double t0 = ros::Time::now().toSec();
+  // The mission record (a goal with a mission_id): read back if an earlier
+  // executor ran this mission, rewritten whenever a step completes.
+  std::string record_path;
+  execution::MissionRecord record;
+  bool resumed = false, record_warned = false;
+  auto saveRecord = [&]() {
+    if (record_path.empty()) return;
+    record.achieved_facts = ex.achievedFacts();
+    record.steps_executed = ex.stepsExecuted();
+    record.replans = ex.replans();
+    record.collisions = ex.collisions();
+    Status s = execution::saveMissionRecord(record_path, record);
+    if (!s && !record_warned) {
+      record_warned = true;
+      ROS_WARN("executor: %s (the mission goes on, but a restarted executor could not resume it)", s.message().c_str());
+    }
+  };
   auto finish = [&](int status, const std::string& message) {
     stopRobot();
     holdSim(/*release=*/true);
+    if (!record_path.empty()) {
+      record.finished = true;
+      record.status = status;
+      record.message = message;
+      saveRecord();
+    }
     result.status = status;
     result.message = message;
     result.steps_executed = ex.stepsExecuted();
@@ -231,6 +283,46 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     else if (status == mptp::ExecutePlanResult::PREEMPTED) server_->setPreempted(result, message);
     else server_->setAborted(result, message);
   };
+  if (!goal->mission_id.empty()) {
+    auto path = execution::missionRecordPath(opt_.state_dir, goal->mission_id);
+    if (!path) return finish(mptp::ExecutePlanResult::BAD_GOAL, "mission_id: " + path.status().message());
+    auto old = execution::loadMissionRecord(*path);
+    if (old) {
+      if (old->mission_id != goal->mission_id || !execution::sameMission(*old, goal->goal_regions, goal->cost_mode))
+        return finish(mptp::ExecutePlanResult::BAD_GOAL,
+                      "mission_id '" + goal->mission_id + "' names another mission in " + *path +
+                          " (other goal regions or cost mode): give this mission its own id");
+      if (old->finished) {
+        // Answered from the record: the mission is not run twice.
+        result.status = old->status;
+        result.message = old->message + " (already finished: " + *path + ")";
+        result.steps_executed = old->steps_executed;
+        result.replans = old->replans;
+        result.collisions = old->collisions;
+        result.achieved_facts = old->achieved_facts;
+        ROS_INFO("executor: mission '%s' %s", goal->mission_id.c_str(), result.message.c_str());
+        if (result.status == mptp::ExecutePlanResult::COMPLETED) server_->setSucceeded(result, result.message);
+        else server_->setAborted(result, result.message);
+        return;
+      }
+      record = *old;
+      ++record.restarts;
+      resumed = true;
+      sup.restore(old->achieved_facts, old->steps_executed, old->replans, old->collisions);
+      std::string facts;
+      for (const auto& f : old->achieved_facts) facts += " " + f;
+      ROS_WARN("executor: resuming mission '%s' (restart %d) after %d steps; achieved:%s", goal->mission_id.c_str(),
+               record.restarts, old->steps_executed, facts.empty() ? " nothing yet" : facts.c_str());
+    } else if (old.status().code() != StatusCode::kNotFound) {
+      return finish(mptp::ExecutePlanResult::BAD_GOAL, old.status().message() + " (delete it to start the mission afresh)");
+    } else {
+      record.mission_id = goal->mission_id;
+      record.goal_regions = goal->goal_regions;
+      record.cost_mode = goal->cost_mode;
+    }
+    record_path = *path;
+    saveRecord();
+  }
   holdSim();  // sim time stands still while the first plan is made
   for (int i = 0; i < 200 && ros::ok(); ++i) {  // wait for the first belief
     {
@@ -241,7 +333,14 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
   }
   std::vector<execution::ExecutionStep> steps;
   std::string why;
-  if (!goal->plan.steps.empty()) {
+  if (resumed) {
+    // From the current belief, with what is achieved: the goal's plan (if
+    // any) started from the mission's start.
+    if (goal->goal_regions.empty())
+      return finish(mptp::ExecutePlanResult::BAD_GOAL, "a resumed mission needs goal_regions to plan the rest");
+    if (!requestPlan(*goal, &ex, {}, &steps, &why))
+      return finish(mptp::ExecutePlanResult::FAILED, "no plan for the rest of the resumed mission: " + why);
+  } else if (!goal->plan.steps.empty()) {
     steps = toExecutionSteps(goal->plan);
   } else if (!goal->goal_regions.empty()) {
     if (!requestPlan(*goal, nullptr, {}, &steps, &why)) return finish(mptp::ExecutePlanResult::NO_PLAN, "no plan: " + why);
@@ -282,6 +381,12 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
     fb.progress = ex.progress();
     fb.belief_trace = p.covariance.trace();
     fb.event = t.executor.event;
+    // Recorded before it is reported: a client that sees the step done may
+    // count on a restarted executor knowing it too.
+    if (!record_path.empty() &&
+        (ex.stepsExecuted() != record.steps_executed || ex.achievedFacts().size() != record.achieved_facts.size() ||
+         ex.replans() != record.replans || ex.collisions() != record.collisions))
+      saveRecord();
     server_->publishFeedback(fb);
     if (last.decision == D::kDone) return finish(mptp::ExecutePlanResult::COMPLETED, last.why);
     if (last.decision == D::kAbort) return finish(mptp::ExecutePlanResult::FAILED, last.why);

@@ -2,6 +2,8 @@
 
 #include <ros/package.h>
 
+#include <cstdlib>
+
 #include "mptp/common/resource_path.h"
 
 namespace mptp {
@@ -16,6 +18,13 @@ std::string packagePath() {
     return d;
   }();
   return dir;
+}
+
+std::string rosHome() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  if (ros_home != nullptr && *ros_home) return ros_home;
+  const char* home = std::getenv("HOME");
+  return std::string(home != nullptr && *home ? home : ".") + "/.ros";
 }
 
 std::string resolvePackagePath(const std::string& path) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <sstream>
 
 #include "mptp/common/thread_pool.h"
 #include "mptp/ros/msg_conversions.h"
@@ -23,8 +24,9 @@ struct Worker {
 
 class ServiceAttachment : public task::SemanticAttachment {
  public:
-  ServiceAttachment(ros::NodeHandle nh, std::vector<std::string> services, std::string cost_mode)
-      : nh_(nh), cost_mode_(std::move(cost_mode)) {
+  ServiceAttachment(ros::NodeHandle nh, std::vector<std::string> services, std::string cost_mode,
+                    double reconnect_seconds)
+      : nh_(nh), cost_mode_(std::move(cost_mode)), reconnect_seconds_(reconnect_seconds) {
     for (auto& s : services) workers_.push_back({std::move(s), ros::ServiceClient()});
   }
 
@@ -107,11 +109,13 @@ class ServiceAttachment : public task::SemanticAttachment {
       mptp::MotionCost srv;
       srv.request.cost_mode = cost_mode_;
       for (size_t i = begin; i < end; ++i) srv.request.queries.push_back(toMessage(queries[i], *contexts[i]));
-      const bool ok = call(w, srv) && srv.response.answers.size() == end - begin;
+      Status s = call(w, srv);
+      if (s && srv.response.answers.size() != end - begin)
+        s = Status::internal("motion service '" + w.service + "' answered " + std::to_string(srv.response.answers.size()) +
+                             " of " + std::to_string(end - begin) + " queries");
       for (size_t i = begin; i < end; ++i)
         slots[i] = std::make_unique<Result<task::AttachmentAnswer>>(
-            ok ? fromMessage(srv.response.answers[i - begin])
-               : Result<task::AttachmentAnswer>(Status::notFound("motion service '" + w.service + "' did not answer")));
+            s ? fromMessage(srv.response.answers[i - begin]) : Result<task::AttachmentAnswer>(s));
     };
     if (pool_ == nullptr || n < 2) {
       if (n > 0) send(workers_.front(), 0, n);
@@ -159,15 +163,48 @@ class ServiceAttachment : public task::SemanticAttachment {
   }
 
  private:
-  bool call(Worker& w, mptp::MotionCost& srv) const {
+  /// One request to `w`. A failed call is retried on a fresh connection;
+  /// if the service is gone (its node died), it waits up to
+  /// reconnect_seconds_ for it to come back (a respawned belief_prm_node
+  /// rebuilds its roadmap first), checks with ~describe that it is the same
+  /// module (fingerprint), and sends the request again. Otherwise a
+  /// kTransportFailure that says which service and how long it waited.
+  Status call(Worker& w, mptp::MotionCost& srv) const {
     if (!w.client.isValid()) w.client = nh_.serviceClient<mptp::MotionCost>(w.service, true);
-    if (w.client.call(srv)) return true;
-    // One retry on a fresh connection (the server may have restarted).
-    w.client = nh_.serviceClient<mptp::MotionCost>(w.service, true);
-    return w.client.call(srv);
+    if (w.client.call(srv)) return Status::ok();
+    const ros::WallTime t0 = ros::WallTime::now();
+    const std::string describe = w.service.substr(0, w.service.find_last_of('/')) + "/describe";
+    int attempts = 1;
+    for (;;) {
+      const double left = reconnect_seconds_ - (ros::WallTime::now() - t0).toSec();
+      if (ros::isShuttingDown()) return Status(StatusCode::kTransportFailure, "shutting down");
+      if (left <= 0 || !ros::service::waitForService(w.service, ros::Duration(std::max(left, 0.001)))) break;
+      mptp::DescribeMotion d;
+      d.request.cost_mode = cost_mode_;
+      if (ros::service::call(describe, d) && d.response.error.empty()) {
+        if (d.response.fingerprint != fingerprint_)
+          return Status(StatusCode::kTransportFailure,
+                        "motion service '" + w.service + "' came back as another module (fingerprint " +
+                            d.response.fingerprint + ", was " + fingerprint_ +
+                            "): restart it with the same world, configuration, seed and density");
+        w.client = nh_.serviceClient<mptp::MotionCost>(w.service, true);
+        ++attempts;
+        if (w.client.call(srv)) {
+          ROS_WARN("motion service '%s' answered again after %.1f s", w.service.c_str(), (ros::WallTime::now() - t0).toSec());
+          return Status::ok();
+        }
+      }
+      ros::WallDuration(0.1).sleep();
+    }
+    std::ostringstream m;
+    m << "motion service '" << w.service << "' did not answer (" << attempts
+      << " attempts) and did not come back within " << reconnect_seconds_
+      << " s (~motion_reconnect_seconds): did belief_prm_node die?";
+    return Status(StatusCode::kTransportFailure, m.str());
   }
   mutable ros::NodeHandle nh_;
   std::string cost_mode_, name_;
+  double reconnect_seconds_ = 0.0;
   mutable std::vector<Worker> workers_;
   std::unique_ptr<ThreadPool> pool_;
   std::set<std::string> indirect_, triggers_;
@@ -190,9 +227,9 @@ std::vector<std::string> workerServices(const std::string& motion_service, int w
 
 Result<std::unique_ptr<task::SemanticAttachment>> makeServiceAttachment(
     ros::NodeHandle nh, const std::vector<std::string>& motion_services, const std::string& cost_mode,
-    double wait_seconds) {
+    double wait_seconds, double reconnect_seconds) {
   if (motion_services.empty()) return Status::inputError("no motion service given");
-  auto a = std::make_unique<ServiceAttachment>(nh, motion_services, cost_mode);
+  auto a = std::make_unique<ServiceAttachment>(nh, motion_services, cost_mode, reconnect_seconds);
   Status s = a->connect(wait_seconds);
   if (!s) return s;
   return std::unique_ptr<task::SemanticAttachment>(std::move(a));

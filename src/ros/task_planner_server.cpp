@@ -23,6 +23,8 @@ TaskPlannerOptions readTaskPlannerOptions(const ros::NodeHandle& pnh) {
   readParam(pnh, "attachment_transport", o.attachment_transport);
   readParam(pnh, "motion_service", o.motion_service);
   readParam(pnh, "motion_workers", o.motion_workers);
+  readParam(pnh, "motion_reconnect_seconds", o.motion_reconnect_seconds);
+  readParam(pnh, "fallback", o.fallback);
   readParam(pnh, "threads", o.threads);
   readParam(pnh, "cost_mode", o.cost_mode);
   readParam(pnh, "frame_id", o.frame_id);
@@ -50,21 +52,12 @@ Status TaskPlannerServer::start() {
     return Status::inputError("~threads must be >= 0 (0: the number of cores), found " + std::to_string(opt_.threads));
   if (opt_.feasibility != "prune" && opt_.feasibility != "check_final")
     return Status::inputError("~feasibility must be prune or check_final, found '" + opt_.feasibility + "'");
-  task::PlanningSetup setup;
-  setup.world_file = resolvePackagePath(opt_.world_file);
-  setup.domain_file = resolvePackagePath(opt_.domain_file);
-  setup.attachment.name = opt_.attachment;
-  setup.attachment.config_file = resolvePackagePath(opt_.attachment_config);
-  setup.attachment.overrides = attachmentOverrides(opt_.attachment, "", opt_.seed, opt_.density, setup.world_file);
-  setup.attachment.overrides.insert(setup.attachment.overrides.end(), opt_.attachment_set.begin(),
-                                    opt_.attachment_set.end());
-  if (opt_.attachment_transport == "service") {
-    setup.maker = [this](const task::AttachmentSpec& spec, const std::string& mode) {
-      (void)spec;  // the workers hold the module and its configuration
-      return makeServiceAttachment(nh_, workerServices(opt_.motion_service, opt_.motion_workers), mode);
-    };
-  }
-  auto facade = task::PlanningFacade::create(std::move(setup));
+  if (opt_.fallback != "none" && opt_.fallback != "in_process")
+    return Status::inputError("~fallback must be none or in_process, found '" + opt_.fallback + "'");
+  if (!(opt_.motion_reconnect_seconds >= 0) || !std::isfinite(opt_.motion_reconnect_seconds))
+    return Status::inputError("~motion_reconnect_seconds must be a finite number >= 0, found " +
+                              std::to_string(opt_.motion_reconnect_seconds));
+  auto facade = makeFacade(opt_.attachment_transport == "in_process");
   if (!facade) return facade.status();
   facade_ = std::move(facade).value();
   if (facade_->world() == nullptr) return Status::inputError("~world_file: a world is required");
@@ -75,12 +68,32 @@ Status TaskPlannerServer::start() {
   service_ = pnh_.advertiseService("plan", &TaskPlannerServer::plan, this);
   const std::string transport =
       opt_.attachment_transport == "service"
-          ? "service, " + std::to_string(opt_.motion_workers) + " worker" + (opt_.motion_workers == 1 ? "" : "s")
+          ? "service, " + std::to_string(opt_.motion_workers) + " worker" + (opt_.motion_workers == 1 ? "" : "s") +
+                (opt_.fallback == "in_process" ? ", fallback in_process" : "")
           : "in_process, " + (opt_.threads == 0 ? std::string("threads = cores") : std::to_string(opt_.threads) + " threads");
   ROS_INFO("task_planner: world '%s', domain %s, attachment '%s' (%s), serving %s",
            facade_->world()->name().c_str(), opt_.domain_file.c_str(), opt_.attachment.c_str(), transport.c_str(),
            service_.getService().c_str());
   return Status::ok();
+}
+
+Result<std::unique_ptr<task::PlanningFacade>> TaskPlannerServer::makeFacade(bool in_process) const {
+  task::PlanningSetup setup;
+  setup.world_file = resolvePackagePath(opt_.world_file);
+  setup.domain_file = resolvePackagePath(opt_.domain_file);
+  setup.attachment.name = opt_.attachment;
+  setup.attachment.config_file = resolvePackagePath(opt_.attachment_config);
+  setup.attachment.overrides = attachmentOverrides(opt_.attachment, "", opt_.seed, opt_.density, setup.world_file);
+  setup.attachment.overrides.insert(setup.attachment.overrides.end(), opt_.attachment_set.begin(),
+                                    opt_.attachment_set.end());
+  if (!in_process) {
+    setup.maker = [this](const task::AttachmentSpec& spec, const std::string& mode) {
+      (void)spec;  // the workers hold the module and its configuration
+      return makeServiceAttachment(nh_, workerServices(opt_.motion_service, opt_.motion_workers), mode, 30.0,
+                                   opt_.motion_reconnect_seconds);
+    };
+  }
+  return task::PlanningFacade::create(std::move(setup));
 }
 
 std::string TaskPlannerServer::costMode(const std::string& requested) const {
@@ -155,7 +168,42 @@ bool TaskPlannerServer::plan(mptp::PlanTask::Request& req, mptp::PlanTask::Respo
   pr.search.threads = opt_.threads;
   pr.feasibility = opt_.feasibility == "check_final" ? task::FeasibilityPolicy::kCheckFinal
                                                      : task::FeasibilityPolicy::kPrune;
-  const task::PlanResult result = facade_->plan(pr);
+  const ros::WallTime t0 = ros::WallTime::now();
+  task::PlanResult result = facade_->plan(pr);
+  if (result.status == task::PlanStatus::kTransportFailure && opt_.fallback == "in_process") {
+    // The same request with the module in this node, in the time left.
+    ROS_WARN("task_planner: %s; planning again in-process (~fallback: in_process)", result.message.c_str());
+    const std::string lost = result.message;
+    Status made;
+    if (fallback_facade_ == nullptr) {
+      auto f = makeFacade(/*in_process=*/true);
+      if (f) fallback_facade_ = std::move(f).value();
+      else made = f.status();
+    }
+    // It must be the module the workers were: else the plan could differ.
+    if (made) {
+      auto remote = facade_->attachment(pr.cost_mode);
+      auto local = fallback_facade_->attachment(pr.cost_mode);
+      if (!local) made = local.status();
+      else if (remote && (*remote)->fingerprint() != (*local)->fingerprint())
+        made = Status(StatusCode::kTransportFailure, "the in-process module differs from the workers' (fingerprint " +
+                                                         (*local)->fingerprint() + ", workers " + (*remote)->fingerprint() + ")");
+    }
+    const double spent = (ros::WallTime::now() - t0).toSec();
+    if (!made) {
+      result = task::PlanResult();
+      result.status = task::PlanStatus::kTransportFailure;
+      result.message = lost + "; the in-process fallback failed: " + made.message();
+    } else if (pr.search.time_limit > 0 && spent >= pr.search.time_limit) {
+      result = task::PlanResult();
+      result.status = task::PlanStatus::kTimeLimit;
+      result.message = lost + "; no time left for the in-process fallback (" + std::to_string(spent) + " s spent)";
+    } else {
+      if (pr.search.time_limit > 0) pr.search.time_limit -= spent;
+      result = fallback_facade_->plan(pr);
+      result.notes.push_back("planned in-process (~fallback: in_process) after a transport failure: " + lost);
+    }
+  }
   for (const auto& n : result.notes) ROS_INFO("task_planner: %s", n.c_str());
   if (result.status == task::PlanStatus::kInputError) {
     fail(res, mptp::PlanTask::Response::INPUT_ERROR, result.message);

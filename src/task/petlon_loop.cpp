@@ -173,7 +173,8 @@ PlanResult planPetlonLoop(const pddl::GroundTask& task, SemanticAttachment& atta
           ++total.attachment_calls;
           if (!a) {
             PlanResult err;
-            err.status = PlanStatus::kInputError;
+            err.status = a.status().code() == StatusCode::kTransportFailure ? PlanStatus::kTransportFailure
+                                                                             : PlanStatus::kInputError;
             err.message = "attachment '" + attachment.name() + "' failed on " + s->actionString() + ": " +
                           a.status().message();
             return finish(err, "error");

@@ -24,6 +24,7 @@ const char* planStatusName(PlanStatus s) {
     case PlanStatus::kTimeLimit: return "time limit";
     case PlanStatus::kMemoryLimit: return "memory limit";
     case PlanStatus::kInputError: return "input error";
+    case PlanStatus::kTransportFailure: return "transport failure";
   }
   return "unknown";
 }
@@ -37,6 +38,7 @@ StatusCode PlanResult::statusCode() const {
     case PlanStatus::kInputError: return StatusCode::kInputError;
     case PlanStatus::kTimeLimit: return StatusCode::kTimeLimit;
     case PlanStatus::kMemoryLimit: return StatusCode::kMemoryLimit;
+    case PlanStatus::kTransportFailure: return StatusCode::kTransportFailure;
   }
   return StatusCode::kInputError;
 }

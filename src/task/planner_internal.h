@@ -278,6 +278,9 @@ class TemporalPlanner::Impl {
   SearchStats stats_;
   std::string message_;
   bool out_of_time_ = false, out_of_memory_ = false;
+  /// An attachment answer was a kTransportFailure: the search stops.
+  bool transport_failed_ = false;
+  std::string transport_message_;
   /// In-process parallel evaluation (PlannerOptions::threads), when the
   /// attachment allows concurrent calls; null otherwise.
   std::unique_ptr<ThreadPool> pool_;

@@ -256,6 +256,13 @@ std::unique_ptr<Node> TemporalPlanner::Impl::finishStart(const Node& n, Prepared
   std::vector<double> indirect(indirect_vars_.size(), 0.0);
   std::shared_ptr<AttachmentRecord> record;
   if (ga.uses_attachment) {
+    if (ans != nullptr && ans->status().code() == StatusCode::kTransportFailure) {
+      // The module is gone: no answer says anything about this action, so
+      // the search stops (limitsReached) rather than prune it.
+      if (!transport_failed_) transport_message_ = ans->status().message();
+      transport_failed_ = true;
+      return nullptr;
+    }
     if (ans == nullptr || !ans->isOk()) {
       // An error in the module for this action: report it once, treat the action as inapplicable here.
       if (message_.empty())

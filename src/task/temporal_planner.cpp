@@ -461,7 +461,7 @@ PlanResult TemporalPlanner::Impl::solve() {
         opt_.on_plan(copy);
       }
     }
-    if (!out_of_time_ && !out_of_memory_) {
+    if (!out_of_time_ && !out_of_memory_ && !transport_failed_) {
       store.clear();
       PlanResult improved;
       // Improve with weighted A*; if the greedy phase found nothing (it gave
@@ -477,7 +477,7 @@ PlanResult TemporalPlanner::Impl::solve() {
       }
     }
   }
-  const bool exhausted = !out_of_time_ && !out_of_memory_;
+  const bool exhausted = !out_of_time_ && !out_of_memory_ && !transport_failed_;
   if (have_plan) {
     result = best;
     // The lower bounds steer the search where a heuristic or deferred calls use them.
@@ -491,7 +491,9 @@ PlanResult TemporalPlanner::Impl::solve() {
     const bool proof = exhausted && metric_monotone_ && time_ok && self_overlap_action_.empty() && bounds_hold;
     result.status = proof ? PlanStatus::kOptimal : PlanStatus::kBestFound;
     if (!exhausted)
-      result.message = out_of_time_ ? "time limit reached: best plan found so far" : "memory limit reached: best plan found so far";
+      result.message = transport_failed_ ? "the motion module stopped answering (" + transport_message_ + "): best plan found so far"
+                       : out_of_time_ ? "time limit reached: best plan found so far"
+                                      : "memory limit reached: best plan found so far";
     else if (!metric_monotone_)
       result.message = "best found: the metric is not monotone (negative or non-additive cost changes), so optimality is not claimed";
     else if (!time_ok)
@@ -537,6 +539,9 @@ PlanResult TemporalPlanner::Impl::solve() {
         }
       }
     }
+  } else if (transport_failed_) {
+    result.status = PlanStatus::kTransportFailure;
+    result.message = "the search stopped with no plan: " + transport_message_;
   } else if (out_of_time_) {
     result.status = PlanStatus::kTimeLimit;
     result.message = "time limit of " + std::to_string(opt_.time_limit) + " s reached before any plan was found";

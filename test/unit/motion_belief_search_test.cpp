@@ -123,6 +123,34 @@ TEST_F(OfficePrm, MemoisationHitsOnTheSameQuery) {
   EXPECT_EQ(prm->memoSize(), 3u);
 }
 
+TEST_F(OfficePrm, TheMemoKeepsTheMostRecentAnswersWithinItsBound) {
+  auto prm = make("office", {{"memo_max_entries", "2"}});
+  ASSERT_NE(prm, nullptr);
+  const MotionContext start = prm->initialContext();
+  const MotionAnswer c4 = ask(*prm, start, "c4", CostMode::kMptp, SearchAlgorithm::kBestFirst);
+  ask(*prm, start, "c3", CostMode::kMptp, SearchAlgorithm::kBestFirst);
+  EXPECT_TRUE(ask(*prm, start, "c4", CostMode::kMptp, SearchAlgorithm::kBestFirst).memo_hit);  // c4 is now the newest
+  ask(*prm, start, "c6", CostMode::kMptp, SearchAlgorithm::kBestFirst);  // c3, the oldest, goes
+  EXPECT_EQ(prm->memoSize(), 2u);
+  EXPECT_EQ(prm->memoEvictions(), 1);
+  EXPECT_TRUE(ask(*prm, start, "c4", CostMode::kMptp, SearchAlgorithm::kBestFirst).memo_hit);
+  const MotionAnswer c3 = ask(*prm, start, "c3", CostMode::kMptp, SearchAlgorithm::kBestFirst);
+  EXPECT_FALSE(c3.memo_hit) << "c3 was dropped";
+  EXPECT_EQ(prm->memoSize(), 2u);
+  EXPECT_EQ(prm->memoEvictions(), 2);
+  // A dropped answer comes back identical: the bound changes no plan.
+  const MotionAnswer c6 = ask(*prm, start, "c6", CostMode::kMptp, SearchAlgorithm::kBestFirst);
+  EXPECT_FALSE(c6.memo_hit) << "c6 was dropped for c3";
+  auto unbounded = make("office", {{"memo_max_entries", "0"}});
+  ASSERT_NE(unbounded, nullptr);
+  MotionAnswer ref = ask(*unbounded, unbounded->initialContext(), "c6", CostMode::kMptp, SearchAlgorithm::kBestFirst);
+  expectIdentical(ref, c6);
+  for (const std::string goal : {"c1", "c2", "c3", "c4", "c5", "c7"})
+    ask(*unbounded, unbounded->initialContext(), goal, CostMode::kMptp, SearchAlgorithm::kBestFirst);
+  EXPECT_EQ(unbounded->memoSize(), 7u);
+  EXPECT_EQ(unbounded->memoEvictions(), 0);
+}
+
 TEST_F(OfficePrm, CovarianceStaysSpdAndPathsAreRoadmapPaths) {
   MotionContext ctx = prm_->initialContext();
   for (const std::string goal : {"c3", "c4", "c9", "c6", "l"}) {

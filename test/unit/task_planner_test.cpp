@@ -146,6 +146,11 @@ class HistoryAttachment : public task::SemanticAttachment {
         to = t.args[1];
       }
     ++calls;
+    ++calls_in[in.extension_key];
+    if (fail_after >= 0 && calls > fail_after) {
+      ++calls_after_failure;
+      return Status(StatusCode::kTransportFailure, "motion service '/belief_prm/motion_cost' did not answer");
+    }
     if (in.location != from) ++violations;
     const std::string last = in.extension_key.substr(in.extension_key.find_last_of(',') + 1);
     if (last != from) ++violations;
@@ -178,6 +183,11 @@ class HistoryAttachment : public task::SemanticAttachment {
   int calls = 0;
   int violations = 0;
   std::map<std::string, std::set<bool>> verdicts;
+  /// >= 0: every call after the first fail_after ones is a transport failure.
+  int fail_after = -1;
+  int calls_after_failure = 0;
+  /// Calls per context (the state a move leaves from).
+  std::map<std::string, int> calls_in;
 
  private:
   const task::TableAttachment* table_;
@@ -464,6 +474,30 @@ TEST(TemporalPlanner, MissingAttachmentIsAnInputError) {
   EXPECT_EQ(r.status, PlanStatus::kInputError);
   EXPECT_EQ(r.exitCode(), 3);
   EXPECT_NE(r.message.find("--attachment"), std::string::npos);
+}
+
+TEST(TemporalPlanner, ATransportFailureStopsTheSearchWithItsOwnStatus) {
+  auto table = officeTable();
+  const std::string domain = readFile(kRoot + "/pddl/office/domain.pddl");
+  const std::string problem = officeProblem({"c2", "c5", "c8"});
+  HistoryAttachment good(table.get(), "none", "none");
+  Solved ok = solve(domain, problem, &good);
+  ASSERT_EQ(ok.result.status, PlanStatus::kOptimal);
+  int widest = 0;  // the most calls one state's expansion made
+  for (const auto& [key, n] : good.calls_in) widest = std::max(widest, n);
+  ASSERT_GT(good.calls, 3 * widest) << "the search should expand several states";
+
+  HistoryAttachment lost(table.get(), "none", "none");
+  lost.fail_after = good.calls / 3;
+  Solved s = solve(domain, problem, &lost);
+  EXPECT_EQ(s.result.status, PlanStatus::kTransportFailure) << s.result.message;
+  EXPECT_EQ(s.result.exitCode(), 9);
+  EXPECT_FALSE(s.result.hasPlan());
+  EXPECT_NE(s.result.message.find("did not answer"), std::string::npos) << s.result.message;
+  // It stops within the expansion that met the failure, instead of pruning
+  // the failed moves and searching on (which would end in "no feasible plan").
+  EXPECT_GE(lost.calls_after_failure, 1);
+  EXPECT_LE(lost.calls_after_failure, widest);
 }
 
 TEST(TemporalPlanner, CorridorWithDoorsValidates) {

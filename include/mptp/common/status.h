@@ -24,6 +24,7 @@ enum class StatusCode {
   kNotFound = 6,         ///< a named entity (file, region, attachment) is unknown
   kInfeasible = 7,       ///< a motion query has no feasible answer
   kInternal = 8,         ///< a bug: an invariant was violated
+  kTransportFailure = 9, ///< a remote module (e.g. the motion service) did not answer and did not come back
 };
 
 /// @brief Human-readable name of a status code ("input error", ...).

@@ -80,6 +80,12 @@ class PlanExecutor {
  public:
   explicit PlanExecutor(PlanExecutorOptions options = {});
 
+  /// @brief Carries over what an earlier executor of the same mission did
+  ///        (a restarted executor node: execution/mission_record.h): the
+  ///        achieved facts and the counters go on from these. Call before
+  ///        setPlan; records the resumption as an event.
+  void restore(const std::vector<std::string>& achieved, int steps_executed, int replans, int collisions);
+
   /// @brief Starts (or restarts after a replan) on `steps`, at time `now`.
   Status setPlan(const std::vector<ExecutionStep>& steps, const Eigen::Vector3d& estimate, double now);
 

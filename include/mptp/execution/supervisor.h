@@ -114,6 +114,11 @@ class Supervisor {
   ///        obstacle recording is done.
   Supervisor(const world::World* world, SupervisorOptions options, PlanExecutorOptions executor_options);
 
+  /// @brief PlanExecutor::restore: a mission resumed by a restarted executor.
+  void restore(const std::vector<std::string>& achieved, int steps_executed, int replans, int collisions) {
+    ex_.restore(achieved, steps_executed, replans, collisions);
+  }
+
   /// @brief Starts on `steps`. One supervisor runs one mission (goal).
   Status start(const std::vector<ExecutionStep>& steps, const Eigen::Vector3d& estimate, double now);
 

@@ -38,7 +38,9 @@
 
 #include <cstdint>
 #include <map>
+#include <list>
 #include <memory>
+#include <unordered_map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -199,6 +201,8 @@ class BeliefPrm {
   long queries() const;
   long memoMisses() const;
   size_t memoSize() const;
+  /// @brief Answers dropped from the memo to keep it within memo_max_entries.
+  long memoEvictions() const;
   void clearMemo();
 
  private:
@@ -214,8 +218,15 @@ class BeliefPrm {
   double eta_;
   bool eta_at_goal_;
   mutable std::mutex mutex_;  ///< guards the memo and the counters
-  std::map<std::string, MotionAnswer> memo_;
-  long memo_hits_ = 0, memo_misses_ = 0;
+  /// The memo, least recently used first out past options_.memo_max_entries:
+  /// memo_order_ holds the keys, most recent first.
+  struct MemoEntry {
+    MotionAnswer answer;
+    std::list<std::string>::iterator order;
+  };
+  std::unordered_map<std::string, MemoEntry> memo_;
+  std::list<std::string> memo_order_;
+  long memo_hits_ = 0, memo_misses_ = 0, memo_evictions_ = 0;
   long ekf_predicts_ = 0, ekf_updates_ = 0;
   std::vector<ExtraEdge> all_door_edges_;  ///< every automatic door open (context-free bounds)
 

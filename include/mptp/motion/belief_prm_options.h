@@ -39,6 +39,9 @@ struct BeliefPrmOptions {
   double dominance_epsilon = 0.02;                    ///< [m² + rad²], see SearchProblem
   long max_greedy_steps = 0;                          ///< 0: the number of roadmap nodes
   bool memoise = true;
+  /// The memo's bound: past it the least recently used answer is dropped
+  /// (recomputed if asked again, with the same result). 0: no bound.
+  long memo_max_entries = 50000;
   bool moves_compose = true;                          ///< SemanticAttachment::movesCompose (see belief_prm.yaml)
 };
 

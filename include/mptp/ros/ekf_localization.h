@@ -78,6 +78,13 @@ struct EkfLocalizationOptions {
   /// (std_msgs/Time) at its stamp + this [s], so that the simulator waits for
   /// the filter on a slow or loaded machine; <= 0 publishes no hold.
   double sim_hold_ahead = 0.25;
+  /// Where the filter keeps its latest belief, with the odometry pose and
+  /// time it belongs to and the launch's /run_id, so that a respawned node
+  /// of the same launch resumes from it (the odometry since is integrated
+  /// from the recorded pose) instead of from the world's start. "" =
+  /// $ROS_HOME/mptp_ekf/<node name>.yaml; "none" keeps no state.
+  std::string state_file;
+  double state_period = 0.5;  ///< [s, wall time] between writes of the state file
 };
 
 /// @brief Reads EkfLocalizationOptions from a private node handle.
@@ -119,6 +126,9 @@ class EkfLocalization {
   void processPending();
   void apply(const Pending& p);
   void publish(const ros::Time& stamp);
+  /// The state file of an earlier node of this launch (same /run_id), if any.
+  void readState();
+  void writeState();
 
   ros::NodeHandle nh_, private_nh_;
   EkfLocalizationOptions options_;
@@ -127,11 +137,25 @@ class EkfLocalization {
   std::map<int, const MapTag*> landmarks_by_tag_;
   std::unique_ptr<OdometrySegmentEkf> filter_;
   std::optional<belief::Belief> initial_;  ///< waiting for the first odometry
+  /// From the state file of a node that died: the belief at odometry pose
+  /// `odom` and time `t`, waiting for the first odometry.
+  struct Resume {
+    belief::Belief belief;
+    double t = 0.0;
+    Eigen::Vector3d odom = Eigen::Vector3d::Zero();
+  };
+  std::optional<Resume> resume_;
+  std::string state_path_, run_id_;
+  ros::WallTime last_state_write_;
   std::vector<Pending> pending_;
   Statistics stats_;
   std::unique_ptr<belief::GatedRunWatch> gate_watch_;
 
   ros::Subscriber odom_sub_, detections_sub_, initial_pose_sub_;
+  /// Until the first odometry: holds the simulator at now + sim_hold_ahead,
+  /// so that a respawned node renews the hold its predecessor left (the
+  /// simulator, waiting for it, would send no odometry).
+  ros::WallTimer first_hold_timer_;
   ros::Publisher belief_pub_, hold_pub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
 };

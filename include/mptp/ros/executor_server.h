@@ -16,6 +16,7 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <mptp/Collision.h>
 #include <mptp/ExecutePlanAction.h>
+#include <mptp/PlanTask.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 
@@ -50,6 +51,15 @@ struct ExecutorNodeOptions {
   /// the machine, and sim time stands still while the executor replans or
   /// matches a scan; released when the goal ends. <= 0: no hold.
   double sim_hold_ahead = 0.25;
+  /// A plan request that fails in transport (the plan service is gone or
+  /// answers TRANSPORT_FAILURE) is sent again up to this many times, after
+  /// replan_backoff, 2 replan_backoff, 4 replan_backoff, ... [s, wall time].
+  int replan_retries = 5;
+  double replan_backoff = 0.5;
+  /// Where a goal with a mission_id keeps its mission record
+  /// (execution/mission_record.h); "" = $ROS_HOME/mptp_missions
+  /// ($HOME/.ros/mptp_missions without ROS_HOME).
+  std::string state_dir;
   execution::SupervisorOptions supervisor;  ///< the recovery policy
 };
 
@@ -70,6 +80,9 @@ class ExecutorServer {
   bool requestPlan(const mptp::ExecutePlanGoal& goal, const execution::PlanExecutor* ex,
                    const std::vector<std::string>& roadmap_edits, std::vector<execution::ExecutionStep>* steps,
                    std::string* why);
+  /// One call of the plan service, retried with back-off while it fails in
+  /// transport; false with `why` when every attempt failed.
+  bool callPlanService(mptp::PlanTask& srv, std::string* why);
   void stopRobot();
   /// @brief Publishes sim_hold: now + sim_hold_ahead, or 0 (release).
   void holdSim(bool release = false);

@@ -30,6 +30,10 @@ std::string packagePath();
 ///        ("$(find mptp)"-free) relative to packagePath().
 std::string resolvePackagePath(const std::string& path);
 
+/// @brief ROS's home folder for node state and logs: $ROS_HOME, else
+///        $HOME/.ros (REP: roslaunch's default), else ./.ros.
+std::string rosHome();
+
 /// @brief The `--set` overrides a node applies to its attachment: cost mode,
 ///        seed (roadmap and observations), density and world file. The
 ///        `table` attachment has none of these keys and gets none.

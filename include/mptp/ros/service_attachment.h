@@ -33,9 +33,14 @@ std::vector<std::string> workerServices(const std::string& motion_service, int w
 /// @brief Connects to every service of `motion_services` (waiting up to
 ///        `wait_seconds` for each) and its sibling ".../describe" service; an
 ///        input error if the workers do not describe the same module.
+///        A worker that stops answering later is waited for up to
+///        `reconnect_seconds` (a respawned node comes back with the same
+///        roadmap, which ~describe's fingerprint confirms); after that its
+///        queries are answered with StatusCode::kTransportFailure, which stops
+///        the planner's search with that status.
 Result<std::unique_ptr<task::SemanticAttachment>> makeServiceAttachment(
     ros::NodeHandle nh, const std::vector<std::string>& motion_services, const std::string& cost_mode,
-    double wait_seconds = 30.0);
+    double wait_seconds = 30.0, double reconnect_seconds = 20.0);
 
 }  // namespace ros_adapter
 }  // namespace mptp

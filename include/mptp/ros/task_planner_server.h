@@ -32,6 +32,13 @@ struct TaskPlannerOptions {
   std::string attachment_transport = "in_process";  ///< in_process | service
   std::string motion_service = "/belief_prm/motion_cost";
   int motion_workers = 1;  ///< service transport: workers (service_attachment.h workerServices)
+  /// Service transport: how long a worker that stopped answering is waited
+  /// for (a respawned belief_prm_node) before the plan fails in transport [s].
+  double motion_reconnect_seconds = 20.0;
+  /// Service transport: "none" (a transport failure is the answer, status 9)
+  /// or "in_process" (the request is planned again in this node, with the
+  /// same module built from the same world, configuration, seed and density).
+  std::string fallback = "none";
   int threads = 0;         ///< in_process transport: PlannerOptions::threads
   std::string cost_mode;  ///< "" = the attachment configuration's
   std::string frame_id = "map";
@@ -63,7 +70,11 @@ class TaskPlannerServer {
   std::string costMode(const std::string& requested) const;
   ros::NodeHandle nh_, pnh_;
   TaskPlannerOptions opt_;
+  /// The facade of a PlanningSetup (`in_process`: the maker left out).
+  Result<std::unique_ptr<task::PlanningFacade>> makeFacade(bool in_process) const;
   std::unique_ptr<task::PlanningFacade> facade_;  ///< the request sequence and the attachment cache
+  /// fallback: in_process: made at the first transport failure, then kept.
+  std::unique_ptr<task::PlanningFacade> fallback_facade_;
   ros::ServiceServer service_;
   ros::Publisher plan_pub_, path_pub_;
 };

@@ -149,6 +149,7 @@ enum class PlanStatus {
   kTimeLimit,       ///< time limit reached with no plan
   kMemoryLimit,     ///< memory limit reached with no plan
   kInputError,
+  kTransportFailure,  ///< the attachment's remote module stopped answering (StatusCode::kTransportFailure)
 };
 const char* planStatusName(PlanStatus s);
 
@@ -168,10 +169,12 @@ struct PlanResult {
   std::string ground_counts;
   bool hasPlan() const { return status == PlanStatus::kOptimal || status == PlanStatus::kBestFound; }
   /// @brief The outcome as the one status enum: kOk (a plan), kUnsolvable (no
-  ///        plan, or no feasible one), kInputError, kTimeLimit, kMemoryLimit.
+  ///        plan, or no feasible one), kInputError, kTimeLimit, kMemoryLimit,
+  ///        kTransportFailure.
   StatusCode statusCode() const;
   /// @brief static_cast<int>(statusCode()): mptp_plan's exit code and the plan
-  ///        service's status (0 plan, 2 no plan, 3 input error, 4 time, 5 memory).
+  ///        service's status (0 plan, 2 no plan, 3 input error, 4 time, 5 memory,
+  ///        9 transport failure).
   int exitCode() const;
 };
 
