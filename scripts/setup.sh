@@ -3,7 +3,10 @@
 # installed), then builds the package: the build tree in build/, the devel
 # space in devel/ (beside build/, not under it, so that rosrun finds the
 # executables), the install space (cmake --build build --target install) in
-# build/install/.
+# build/.install/ (a dot folder: roslaunch looks for `roslaunch mptp X.launch`
+# in every folder under the package but those whose names begin with '.', so
+# an install space elsewhere in the source tree makes every launch file
+# ambiguous).
 # Usage: scripts/setup.sh [--no-build] [--with-rviz]
 set -euo pipefail
 # A pyenv python3 ahead of /usr/bin breaks catkin (SETUP-NOTES pitfall 1).
@@ -53,6 +56,8 @@ if ! getent hosts "$(hostname)" >/dev/null 2>&1; then export ROS_HOSTNAME=localh
 
 if ((BUILD)); then
   cmake -S "$REPO" -B "$REPO/build" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-    -DCATKIN_DEVEL_PREFIX="$REPO/devel" -DCMAKE_INSTALL_PREFIX="$REPO/build/install" >/dev/null
+    -DCATKIN_DEVEL_PREFIX="$REPO/devel" -DCMAKE_INSTALL_PREFIX="$REPO/build/.install" >/dev/null
+  # An install space of an older set-up, where roslaunch finds it.
+  rm -rf "$REPO/build/install"
   cmake --build "$REPO/build" -j2
 fi

@@ -50,6 +50,15 @@ void ObstacleMemory::expire(double now) {
                  entries_.end());
 }
 
+std::string ObstacleMemory::forgetOldest() {
+  if (entries_.empty()) return "";
+  auto oldest = std::min_element(entries_.begin(), entries_.end(),
+                                 [](const Entry& a, const Entry& b) { return a.recorded < b.recorded; });
+  const std::string edit = motion::formatBlockedEdit(oldest->disc);
+  entries_.erase(oldest);
+  return edit;
+}
+
 std::vector<std::string> ObstacleMemory::edits(double now) {
   expire(now);
   std::vector<std::string> out;

@@ -235,6 +235,21 @@ SupervisorTick Supervisor::tick(const Perception& p) {
 Action Supervisor::onReplan(bool planned, const std::vector<ExecutionStep>& steps, const std::string& why,
                             const Eigen::Vector3d& estimate, double now) {
   Action a;
+  if (!planned && pending_edits_.size() > 1 && blocked_.size() > 1) {
+    // No way round them all: the disc recorded first is the one most likely
+    // to have cleared (the newest is what the robot is facing now), so ask
+    // again around the others.
+    std::string list;
+    for (const auto& e : pending_edits_) list += (list.empty() ? "" : " ") + e;
+    const std::string dropped = blocked_.forgetOldest();
+    pending_edits_ = blocked_.edits(now);
+    ex_.noteEvent("no plan around the blocked areas (" + list + "): " + why + "; forgetting the oldest, " + dropped +
+                  ", and replanning around the rest");
+    a.decision = Decision::kReplanWithout;
+    a.edits = pending_edits_;
+    a.why = "no plan around " + list + " (" + why + "); replanning without the oldest, " + dropped;
+    return a;
+  }
   if (!planned && !pending_edits_.empty()) {
     // No way round: forget the blocks and wait it out on the usual plan.
     std::string list;

@@ -401,10 +401,20 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
   p.dominance_epsilon = options_.dominance_epsilon;
   p.max_greedy_steps = options_.max_greedy_steps;
   p.noise_seed = noiseSeed(ctx, q);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    p.deadline = deadline_;
+  }
   SearchOutcome o;
   if (*q.mode == CostMode::kEuclidean) o = straightLine(ctx, p.goal_nodes);
   else if (*q.search == SearchAlgorithm::kGreedy) o = search_->greedy(p);
   else o = search_->bestFirst(p);
+  if (o.deadline_reached) {
+    // No answer: a cut search says nothing about the query, and is not kept.
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++deadline_cuts_;
+    return Status(StatusCode::kTimeLimit, "motion query to '" + q.target + "' cut short by the deadline (" + o.reason + ")");
+  }
   MotionAnswer a = assemble(ctx, q, o, p.noise_seed);
   if (options_.memoise) {
     // A query computed by two threads at once gives the same answer twice; the first is kept.
@@ -425,6 +435,14 @@ Result<MotionAnswer> BeliefPrm::query(const MotionContext& ctx, const MotionQuer
 long BeliefPrm::memoHits() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return memo_hits_;
+}
+void BeliefPrm::setDeadline(std::optional<std::chrono::steady_clock::time_point> deadline) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  deadline_ = deadline;
+}
+long BeliefPrm::deadlineCuts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return deadline_cuts_;
 }
 long BeliefPrm::memoEvictions() const {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -34,9 +34,11 @@ Status BeliefPrmAttachment::configure(const YAML::Node& config, const std::strin
   auto params = belief::loadBeliefParams(resolveResource(belief_file));
   if (!params) return params.status();
   const std::string calibration_file = params->calibration;
+  options.roadmap.deadline = deadline_;
   auto prm = BeliefPrm::create(std::move(world).value(), std::move(params).value(), std::move(options));
   if (!prm) return Status(prm.status().code(), source + ": " + prm.status().message());
   prm_ = std::move(prm).value();
+  prm_->setDeadline(deadline_);
   // The fingerprint: the configuration (without the file paths, which differ
   // between hosts), the belief model's text, and the roadmap built.
   StableHasher h;

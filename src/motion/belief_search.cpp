@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -319,6 +320,12 @@ SearchOutcome BeliefSearch::greedyToward(const SearchProblem& p, int goal, Prefi
   std::vector<Neighbour> nbs;
   std::vector<std::pair<double, size_t>> order;
   for (long step = 0; step < max_steps && !reached; ++step) {
+    if ((step & 63) == 63 && p.deadline && std::chrono::steady_clock::now() >= *p.deadline) {
+      SearchOutcome cut;
+      cut.deadline_reached = true;
+      cut.reason = "greedy: cut short by the deadline";
+      return cut;
+    }
     const int cur_id = path.back();
     const int cur = cache->entries[static_cast<size_t>(cur_id)].node;
     neighbours(p, cur, &nbs);
@@ -445,6 +452,7 @@ SearchOutcome BeliefSearch::greedyWith(const SearchProblem& p, PrefixCache* cach
   for (int g : p.goal_nodes) {
     const double run_ub = best.found && best.feasible ? std::min(ub, best.cost) : ub;
     SearchOutcome o = greedyToward(p, g, cache, table, min_terminal, run_ub);
+    if (o.deadline_reached) return o;
     expanded += o.labels_expanded;
     generated += o.labels_generated;
     if (isBetter(o, best)) best = std::move(o);
@@ -625,7 +633,13 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
     open.push({l.f, static_cast<int>(labels.size() - 1)});
   };
 
+  long pops = 0;
+  bool cut = false;
   while (!open.empty() && !limit) {
+    if ((++pops & 63) == 0 && p.deadline && std::chrono::steady_clock::now() >= *p.deadline) {
+      cut = true;
+      break;
+    }
     const auto [f, code] = open.top();
     open.pop();
     if (!(f < ub)) break;  // only unreachable labels are left
@@ -690,6 +704,12 @@ SearchOutcome BeliefSearch::bestFirst(const SearchProblem& p) const {
   }
 
   for (int g : p.goal_nodes) is_goal[static_cast<size_t>(g)] = 0;
+  if (cut) {
+    SearchOutcome o;
+    o.deadline_reached = true;
+    o.reason = "best_first: cut short by the deadline after " + std::to_string(pops) + " labels";
+    return o;
+  }
   // Greedy (the paper's Algorithm 2) as a floor on the answer's quality: a run
   // that provably cannot beat the best-first answer is abandoned early.
   SearchOutcome incumbent = greedyWith(p, &cache, best.found && best.feasible ? best.cost : std::numeric_limits<double>::infinity());

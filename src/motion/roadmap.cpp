@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
@@ -118,10 +119,18 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
   if (!(opt.connection_radius > 0)) return Status::inputError("roadmap: connection_radius must be > 0");
   Roadmap rm;
   rm.options_ = opt;
+  rm.options_.deadline.reset();  // the construction's, not the roadmap's
   if (opt.clearance_margin < 0) return Status::inputError("roadmap: clearance_margin must be >= 0");
   const double radius = w.robot().radius + opt.clearance_margin;
   rm.robot_radius_ = radius;
   Space sp = makeSpace(w, radius);
+  auto late = [&]() { return opt.deadline && std::chrono::steady_clock::now() >= *opt.deadline; };
+  auto stopped = [&](const std::string& where) {
+    std::ostringstream m;
+    m << "roadmap construction stopped at the deadline (" << where << ", after "
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s)";
+    return Status(StatusCode::kTimeLimit, m.str());
+  };
   ompl::RNG rng(opt.seed);
   ob::State* state = sp.si->allocState();
   auto* se2 = state->as<ob::SE2StateSpace::StateType>();
@@ -149,16 +158,25 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
   long free_cells = 0;
   const long cols = std::lround(spec.width / cell), rows = std::lround(spec.height / cell);
   // The validity checker's test, called directly (no OMPL state per cell).
-  for (long r = 0; r < rows; ++r)
+  for (long r = 0; r < rows; ++r) {
+    if (late()) {
+      sp.si->freeState(state);
+      return stopped("measuring free space");
+    }
     for (long c = 0; c < cols; ++c) {
       const world::Vec2 p((static_cast<double>(c) + 0.5) * cell, (static_cast<double>(r) + 0.5) * cell);
       if (w.isPointFree(p, radius)) ++free_cells;
     }
+  }
   rm.free_area_ = static_cast<double>(free_cells) * cell * cell;
   const long uniform = std::lround(opt.density * rm.free_area_);
   const long max_attempts = std::max<long>(1000, 1000 * uniform);  // free space is > 0.1 % of the map
   long attempts = 0;
   for (long placed = 0; placed < uniform;) {
+    if ((attempts & 63) == 0 && late()) {
+      sp.si->freeState(state);
+      return stopped("sampling, " + std::to_string(placed) + " of " + std::to_string(uniform) + " samples placed");
+    }
     if (++attempts > max_attempts) {
       sp.si->freeState(state);
       return Status::inputError("roadmap: " + std::to_string(max_attempts) + " uniform samples over the map placed only " +
@@ -237,6 +255,11 @@ Result<Roadmap> Roadmap::build(const world::World& w, const RoadmapOptions& opt)
   ob::State* sb = sp.si->allocState();
   std::vector<int> near;
   for (int i : ids) {
+    if (late()) {
+      sp.si->freeState(sa);
+      sp.si->freeState(sb);
+      return stopped("connecting, node " + std::to_string(i) + " of " + std::to_string(ids.size()));
+    }
     nn.nearestR(i, opt.connection_radius, near);
     // nearestR returns neighbours sorted by distance, including i itself.
     std::vector<int> cand;

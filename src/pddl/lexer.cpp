@@ -3,6 +3,7 @@
 #include "mptp/common/yaml_file.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -90,6 +91,9 @@ Result<std::vector<Token>> tokenize(const std::string& text, const std::string& 
     std::string word = text.substr(i, j - i);
     double value = 0;
     if (parseNumber(word, &value)) {
+      if (!std::isfinite(value))
+        return Status::inputError(t.loc.toString() + ": number '" + (word.size() > 40 ? word.substr(0, 40) + "..." : word) +
+                                  "' (" + std::to_string(word.size()) + " characters) is beyond the range of a double");
       t.kind = Token::Kind::kNumber;
       t.number = value;
       t.text = word;

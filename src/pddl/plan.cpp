@@ -139,7 +139,11 @@ class LineParser {
       while (k < s_.size() && std::isdigit(static_cast<unsigned char>(s_[k]))) { ++k; ++ed; }
       if (ed) j = k;
     }
-    *out = std::strtod(s_.substr(i_, j - i_).c_str(), nullptr);
+    const double v = std::strtod(s_.substr(i_, j - i_).c_str(), nullptr);
+    // Beyond a double (1e999): no time or duration, and it would print as
+    // "inf", which reads back as nothing.
+    if (!std::isfinite(v)) return false;
+    *out = v;
     i_ = j;
     return true;
   }

@@ -9,7 +9,9 @@ namespace mptp {
 namespace pddl {
 
 std::string printNumber(double v) {
-  char buf[64];
+  // Every digit of the largest double (1.8e308) and 17 decimals: a shorter
+  // buffer truncated 64-digit numbers, which then read back as others.
+  char buf[400];
   if (v == std::floor(v) && std::fabs(v) < 1e15) {
     std::snprintf(buf, sizeof(buf), "%.0f", v);
     return buf;

@@ -123,6 +123,9 @@ void ExecutorServer::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
 
 void ExecutorServer::holdSim(bool release) {
   if (!(opt_.sim_hold_ahead > 0.0)) return;
+  // No /clock yet (just restarted): a hold at 0 + ahead would stop the
+  // simulator in its past.
+  if (!release && ros::Time::now().isZero()) return;
   std_msgs::Time hold;  // data 0: release
   if (!release) hold.data = ros::Time::now() + ros::Duration(opt_.sim_hold_ahead);
   hold_pub_.publish(hold);
@@ -401,7 +404,7 @@ void ExecutorServer::execute(const mptp::ExecutePlanGoalConstPtr& goal) {
         if (answer.decision == D::kAbort) return finish(mptp::ExecutePlanResult::FAILED, answer.why);
         if (answer.decision != D::kReplanWithout) break;
         ROS_WARN("executor: %s", answer.why.c_str());
-        edits.clear();
+        edits = answer.edits;  // the blocks still in force (none: wait for the way to clear)
       }
     }
     rate.sleep();

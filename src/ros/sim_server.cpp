@@ -156,7 +156,13 @@ void SimServer::spin() {
     }
     if (held) {
       // Wait for the holding nodes; the wall clock does not owe us the
-      // steps we missed meanwhile.
+      // steps we missed meanwhile. The time is still told: a node that has
+      // just (re)started learns it from /clock and can renew its hold
+      // (otherwise it would wait for a clock that waits for it).
+      if ((ros::WallTime::now() - last_held_clock_).toSec() >= 0.05) {
+        last_held_clock_ = ros::WallTime::now();
+        publishClock();
+      }
       ros::WallDuration(0.0005).sleep();
       clock.start(ros::WallTime::now().toSec());
       continue;

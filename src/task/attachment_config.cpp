@@ -57,12 +57,15 @@ Result<YAML::Node> loadAttachmentConfig(const std::string& path, const std::vect
   return root;
 }
 
-Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const YAML::Node& config,
-                                                           const std::string& source) {
+Result<std::unique_ptr<SemanticAttachment>> makeAttachment(
+    const std::string& name, const YAML::Node& config, const std::string& source,
+    std::optional<std::chrono::steady_clock::time_point> deadline) {
   auto created = AttachmentRegistry::instance().create(name);
   if (!created) return created.status();
   std::unique_ptr<SemanticAttachment> a = std::move(created).value();
+  if (deadline) a->setDeadline(deadline);
   Status s = a->configure(config, source);
+  if (deadline) a->setDeadline(std::nullopt);
   if (!s) return s;
   return a;
 }

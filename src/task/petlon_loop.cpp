@@ -174,6 +174,7 @@ PlanResult planPetlonLoop(const pddl::GroundTask& task, SemanticAttachment& atta
           if (!a) {
             PlanResult err;
             err.status = a.status().code() == StatusCode::kTransportFailure ? PlanStatus::kTransportFailure
+                         : a.status().code() == StatusCode::kTimeLimit       ? PlanStatus::kTimeLimit
                                                                              : PlanStatus::kInputError;
             err.message = "attachment '" + attachment.name() + "' failed on " + s->actionString() + ": " +
                           a.status().message();

@@ -123,7 +123,8 @@ Result<SemanticAttachment*> PlanningFacade::attachment(const std::string& cost_m
   return cachedAttachment(cost_mode, seed, density);
 }
 
-Result<SemanticAttachment*> PlanningFacade::cachedAttachment(const std::string& cost_mode, int seed, double density) {
+Result<SemanticAttachment*> PlanningFacade::cachedAttachment(const std::string& cost_mode, int seed, double density,
+                                                             std::optional<std::chrono::steady_clock::time_point> deadline) {
   if (setup_.attachment.name.empty()) return static_cast<SemanticAttachment*>(nullptr);
   const int s = seed >= 0 ? seed : -1;
   const double d = density > 0 ? density : -1.0;
@@ -170,7 +171,8 @@ Result<SemanticAttachment*> PlanningFacade::cachedAttachment(const std::string& 
       Status st = applyOverride(config, spec.overrides[i]);
       if (!st) return st;
     }
-    made = makeAttachment(spec.name, config, spec.config_file.empty() ? "<--set overrides>" : spec.config_file);
+    made = makeAttachment(spec.name, config, spec.config_file.empty() ? "<--set overrides>" : spec.config_file,
+                          deadline);
   }
   if (!made) return made.status();
   SemanticAttachment* raw = made->get();
@@ -317,6 +319,13 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
       return inputError("memory_limit must be finite and >= 0 MB (0 = none), got " +
                         std::to_string(req.search.memory_limit_mb));
     const auto call_start = std::chrono::steady_clock::now();
+    // The time limit bounds the whole call: reading, the attachment's
+    // construction (its roadmap), grounding and the search.
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    // A limit beyond ~30 years would overflow the clock: it is no limit.
+    if (req.search.time_limit > 0 && req.search.time_limit < 1e9)
+      deadline = call_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(req.search.time_limit));
     // The domain.
     Result<pddl::Domain> domain = Status::inputError("no domain");
     const std::string domain_path = req.domain_path.empty() ? setup_.domain_file : req.domain_path;
@@ -385,8 +394,15 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
       return inputError("no problem: give problem_path, problem_text or goal_regions");
     }
     if (!problem) return inputError(problem.status().message());
-    auto att = cachedAttachment(req.cost_mode, req.seed, req.density);
-    if (!att) return inputError(att.status().message());
+    auto att = cachedAttachment(req.cost_mode, req.seed, req.density, deadline);
+    if (!att) {
+      if (att.status().code() != StatusCode::kTimeLimit) return inputError(att.status().message());
+      PlanResult r;
+      r.status = PlanStatus::kTimeLimit;
+      r.message = "time limit of " + std::to_string(req.search.time_limit) + " s reached: " + att.status().message();
+      r.notes = notes;
+      return r;
+    }
     SemanticAttachment* a = *att;
     pddl::GroundingOptions gopt;
     if (a != nullptr) {
@@ -394,10 +410,7 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
       gopt.trigger_functions = a->triggerFunctions();
     }
     gopt.memory_limit_mb = req.search.memory_limit_mb;
-    // A limit beyond ~30 years would overflow the clock: it is no limit.
-    if (req.search.time_limit > 0 && req.search.time_limit < 1e9)
-      gopt.deadline = call_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                       std::chrono::duration<double>(req.search.time_limit));
+    if (deadline) gopt.deadline = *deadline;
     auto gt = pddl::ground(*domain, *problem, gopt);
     if (!gt) {
       if (gt.status().code() == StatusCode::kMemoryLimit || gt.status().code() == StatusCode::kTimeLimit) {
@@ -413,6 +426,21 @@ PlanResult PlanningFacade::planLocked(const PlanRequest& req) {
     for (const std::vector<std::string>* ws : {&domain->warnings, &problem->warnings, &gt->warnings})
       for (const auto& w : *ws) notes.push_back("PDDL warning: " + w);
     PlannerOptions po = req.search;
+    if (deadline) {
+      // The search gets what is left of the call's limit.
+      const double left = std::chrono::duration<double>(*deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0) {
+        PlanResult r;
+        r.status = PlanStatus::kTimeLimit;
+        r.message = "time limit of " + std::to_string(req.search.time_limit) +
+                    " s reached before the search: reading, the roadmap and grounding took " +
+                    std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - call_start).count()) +
+                    " s";
+        r.notes = notes;
+        return r;
+      }
+      po.time_limit = left;
+    }
     if (req.feasibility) {
       po.feasibility = *req.feasibility;
     } else {

@@ -119,7 +119,7 @@ const Node* TemporalPlanner::Impl::astar(std::deque<std::unique_ptr<Node>>& stor
     same.push_back(store.back().get());
   };
   while (!open.empty()) {
-    if (transport_failed_) return goal;
+    if (transport_failed_ || out_of_time_) return goal;
     if (++since_check >= 64) {
       since_check = 0;
       if (limitsReached()) return goal;
@@ -216,7 +216,7 @@ const Node* TemporalPlanner::Impl::gbfs(std::deque<std::unique_ptr<Node>>& store
       stats_.greedy_stalled_after = stats_.expanded;
       return nullptr;
     }
-    if (transport_failed_) return nullptr;
+    if (transport_failed_ || out_of_time_) return nullptr;
     if (++since_check >= 64) {
       since_check = 0;
       if (limitsReached()) return nullptr;

@@ -256,6 +256,11 @@ std::unique_ptr<Node> TemporalPlanner::Impl::finishStart(const Node& n, Prepared
   std::vector<double> indirect(indirect_vars_.size(), 0.0);
   std::shared_ptr<AttachmentRecord> record;
   if (ga.uses_attachment) {
+    if (ans != nullptr && ans->status().code() == StatusCode::kTimeLimit) {
+      // Cut short by the call's deadline: the time is up for the search too.
+      out_of_time_ = true;
+      return nullptr;
+    }
     if (ans != nullptr && ans->status().code() == StatusCode::kTransportFailure) {
       // The module is gone: no answer says anything about this action, so
       // the search stops (limitsReached) rather than prune it.

@@ -423,6 +423,20 @@ void TemporalPlanner::Impl::setupNumericConditions() {
 
 PlanResult TemporalPlanner::Impl::solve() {
   t0_ = Clock::now();
+  // The time limit holds inside the attachment's calls too: a query still
+  // running at it answers kTimeLimit (finishStart) and is not memoised.
+  struct DeadlineGuard {
+    SemanticAttachment* a = nullptr;
+    ~DeadlineGuard() {
+      if (a != nullptr) a->setDeadline(std::nullopt);
+    }
+  } deadline_guard;
+  if (attachment_ != nullptr && opt_.time_limit > 0 && opt_.time_limit < 1e9) {
+    attachment_->setDeadline(std::chrono::steady_clock::now() +
+                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(opt_.time_limit)));
+    deadline_guard.a = attachment_;
+  }
   PlanResult result;
   Status s = setup();
   if (!s) {

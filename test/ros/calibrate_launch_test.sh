@@ -13,8 +13,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("", 0)); print(s.getsockname()[1]); s.close()')
 export ROS_MASTER_URI="http://localhost:$port"
 export ROS_HOME="$tmp/ros"
-# By its path: `roslaunch mptp calibrate.launch` is ambiguous once the install
-# space (build/install/share/mptp) exists beside the source tree.
+# By its path, as a script should (the install space is in build/.install,
+# where roslaunch does not look, so the package name would do too).
 launch_file="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/calibrate.launch"
 timeout 400 roslaunch -p "$port" "$launch_file" bag:="$tmp/c.bag" segments:=6 stops:=40 >"$tmp/launch.log" 2>&1 ||
   { tail -30 "$tmp/launch.log"; fail "roslaunch mptp calibrate.launch did not end cleanly"; }

@@ -1,10 +1,13 @@
 // rostest: both of r1's ways out blocked by parked robots (parked_both_ways.test,
 // world test/ros/corridor_parked_both.yaml: a1 for 250 s, d1 for 600 s).
 // Asserted: the first time-out replans around the obstacle ("replanned:
-// time-out ..., around obstacle at"); a later one finds no plan around the
-// blocked areas and the executor says so and replans without them ("no plan
-// around the blocked area ... replanning without it"); the mission still
-// completes with every room visited and no contact with anything.
+// time-out ..., around obstacle at"); the second finds no plan around both
+// blocked areas, and the executor says so and replans around the newest one
+// only, forgetting the one it recorded first ("no plan around the blocked
+// areas ... forgetting the oldest"), which has cleared by then (a1 after
+// 250 s); the mission completes with every room visited and no contact with
+// anything. (With one block left and no plan, it replans without any and
+// waits: execution_supervisor_test.)
 #include <gtest/gtest.h>
 
 #include <ros/ros.h>
@@ -28,7 +31,7 @@ bool hasEventContaining(const mptp_test::MissionRun& run, const std::string& par
 }
 }  // namespace
 
-TEST(ParkedBothWays, NoWayRoundFallsBackToWaitingAndCompletes) {
+TEST(ParkedBothWays, NoWayRoundForgetsTheOldestBlockAndCompletes) {
   ASSERT_FALSE(g_goals.empty());
   // Never destroyed: the spinner's threads may still deliver its callbacks.
   mptp_test::MissionRun& run = *new mptp_test::MissionRun;
@@ -37,7 +40,7 @@ TEST(ParkedBothWays, NoWayRoundFallsBackToWaitingAndCompletes) {
   EXPECT_GE(countEvents(run, "failure: time-out"), 2) << "expected a time-out at each blocked way";
   EXPECT_TRUE(hasEventContaining(run, "around obstacle at")) << "the first replan did not go round";
   EXPECT_GT(countEvents(run, "no plan around the blocked area"), 0) << "no fallback when no way round is left";
-  EXPECT_TRUE(hasEventContaining(run, "replanning without it")) << "the fallback event does not say what it does";
+  EXPECT_TRUE(hasEventContaining(run, "forgetting the oldest")) << "the fallback event does not say what it does";
   mptp_test::expectCompletedWithoutCollision(run, {}, {});
   mptp_test::expectRoomsVisited(run, g_goals, std::string(MPTP_SOURCE_DIR) + "/test/ros/corridor_parked_both.yaml");
 }

@@ -171,14 +171,19 @@ TEST(Supervisor, AScanThatMissesTheMapsWallsWidensTheBeliefAndReplans) {
   EXPECT_GE(p.now, 0.0);
 }
 
-TEST(Supervisor, AStepTimedOutBehindAnObstacleReplansAroundItThenWithoutItThenAborts) {
+// No map check or scan matching; a step times out after 3 s.
+Supervisor timingOutSupervisor() {
   SupervisorOptions o;
   o.map_check = false;
   o.scan_match_recovery = false;
   PlanExecutorOptions eo;
   eo.step_timeout_base = 3.0;
   eo.step_timeout_factor = 0.0;
-  Supervisor sup(&office(), o, eo);
+  return Supervisor(&office(), o, eo);
+}
+
+TEST(Supervisor, AStepTimedOutBehindAnObstacleReplansAroundItThenWithoutItThenAborts) {
+  Supervisor sup = timingOutSupervisor();
   const Eigen::Vector3d here(17.0, 8.0, 0.0);
   ASSERT_TRUE(sup.start({move(here, Eigen::Vector3d(22.0, 8.0, 0.0))}, here, 0.0).isOk());
   Perception p = at(here, 0.05, 0.02);
@@ -200,6 +205,43 @@ TEST(Supervisor, AStepTimedOutBehindAnObstacleReplansAroundItThenWithoutItThenAb
   const Action abort = sup.onReplan(false, {}, "no feasible plan", here, 4.1);
   EXPECT_EQ(abort.decision, Decision::kAbort);
   EXPECT_EQ(abort.why, "replanning failed: no feasible plan");
+}
+
+TEST(Supervisor, WithNoWayRoundSeveralBlocksTheOldestIsForgottenFirst) {
+  Supervisor sup = timingOutSupervisor();
+  // Two time-outs behind obstacles, 10 s apart, at different places.
+  const Eigen::Vector3d first(17.0, 8.0, 0.0), second(19.0, 8.0, 0.0);
+  ASSERT_TRUE(sup.start({move(first, Eigen::Vector3d(22.0, 8.0, 0.0))}, first, 0.0).isOk());
+  Perception p = at(first, 0.05, 0.02);
+  p.near_points = wallOfObstacles();
+  const SupervisorTick t1 = runUntilDecision(sup, p, 0.0, 10.0);
+  ASSERT_EQ(t1.actions.back().decision, Decision::kReplanWithBlocks);
+  ASSERT_EQ(t1.actions.back().edits.size(), 1u);
+  const std::string oldest = t1.actions.back().edits[0];
+  ASSERT_EQ(sup.onReplan(true, {move(second, Eigen::Vector3d(22.0, 8.0, 0.0))}, "", second, 5.0).decision,
+            Decision::kContinue);
+  Perception q = at(second, 0.05, 0.02);
+  q.near_points = wallOfObstacles();
+  const SupervisorTick t2 = runUntilDecision(sup, q, 5.1, 15.0);
+  ASSERT_EQ(t2.actions.back().decision, Decision::kReplanWithBlocks);
+  ASSERT_EQ(t2.actions.back().edits.size(), 2u) << t2.actions.back().why << " / " << t2.actions.back().edits[0];
+  std::string newest;
+  for (const auto& e : t2.actions.back().edits)
+    if (e != oldest) newest = e;
+  ASSERT_FALSE(newest.empty());
+  // No plan around both: around the newest only.
+  const Action fewer = sup.onReplan(false, {}, "no feasible plan", second, 15.0);
+  EXPECT_EQ(fewer.decision, Decision::kReplanWithout);
+  EXPECT_EQ(fewer.edits, std::vector<std::string>{newest});
+  EXPECT_NE(fewer.why.find("without the oldest, " + oldest), std::string::npos) << fewer.why;
+  EXPECT_NE(sup.executor().events().back().find("forgetting the oldest"), std::string::npos)
+      << sup.executor().events().back();
+  // No plan around that one either: without any, to wait for the way to clear.
+  const Action none = sup.onReplan(false, {}, "no feasible plan", second, 15.1);
+  EXPECT_EQ(none.decision, Decision::kReplanWithout);
+  EXPECT_TRUE(none.edits.empty());
+  EXPECT_NE(sup.executor().events().back().find("replanning without it"), std::string::npos);
+  EXPECT_EQ(sup.onReplan(false, {}, "no feasible plan", second, 15.2).decision, Decision::kAbort);
 }
 
 TEST(Supervisor, AReplanAnswerStartsTheNewPlan) {

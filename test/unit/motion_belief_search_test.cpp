@@ -123,6 +123,30 @@ TEST_F(OfficePrm, MemoisationHitsOnTheSameQuery) {
   EXPECT_EQ(prm->memoSize(), 3u);
 }
 
+TEST_F(OfficePrm, AQueryCutShortByTheDeadlineIsNoAnswerAndIsNotMemoised) {
+  auto prm = make("office");
+  ASSERT_NE(prm, nullptr);
+  MotionQuery q;
+  q.target = "c9";
+  q.mode = CostMode::kMptp;
+  q.search = SearchAlgorithm::kBestFirst;
+  prm->setDeadline(std::chrono::steady_clock::now());
+  auto cut = prm->query(prm->initialContext(), q);
+  ASSERT_FALSE(cut.isOk());
+  EXPECT_EQ(cut.status().code(), StatusCode::kTimeLimit);
+  EXPECT_NE(cut.status().message().find("cut short by the deadline"), std::string::npos) << cut.status().message();
+  EXPECT_EQ(prm->memoSize(), 0u);
+  EXPECT_EQ(prm->deadlineCuts(), 1);
+  // Without the deadline the same query is answered (not from a memo) as a
+  // module that never met a deadline answers it.
+  prm->setDeadline(std::nullopt);
+  auto full = prm->query(prm->initialContext(), q);
+  ASSERT_TRUE(full.isOk()) << full.status().message();
+  EXPECT_FALSE(full->memo_hit);
+  EXPECT_TRUE(full->found);
+  expectIdentical(*full, ask(*prm_, prm_->initialContext(), "c9", CostMode::kMptp, SearchAlgorithm::kBestFirst));
+}
+
 TEST_F(OfficePrm, TheMemoKeepsTheMostRecentAnswersWithinItsBound) {
   auto prm = make("office", {{"memo_max_entries", "2"}});
   ASSERT_NE(prm, nullptr);

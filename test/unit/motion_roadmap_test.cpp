@@ -57,6 +57,24 @@ TEST(Roadmap, SameSeedSameRoadmapDifferentSeedDifferent) {
   EXPECT_NE(a->nodes()[1].pose, c->nodes()[1].pose);
 }
 
+TEST(Roadmap, ConstructionStopsAtItsDeadline) {
+  World w = load("office");
+  RoadmapOptions o;
+  o.deadline = std::chrono::steady_clock::now();
+  auto late = Roadmap::build(w, o);
+  ASSERT_FALSE(late.isOk());
+  EXPECT_EQ(late.status().code(), mptp::StatusCode::kTimeLimit);
+  EXPECT_NE(late.status().message().find("stopped at the deadline"), std::string::npos) << late.status().message();
+  // A deadline that is not reached changes nothing.
+  o.deadline = std::chrono::steady_clock::now() + std::chrono::hours(1);
+  auto a = Roadmap::build(w, o);
+  o.deadline.reset();
+  auto b = Roadmap::build(w, o);
+  ASSERT_TRUE(a.isOk() && b.isOk());
+  ASSERT_EQ(a->nodes().size(), b->nodes().size());
+  EXPECT_EQ(a->edgeCount(), b->edgeCount());
+}
+
 TEST(Roadmap, SamplesAverageDPerSquareMetreOfFreeSpaceAndRegionsGetTheOnesInside) {
   // The paper's d: "an average of d samples per square metre", over the whole
   // map; a region's pose instantiations are the samples that fall inside it.

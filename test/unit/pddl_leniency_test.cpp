@@ -360,6 +360,20 @@ TEST(PddlLeniency, FormattedPlanReadsBackAsPlanned) {
   EXPECT_NEAR(std::strtod(once.c_str(), nullptr), 20.777777777777779, 2e-9 * 20.777777777777779);
 }
 
+TEST(PddlLeniency, APlanNumberBeyondADoubleIsRefused) {
+  // Found by the plan fuzzer: [1e999] read as inf and printed as [inf],
+  // which no plan reader takes back.
+  auto big = parsePlan("0.000: (goto_region r s c2) [1e999]\n", "big.plan");
+  ASSERT_FALSE(big.isOk());
+  EXPECT_EQ(big.status().code(), StatusCode::kInputError);
+  EXPECT_NE(big.status().message().find("big.plan:1:"), std::string::npos) << big.status().message();
+  EXPECT_NE(big.status().message().find("duration"), std::string::npos) << big.status().message();
+  auto late = parsePlan("1e400: (goto_region r s c2) [10]\n", "late.plan");
+  EXPECT_FALSE(late.isOk());
+  auto fine = parsePlan("1e300: (goto_region r s c2) [10]\n", "fine.plan");
+  EXPECT_TRUE(fine.isOk()) << fine.status().message();
+}
+
 TEST(PddlLeniency, FormattedPlanWithAnInexactDurationValidates) {
   // The zenotravel-like fixture's (= ?duration (distance c1 c2)) is 356.799988:
   // printed as [356.800] the validator would reject it.

@@ -6,6 +6,7 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,23 @@ TEST(PddlParser, ParsesTemporalFeatures) {
   EXPECT_TRUE(p->metric.minimize);
   EXPECT_EQ(p->init_values.size(), 10u);
   EXPECT_DOUBLE_EQ(p->init_values[3].value, 4.5);
+}
+
+TEST(PddlParser, LargeNumbersPrintEveryDigitAndOverflowIsAnError) {
+  // 64 digits: the printer's buffer once cut the text, which read back as a
+  // number ten times smaller (found by the pddl fuzzer).
+  const std::string digits64(60, '6');
+  const double v = std::strtod((digits64 + "6999").c_str(), nullptr);
+  const std::string printed = printNumber(v);
+  EXPECT_EQ(std::strtod(printed.c_str(), nullptr), v) << printed;
+  EXPECT_EQ(printNumber(std::strtod(printed.c_str(), nullptr)), printed);
+  EXPECT_EQ(printNumber(1.7976931348623157e308).size(), 309u);
+  // A literal beyond a double is refused, saying where.
+  auto t = tokenize("(= (f) 1" + std::string(400, '0') + ")", "big.pddl");
+  ASSERT_FALSE(t.isOk());
+  EXPECT_EQ(t.status().code(), StatusCode::kInputError);
+  EXPECT_NE(t.status().message().find("big.pddl:1:"), std::string::npos) << t.status().message();
+  EXPECT_NE(t.status().message().find("beyond the range of a double"), std::string::npos) << t.status().message();
 }
 
 TEST(PddlParser, RoundTripParsePrintParse) {

@@ -264,3 +264,22 @@ TEST(PlanningFacade, AttachmentCacheKeepsAtMostItsBound) {
   // Seed 0's roadmap was evicted by seeds 1 and 2; made again, it plans as before.
   EXPECT_EQ(costs.front(), costs.back());
 }
+
+TEST(PlanningFacade, TheTimeLimitCoversTheRoadmapsConstructionAndNothingHalfMadeIsKept) {
+  auto facade = beliefPrmFacade();
+  ASSERT_NE(facade, nullptr);
+  task::PlanRequest req;
+  req.goal_regions = {"c2"};
+  req.cost_mode = "mptp";
+  req.search.time_limit = 1e-6;  // over before the roadmap is built
+  const task::PlanResult r = facade->plan(req);
+  EXPECT_EQ(r.status, task::PlanStatus::kTimeLimit) << r.message;
+  EXPECT_EQ(r.exitCode(), 4);
+  EXPECT_TRUE(r.steps.empty());
+  EXPECT_EQ(facade->cachedAttachmentCount(), 0u) << "a roadmap cut short is not cached";
+  // The next call, with time, builds it and plans.
+  req.search.time_limit = 60.0;
+  const task::PlanResult ok = facade->plan(req);
+  ASSERT_TRUE(ok.hasPlan()) << ok.message;
+  EXPECT_EQ(facade->cachedAttachmentCount(), 1u);
+}

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <set>
@@ -147,6 +148,8 @@ class HistoryAttachment : public task::SemanticAttachment {
       }
     ++calls;
     ++calls_in[in.extension_key];
+    if (time_out_after >= 0 && calls > time_out_after)
+      return Status(StatusCode::kTimeLimit, "motion query cut short by the deadline");
     if (fail_after >= 0 && calls > fail_after) {
       ++calls_after_failure;
       return Status(StatusCode::kTransportFailure, "motion service '/belief_prm/motion_cost' did not answer");
@@ -188,6 +191,11 @@ class HistoryAttachment : public task::SemanticAttachment {
   int calls_after_failure = 0;
   /// Calls per context (the state a move leaves from).
   std::map<std::string, int> calls_in;
+  /// Every deadline the planner set (nullopt: cleared).
+  std::vector<std::optional<std::chrono::steady_clock::time_point>> deadlines;
+  /// >= 0: every call after the first time_out_after ones was cut short by the deadline.
+  int time_out_after = -1;
+  void setDeadline(std::optional<std::chrono::steady_clock::time_point> d) override { deadlines.push_back(d); }
 
  private:
   const task::TableAttachment* table_;
@@ -498,6 +506,35 @@ TEST(TemporalPlanner, ATransportFailureStopsTheSearchWithItsOwnStatus) {
   // the failed moves and searching on (which would end in "no feasible plan").
   EXPECT_GE(lost.calls_after_failure, 1);
   EXPECT_LE(lost.calls_after_failure, widest);
+}
+
+TEST(TemporalPlanner, TheTimeLimitReachesIntoTheAttachmentsCalls) {
+  auto table = officeTable();
+  const std::string domain = readFile(kRoot + "/pddl/office/domain.pddl");
+  const std::string problem = officeProblem({"c2", "c5", "c8"});
+  // The planner hands its deadline to the attachment for the solve, then clears it.
+  HistoryAttachment att(table.get(), "none", "none");
+  PlannerOptions o;
+  o.time_limit = 30.0;
+  const auto before = std::chrono::steady_clock::now();
+  Solved s = solve(domain, problem, &att, o);
+  ASSERT_EQ(s.result.status, PlanStatus::kOptimal);
+  ASSERT_EQ(att.deadlines.size(), 2u);
+  ASSERT_TRUE(att.deadlines[0].has_value());
+  EXPECT_GE(*att.deadlines[0], before + std::chrono::seconds(29));
+  EXPECT_LE(*att.deadlines[0], std::chrono::steady_clock::now() + std::chrono::seconds(30));
+  EXPECT_FALSE(att.deadlines[1].has_value());
+  // No time limit: no deadline.
+  HistoryAttachment free(table.get(), "none", "none");
+  ASSERT_EQ(solve(domain, problem, &free).result.status, PlanStatus::kOptimal);
+  EXPECT_TRUE(free.deadlines.empty());
+  // An answer cut short by the deadline ends the search as the time limit
+  // does (it is no evidence that the move is infeasible).
+  HistoryAttachment cut(table.get(), "none", "none");
+  cut.time_out_after = 5;
+  Solved t = solve(domain, problem, &cut, o);
+  EXPECT_EQ(t.result.status, PlanStatus::kTimeLimit) << t.result.message;
+  EXPECT_EQ(t.result.exitCode(), 4);
 }
 
 TEST(TemporalPlanner, CorridorWithDoorsValidates) {

@@ -49,6 +49,9 @@ class ObstacleMemory {
   void expire(double now);
   /// @brief The discs in force at `now` as roadmap edits (expires the rest).
   std::vector<std::string> edits(double now);
+  /// @brief Forgets the disc recorded first (the one most likely to have
+  ///        cleared since); its edit, or "" if there is none.
+  std::string forgetOldest();
   /// @brief Forgets every disc.
   void clear() { entries_.clear(); }
   size_t size() const { return entries_.size(); }

@@ -82,7 +82,7 @@ enum class Decision {
   kWiden,             ///< reset the belief to (pose, covariance): the same mean, wider
   kTurnForView,       ///< send (v, w): a turn on the spot for another view
   kReplanWithBlocks,  ///< ask for a plan from the current belief with `edits` in force
-  kReplanWithout,     ///< ask again, without the blocks
+  kReplanWithout,     ///< ask again with Action::edits: without the oldest block, or without any
   kDone,              ///< the mission is complete
   kAbort,             ///< give up: `why`
 };
@@ -131,7 +131,8 @@ class Supervisor {
    * @brief The planner's answer to a replan (kReplanWithBlocks or
    *        kReplanWithout): `planned` with `steps`, or not, with `why`.
    *        Returns kContinue (the new plan runs), kReplanWithout (no plan
-   *        around the blocks: ask again without them) or kAbort.
+   *        around the blocks: ask again with Action::edits, the blocks but
+   *        the oldest while more than one is held, else none) or kAbort.
    */
   Action onReplan(bool planned, const std::vector<ExecutionStep>& steps, const std::string& why,
                   const Eigen::Vector3d& estimate, double now);

@@ -38,6 +38,7 @@
 
 #include <cstdint>
 #include <map>
+#include <chrono>
 #include <list>
 #include <memory>
 #include <unordered_map>
@@ -201,6 +202,11 @@ class BeliefPrm {
   long queries() const;
   long memoMisses() const;
   size_t memoSize() const;
+  /// @brief Queries still searching at `deadline` stop: query() answers
+  ///        kTimeLimit and memoises nothing for them (none: no deadline).
+  void setDeadline(std::optional<std::chrono::steady_clock::time_point> deadline);
+  /// @brief Queries cut short by the deadline so far.
+  long deadlineCuts() const;
   /// @brief Answers dropped from the memo to keep it within memo_max_entries.
   long memoEvictions() const;
   void clearMemo();
@@ -226,7 +232,8 @@ class BeliefPrm {
   };
   std::unordered_map<std::string, MemoEntry> memo_;
   std::list<std::string> memo_order_;
-  long memo_hits_ = 0, memo_misses_ = 0, memo_evictions_ = 0;
+  long memo_hits_ = 0, memo_misses_ = 0, memo_evictions_ = 0, deadline_cuts_ = 0;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
   long ekf_predicts_ = 0, ekf_updates_ = 0;
   std::vector<ExtraEdge> all_door_edges_;  ///< every automatic door open (context-free bounds)
 

@@ -55,6 +55,11 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
   std::string lowerBoundAssumption() const override;
   /// @brief BeliefPrm is thread-safe (belief_prm.h).
   bool concurrentEvaluate() const override { return true; }
+  /// Covers the roadmap's construction (in configure) and every query.
+  void setDeadline(std::optional<std::chrono::steady_clock::time_point> deadline) override {
+    deadline_ = deadline;
+    if (prm_) prm_->setDeadline(deadline);
+  }
   /// @brief moves_compose, for the cost modes whose answers are exact
   ///        shortest paths (petlon: Dijkstra on the roadmap; euclidean: the
   ///        straight line). Not for mptp and sigma_euclidean: their answers come
@@ -86,6 +91,7 @@ class BeliefPrmAttachment : public task::SemanticAttachment {
   std::optional<CostMode> mode_;  ///< unset: the module's cost_mode option
   std::string source_;
   std::string fingerprint_;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
 }  // namespace motion

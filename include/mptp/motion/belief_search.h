@@ -49,11 +49,13 @@
 #define MPTP_MOTION_BELIEF_SEARCH_H
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -103,6 +105,8 @@ struct SearchProblem {
   /// [m² + rad²]; 0 = exact PSD dominance.
   double dominance_epsilon = 0.0;
   long max_greedy_steps = 0;            ///< greedy: steps per run (0: number of nodes)
+  /// A search still running at this time stops (SearchOutcome::deadline_reached).
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 /// @brief The result of a search or of a path evaluation.
@@ -119,6 +123,7 @@ struct SearchOutcome {
   long predicts = 0, updates = 0;        ///< EKF steps
   long labels_expanded = 0, labels_generated = 0;
   bool limit_reached = false;            ///< best-first stopped at max_labels
+  bool deadline_reached = false;         ///< stopped at SearchProblem::deadline: no answer
   std::vector<std::string> doors_traversed;  ///< extra edges used, in order
 };
 

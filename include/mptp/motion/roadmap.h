@@ -21,9 +21,11 @@
 #define MPTP_MOTION_ROADMAP_H
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,9 @@ struct RoadmapOptions {
   double clearance_margin = 0.2;
   std::uint32_t seed = 1;
   int max_attempts_per_sample = 200;  ///< rejection-sampling attempts before giving up
+  /// Not configuration: construction still running at this time stops with
+  /// kTimeLimit (a planning call's time limit covers the roadmap it builds).
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 struct RoadmapNode {

@@ -134,6 +134,7 @@ class SimServer {
   double drop_detections_until_ = -1.0;  ///< sim time [s] until which detections are suppressed
   std::vector<sim::DoorStatus> last_doors_;
 
+  ros::WallTime last_held_clock_;  ///< /clock told while held (spin)
   ros::Publisher clock_pub_, odom_pub_, truth_pub_, detections_pub_, image_pub_, scan_pub_,
       collision_pub_, doors_pub_, markers_pub_, joints_pub_;
   ros::Subscriber cmd_sub_, drop_sub_, hold_sub_;

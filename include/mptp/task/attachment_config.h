@@ -10,6 +10,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <memory>
+#include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +29,12 @@ Status applyOverride(YAML::Node& root, const std::string& assignment);
 Result<YAML::Node> loadAttachmentConfig(const std::string& path, const std::vector<std::string>& overrides);
 
 /// @brief Creates attachment `name` from the registry and configures it with
-///        an already loaded configuration; `source` names it in errors.
-Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const YAML::Node& config,
-                                                           const std::string& source);
+///        an already loaded configuration; `source` names it in errors. With a
+///        `deadline`, a configuration still running at it stops with
+///        kTimeLimit (SemanticAttachment::setDeadline; cleared afterwards).
+Result<std::unique_ptr<SemanticAttachment>> makeAttachment(
+    const std::string& name, const YAML::Node& config, const std::string& source,
+    std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 /// @brief Creates attachment `name` from the registry and configures it.
 Result<std::unique_ptr<SemanticAttachment>> makeAttachment(const std::string& name, const std::string& config_path,

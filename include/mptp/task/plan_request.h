@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -149,7 +150,11 @@ class PlanningFacade {
   explicit PlanningFacade(PlanningSetup setup) : setup_(std::move(setup)) {}
   Status startContext(const PlanRequest& req, GeometricContext* ctx, std::vector<std::string>* notes) const;
   /// attachment() with mutex_ held.
-  Result<SemanticAttachment*> cachedAttachment(const std::string& cost_mode, int seed, double density);
+  /// With a `deadline`, an attachment made here (e.g. its roadmap built)
+  /// stops at it with kTimeLimit and is not cached.
+  Result<SemanticAttachment*> cachedAttachment(
+      const std::string& cost_mode, int seed, double density,
+      std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
   PlanResult planLocked(const PlanRequest& request);
 
   PlanningSetup setup_;

@@ -20,6 +20,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -157,6 +158,13 @@ class SemanticAttachment {
   ///        (e.g. its roadmap and configuration), so that two instances can be
   ///        checked to be the same module (remote workers); "" = unknown.
   virtual std::string fingerprint() const { return ""; }
+  /// @brief Work still running at `deadline` (none: no deadline) is cut
+  ///        short: a query answers StatusCode::kTimeLimit (and is not
+  ///        memoised), and configure() (e.g. a roadmap's construction) stops
+  ///        with kTimeLimit. The planner sets its time limit here for a
+  ///        solve; the planning facade for the attachment's construction.
+  ///        Ignored by default.
+  virtual void setDeadline(std::optional<std::chrono::steady_clock::time_point> deadline) { (void)deadline; }
   /// @brief True if evaluate() may run on several threads at once (the
   ///        planner's thread pool); false by default.
   virtual bool concurrentEvaluate() const { return false; }
