@@ -2,12 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 
+#include "mptp/common/atomic_file.h"
 #include "mptp/common/yaml_file.h"
 
 namespace mptp {
@@ -42,22 +39,11 @@ Status saveMissionRecord(const std::string& path, const MissionRecord& r) {
   out << YAML::Key << "status" << YAML::Value << r.status;
   out << YAML::Key << "message" << YAML::Value << YAML::DoubleQuoted << r.message;
   out << YAML::EndMap;
-  std::error_code ec;
-  const std::filesystem::path p(path);
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  if (ec) return Status::inputError("mission record '" + path + "': cannot create its folder: " + ec.message());
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    if (!f) return Status::inputError("mission record '" + tmp + "': cannot write: " + std::strerror(errno));
-    f << "# mptp executor mission record (execution/mission_record.h); rewritten as the mission runs\n"
-      << out.c_str() << "\n";
-    f.flush();
-    if (!f) return Status::inputError("mission record '" + tmp + "': write failed: " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    return Status::inputError("mission record '" + path + "': cannot replace it: " + std::strerror(errno));
-  return Status::ok();
+  return writeFileAtomically(
+      path,
+      std::string("# mptp executor mission record (execution/mission_record.h); rewritten as the mission runs\n") +
+          out.c_str() + "\n",
+      "mission record");
 }
 
 namespace {

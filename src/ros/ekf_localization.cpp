@@ -14,13 +14,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "mptp/belief/motion_model.h"
 #include "mptp/belief/observation_model.h"
 #include "mptp/belief/params.h"
 #include "mptp/common/angles.h"
+#include "mptp/common/atomic_file.h"
 #include "mptp/common/random.h"
 #include "mptp/common/yaml_file.h"
 #include "mptp/ros/msg_conversions.h"
@@ -384,19 +384,8 @@ void EkfLocalization::writeState() {
      << "cov: [";
   for (int i = 0; i < 9; ++i) os << (i ? ", " : "") << b.cov(i / 3, i % 3);
   os << "]\nodom: [" << o(0) << ", " << o(1) << ", " << o(2) << "]\n";
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(state_path_).parent_path(), ec);
-  const std::string tmp = state_path_ + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    f << os.str();
-    if (!f) {
-      ROS_WARN_THROTTLE(60.0, "ekf_localization: cannot write %s", tmp.c_str());
-      return;
-    }
-  }
-  if (std::rename(tmp.c_str(), state_path_.c_str()) != 0)
-    ROS_WARN_THROTTLE(60.0, "ekf_localization: cannot replace %s", state_path_.c_str());
+  Status s = writeFileAtomically(state_path_, os.str(), "EKF state");
+  if (!s) ROS_WARN_THROTTLE(60.0, "ekf_localization: %s", s.message().c_str());
 }
 
 }  // namespace ros_adapter
