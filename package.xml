@@ -51,4 +51,6 @@
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-yaml</test_depend>
+  <!-- bench/plot_paper.py and scripts/results_page.py (bench/run_paper.sh) -->
+  <test_depend>python3-matplotlib</test_depend>
 </package>

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "bench_machine.h"
+#include "paper_bench.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/common/statistics.h"
@@ -56,7 +57,8 @@ std::unique_ptr<mptp::task::PlanningFacade> facadeFor(const std::string& root, c
 struct Run {
   std::string status;
   bool plan = false;
-  double seconds = 0, cost = NAN;
+  double seconds = 0, cost = NAN, length = NAN;
+  std::string search = "-";
   long iterations = 0, motion_queries = 0, calls = 0, expanded = 0, nodes = 0, edges = 0;
 };
 
@@ -73,6 +75,7 @@ Run plan(const std::string& root, const std::string& problem, const std::string&
   if (auto* bp = dynamic_cast<mptp::motion::BeliefPrmAttachment*>(*att)) {
     r.nodes = static_cast<long>(bp->module().roadmap().nodes().size());
     r.edges = static_cast<long>(bp->module().roadmap().edgeCount());
+    r.search = mptp::motion::searchAlgorithmName(bp->module().options().search);
   }
   mptp::task::PlanRequest req;
   req.problem_path = root + "/pddl/" + domain + "/problems/" + problem + ".pddl";
@@ -85,7 +88,10 @@ Run plan(const std::string& root, const std::string& problem, const std::string&
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   r.status = mptp::task::planStatusName(res.status);
   r.plan = res.hasPlan();
-  if (r.plan) r.cost = res.cost;
+  if (r.plan) {
+    r.cost = res.cost;
+    r.length = mptp::bench::planLength(res);
+  }
   r.iterations = res.stats.loop_iterations;
   r.motion_queries = res.stats.motion_queries;
   r.calls = res.stats.attachment_calls;
@@ -128,7 +134,7 @@ int main(int argc, char** argv) {
   csv << "# machine: " << machine() << "; belief search: the configuration's (config/belief_prm.yaml); "
       << "times exclude building the roadmap\n";
   csv << "problem,mode,seed,strategy,status,plan,seconds,cost,loop_iterations,motion_queries,attachment_calls,"
-         "expanded,nodes,edges\n";
+         "expanded,nodes,edges,length_m,belief_search,roadmap_in_time\n";
   (void)plan(root, problems.front(), modes.front(), 1, mptp::task::PlanStrategy::kAttachmentSearch, 0);  // warm-up
 
   std::printf("Attachment search against the PETLON loop, same roadmap per seed, %d seed(s), time limit %.0f s\n"
@@ -147,7 +153,8 @@ int main(int argc, char** argv) {
           csv << problem << "," << mode << "," << seed << ","
               << (r == &s ? "attachment_search" : "petlon_loop") << "," << r->status << "," << (r->plan ? 1 : 0)
               << "," << r->seconds << "," << r->cost << "," << r->iterations << "," << r->motion_queries << ","
-              << r->calls << "," << r->expanded << "," << r->nodes << "," << r->edges << "\n";
+              << r->calls << "," << r->expanded << "," << r->nodes << "," << r->edges << "," << r->length << ","
+              << r->search << ",0\n";
         }
         csv.flush();
         ts.push_back(s.seconds);

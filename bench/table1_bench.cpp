@@ -10,8 +10,14 @@
 // Writes one CSV row per run to bench/out/table1.csv (--out to change).
 // Run on purpose, not in CI.
 //
+// Both feasibility policies of the paper's eta check are run (--feasibility):
+// prune (an action whose goal covariance exceeds eta is no successor) and
+// check_final (the plan is searched without it and rejected at the end).
+// The table gives medians with the interquartile range (IQR) of time and cost.
+//
 //   table1_bench [--seeds N] [--c 2,4,6] [--d 1,1.5,2] [--modes mptp,petlon]
-//                [--time-limit S] [--out PATH] [--world PATH]
+//                [--feasibility prune,check_final] [--time-limit S] [--out PATH]
+//                [--world PATH]
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -28,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_machine.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/common/statistics.h"
@@ -79,13 +86,15 @@ std::unique_ptr<mptp::task::PlanningFacade> officeFacade(const std::string& root
 /// Plans `problem` (A*, optimal) within `time_limit` [s] with the facade's
 /// attachment for (mode, seed, d).
 mptp::task::PlanResult planWith(mptp::task::PlanningFacade& facade, const std::string& problem,
-                                const std::string& mode, int seed, double d, double time_limit) {
+                                const std::string& mode, int seed, double d, double time_limit,
+                                mptp::task::FeasibilityPolicy feasibility = mptp::task::FeasibilityPolicy::kPrune) {
   mptp::task::PlanRequest req;
   req.problem_path = problem;
   req.cost_mode = mode;
   req.seed = seed;
   req.density = d;
   req.search.time_limit = time_limit;
+  req.feasibility = feasibility;
   return facade.plan(req);
 }
 
@@ -104,7 +113,8 @@ struct Run {
 int main(int argc, char** argv) {
   const std::string root = mptp::packageDirectory();
   int seeds = 25;
-  std::vector<std::string> cs{"2", "4", "6"}, ds{"1", "1.5", "2"}, modes{"mptp", "petlon"};
+  std::vector<std::string> cs{"2", "4", "6"}, ds{"1", "1.5", "2"}, modes{"mptp", "petlon"},
+      feasibilities{"prune", "check_final"};
   double time_limit = 60;
   std::string out_path = root + "/bench/out/table1.csv";
   std::string world = "config/worlds/office.yaml";
@@ -117,12 +127,13 @@ int main(int argc, char** argv) {
     else if (a == "--c") { s = mptp::assign(args.value(), &v); cs = mptp::splitList(v); }
     else if (a == "--d") { s = mptp::assign(args.value(), &v); ds = mptp::splitList(v); }
     else if (a == "--modes") { s = mptp::assign(args.value(), &v); modes = mptp::splitList(v); }
+    else if (a == "--feasibility") { s = mptp::assign(args.value(), &v); feasibilities = mptp::splitList(v); }
     else if (a == "--time-limit") s = mptp::assign(args.number(0.0), &time_limit);
     else if (a == "--out") s = mptp::assign(args.value(), &out_path);
     else if (a == "--world") s = mptp::assign(args.value(), &world);
     else {
       std::cerr << "usage: table1_bench [--seeds N] [--c 2,4,6] [--d 1,1.5,2] [--modes mptp,petlon] "
-                   "[--time-limit S] [--out PATH] [--world PATH]\n";
+                   "[--feasibility prune,check_final] [--time-limit S] [--out PATH] [--world PATH]\n";
       return 3;
     }
     if (!s) {
@@ -135,9 +146,17 @@ int main(int argc, char** argv) {
     return 3;
   }
   std::filesystem::create_directories(std::filesystem::path(out_path).parent_path());
+  for (const auto& f : feasibilities) {
+    if (f != "prune" && f != "check_final") {
+      std::cerr << "--feasibility: '" << f << "' is not prune or check_final\n";
+      return 3;
+    }
+  }
   std::ofstream csv(out_path);
-  csv << "mode,d,c,seed,status,plan,timeout,create_s,plan_s,total_s,cost,nodes,edges,ekf_steps,attachment_calls,"
-         "memo_hits,expanded,peak_rss_mb,free_area_m2,topped_up_regions\n";
+  csv << "# table1_bench on " << world << ", optimal A*, time limit " << time_limit
+      << " s; total_s includes building the roadmap; machine: " << mptp::bench::machine() << "\n";
+  csv << "feasibility,mode,d,c,seed,status,plan,timeout,create_s,plan_s,total_s,cost,nodes,edges,ekf_steps,attachment_calls,"
+         "memo_hits,expanded,peak_rss_mb,free_area_m2,topped_up_regions,belief_search,roadmap_in_time\n";
 
   // Warm-up, untimed: the process's one-time costs (shared libraries' lazy
   // binding, first page faults of the allocator's arenas, the map image's
@@ -150,10 +169,13 @@ int main(int argc, char** argv) {
   std::printf("Table 1 on world %s, %d seed(s), time limit %.0f s per run (times: medians in s; "
               "'total' includes building the roadmap, 'plan' does not; after one untimed warm-up run)\n",
               world.c_str(), seeds, time_limit);
-  std::printf("%-6s %-4s %-2s | %8s %8s %9s %7s | %8s %8s %8s | %3s %3s | %6s %6s %9s %6s %6s %7s\n", "mode", "d",
-              "c", "total", "plan", "cost", "no-plan", "paper_t", "paper_c", "speedup", "TO", "ok", "nodes",
-              "edges", "ekf", "calls", "expand", "rss_MB");
+  std::printf("machine: %s\n", mptp::bench::machine().c_str());
+  std::printf("%-11s %-6s %-4s %-2s | %8s %15s %8s %9s %17s %7s | %8s %8s %8s | %3s %3s | %6s %6s %9s %6s %6s %7s\n",
+              "feasibility", "mode", "d", "c", "total", "IQR", "plan", "cost", "IQR", "no-plan", "paper_t", "paper_c",
+              "speedup", "TO", "ok", "nodes", "edges", "ekf", "calls", "expand", "rss_MB");
   std::vector<std::string> timeouts;
+  for (const auto& feas : feasibilities) {
+  const auto policy = feas == "prune" ? mptp::task::FeasibilityPolicy::kPrune : mptp::task::FeasibilityPolicy::kCheckFinal;
   for (const auto& mode : modes) {
     for (const auto& d : ds) {
       for (const auto& c : cs) {
@@ -172,7 +194,7 @@ int main(int argc, char** argv) {
           }
           mptp::task::SemanticAttachment* attachment = *made;
           const auto t1 = Clock::now();
-          const mptp::task::PlanResult res = planWith(*facade, problem_path, mode, seed, std::atof(d.c_str()), time_limit);
+          const mptp::task::PlanResult res = planWith(*facade, problem_path, mode, seed, std::atof(d.c_str()), time_limit, policy);
           r.plan_s = std::chrono::duration<double>(Clock::now() - t1).count();
           r.ok = res.status != mptp::task::PlanStatus::kInputError;
           r.plan = res.hasPlan();
@@ -193,12 +215,16 @@ int main(int argc, char** argv) {
           }
           if (!r.ok) std::cerr << "run " << mode << " d=" << d << " c=" << c << " seed " << seed << ": "
                                << res.message << "\n";
-          csv << mode << "," << d << "," << c << "," << seed << "," << r.status << "," << (r.plan ? 1 : 0) << ","
+          std::string search = "-";
+          if (auto* bp = dynamic_cast<mptp::motion::BeliefPrmAttachment*>(attachment))
+            search = mptp::motion::searchAlgorithmName(bp->module().options().search);
+          csv << feas << "," << mode << "," << d << "," << c << "," << seed << "," << r.status << "," << (r.plan ? 1 : 0) << ","
               << (r.timeout ? 1 : 0) << "," << r.create_s << "," << r.plan_s << "," << r.create_s + r.plan_s << ","
               << r.cost << "," << r.nodes << "," << r.edges << "," << r.ekf << "," << r.calls << "," << r.memo_hits
-              << "," << r.expanded << "," << peakRssMb() << "," << r.free_area << "," << r.topped_up << "\n";
+              << "," << r.expanded << "," << peakRssMb() << "," << r.free_area << "," << r.topped_up << "," << search
+              << ",1\n";
           csv.flush();
-          if (r.timeout) timeouts.push_back(mode + " d=" + d + " c=" + c + " seed " + std::to_string(seed));
+          if (r.timeout) timeouts.push_back(feas + " " + mode + " d=" + d + " c=" + c + " seed " + std::to_string(seed));
           runs.push_back(r);
         }
         std::vector<double> total, plan, cost, nodes, edges, ekf, calls, exp;
@@ -231,13 +257,18 @@ int main(int argc, char** argv) {
           std::snprintf(paper_c, sizeof paper_c, "%.2f", pc.cost);
           std::snprintf(speed, sizeof speed, "%.1fx", pc.time / mt);
         }
-        std::printf("%-6s %-4s %-2s | %8.3f %8.3f %9s %4d/%-2zu | %8s %8s %8s | %3d %3d | %6.0f %6.0f %9.0f %6.0f %6.0f %7.1f\n",
-                    mode.c_str(), d.c_str(), c.c_str(), mt, mptp::median(plan), cost_s, no_plan, runs.size(), paper_t,
+        char tiqr[32], ciqr[32];
+        std::snprintf(tiqr, sizeof tiqr, "%.3f-%.3f", mptp::quantile(total, 0.25), mptp::quantile(total, 0.75));
+        if (cost.empty()) std::snprintf(ciqr, sizeof ciqr, "-");
+        else std::snprintf(ciqr, sizeof ciqr, "%.2f-%.2f", mptp::quantile(cost, 0.25), mptp::quantile(cost, 0.75));
+        std::printf("%-11s %-6s %-4s %-2s | %8.3f %15s %8.3f %9s %17s %4d/%-2zu | %8s %8s %8s | %3d %3d | %6.0f %6.0f %9.0f %6.0f %6.0f %7.1f\n",
+                    feas.c_str(), mode.c_str(), d.c_str(), c.c_str(), mt, tiqr, mptp::median(plan), cost_s, ciqr, no_plan, runs.size(), paper_t,
                     paper_c, speed, to, ok, mptp::median(nodes), mptp::median(edges), mptp::median(ekf), mptp::median(calls), mptp::median(exp),
                     peakRssMb());
         std::fflush(stdout);
       }
     }
+  }
   }
   if (timeouts.empty()) {
     std::printf("no run hit the %.0f s time limit\n", time_limit);

@@ -28,6 +28,7 @@ PKGS=(
   librosbag-dev python3-rosbag
   libtf2-dev libtf2-ros-dev libtf2-geometry-msgs-dev liburdf-dev liburdfdom-dev libroslib-dev
   libeigen3-dev libompl-dev libbullet-dev libapriltag-dev libopencv-dev libgtest-dev libyaml-cpp-dev python3-yaml
+  python3-matplotlib
 )
 BUILD=1
 for a in "$@"; do

@@ -35,6 +35,7 @@ keys:
   rostest: [librostest-dev, python3-rostest]
   gtest: [libgtest-dev]
   python3-yaml: [python3-yaml]
+  python3-matplotlib: [python3-matplotlib]
   roslaunch: [python3-roslaunch]
   rosservice: [python3-rosservice]
   rostopic: [python3-rostopic]

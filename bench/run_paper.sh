@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# Runs the paper's evaluation (issue 13): every model-based experiment, one
+# bench program each, then the plots and summaries (bench/plot_paper.py) and
+# the results page (scripts/results_page.py, from the CSVs and
+# bench/paper_values.yaml).
+#
+#   bench/run_paper.sh [--quick] [--executed] [--out DIR] [--no-page]
+#
+#   (default)   full runs (25 seeds or trials where the paper has them) into
+#               bench/results/paper/, plots for the page into docs/results/,
+#               and docs/results.md. About 4 minutes on this project's 2-core
+#               machine (the figure at the end of the last run is in
+#               bench/results/paper/timing.txt).
+#   --quick     a smoke version (2 seeds or trials, fewer cells) of a few
+#               minutes, into bench/out/paper_quick/ with its page there
+#               (results.md); CI runs it. Its figures are not evidence.
+#   --executed  also the executed missions in the simulator
+#               (bench/office_execution_bench.sh, office c = 2, 4, 6 and the
+#               corridor, 10 simulator seeds): about 45 minutes more.
+#   --out DIR   write the CSVs, plots and summaries to DIR instead.
+#   --no-page   skip the results page.
+#
+# Every run prints a progress line. A bench that fails stops the script
+# (exit 1) with the bench's name.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/../scripts/env.sh"
+mptp_source_devel
+QUICK=0
+EXECUTED=0
+PAGE=1
+OUT=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) QUICK=1 ;;
+    --executed) EXECUTED=1 ;;
+    --no-page) PAGE=0 ;;
+    --out) OUT="$2"; shift ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+    *) echo "run_paper.sh: unknown option '$1' (see --help)" >&2; exit 3 ;;
+  esac
+  shift
+done
+cd "$MPTP_REPO"
+if [ -z "$OUT" ]; then
+  if [ $QUICK = 1 ]; then OUT=bench/out/paper_quick; else OUT=bench/results/paper; fi
+fi
+mkdir -p "$OUT"
+BIN="$MPTP_REPO/devel/lib/mptp"
+for b in table1_bench validation_bench mptp_monte_carlo plan_length_bench corridor_scaling_bench doors_bench \
+         petlon_loop_bench anytime_bounds_bench mptp_plan mptp_plot_plan mptp_render_world; do
+  [ -x "$BIN/$b" ] || { echo "run_paper.sh: $BIN/$b is missing; build first (cmake --build build)" >&2; exit 3; }
+done
+
+if [ $QUICK = 1 ]; then
+  SEEDS=2; TRIALS=2; MC_SEEDS="1"; MC_RUNS=5; T1_C=2,6; T1_D=1,2; SIZES=1,3,5; DOORS=1,3; WILLOW_SEEDS=1
+  WILLOW_PROBLEMS=willow_k2,willow_k3; ANY_SEEDS=1
+else
+  SEEDS=25; TRIALS=25; MC_SEEDS="1 2 3 4 5"; MC_RUNS=25; T1_C=2,4,6; T1_D=1,1.5,2; SIZES=1,2,3,4,5,6,7,8,9
+  DOORS=1,2,3,4,5; WILLOW_SEEDS=10; WILLOW_PROBLEMS=willow_k2,willow_k3,willow_k4; ANY_SEEDS=5
+fi
+
+START=$(date +%s)
+step() {  # step NAME COMMAND...: runs one experiment, its output to $OUT/NAME.txt
+  local name="$1"; shift
+  local t0; t0=$(date +%s)
+  echo "== $name: $*"
+  set +e
+  "$@" 2>&1 | tee "$OUT/$name.txt"
+  local rc=${PIPESTATUS[0]}
+  set -e
+  if [ "$rc" != 0 ]; then echo "run_paper.sh: $name failed (exit $rc); its output: $OUT/$name.txt" >&2; exit 1; fi
+  echo "== $name: done in $(( $(date +%s) - t0 )) s"
+  echo "$name $(( $(date +%s) - t0 ))" >> "$OUT/timing.txt"
+}
+: > "$OUT/timing.txt"
+
+# Table 1 (office c x d x cost mode, both feasibility policies).
+step table1 "$BIN/table1_bench" --seeds $SEEDS --c $T1_C --d $T1_D --out "$OUT/table1.csv"
+# Validation: the Euclidean plan re-costed under sigma-Euclidean cost.
+step validation "$BIN/validation_bench" --seeds $SEEDS --out "$OUT/validation.csv"
+# Monte Carlo, model-based: office s -> c3 and corridor r1 -> r2, r3.
+for s in $MC_SEEDS; do
+  step "monte_carlo_seed$s" "$BIN/mptp_monte_carlo" --scenario all --runs $MC_RUNS --seed "$s" \
+    --csv "$OUT/monte_carlo_seed$s.csv" --runs-csv "$OUT/monte_carlo_runs_seed$s.csv" --traces-dir "$OUT/mc_traces_seed$s"
+done
+# The plans the Monte Carlo runs follow, for the figures.
+for m in petlon mptp; do
+  "$BIN/mptp_plan" pddl/corridor/domain.pddl pddl/corridor/problems/corridor_r2_r3.pddl --attachment belief_prm \
+    --set cost_mode=$m --json "$OUT/corridor_r2_r3_$m.json" > "$OUT/corridor_r2_r3_$m.txt"
+done
+# Plan length against planning time (PETLON cost, d = 1.5).
+step plan_length "$BIN/plan_length_bench" --seeds $SEEDS --out "$OUT/plan_length.csv"
+# Corridor scaling with |R|.
+step corridor_scaling "$BIN/corridor_scaling_bench" --trials $TRIALS --sizes $SIZES --out "$OUT/corridor_scaling.csv"
+# Doors: 7 rooms, 1..5 door-connected pairs.
+# The world variants (about 120 kB of map each) go to bench/out/, not beside the
+# results: the bench writes them again from its seed.
+DOOR_WORLDS=bench/out/doors_worlds
+[ $QUICK = 1 ] && DOOR_WORLDS="$OUT/doors_worlds"
+step doors "$BIN/doors_bench" --trials $TRIALS --doors $DOORS --out "$OUT/doors.csv" --worlds-dir "$DOOR_WORLDS"
+# Willow: the attachment search against the PETLON loop, both costs.
+step willow "$BIN/petlon_loop_bench" --seeds $WILLOW_SEEDS --problems $WILLOW_PROBLEMS --time-limit 300 \
+  --out "$OUT/willow.csv"
+# Anytime: Willow k = 3 under time bounds.
+step anytime "$BIN/anytime_bounds_bench" --seeds $ANY_SEEDS --out "$OUT/anytime_bounds.csv"
+if [ $EXECUTED = 1 ]; then
+  if [ $QUICK = 1 ]; then EXEC_SEEDS="1"; EXEC_MISSIONS="c2"; else EXEC_SEEDS="1 2 3 4 5 6 7 8 9 10"; EXEC_MISSIONS="c2 c4 c6 corridor"; fi
+  step execution bash bench/office_execution_bench.sh -m "$EXEC_MISSIONS" -s "$EXEC_SEEDS" -t paper
+  cp bench/out/office_execution_paper.csv "$OUT/execution.csv"
+fi
+echo "total $(( $(date +%s) - START ))" >> "$OUT/timing.txt"
+
+# Figures and summaries.
+FIGS="$OUT/figures"
+[ $QUICK = 1 ] || FIGS=docs/results
+mkdir -p "$FIGS"
+"$BIN/mptp_plot_plan" --world config/worlds/office.yaml --out "$FIGS/monte_carlo_office.png" \
+  --from start --to c3 --mode petlon --traces "$OUT/mc_traces_seed1/mc_traces_office_c3_petlon.csv" --title "PETLON cost" \
+  --panel --from start --to c3 --mode mptp --traces "$OUT/mc_traces_seed1/mc_traces_office_c3_mptp.csv" --title "MPTP cost" \
+  >/dev/null
+"$BIN/mptp_plot_plan" --world config/worlds/corridor.yaml --out "$FIGS/monte_carlo_corridor.png" \
+  --plan "$OUT/corridor_r2_r3_petlon.json" --traces "$OUT/mc_traces_seed1/mc_traces_corridor_r2_r3_petlon.csv" \
+  --title "PETLON cost" \
+  --panel --plan "$OUT/corridor_r2_r3_mptp.json" --traces "$OUT/mc_traces_seed1/mc_traces_corridor_r2_r3_mptp.csv" \
+  --title "MPTP cost" >/dev/null
+"$BIN/mptp_render_world" "$DOOR_WORLDS/$(ls "$DOOR_WORLDS" | grep -E '^doors_k[0-9]+_t1\.yaml$' | sort | tail -1)" \
+  "$FIGS/doors_example.png" >/dev/null 2>&1 || true
+/usr/bin/python3 bench/plot_paper.py "$OUT" "$FIGS"
+if [ $PAGE = 1 ]; then
+  if [ $QUICK = 1 ]; then PAGE_OUT="$OUT/results.md"; else PAGE_OUT=docs/results.md; fi
+  /usr/bin/python3 scripts/results_page.py --results "$OUT" --figures "$FIGS" --out "$PAGE_OUT"
+  echo "results page: $PAGE_OUT"
+fi
+echo "run_paper.sh: done in $(( $(date +%s) - START )) s; CSVs and summaries in $OUT, figures in $FIGS"
