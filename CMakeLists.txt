@@ -176,6 +176,17 @@ foreach(src ${MPTP_NODE_SOURCES})
   install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
+# ROS benchmark nodes: bench/ros/<name>.cpp (e.g. the executed Monte Carlo's
+# trial node, bench/sim_monte_carlo.sh), run on purpose, not in CI.
+file(GLOB MPTP_ROS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/ros/*.cpp)
+foreach(src ${MPTP_ROS_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${MPTP_WARNINGS})
+  target_link_libraries(${name} mptp_ros)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
 # Benchmarks: bench/<name>.cpp, built but never run by CI except smoke cases.
 file(GLOB MPTP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${MPTP_BENCH_SOURCES})

@@ -88,6 +88,8 @@ def table1(results):
             "cost": median(cost), "cost_q1": quantile(cost, 0.25), "cost_q3": quantile(cost, 0.75),
             "nodes": median([num(r["nodes"]) for r in rs]), "edges": median([num(r["edges"]) for r in rs]),
             "search": rs[0].get("belief_search", "-"),
+            # Older CSVs have no max_goal_trace: NaN.
+            "max_goal_trace": max(finite([num(r.get("max_goal_trace")) for r in rs]), default=math.nan),
         }
     return {"cells": out, "machine": machine_of(comments), "rows": rows}
 
@@ -110,6 +112,7 @@ def validation(results):
         "euclid_sum_trace": median([num(r["euclid_sum_trace"]) for r in ok]),
         "sigma_sum_trace": median([num(r["sigma_sum_trace"]) for r in ok]),
         "euclid_length": median([num(r["euclid_length_m"]) for r in ok]),
+        "euclid_plan_cost": median([num(r["euclid_plan_cost"]) for r in ok]),
         "machine": machine_of(comments), "rows": rows,
     }
 
@@ -183,7 +186,8 @@ def corridor_scaling(results):
             rs = [r for r in rows if r["mode"] == mode and int(r["size"]) == s]
             t = [num(r["total_s"]) for r in rs]
             out[(mode, s)] = {"mean": mean(t), "median": median(t), "max": max(t), "n": len(rs),
-                              "plans": sum(1 for r in rs if r["plan"] == "1")}
+                              "plans": sum(1 for r in rs if r["plan"] == "1"),
+                              "optimal": sum(1 for r in rs if r["status"] == "optimal")}
             means.append(mean(t))
         # The growth over the sizes where planning dominates (|R| >= 3).
         big = [(s, m) for s, m in zip(sizes, means) if s >= 3]
@@ -204,6 +208,7 @@ def doors(results):
         t = [num(r["total_s"]) for r in rs]
         cells[k] = {"mean": mean(t), "median": median(t), "max": max(t), "n": len(rs),
                     "plans": sum(1 for r in rs if r["plan"] == "1"),
+                    "optimal": sum(1 for r in rs if r["status"] == "optimal"),
                     "opened": mean([num(r["doors_opened"]) for r in rs])}
     return {"cells": cells, "machine": machine_of(comments), "rows": rows}
 
@@ -223,6 +228,7 @@ def willow(results):
                   "length": median([num(r["length_m"]) for r in rs if r["plan"] == "1"]),
                   "rounds": median([num(r["loop_iterations"]) for r in rs]),
                   "queries": median([num(r["motion_queries"]) for r in rs]),
+                  "roadmap_s": median([num(r.get("roadmap_s")) for r in rs]),
                   "plans": sum(1 for r in rs if r["plan"] == "1"), "n": len(rs)}
     same = {}
     for (prob, mode, strat), rs in cells.items():
@@ -248,7 +254,8 @@ def anytime(results):
         out[k] = {"cost": median([num(r["cost"]) for r in rs if r["plan"] == "1"]),
                   "length": median([num(r["length_m"]) for r in rs if r["plan"] == "1"]),
                   "plans": sum(1 for r in rs if r["plan"] == "1"),
-                  "optimal": sum(1 for r in rs if r["optimal"] == "1"), "n": len(rs)}
+                  "optimal": sum(1 for r in rs if r["optimal"] == "1"), "n": len(rs),
+                  "suboptimal": sum(1 for r in rs if r["plan"] == "1" and r["optimal"] != "1")}
     seeds = {}
     for r in rows:
         s = seeds.setdefault((r["mode"], r["seed"]), {"first_plan_bound": math.nan, "optimal_bound": math.nan,

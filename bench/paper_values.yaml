@@ -21,9 +21,16 @@ claims:
   - id: 4
     title: "Table 1: time grows with d and c; MPTP cost at d = 1, c = 6 has no plan under eta"
     ref: "§V-C Scalability, Table 1"
+    # The paper's two budgets: §V-B "Cost Function" fixes eta = 3 m^2 for the
+    # office; Table 1's caption and the text say the "-" cell violates eta < 1.
+    eta_text: 3
+    eta_caption: 1
   - id: 5
     title: "Plan quality changes with d"
     ref: "§V-C Scalability, Table 1 (costs per d)"
+    # The text: "The plan quality is increased with increase in d, but at the
+    # expense of exponentially increasing computation time"; Table 1's costs
+    # rise with d. The page tests that the cost changes beyond the seeds' spread.
   - id: 6
     title: "Plan length against planning time, PETLON cost, d = 1.5: c = 6 in about 7 s for about 150 m"
     ref: "§V-C Scalability, Fig. scale"
@@ -34,11 +41,14 @@ claims:
     ref: "§V-C Scalability, Fig. willow"
     k2_time: 3.69
     k2_length: 53.94
-    petlon_k2_time: 15   # Lo et al. 2018, as the paper quotes it (37 m in their larger world)
+    petlon_k2_time: 15   # Lo et al. 2018, as the paper quotes it (37 m in their larger world);
+                         # the paper: "MPTP with PETLON cost is almost three faster"
     k4_time: 25
   - id: 8
     title: "Anytime: valid plans under 1-4 s bounds, the optimum (78.63 m) at 4 s"
-    ref: "§V-C Scalability, Fig. anytime (Willow, k = 3, PETLON cost)"
+    # The anytime paragraph names no cost mode; PETLON cost is inferred from the
+    # Willow paragraph before it.
+    ref: "§V-C Scalability, Fig. anytime (Willow, k = 3)"
     optimum_length: 78.63
     optimum_bound: 4
   - id: 9
@@ -47,6 +57,8 @@ claims:
     r9_time_max: 180
   - id: 10
     title: "Doors: time against the number of door-connected rooms"
+    # No direction is stated in the text ("The overall planning time is seen in
+    # Fig. roomDomainScale"); its axis counts rooms connected by doors.
     ref: "§V-D, Fig. roomDomainScale (7 rooms, five cases, 25 trials each)"
   - id: 11
     title: "Execution times 140, 366 and 665 s for c = 2, 4 and 6"

@@ -58,6 +58,7 @@ struct Run {
   std::string status;
   bool plan = false;
   double seconds = 0, cost = NAN, length = NAN;
+  double roadmap_s = 0;  ///< building the roadmap, before the planning clock starts
   std::string search = "-";
   long iterations = 0, motion_queries = 0, calls = 0, expanded = 0, nodes = 0, edges = 0;
 };
@@ -67,7 +68,9 @@ Run plan(const std::string& root, const std::string& problem, const std::string&
   const std::string domain = domainOf(problem);
   auto facade = facadeFor(root, domain);
   Run r;
+  const auto t_roadmap = Clock::now();
   auto att = facade->attachment(mode, seed);
+  r.roadmap_s = std::chrono::duration<double>(Clock::now() - t_roadmap).count();
   if (!att) {
     std::cerr << att.status().toString() << "\n";
     std::exit(3);
@@ -134,7 +137,7 @@ int main(int argc, char** argv) {
   csv << "# machine: " << machine() << "; belief search: the configuration's (config/belief_prm.yaml); "
       << "times exclude building the roadmap\n";
   csv << "problem,mode,seed,strategy,status,plan,seconds,cost,loop_iterations,motion_queries,attachment_calls,"
-         "expanded,nodes,edges,length_m,belief_search,roadmap_in_time\n";
+         "expanded,nodes,edges,length_m,belief_search,roadmap_in_time,roadmap_s\n";
   (void)plan(root, problems.front(), modes.front(), 1, mptp::task::PlanStrategy::kAttachmentSearch, 0);  // warm-up
 
   std::printf("Attachment search against the PETLON loop, same roadmap per seed, %d seed(s), time limit %.0f s\n"
@@ -154,7 +157,7 @@ int main(int argc, char** argv) {
               << (r == &s ? "attachment_search" : "petlon_loop") << "," << r->status << "," << (r->plan ? 1 : 0)
               << "," << r->seconds << "," << r->cost << "," << r->iterations << "," << r->motion_queries << ","
               << r->calls << "," << r->expanded << "," << r->nodes << "," << r->edges << "," << r->length << ","
-              << r->search << ",0\n";
+              << r->search << ",0," << r->roadmap_s << "\n";
         }
         csv.flush();
         ts.push_back(s.seconds);

@@ -17,7 +17,8 @@
 #   --executed  also the executed missions in the simulator
 #               (bench/office_execution_bench.sh, office c = 2, 4, 6 and the
 #               corridor, 10 simulator seeds): about 45 minutes more.
-#   --out DIR   write the CSVs, plots and summaries to DIR instead.
+#   --out DIR   write the CSVs, plots, summaries and the page (results.md)
+#               to DIR instead; docs/ is then left alone.
 #   --no-page   skip the results page.
 #
 # Every run prints a progress line. A bench that fails stops the script
@@ -41,10 +42,17 @@ while [ $# -gt 0 ]; do
   shift
 done
 cd "$MPTP_REPO"
+DEFAULT_OUT=0
 if [ -z "$OUT" ]; then
+  DEFAULT_OUT=1
   if [ $QUICK = 1 ]; then OUT=bench/out/paper_quick; else OUT=bench/results/paper; fi
 fi
 mkdir -p "$OUT"
+# The commit the benches run at (the page names it).
+{ git rev-parse --short HEAD 2>/dev/null || echo unknown; } > "$OUT/commit.txt"
+if ! git diff --quiet HEAD -- src include bench config scripts pddl launch maps 2>/dev/null; then
+  echo "with uncommitted changes" >> "$OUT/commit.txt"
+fi
 BIN="$MPTP_REPO/devel/lib/mptp"
 for b in table1_bench validation_bench mptp_monte_carlo plan_length_bench corridor_scaling_bench doors_bench \
          petlon_loop_bench anytime_bounds_bench mptp_plan mptp_plot_plan mptp_render_world; do
@@ -97,12 +105,16 @@ step corridor_scaling "$BIN/corridor_scaling_bench" --trials $TRIALS --sizes $SI
 # results: the bench writes them again from its seed.
 DOOR_WORLDS=bench/out/doors_worlds
 [ $QUICK = 1 ] && DOOR_WORLDS="$OUT/doors_worlds"
+rm -rf "$DOOR_WORLDS"
 step doors "$BIN/doors_bench" --trials $TRIALS --doors $DOORS --out "$OUT/doors.csv" --worlds-dir "$DOOR_WORLDS"
 # Willow: the attachment search against the PETLON loop, both costs.
 step willow "$BIN/petlon_loop_bench" --seeds $WILLOW_SEEDS --problems $WILLOW_PROBLEMS --time-limit 300 \
   --out "$OUT/willow.csv"
 # Anytime: Willow k = 3 under time bounds.
-step anytime "$BIN/anytime_bounds_bench" --seeds $ANY_SEEDS --out "$OUT/anytime_bounds.csv"
+# The paper's bounds (1-4 s) and a finer grid below them, where this planner
+# finds its plans.
+step anytime "$BIN/anytime_bounds_bench" --seeds $ANY_SEEDS --out "$OUT/anytime_bounds.csv" \
+  --bounds 0.02,0.05,0.06,0.07,0.08,0.09,0.1,0.15,0.25,0.5,1,2,3,4
 if [ $EXECUTED = 1 ]; then
   if [ $QUICK = 1 ]; then EXEC_SEEDS="1"; EXEC_MISSIONS="c2"; else EXEC_SEEDS="1 2 3 4 5 6 7 8 9 10"; EXEC_MISSIONS="c2 c4 c6 corridor"; fi
   step execution bash bench/office_execution_bench.sh -m "$EXEC_MISSIONS" -s "$EXEC_SEEDS" -t paper
@@ -111,8 +123,10 @@ fi
 echo "total $(( $(date +%s) - START ))" >> "$OUT/timing.txt"
 
 # Figures and summaries.
+# Only the default full run writes the committed page and its figures.
 FIGS="$OUT/figures"
-[ $QUICK = 1 ] || FIGS=docs/results
+[ $QUICK = 0 ] && [ $DEFAULT_OUT = 1 ] && FIGS=docs/results
+rm -rf "$FIGS"
 mkdir -p "$FIGS"
 "$BIN/mptp_plot_plan" --world config/worlds/office.yaml --out "$FIGS/monte_carlo_office.png" \
   --from start --to c3 --mode petlon --traces "$OUT/mc_traces_seed1/mc_traces_office_c3_petlon.csv" --title "PETLON cost" \
@@ -124,10 +138,10 @@ mkdir -p "$FIGS"
   --panel --plan "$OUT/corridor_r2_r3_mptp.json" --traces "$OUT/mc_traces_seed1/mc_traces_corridor_r2_r3_mptp.csv" \
   --title "MPTP cost" >/dev/null
 "$BIN/mptp_render_world" "$DOOR_WORLDS/$(ls "$DOOR_WORLDS" | grep -E '^doors_k[0-9]+_t1\.yaml$' | sort | tail -1)" \
-  "$FIGS/doors_example.png" >/dev/null 2>&1 || true
+  "$FIGS/doors_example.png" >/dev/null
 /usr/bin/python3 bench/plot_paper.py "$OUT" "$FIGS"
 if [ $PAGE = 1 ]; then
-  if [ $QUICK = 1 ]; then PAGE_OUT="$OUT/results.md"; else PAGE_OUT=docs/results.md; fi
+  if [ $QUICK = 0 ] && [ $DEFAULT_OUT = 1 ]; then PAGE_OUT=docs/results.md; else PAGE_OUT="$OUT/results.md"; fi
   /usr/bin/python3 scripts/results_page.py --results "$OUT" --figures "$FIGS" --out "$PAGE_OUT"
   echo "results page: $PAGE_OUT"
 fi

@@ -103,6 +103,8 @@ struct Run {
   bool plan = false;      ///< a feasible plan was found
   bool timeout = false;   ///< hit the time limit
   double create_s = 0, plan_s = 0, cost = NAN;
+  double length = NAN;          ///< the plan's path length [m]
+  double max_goal_trace = NAN;  ///< the largest tr(Sigma) at an action's goal (what eta bounds) [m^2 + rad^2]
   long nodes = 0, edges = 0, ekf = 0, calls = 0, expanded = 0, memo_hits = 0, topped_up = 0;
   double free_area = 0;
   std::string status;
@@ -156,7 +158,7 @@ int main(int argc, char** argv) {
   csv << "# table1_bench on " << world << ", optimal A*, time limit " << time_limit
       << " s; total_s includes building the roadmap; machine: " << mptp::bench::machine() << "\n";
   csv << "feasibility,mode,d,c,seed,status,plan,timeout,create_s,plan_s,total_s,cost,nodes,edges,ekf_steps,attachment_calls,"
-         "memo_hits,expanded,peak_rss_mb,free_area_m2,topped_up_regions,belief_search,roadmap_in_time\n";
+         "memo_hits,expanded,peak_rss_mb,free_area_m2,topped_up_regions,belief_search,roadmap_in_time,length_m,max_goal_trace\n";
 
   // Warm-up, untimed: the process's one-time costs (shared libraries' lazy
   // binding, first page faults of the allocator's arenas, the map image's
@@ -201,7 +203,16 @@ int main(int argc, char** argv) {
           r.timeout = res.status == mptp::task::PlanStatus::kTimeLimit ||
                       (res.status == mptp::task::PlanStatus::kBestFound && r.plan_s >= time_limit);
           r.status = mptp::task::planStatusName(res.status);
-          if (r.plan) r.cost = res.cost;
+          if (r.plan) {
+            r.cost = res.cost;
+            r.length = 0;
+            r.max_goal_trace = 0;
+            for (const auto& st : res.steps) {
+              if (!st.attachment_called) continue;
+              if (st.attachment_values.length) r.length += *st.attachment_values.length;
+              r.max_goal_trace = std::max(r.max_goal_trace, st.attachment_values.bound);
+            }
+          }
           r.calls = res.stats.attachment_calls;
           r.expanded = res.stats.expanded;
           if (auto* bp = dynamic_cast<mptp::motion::BeliefPrmAttachment*>(attachment)) {
@@ -222,7 +233,7 @@ int main(int argc, char** argv) {
               << (r.timeout ? 1 : 0) << "," << r.create_s << "," << r.plan_s << "," << r.create_s + r.plan_s << ","
               << r.cost << "," << r.nodes << "," << r.edges << "," << r.ekf << "," << r.calls << "," << r.memo_hits
               << "," << r.expanded << "," << peakRssMb() << "," << r.free_area << "," << r.topped_up << "," << search
-              << ",1\n";
+              << ",1," << r.length << "," << r.max_goal_trace << "\n";
           csv.flush();
           if (r.timeout) timeouts.push_back(feas + " " + mode + " d=" + d + " c=" + c + " seed " + std::to_string(seed));
           runs.push_back(r);

@@ -3,7 +3,11 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <exception>
+#include <optional>
 
 #include "mptp/ros/markers.h"
 #include "mptp/ros/msg_conversions.h"
@@ -92,8 +96,18 @@ bool MotionServer::motionCost(mptp::MotionCost::Request& req, mptp::MotionCost::
       }
       return true;
     }
-    // Queries may come from different contexts: answer them in order,
-    // batching those that share one.
+    // The caller's deadline: a query still running at it answers kTimeLimit
+    // (code 4) and is not memoised; cleared again for the next request.
+    if (req.time_limit > 0 && std::isfinite(req.time_limit)) {
+      (*att)->setDeadline(std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(std::min(req.time_limit, 1e6))));
+    }
+    struct ClearDeadline {
+      task::SemanticAttachment* a;
+      ~ClearDeadline() { a->setDeadline(std::nullopt); }
+    } clear{*att};
+    // Queries may come from different contexts: answer them in order.
     for (const auto& q : req.queries) {
       const Result<task::GeometricContext> ctx = fromMessage(q.context);
       res.answers.push_back(toMessage(ctx ? (*att)->evaluate(fromMessage(q), *ctx)

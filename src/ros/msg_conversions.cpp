@@ -190,6 +190,7 @@ mptp::MotionAnswer toMessage(const Result<task::AttachmentAnswer>& a) {
   m.ok = a.isOk();
   if (!a.isOk()) {
     m.error = a.status().message();
+    m.code = static_cast<uint8_t>(a.status().code());
     return m;
   }
   for (const auto& [k, v] : a->values.byName()) {
@@ -204,7 +205,12 @@ mptp::MotionAnswer toMessage(const Result<task::AttachmentAnswer>& a) {
 }
 
 Result<task::AttachmentAnswer> fromMessage(const mptp::MotionAnswer& m) {
-  if (!m.ok) return Status::inputError(m.error);
+  if (!m.ok) {
+    // The worker's status code (older workers send none: an input error).
+    const int c = m.code;
+    if (c <= 0 || c > static_cast<int>(StatusCode::kTransportFailure)) return Status::inputError(m.error);
+    return Status(static_cast<StatusCode>(c), m.error);
+  }
   task::AttachmentAnswer a;
   for (size_t i = 0; i < m.value_names.size() && i < m.values.size(); ++i) a.values.set(m.value_names[i], m.values[i]);
   a.feasible = m.feasible;

@@ -4,7 +4,9 @@
 #include <mptp/MotionCost.h>
 
 #include <algorithm>
+#include <chrono>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "mptp/common/thread_pool.h"
@@ -108,6 +110,7 @@ class ServiceAttachment : public task::SemanticAttachment {
     auto send = [&](Worker& w, size_t begin, size_t end) {
       mptp::MotionCost srv;
       srv.request.cost_mode = cost_mode_;
+      srv.request.time_limit = timeLimit();
       for (size_t i = begin; i < end; ++i) srv.request.queries.push_back(toMessage(queries[i], *contexts[i]));
       Status s = call(w, srv);
       if (s && srv.response.answers.size() != end - begin)
@@ -162,13 +165,28 @@ class ServiceAttachment : public task::SemanticAttachment {
     return out;
   }
 
+ /// The planner's deadline goes with every request (MotionCost time_limit):
+  /// a worker cuts a query still running then short with kTimeLimit.
+  void setDeadline(std::optional<std::chrono::steady_clock::time_point> deadline) override { deadline_ = deadline; }
+
  private:
+  /// [s] left to the deadline for a request sent now (at least 1 ms, so that
+  /// a late request still gets a time-limit answer); 0 = no deadline.
+  double timeLimit() const {
+    if (!deadline_) return 0.0;
+    const double left = std::chrono::duration<double>(*deadline_ - std::chrono::steady_clock::now()).count();
+    return std::max(left, 1e-3);
+  }
+  /// True when the deadline has passed.
+  bool pastDeadline() const { return deadline_ && std::chrono::steady_clock::now() >= *deadline_; }
+
   /// One request to `w`. A failed call is retried on a fresh connection;
   /// if the service is gone (its node died), it waits up to
   /// reconnect_seconds_ for it to come back (a respawned belief_prm_node
   /// rebuilds its roadmap first), checks with ~describe that it is the same
   /// module (fingerprint), and sends the request again. Otherwise a
-  /// kTransportFailure that says which service and how long it waited.
+  /// kTransportFailure that says which service and how long it waited; or
+  /// kTimeLimit when the planner's deadline passes while it waits.
   Status call(Worker& w, mptp::MotionCost& srv) const {
     if (!w.client.isValid()) w.client = nh_.serviceClient<mptp::MotionCost>(w.service, true);
     if (w.client.call(srv)) return Status::ok();
@@ -176,8 +194,12 @@ class ServiceAttachment : public task::SemanticAttachment {
     const std::string describe = w.service.substr(0, w.service.find_last_of('/')) + "/describe";
     int attempts = 1;
     for (;;) {
-      const double left = reconnect_seconds_ - (ros::WallTime::now() - t0).toSec();
+      double left = reconnect_seconds_ - (ros::WallTime::now() - t0).toSec();
       if (ros::isShuttingDown()) return Status(StatusCode::kTransportFailure, "shutting down");
+      if (pastDeadline())
+        return Status(StatusCode::kTimeLimit, "the time limit ran out while waiting for motion service '" + w.service +
+                                                  "' to come back");
+      if (deadline_) left = std::min(left, timeLimit());
       if (left <= 0 || !ros::service::waitForService(w.service, ros::Duration(std::max(left, 0.001)))) break;
       mptp::DescribeMotion d;
       d.request.cost_mode = cost_mode_;
@@ -189,6 +211,7 @@ class ServiceAttachment : public task::SemanticAttachment {
                             "): restart it with the same world, configuration, seed and density");
         w.client = nh_.serviceClient<mptp::MotionCost>(w.service, true);
         ++attempts;
+        if (srv.request.time_limit > 0) srv.request.time_limit = timeLimit();
         if (w.client.call(srv)) {
           ROS_WARN("motion service '%s' answered again after %.1f s", w.service.c_str(), (ros::WallTime::now() - t0).toSec());
           return Status::ok();
@@ -212,6 +235,7 @@ class ServiceAttachment : public task::SemanticAttachment {
   bool moves_compose_ = false;
   double dominance_epsilon_ = 0.0;
   std::string fingerprint_;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "mptp/common/reclaimer.h"
 #include "mptp/task/transit_pruning.h"
 
 namespace mptp {
@@ -570,6 +571,10 @@ PlanResult TemporalPlanner::Impl::solve() {
     result.status = PlanStatus::kUnsolvable;
     result.message = "proven unsolvable: the search space was exhausted without reaching the goal";
   }
+  // The search states (tens of thousands after a long search: tens of ms to
+  // free) go on the reclaimer's thread, so that the caller's time limit does
+  // not also pay for returning their memory.
+  Reclaimer::instance().later(std::move(store));
   report(&result);
   return result;
 }

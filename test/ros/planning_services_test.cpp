@@ -11,6 +11,8 @@
 //    request too large to ground) and a message saying what, where and why,
 //    over both transports, and the node then answers a good request correctly.
 #include <gtest/gtest.h>
+#include <mptp/DescribeMotion.h>
+#include <mptp/MotionCost.h>
 #include <mptp/PlanTask.h>
 #include <ros/ros.h>
 
@@ -292,6 +294,40 @@ std::vector<BadInput> badInputs() {
 }
 
 }  // namespace
+
+TEST(PlanningServices, AMotionQueryPastTheCallersTimeLimitAnswersTimeLimitAndIsNotMemoised) {
+  // The planner's deadline reaches the motion service (MotionCost time_limit):
+  // a query still running at it answers code 4 (time limit), which the
+  // planner treats as its own limit, and the cut answer is not memoised.
+  mptp::DescribeMotion d;
+  d.request.cost_mode = "mptp";
+  ASSERT_TRUE(ros::service::call("/belief_prm/describe", d));
+  ASSERT_TRUE(d.response.error.empty()) << d.response.error;
+  mptp::MotionQuery q;
+  q.action = "goto_region";
+  q.arguments = {"r", "s", "c9"};
+  q.trigger_functions = {"triggered"};
+  q.trigger_arguments = {"s c9"};
+  q.trigger_values = {1.0};
+  q.context = d.response.initial_context;
+  // A start covariance no other test plans from, so that no memoised answer exists.
+  for (double& c : q.context.covariance) c *= 1.37;
+  mptp::MotionCost srv;
+  srv.request.cost_mode = "mptp";
+  srv.request.queries.push_back(q);
+  srv.request.time_limit = 1e-9;
+  ASSERT_TRUE(ros::service::call("/belief_prm/motion_cost", srv));
+  ASSERT_EQ(srv.response.answers.size(), 1u);
+  EXPECT_FALSE(srv.response.answers[0].ok);
+  EXPECT_EQ(srv.response.answers[0].code, 4) << srv.response.answers[0].error;
+  // Without a limit the same query is searched again and answered.
+  srv.request.time_limit = 0;
+  srv.response.answers.clear();
+  ASSERT_TRUE(ros::service::call("/belief_prm/motion_cost", srv));
+  ASSERT_EQ(srv.response.answers.size(), 1u);
+  EXPECT_TRUE(srv.response.answers[0].ok) << srv.response.answers[0].error;
+  EXPECT_GT(srv.response.answers[0].values.size(), 0u);
+}
 
 TEST(PlanningServices, EveryClassOfBadInputIsRefusedWithWhatWhereAndWhyAndTheNodeKeepsServing) {
   for (const std::string& srv : {std::string("/task_planner/plan"), std::string("/task_planner_remote/plan")}) {

@@ -118,6 +118,27 @@ TEST(MsgConversions, MotionAnswerRoundTripsAndErrorsKeepTheirMessage) {
   const Result<task::AttachmentAnswer> err_back = fromMessage(toMessage(err));
   ASSERT_FALSE(err_back.isOk());
   EXPECT_EQ(err_back.status().message(), "belief_prm: unknown region 'c42'");
+  EXPECT_EQ(err_back.status().code(), StatusCode::kNotFound);
+}
+
+TEST(MsgConversions, AnAnswerCutByTheDeadlineKeepsItsTimeLimitCode) {
+  // The planner stops at a kTimeLimit answer as at its own limit; over the
+  // motion service the code must survive, not become an input error.
+  const Result<task::AttachmentAnswer> cut =
+      Status(StatusCode::kTimeLimit, "motion query to 'c9' cut short by the deadline");
+  const mptp::MotionAnswer m = toMessage(cut);
+  EXPECT_FALSE(m.ok);
+  EXPECT_EQ(m.code, static_cast<int>(StatusCode::kTimeLimit));
+  const Result<task::AttachmentAnswer> back = fromMessage(m);
+  ASSERT_FALSE(back.isOk());
+  EXPECT_EQ(back.status().code(), StatusCode::kTimeLimit);
+  // A message without a code (an older worker) or with an unknown one is an input error.
+  mptp::MotionAnswer old;
+  old.ok = false;
+  old.error = "no code";
+  EXPECT_EQ(fromMessage(old).status().code(), StatusCode::kInputError);
+  old.code = 200;
+  EXPECT_EQ(fromMessage(old).status().code(), StatusCode::kInputError);
 }
 
 TEST(MsgConversions, PlanAndPathCarryEveryStepAndWaypoint) {
