@@ -269,6 +269,27 @@ def anytime(results):
     return {"cells": out, "seeds": seeds, "machine": machine_of(comments), "rows": rows}
 
 
+def sim_monte_carlo(results):
+    """The executed Monte Carlo (bench/sim_monte_carlo.sh) under RESULTS/sim_mc/."""
+    p = path(results, "sim_mc/sim_monte_carlo.csv")
+    if not p:
+        return None
+    rows, comments = read_csv(p)
+    cells = {}
+    for r in rows:
+        cells.setdefault((r["scenario"], r["mode"]), []).append(r)
+    out = {}
+    for k, rs in cells.items():
+        ran = [r for r in rs if r["status"] not in ("", "none")]
+        out[k] = {"runs": len(ran), "collisions": sum(1 for r in ran if r["collided"] == "1"),
+                  "completed": sum(1 for r in ran if r["completed"] == "1"),
+                  "no_result": len(rs) - len(ran),
+                  "kinds": sorted({r["contact_kind"] for r in ran if r["collided"] == "1"}),
+                  "final_error": median([num(r["final_error_m"]) for r in ran])}
+        out[k]["rate"] = out[k]["collisions"] / out[k]["runs"] if out[k]["runs"] else math.nan
+    return {"cells": out, "machine": machine_of(comments), "comment": comments[0] if comments else "", "rows": rows}
+
+
 def execution(results):
     p = path(results, "execution.csv")
     if not p:
@@ -282,4 +303,5 @@ def load_all(results):
         "table1": table1(results), "validation": validation(results), "monte_carlo": monte_carlo(results),
         "plan_length": plan_length(results), "corridor_scaling": corridor_scaling(results), "doors": doors(results),
         "willow": willow(results), "anytime": anytime(results), "execution": execution(results),
+        "sim_monte_carlo": sim_monte_carlo(results),
     }

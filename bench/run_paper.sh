@@ -11,12 +11,15 @@
 #               and docs/results.md. About 4 minutes on this project's 2-core
 #               machine (the figure at the end of the last run is in
 #               bench/results/paper/timing.txt).
-#   --quick     a smoke version (2 seeds or trials, fewer cells) of a few
-#               minutes, into bench/out/paper_quick/ with its page there
-#               (results.md); CI runs it. Its figures are not evidence.
-#   --executed  also the executed missions in the simulator
+#   --quick     a smoke version (2 seeds or trials, fewer cells, one executed
+#               trial in the simulator) of about a minute, into
+#               bench/out/paper_quick/ with its page there (results.md); CI
+#               runs it. Its figures are not evidence.
+#   --executed  also the experiments in the simulator: the executed missions
 #               (bench/office_execution_bench.sh, office c = 2, 4, 6 and the
-#               corridor, 10 simulator seeds): about 45 minutes more.
+#               corridor, 10 simulator seeds; about 45 minutes) and the
+#               executed Monte Carlo (bench/sim_monte_carlo.sh, 25 trials per
+#               scenario and cost; about 35 minutes).
 #   --out DIR   write the CSVs, plots, summaries and the page (results.md)
 #               to DIR instead; docs/ is then left alone.
 #   --no-page   skip the results page.
@@ -115,10 +118,22 @@ step willow "$BIN/petlon_loop_bench" --seeds $WILLOW_SEEDS --problems $WILLOW_PR
 # finds its plans.
 step anytime "$BIN/anytime_bounds_bench" --seeds $ANY_SEEDS --out "$OUT/anytime_bounds.csv" \
   --bounds 0.02,0.05,0.06,0.07,0.08,0.09,0.1,0.15,0.25,0.5,1,2,3,4
+if [ $QUICK = 1 ] && [ $EXECUTED = 0 ]; then
+  # The smoke version runs one executed trial, so that CI sees the simulator
+  # pipeline (launch, executor settings, trial node) work end to end.
+  step sim_monte_carlo bash bench/sim_monte_carlo.sh -n 1 -m mptp -c office -o "$OUT/sim_mc"
+  if ! grep -q '^office,mptp,1,1,1,[01],' "$OUT/sim_mc/sim_monte_carlo.csv"; then
+    echo "run_paper.sh: the executed trial gave no result; see $OUT/sim_mc/logs/" >&2
+    exit 1
+  fi
+fi
 if [ $EXECUTED = 1 ]; then
   if [ $QUICK = 1 ]; then EXEC_SEEDS="1"; EXEC_MISSIONS="c2"; else EXEC_SEEDS="1 2 3 4 5 6 7 8 9 10"; EXEC_MISSIONS="c2 c4 c6 corridor"; fi
   step execution bash bench/office_execution_bench.sh -m "$EXEC_MISSIONS" -s "$EXEC_SEEDS" -t paper
   cp bench/out/office_execution_paper.csv "$OUT/execution.csv"
+  # The Monte Carlo executed in the simulator (25 trials per scenario and cost).
+  if [ $QUICK = 1 ]; then SIM_N=1; else SIM_N=25; fi
+  step sim_monte_carlo bash bench/sim_monte_carlo.sh -n $SIM_N -o "$OUT/sim_mc"
 fi
 echo "total $(( $(date +%s) - START ))" >> "$OUT/timing.txt"
 
@@ -139,6 +154,29 @@ mkdir -p "$FIGS"
   --title "MPTP cost" >/dev/null
 "$BIN/mptp_render_world" "$DOOR_WORLDS/$(ls "$DOOR_WORLDS" | grep -E '^doors_k[0-9]+_t1\.yaml$' | sort | tail -1)" \
   "$FIGS/doors_example.png" >/dev/null
+# The executed trials (from --executed, this run or an earlier one into $OUT):
+# the demos' roadmap (clearance_margin as the demo launches set it), the plan
+# and the true traces.
+if [ -f "$OUT/sim_mc/sim_mc_traces_office_petlon.csv" ] && [ -f "$OUT/sim_mc/sim_mc_traces_office_mptp.csv" ] &&
+   [ -f "$OUT/sim_mc/sim_mc_traces_corridor_petlon.csv" ] && [ -f "$OUT/sim_mc/sim_mc_traces_corridor_mptp.csv" ]; then
+  CM=$(sed -n 's/.*<arg name="clearance_margin" default="\([^"]*\)".*/\1/p' launch/office_demo.launch)
+  "$BIN/mptp_plot_plan" --world config/worlds/office.yaml --out "$FIGS/sim_monte_carlo_office.png" \
+    --set clearance_margin="$CM" \
+    --from start --to c3 --mode petlon --traces "$OUT/sim_mc/sim_mc_traces_office_petlon.csv" \
+    --title "PETLON cost, executed in the simulator" \
+    --panel --from start --to c3 --mode mptp --traces "$OUT/sim_mc/sim_mc_traces_office_mptp.csv" \
+    --title "MPTP cost, executed in the simulator" >/dev/null
+  for m in petlon mptp; do
+    "$BIN/mptp_plan" pddl/corridor/domain.pddl pddl/corridor/problems/corridor_r2_r3.pddl --attachment belief_prm \
+      --set cost_mode=$m --set clearance_margin="$CM" --json "$OUT/sim_mc/corridor_r2_r3_$m.json" >/dev/null
+  done
+  "$BIN/mptp_plot_plan" --world config/worlds/corridor.yaml --out "$FIGS/sim_monte_carlo_corridor.png" \
+    --set clearance_margin="$CM" \
+    --plan "$OUT/sim_mc/corridor_r2_r3_petlon.json" --traces "$OUT/sim_mc/sim_mc_traces_corridor_petlon.csv" \
+    --title "PETLON cost, executed in the simulator" \
+    --panel --plan "$OUT/sim_mc/corridor_r2_r3_mptp.json" --traces "$OUT/sim_mc/sim_mc_traces_corridor_mptp.csv" \
+    --title "MPTP cost, executed in the simulator" >/dev/null
+fi
 /usr/bin/python3 bench/plot_paper.py "$OUT" "$FIGS"
 if [ $PAGE = 1 ]; then
   if [ $QUICK = 0 ] && [ $DEFAULT_OUT = 1 ]; then PAGE_OUT=docs/results.md; else PAGE_OUT="$OUT/results.md"; fi

@@ -1,4 +1,4 @@
-// speed_bench [--seeds N] [--threads N] [--only PROBLEM] [--mode COST_MODE] [--csv FILE]
+// speed_bench [--seeds N] [--threads N] [--only PROBLEM] [--mode COST_MODE] [--belief FILE] [--csv FILE]
 //
 // Search speed where beliefs multiply states (issue 14 item 7), against the
 // issue's targets: corridor |R| = 3, 5, 7, 9 with MPTP cost (|R| = 9: <= 2 s),
@@ -14,6 +14,8 @@
 // Process start-up (shared libraries) is outside all three. Medians over the
 // seeds (seed = roadmap and observation seed), default threads = the cores.
 // The CSV's peak_mb is the process's resident peak so far (runs share it).
+// --belief plans with another motion and sensing model (belief_file), e.g. a
+// copy of config/belief.yaml without its calibration (the hand-set noise).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,7 +33,7 @@
 
 int main(int argc, char** argv) {
   int seeds = 3, threads = 0;
-  std::string csv = "bench/out/speed_bench.csv", only, only_mode;
+  std::string csv = "bench/out/speed_bench.csv", only, only_mode, belief;
   mptp::ArgReader args(argc, argv);
   while (args.next()) {
     const std::string a = args.arg();
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
     else if (a == "--only") s = mptp::assign(args.value(), &only);
     else if (a == "--mode") s = mptp::assign(args.value(), &only_mode);
     else if (a == "--csv") s = mptp::assign(args.value(), &csv);
+    else if (a == "--belief") s = mptp::assign(args.value(), &belief);
     else s = mptp::Status::inputError("unknown option '" + a + "'");
     if (!s) {
       std::fprintf(stderr, "error: %s\n", s.message().c_str());
@@ -52,8 +55,9 @@ int main(int argc, char** argv) {
   out << "problem,cost_mode,seed,status,cost,setup_s,search_s,total_s,expanded,generated,attachment_calls,"
          "attachment_s,heuristic_evaluations,peak_mb\n";
   const unsigned cores = std::thread::hardware_concurrency();
-  std::printf("speed_bench: %s, %u cores, threads %d (0 = cores); default A*; medians of %d seeds\n",
-              mptp::bench::machine().c_str(), cores, threads, seeds);
+  std::printf("speed_bench: %s, %u cores, threads %d (0 = cores); default A*; medians of %d seeds; model %s\n",
+              mptp::bench::machine().c_str(), cores, threads, seeds,
+              belief.empty() ? "config/belief.yaml" : belief.c_str());
   std::printf("%-16s | %-6s | %7s | %8s | %8s | %7s | %4s | %8s | %6s | %8s | %s\n", "problem", "cost", "setup s",
               "search s", "total s", "target", "met", "expanded", "calls", "attach s", "status");
   struct Problem {
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
       setup.domain_file = root + "/pddl/" + p.world + "/domain.pddl";
       setup.attachment = {"belief_prm", root + "/config/belief_prm.yaml",
                           {"world_file=" + root + "/config/worlds/" + p.world + ".yaml"}};
+      if (!belief.empty()) setup.attachment.overrides.push_back("belief_file=" + belief);
       const auto t0 = std::chrono::steady_clock::now();
       auto facade = mptp::task::PlanningFacade::create(setup);
       if (!facade) {

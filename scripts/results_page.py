@@ -33,7 +33,8 @@ RULES = {
     1: "holds if the median ratio is >= 2 (the paper: 'a factor of 3'); partly if > 1.05; else does not hold.",
     2: "per scenario: the MPTP route differs from the PETLON route, is not shorter, and ends with a smaller mean "
        "EKF trace; holds if so in both scenarios, partly in one.",
-    3: "holds if the PETLON rate exceeds the MPTP rate by >= 50 points (the paper: 72); partly if by > 10.",
+    3: "holds if the PETLON rate exceeds the MPTP rate by >= 50 points (the paper: 72); partly if by > 10; judged on "
+       "the trials executed in the simulator when they exist, else on the model-based Monte Carlo.",
     4: "holds if the median time grows at every step of d and of c (both feasibility policies) and most seeds of "
        "MPTP d = 1, c = 6 have no plan; partly if one of the two.",
     5: "per (cost, c): the cost changes from d = 1 to d = 2 beyond the seeds' spread (interquartile ranges do not "
@@ -111,7 +112,7 @@ def claim_validation(d, paper, values, prm):
         reason = (f"Both costs choose the same order of cubicles in {v['same_route']} of {v['with_both']} seeds. "
                   f"The uncertainty term of the re-costed Euclidean plan, msigma x sum tr(Sigma) = {ms} x "
                   f"{f(v['euclid_sum_trace'], '.3f')} = {f(ms * v['euclid_sum_trace'])}, is small against its "
-                  f"distance term (re-costed total {f(v['euclid_recost'])}), so it cannot change the order: a model "
+                  f"distance term (re-costed total {f(v['euclid_recost'])}), too small to change the order: a model "
                   "value (the calibrated noise, config/calibration/simulator.yaml, with msigma)."
                   + share_sentence(values, d))
     return ours, theirs, verdict, sentence, reason, ["validation.png"]
@@ -139,8 +140,8 @@ def claim_routes(d, paper, values, prm):
     reason = ""
     for scen, m in same:
         reason += (f"In {scen} both costs return the same route: the MPTP-cost plan's uncertainty term is "
-                   f"{f(m['plan_cost'] - m['length'])} of its cost {f(m['plan_cost'])}, and no route with less "
-                   "uncertainty is cheaper under it: a model value (the calibrated noise with msigma = "
+                   f"{f(m['plan_cost'] - m['length'])} of its cost {f(m['plan_cost'])}, and the planner found no route "
+                   "whose smaller uncertainty pays for its extra length: a model value (the calibrated noise with msigma = "
                    f"{prm['weights']['msigma']}). ")
     if reason:
         reason = reason.strip() + share_sentence(values, d)
@@ -161,10 +162,21 @@ def claim_corridor_mc(d, paper, values, prm):
     ours = (f"PETLON {p['collisions']}/{p['runs']} ({100 * p['rate']:.0f} %), MPTP {m['collisions']}/{m['runs']} "
             f"({100 * m['rate']:.0f} %), {mc['files']} seeds")
     theirs = f"PETLON {pr:.0f} %, MPTP {mr:.0f} %"
-    gap = p["rate"] - m["rate"]
+    sim = d.get("sim_monte_carlo")
+    sp = sim["cells"].get(("corridor", "petlon")) if sim else None
+    sm = sim["cells"].get(("corridor", "mptp")) if sim else None
+    executed = bool(sp and sm and sp["runs"] and sm["runs"])
+    if executed:
+        ours += (f"; executed in the simulator: PETLON {sp['collisions']}/{sp['runs']} ({100 * sp['rate']:.0f} %), "
+                 f"MPTP {sm['collisions']}/{sm['runs']} ({100 * sm['rate']:.0f} %)")
+    # The verdict rests on the executed trials when they exist: the simulator is not the planner's model.
+    gap = (sp["rate"] - sm["rate"]) if executed else (p["rate"] - m["rate"])
     verdict = HOLDS if gap >= 0.5 else PARTLY if gap > 0.1 else NOT
     sentence = (f"In the corridor, {100 * p['rate']:.0f} % of the PETLON-cost runs and {100 * m['rate']:.0f} % of "
-                f"the MPTP-cost runs hit a wall (paper: {pr:.0f} % and {mr:.0f} %).")
+                f"the MPTP-cost runs hit a wall in the model-based Monte Carlo"
+                + (f", {100 * sp['rate']:.0f} % and {100 * sm['rate']:.0f} % of the trials executed in the simulator"
+                   if executed else "")
+                + f" (paper: {pr:.0f} % and {mr:.0f} %).")
     reason = ""
     if verdict != HOLDS:
         if abs(p["length"] - m["length"]) < 1e-3:
@@ -173,9 +185,16 @@ def claim_corridor_mc(d, paper, values, prm):
                       "(claim 2).")
         o = mc["cells"].get(("office_c3", "petlon")), mc["cells"].get(("office_c3", "mptp"))
         if o[0] and o[1]:
-            reason += (f" Where the two routes differ (office s -> c3) MPTP cost collides less: PETLON "
-                       f"{o[0]['collisions']}/{o[0]['runs']} against MPTP {o[1]['collisions']}/{o[1]['runs']}.")
-    return ours, theirs, verdict, sentence, reason.strip(), ["monte_carlo_rates.png", "monte_carlo_corridor.png"]
+            reason += (f" Where the two routes differ (office s -> c3) MPTP cost collides less in the model: PETLON "
+                       f"{o[0]['collisions']}/{o[0]['runs']} against MPTP {o[1]['collisions']}/{o[1]['runs']}")
+            so = (sim["cells"].get(("office", "petlon")), sim["cells"].get(("office", "mptp"))) if sim else (None, None)
+            if so[0] and so[1]:
+                reason += (f"; executed in the simulator: PETLON {so[0]['collisions']}/{so[0]['runs']} against MPTP "
+                           f"{so[1]['collisions']}/{so[1]['runs']}")
+            reason += "."
+    return ours, theirs, verdict, sentence, reason.strip(), ["monte_carlo_rates.png", "monte_carlo_corridor.png",
+                                                             "sim_monte_carlo_office.png",
+                                                             "sim_monte_carlo_corridor.png"]
 
 
 def claim_table1(d, paper, values, prm):
@@ -481,9 +500,9 @@ def main():
             if os.path.exists(fp):
                 s += ["", f"![{fig}]({rel(fp, a.out)})"]
         sections.append("\n".join(s) + "\n")
-    L += ["", "Reproduce: `bench/run_paper.sh` (the model-based experiments; `--executed` adds the missions in the "
-          "simulator, about 45 minutes more). Per-experiment summaries: `*_summary.txt` beside the CSVs; the time "
-          "of each experiment: `timing.txt`.", ""]
+    L += ["", "Reproduce: `bench/run_paper.sh` (the model-based experiments; `--executed` adds the simulator: the "
+          "missions and the executed Monte Carlo, about 80 minutes more). Per-experiment summaries: `*_summary.txt` "
+          "beside the CSVs; the time of each experiment: `timing.txt`.", ""]
     rules = ["## Verdict rules", "", RULES_NOTE, ""] + [f"{i}. {RULES[i]}" for i in range(1, 12)] + [""]
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as fh:
