@@ -34,13 +34,17 @@ while getopts "n:m:c:o:" o; do
   esac
 done
 mkdir -p "$OUT/logs"
+# Absolute: roslaunch runs its nodes in $ROS_HOME, where a relative trace path would point.
+OUT="$(cd "$OUT" && pwd)"
 CSV="$OUT/sim_monte_carlo.csv"
 {
   echo "# bench/sim_monte_carlo.sh -n $N -m \"$MODES\" -c \"$SCENARIOS\" at $(git -C "$MPTP_REPO" rev-parse --short HEAD 2>/dev/null); machine: $(uname -nsrm)"
   echo "scenario,mode,run,sim_seed,planner_seed,collided,contact_t,contact_x,contact_y,contact_kind,contact_name,status,time_s,completed,final_error_m,final_trace,steps"
 } > "$CSV"
-# A master of its own per trial, away from a user's roscore.
-export ROS_MASTER_URI=http://localhost:11611
+# A master of its own per trial, away from a user's roscore and from another
+# run of this script (MPTP_SIM_MC_PORT to choose it).
+PORT=${MPTP_SIM_MC_PORT:-$(( 12000 + $$ % 4000 ))}
+export ROS_MASTER_URI=http://localhost:$PORT
 declare -A HITS=() RUNS=()
 for sc in $SCENARIOS; do
   case "$sc" in
@@ -55,7 +59,7 @@ for sc in $SCENARIOS; do
       log="$OUT/logs/${sc}_${m}_s$s.log"
       tr="$OUT/logs/${sc}_${m}_s$s.csv"
       # roslaunch starts a master on the port when none runs there, and stops it at the end.
-      timeout 900 roslaunch -p 11611 mptp sim_monte_carlo.launch scenario:="$sc" goal_regions:="$GOALS" \
+      timeout 900 roslaunch -p "$PORT" mptp sim_monte_carlo.launch scenario:="$sc" goal_regions:="$GOALS" \
         steps:="$STEPS" cost_mode:="$m" sim_seed:="$s" start_draw_seed:="$s" run:="$s" trace_file:="$tr" \
         > "$log" 2>&1
       line=$(grep -ao 'sim_trial run=.*' "$log" | tail -1)

@@ -172,6 +172,9 @@ int main(int argc, char** argv) {
                      kv.second.mean(2));
       }
       std::fclose(f);
+    } else {
+      ROS_ERROR("sim_trial: cannot write ~trace_file '%s' (a relative path is taken from the node's working "
+                "directory, $ROS_HOME)", trace_file.c_str());
     }
   }
   std::printf("sim_trial run=%d collided=%d contact_t=%.2f contact_x=%.3f contact_y=%.3f status=%d time=%.1f "
