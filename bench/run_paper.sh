@@ -4,7 +4,7 @@
 # the results page (scripts/results_page.py, from the CSVs and
 # bench/paper_values.yaml).
 #
-#   bench/run_paper.sh [--quick] [--executed] [--out DIR] [--no-page]
+#   bench/run_paper.sh [--quick] [--executed] [--out DIR] [--no-page] [--replot]
 #
 #   (default)   full runs (25 seeds or trials where the paper has them) into
 #               bench/results/paper/, plots for the page into docs/results/,
@@ -23,6 +23,8 @@
 #   --out DIR   write the CSVs, plots, summaries and the page (results.md)
 #               to DIR instead; docs/ is then left alone.
 #   --no-page   skip the results page.
+#   --replot    run no bench: only the figures, summaries and page, from the
+#               CSVs already in the output folder.
 #
 # Every run prints a progress line. A bench that fails stops the script
 # (exit 1) with the bench's name.
@@ -31,6 +33,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../scripts/env.sh"
 mptp_source_devel
 QUICK=0
 EXECUTED=0
+REPLOT=0
 PAGE=1
 OUT=""
 while [ $# -gt 0 ]; do
@@ -38,6 +41,7 @@ while [ $# -gt 0 ]; do
     --quick) QUICK=1 ;;
     --executed) EXECUTED=1 ;;
     --no-page) PAGE=0 ;;
+    --replot) REPLOT=1 ;;
     --out) OUT="$2"; shift ;;
     -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "run_paper.sh: unknown option '$1' (see --help)" >&2; exit 3 ;;
@@ -51,10 +55,12 @@ if [ -z "$OUT" ]; then
   if [ $QUICK = 1 ]; then OUT=bench/out/paper_quick; else OUT=bench/results/paper; fi
 fi
 mkdir -p "$OUT"
-# The commit the benches run at (the page names it).
-{ git rev-parse --short HEAD 2>/dev/null || echo unknown; } > "$OUT/commit.txt"
-if ! git diff --quiet HEAD -- src include bench config scripts pddl launch maps 2>/dev/null; then
-  echo "with uncommitted changes" >> "$OUT/commit.txt"
+# The commit the benches run at (the page names it; --replot keeps it).
+if [ $REPLOT = 0 ]; then
+  { git rev-parse --short HEAD 2>/dev/null || echo unknown; } > "$OUT/commit.txt"
+  if ! git diff --quiet HEAD -- src include bench config scripts pddl launch maps 2>/dev/null; then
+    echo "with uncommitted changes" >> "$OUT/commit.txt"
+  fi
 fi
 BIN="$MPTP_REPO/devel/lib/mptp"
 for b in table1_bench validation_bench mptp_monte_carlo plan_length_bench corridor_scaling_bench doors_bench \
@@ -83,8 +89,12 @@ step() {  # step NAME COMMAND...: runs one experiment, its output to $OUT/NAME.t
   echo "== $name: done in $(( $(date +%s) - t0 )) s"
   echo "$name $(( $(date +%s) - t0 ))" >> "$OUT/timing.txt"
 }
+# The doors bench's world variants (about 120 kB of map each) go to
+# bench/out/, not beside the results: the bench writes them again from its seed.
+DOOR_WORLDS=bench/out/doors_worlds
+[ $QUICK = 1 ] && DOOR_WORLDS="$OUT/doors_worlds"
+if [ $REPLOT = 0 ]; then
 : > "$OUT/timing.txt"
-
 # Table 1 (office c x d x cost mode, both feasibility policies).
 step table1 "$BIN/table1_bench" --seeds $SEEDS --c $T1_C --d $T1_D --out "$OUT/table1.csv"
 # Validation: the Euclidean plan re-costed under sigma-Euclidean cost.
@@ -104,10 +114,6 @@ step plan_length "$BIN/plan_length_bench" --seeds $SEEDS --out "$OUT/plan_length
 # Corridor scaling with |R|.
 step corridor_scaling "$BIN/corridor_scaling_bench" --trials $TRIALS --sizes $SIZES --out "$OUT/corridor_scaling.csv"
 # Doors: 7 rooms, 1..5 door-connected pairs.
-# The world variants (about 120 kB of map each) go to bench/out/, not beside the
-# results: the bench writes them again from its seed.
-DOOR_WORLDS=bench/out/doors_worlds
-[ $QUICK = 1 ] && DOOR_WORLDS="$OUT/doors_worlds"
 rm -rf "$DOOR_WORLDS"
 step doors "$BIN/doors_bench" --trials $TRIALS --doors $DOORS --out "$OUT/doors.csv" --worlds-dir "$DOOR_WORLDS"
 # Willow: the attachment search against the PETLON loop, both costs.
@@ -136,6 +142,8 @@ if [ $EXECUTED = 1 ]; then
   step sim_monte_carlo bash bench/sim_monte_carlo.sh -n $SIM_N -o "$OUT/sim_mc"
 fi
 echo "total $(( $(date +%s) - START ))" >> "$OUT/timing.txt"
+
+fi
 
 # Figures and summaries.
 # Only the default full run writes the committed page and its figures.

@@ -13,8 +13,8 @@
 #   corridor: r1 -> r2, r3 (the whole plan), config/worlds/corridor.yaml
 #
 # Writes DIR/sim_monte_carlo.csv (one row per trial), DIR/sim_mc_traces_<scenario>_<mode>.csv
-# (true and estimated poses, the mptp_monte_carlo trace columns, for
-# mptp_plot_plan --traces) and a log per trial; prints a line per trial and
+# (true and estimated poses at 10 Hz, the mptp_monte_carlo trace columns, for
+# mptp_plot_plan --traces) and a log and full trace per trial under DIR/logs/; prints a line per trial and
 # the collision counts. Default DIR: bench/out/sim_monte_carlo. About 30-60 s
 # of wall time per trial on 2 cores. Run on purpose, not in CI.
 set -uo pipefail
@@ -72,7 +72,8 @@ for sc in $SCENARIOS; do
       get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< " $line"; }
       [ "$(get collided)" = 1 ] && HITS[$sc/$m]=$(( ${HITS[$sc/$m]:-0} + 1 ))
       echo "$sc,$m,$s,$s,1,$(get collided),$(get contact_t),$(get contact_x),$(get contact_y),$(get kind),$(get name),$(get status),$(get time),$(get completed),$(get final_error),$(get final_trace),$(get steps)" >> "$CSV"
-      [ -f "$tr" ] && tail -n +2 "$tr" >> "$traces"
+      # Every 5th pose (10 Hz) for the figures; the trial's full trace stays in logs/.
+      [ -f "$tr" ] && tail -n +2 "$tr" | awk 'NR % 5 == 1' >> "$traces"
       printf "%-8s %-6s run %2d: collided %s at t=%s (%s %s), completed %s, final error %s m\n" "$sc" "$m" "$s" \
         "$(get collided)" "$(get contact_t)" "$(get kind)" "$(get name)" "$(get completed)" "$(get final_error)"
     done
