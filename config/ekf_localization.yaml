@@ -119,7 +119,8 @@ sim_hold_ahead: 0.25
 #   launch resumes from it: the belief at the recorded odometry pose, then the
 #   odometry since as one more increment, instead of the world's start; the
 #   heading-rate bias state restarts from its prior. A file of another launch
-#   (another /run_id) is ignored. "" = $ROS_HOME/mptp_ekf/<node name>.yaml
-#   ($HOME/.ros without ROS_HOME); none = keep no state. (string, default "")
+#   (another /run_id) is ignored. "" = $ROS_HOME/mptp_ekf/<run_id>/<node name>.yaml
+#   ($HOME/.ros without ROS_HOME; a folder per launch, so that two graphs on
+#   one machine keep apart); none = keep no state. (string, default "")
 state_file: ""
 state_period: 0.5   # [s, wall time] (double, default 0.5)

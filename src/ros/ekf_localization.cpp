@@ -338,7 +338,10 @@ void EkfLocalization::readState() {
     std::string name = ros::this_node::getName();
     for (char& c : name)
       if (c == '/') c = '_';
-    state_path_ = rosHome() + "/mptp_ekf/" + name + ".yaml";
+    // One folder per launch (/run_id), as ROS keeps its logs: two graphs on
+    // one machine (e.g. a rostest beside a bench) must not read or overwrite
+    // each other's state.
+    state_path_ = rosHome() + "/mptp_ekf/" + (run_id_.empty() ? std::string() : run_id_ + "/") + name + ".yaml";
   } else {
     state_path_ = resolvePackagePath(options_.state_file);
   }

@@ -351,7 +351,11 @@ TEST(EkfLocalization, InitialPoseResetsTheBelief) {
   EXPECT_NEAR(b.mean(2), 0.5, stillHeadingDrift(1.0));  // the gyro's drift since the reset
   EXPECT_NEAR(b.cov(0, 0), 0.04, 1e-9);
   EXPECT_NEAR(b.cov(1, 1), 0.09, 1e-9);
-  EXPECT_NEAR(b.cov(2, 2), 0.01, 1e-9);
+  // The heading variance may grow by the motion noise of the gyro's drift in
+  // the predictions since the reset (a base standing still turns a little),
+  // as in GatesOutliersAndFusesPlausibleDetections: by less than 1e-6.
+  EXPECT_GE(b.cov(2, 2), 0.01 - 1e-12);
+  EXPECT_LT(b.cov(2, 2) - 0.01, 1e-6);
 }
 
 int main(int argc, char** argv) {

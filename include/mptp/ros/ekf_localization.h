@@ -82,7 +82,7 @@ struct EkfLocalizationOptions {
   /// time it belongs to and the launch's /run_id, so that a respawned node
   /// of the same launch resumes from it (the odometry since is integrated
   /// from the recorded pose) instead of from the world's start. "" =
-  /// $ROS_HOME/mptp_ekf/<node name>.yaml; "none" keeps no state.
+  /// $ROS_HOME/mptp_ekf/<run_id>/<node name>.yaml; "none" keeps no state.
   std::string state_file;
   double state_period = 0.5;  ///< [s, wall time] between writes of the state file
 };
