@@ -13,8 +13,6 @@
 //
 //   doors_bench [--trials N] [--doors 1,2,3,4,5] [--modes mptp,petlon] [--rooms 7]
 //               [--seed S] [--time-limit S] [--out PATH] [--worlds-dir DIR] [--print-plans]
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -24,13 +22,11 @@
 
 #include "mptp/common/cli.h"
 #include "mptp/common/statistics.h"
-#include "mptp/world/world.h"
 #include "corridor_variants.h"
 #include "paper_bench.h"
 
 using mptp::bench::roomWalls;
 using mptp::bench::writeVariant;
-
 
 int main(int argc, char** argv) {
   int trials = 25, seed = 1, visit = 7;

@@ -75,11 +75,10 @@ Run plan(const std::string& root, const std::string& problem, const std::string&
     std::cerr << att.status().toString() << "\n";
     std::exit(3);
   }
-  if (auto* bp = dynamic_cast<mptp::motion::BeliefPrmAttachment*>(*att)) {
-    r.nodes = static_cast<long>(bp->module().roadmap().nodes().size());
-    r.edges = static_cast<long>(bp->module().roadmap().edgeCount());
-    r.search = mptp::motion::searchAlgorithmName(bp->module().options().search);
-  }
+  const mptp::bench::RoadmapInfo info = mptp::bench::roadmapInfo(*att);
+  r.nodes = info.nodes;
+  r.edges = info.edges;
+  r.search = info.search;
   mptp::task::PlanRequest req;
   req.problem_path = root + "/pddl/" + domain + "/problems/" + problem + ".pddl";
   req.cost_mode = mode;

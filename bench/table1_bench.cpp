@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "bench_machine.h"
+#include "paper_bench.h"
 #include "mptp/common/cli.h"
 #include "mptp/common/resource_path.h"
 #include "mptp/common/statistics.h"
@@ -205,13 +206,10 @@ int main(int argc, char** argv) {
           r.status = mptp::task::planStatusName(res.status);
           if (r.plan) {
             r.cost = res.cost;
-            r.length = 0;
+            r.length = mptp::bench::planLength(res);
             r.max_goal_trace = 0;
-            for (const auto& st : res.steps) {
-              if (!st.attachment_called) continue;
-              if (st.attachment_values.length) r.length += *st.attachment_values.length;
-              r.max_goal_trace = std::max(r.max_goal_trace, st.attachment_values.bound);
-            }
+            for (const auto& st : res.steps)
+              if (st.attachment_called) r.max_goal_trace = std::max(r.max_goal_trace, st.attachment_values.bound);
           }
           r.calls = res.stats.attachment_calls;
           r.expanded = res.stats.expanded;
